@@ -1,0 +1,63 @@
+cmake_minimum_required(VERSION 3.25)
+project(HeaveSim VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(HEAVESIM_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(HEAVESIM_BUILD_BENCH "Build the Google Benchmark programs" ON)
+
+find_package(PkgConfig REQUIRED)
+# Debian ships single and double precision Bullet; the float64 one defines
+# BT_USE_DOUBLE_PRECISION for us. CMake's FindBullet only finds single precision.
+pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 CONFIG QUIET)
+find_package(assimp REQUIRED)
+find_package(Threads REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+
+add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+
+# --- one static library per block of the data flow (src/<block>/), with the blocks
+# it reads from as its only dependencies; tests/<block>/ links just that library.
+function(heavesim_block name)
+  cmake_parse_arguments(B "" "" "DEPS;PRIVATE_DEPS" ${ARGN})
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/${name}/*.cc)
+  if(NOT sources)  # a block still being written: keep the tree configurable
+    set(sources ${CMAKE_BINARY_DIR}/empty_${name}.cc)
+    file(WRITE ${sources} "")
+  endif()
+  add_library(heavesim_${name} STATIC ${sources})
+  target_include_directories(heavesim_${name} PUBLIC ${CMAKE_SOURCE_DIR}/src)
+  target_link_libraries(heavesim_${name} PUBLIC Eigen3::Eigen ${B_DEPS} PRIVATE ${B_PRIVATE_DEPS})
+endfunction()
+
+heavesim_block(scenario PRIVATE_DEPS yaml-cpp)
+heavesim_block(sea DEPS heavesim_scenario)
+heavesim_block(hydro DEPS heavesim_sea PRIVATE_DEPS assimp::assimp)
+# the engine block is the only one that sees Bullet's headers (PRIVATE link)
+heavesim_block(engine PRIVATE_DEPS PkgConfig::BULLET)
+heavesim_block(pendulum)
+heavesim_block(sim DEPS heavesim_hydro heavesim_engine heavesim_pendulum nlohmann_json::nlohmann_json Threads::Threads)
+
+file(GLOB HEAVESIM_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/app/*.cc)
+add_executable(heavesim ${HEAVESIM_APP_SOURCES})
+target_link_libraries(heavesim PRIVATE heavesim_sim)
+if(TARGET CLI11::CLI11)
+  target_link_libraries(heavesim PRIVATE CLI11::CLI11)
+endif()
+
+if(HEAVESIM_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(HEAVESIM_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,11 @@
+find_package(benchmark REQUIRED)
+
+# cost of one physics step: full loop vs the bare Bullet world of the same bodies
+add_executable(bench_step bench_step.cc)
+target_link_libraries(bench_step PRIVATE heavesim_sim benchmark::benchmark)
+target_compile_definitions(bench_step PRIVATE HEAVESIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+# real-time factor of `heavesim run` on Case 1 (120 s) against the bare world, one run
+add_executable(bench_realtime bench_realtime.cc)
+target_link_libraries(bench_realtime PRIVATE heavesim_sim)
+target_compile_definitions(bench_realtime PRIVATE HEAVESIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

@@ -1,0 +1,45 @@
+// Shared by the benchmarks: Case 1 and its bare Bullet world.
+#pragma once
+
+#include <cstdlib>
+#include <iostream>
+#include <string>
+
+#include "engine/engine.h"
+#include "scenario/scenario_loader.h"
+#include "sim/simulation.h"
+#include "sim/static_balance.h"
+
+namespace heavesim::bench {
+
+inline Scenario LoadCase1(double duration_s) {
+  ScenarioLoad load = LoadScenario(std::string(HEAVESIM_SOURCE_DIR) + "/scenarios/paper/case1.yaml",
+                                   {"duration_s=" + std::to_string(duration_s)});
+  if (!load.ok()) {
+    for (const auto& d : load.errors) std::cerr << d.Format() << "\n";
+    std::exit(2);
+  }
+  return *load.scenario;
+}
+
+/// The same bodies in the same Bullet world with no wave forces: the hull held up by
+/// a constant force equal to the weights, the load hanging on its winch.
+struct BareWorld {
+  explicit BareWorld(const Scenario& s)
+      : hull(BuildHullModel(s.hull, s.sea.water_density_kgpm3, s.sea.gravity_mps2)),
+        engine(Simulation::MakeEngineDef(s, hull, EquilibriumPose(hull))) {
+    support.force_N = Vec3(0, 0, (hull.mass_kg + s.payload.mass_kg) * s.sea.gravity_mps2);
+    length_m = s.rope.length_m;
+  }
+  void Step() {
+    engine.SetHullWrench(support);
+    engine.SetWinch(length_m, 0.0);
+    engine.Step();
+  }
+  HullModel hull;
+  Engine engine;
+  Wrench support;
+  double length_m;
+};
+
+}  // namespace heavesim::bench

@@ -1,0 +1,29 @@
+#!/usr/bin/env bash
+# Installs HeaveSim's Debian 12 packages (once; no prompt) and builds into build/ (Release).
+# Safe to run again: installed packages are skipped and the build is incremental.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+packages=(
+  build-essential cmake pkg-config
+  libbullet-dev libbullet-extras-dev libeigen3-dev libassimp-dev libyaml-cpp-dev libcli11-dev
+  nlohmann-json3-dev libpng-dev libosmesa6-dev ffmpeg libavcodec-dev libavformat-dev libswscale-dev
+  gnuplot-nox libgtest-dev libgmock-dev libbenchmark-dev
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "setup: installing ${missing[*]}"
+  sudo=""
+  [ "$(id -u)" -eq 0 ] || sudo="sudo"
+  $sudo env DEBIAN_FRONTEND=noninteractive apt-get update -qq
+  $sudo env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
+
+jobs=$(nproc 2>/dev/null || echo 2)
+mkdir -p build
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release > build/configure.log 2>&1 || { cat build/configure.log; exit 1; }
+cmake --build build -j"$jobs"

@@ -1,0 +1,100 @@
+// The heavesim command line: run, validate, forces, pendulum.
+// Exit codes: 0 ok, 1 internal error, 2 bad input (scenario or usage), 3 numerical fault.
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <exception>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "app/progress.h"
+#include "scenario/scenario_loader.h"
+#include "sim/captive.h"
+#include "sim/pendulum_check.h"
+#include "sim/run.h"
+
+namespace heavesim {
+namespace {
+
+constexpr int kExitBadInput = 2;
+
+// Every command that reads a scenario validates it first; problems go to stderr.
+std::optional<Scenario> LoadOrReport(const std::string& path, const std::vector<std::string>& sets) {
+  ScenarioLoad load = LoadScenario(path, sets);
+  if (load.ok()) return std::move(load.scenario);
+  for (const Diagnostic& d : load.errors) std::cerr << d.Format() << "\n";
+  if (load.errors.empty()) std::cerr << path << ": could not be loaded\n";
+  return std::nullopt;
+}
+
+std::string DefaultOutDir(const Scenario& s, const std::string& out) {
+  return out.empty() ? "runs/" + s.name : out;
+}
+
+}  // namespace
+}  // namespace heavesim
+
+int main(int argc, char** argv) {
+  using namespace heavesim;
+  CLI::App app{"HeaveSim: active heave compensation of an offshore crane, simulated with Bullet"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "heavesim 0.1.0");
+
+  std::string scenario_path, out_dir;
+  std::vector<std::string> sets;
+  auto add_common = [&](CLI::App* cmd, bool with_out) {
+    cmd->add_option("scenario", scenario_path, "scenario YAML file")->required();
+    cmd->add_option("--set", sets, "override a key: a.b=value (repeatable)");
+    if (with_out) cmd->add_option("--out", out_dir, "output directory (default runs/<scenario name>)");
+  };
+
+  CLI::App* run = app.add_subcommand("run", "simulate a scenario: DIR/timeseries.csv and DIR/summary.json");
+  add_common(run, true);
+  CLI::App* validate = app.add_subcommand("validate", "check a scenario file; exit 2 and FILE:LINE:COL messages if bad");
+  add_common(validate, false);
+  CLI::App* forces = app.add_subcommand("forces", "captive test: hull held at rest in the waves: DIR/forces.csv");
+  add_common(forces, true);
+  CLI::App* pendulum = app.add_subcommand("pendulum", "engine swing against the analytic spherical pendulum");
+  add_common(pendulum, true);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : kExitBadInput;
+  }
+
+  try {
+    const auto scenario = LoadOrReport(scenario_path, sets);
+    if (!scenario) return kExitBadInput;
+    if (validate->parsed()) {
+      std::cout << scenario_path << ": ok (" << scenario->name << ", hash " << scenario->content_hash << ")\n";
+      return 0;
+    }
+    const std::string dir = DefaultOutDir(*scenario, out_dir);
+    if (run->parsed()) {
+      ProgressBar bar("run " + scenario->name);
+      RunOptions options{dir, [&](double t, double d) { bar.Update(t, d); }};
+      const int code = RunScenario(*scenario, options);
+      std::cerr << (code == 0 ? "wrote " : "FAILED, partial results in ") << dir << "/timeseries.csv and summary.json\n";
+      return code;
+    }
+    if (forces->parsed()) {
+      const CaptiveResult r = RunCaptiveTest(*scenario, dir);
+      std::cerr << "wrote " << dir << "/forces.csv; heave force amplitude " << r.amplitude[2] << " N\n";
+      return 0;
+    }
+    if (pendulum->parsed()) {
+      ProgressBar bar("pendulum " + scenario->name);
+      const PendulumCheckResult r = RunPendulumCheck(*scenario, dir, [&](double t, double d) { bar.Update(t, d); });
+      std::fprintf(stderr, "alpha: rms diff %.3g rad of amplitude %.3g rad; beta: rms diff %.3g rad of amplitude %.3g rad\n",
+                   r.alpha_rms_diff_rad, r.alpha_amplitude_rad, r.beta_rms_diff_rad, r.beta_amplitude_rad);
+      return r.exit_code;
+    }
+  } catch (const std::exception& e) {
+    std::cerr << "heavesim: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,38 @@
+#include "app/progress.h"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdio>
+
+namespace heavesim {
+
+ProgressBar::ProgressBar(std::string label)
+    : label_(std::move(label)), enabled_(isatty(STDERR_FILENO) == 1) {
+  start_ = last_ = std::chrono::steady_clock::now();
+}
+
+ProgressBar::~ProgressBar() {
+  if (drawn_) std::fputs("\n", stderr);
+}
+
+void ProgressBar::Update(double t_s, double duration_s) {
+  if (!enabled_) return;
+  const auto now = std::chrono::steady_clock::now();
+  const bool last = t_s >= duration_s - 1e-9;
+  if (!last && now - last_ < std::chrono::milliseconds(100)) return;
+  last_ = now;
+  const double fraction = std::clamp(duration_s > 0 ? t_s / duration_s : 1.0, 0.0, 1.0);
+  const double wall = std::chrono::duration<double>(now - start_).count();
+  constexpr int kWidth = 30;
+  const int filled = static_cast<int>(fraction * kWidth);
+  char bar[kWidth + 1];
+  for (int i = 0; i < kWidth; ++i) bar[i] = i < filled ? '#' : '.';
+  bar[kWidth] = '\0';
+  std::fprintf(stderr, "\r%s [%s] %5.1f%%  t = %.1f / %.1f s  %.0fx real time ", label_.c_str(), bar,
+               100.0 * fraction, t_s, duration_s, wall > 0 ? t_s / wall : 0.0);
+  std::fflush(stderr);
+  drawn_ = true;
+}
+
+}  // namespace heavesim

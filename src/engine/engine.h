@@ -1,0 +1,101 @@
+// Engine: the Bullet world of hull, crane and load. The only block that sees Bullet.
+//
+// One btMultiBody: the floating base is the hull (mass and inertia of HullModel, with
+// added mass); link 0 is a spherical joint at the boom tip A (the rope's direction);
+// link 1 is a prismatic joint along the rope carrying the load (its coordinate is the
+// distance A -> load centre). The winch is a one-sided joint constraint on link 1:
+//   inextensible rope (EA = 0): q_dot = l_dot + erp (l - q) / dt, impulse only pulls;
+//   elastic rope: tension = max(0, EA/l (q - l) + c (q_dot - l_dot)) as a joint force.
+// Gravity is applied per body by hand so that added mass does not weigh anything.
+//
+// inputs:  hull wrench (hydro), winch length and speed command, time step
+// outputs: poses and twists of hull and load, boom-tip position, rope tension
+#pragma once
+
+#include <memory>
+
+#include "common/types.h"
+
+namespace heavesim {
+
+/// What the engine is built from. Box2D-style definition: defaults, then field by field.
+struct EngineDef {
+  // hull (floating base); pose of the centre of gravity
+  double hull_mass_kg = 1.0e6;
+  Vec3 hull_inertia_kgm2 = Vec3(1e8, 1e8, 1e8);   // principal, body axes, about the CoG
+  Vec3 hull_added_mass_kg = Vec3::Zero();         // surge, sway, heave (body axes)
+  Vec3 hull_added_inertia_kgm2 = Vec3::Zero();    // roll, pitch, yaw
+  Pose hull_initial_pose;
+  bool hull_fixed = false;                         // hold the hull at its initial pose
+  // crane: boom tip A relative to the hull CoG, body axes
+  Vec3 boom_tip_from_cog_m = Vec3(0.0, 12.0, 30.0);
+  // load
+  double payload_mass_kg = 1.0e4;
+  Vec3 payload_size_m = Vec3(2.0, 2.0, 2.0);
+  double rope_link_mass_kg = 1.0;                  // the spherical link at A (kept small)
+  // rope and winch
+  double rope_length_m = 25.0;
+  double rope_axial_stiffness_N = 0.0;             // EA; 0 = inextensible
+  double rope_axial_damping_ratio = 0.05;
+  double initial_alpha_rad = 0.0;                  // swing, world frame (see SwingAngles)
+  double initial_beta_rad = 0.0;
+  double gravity_mps2 = 9.81;
+  double time_step_s = 1e-3;
+};
+
+/// The paper's swing angles (Formula 4, corrected), from the rope vector r = G - A in
+/// the world frame: r = L (sin(a) cos(b), -sin(b), -cos(a) cos(b)) with z up.
+struct SwingAngles {
+  double alpha_rad = 0.0;  // inner angle
+  double beta_rad = 0.0;   // outer angle
+};
+SwingAngles SwingAnglesFromRope(const Vec3& rope_vector_m);
+Vec3 RopeVectorFromAngles(double length_m, const SwingAngles& angles);
+
+struct EngineState {
+  double time_s = 0.0;
+  long steps = 0;
+  Pose hull_cog;         // hull centre of gravity
+  Twist hull_twist;
+  Vec3 hull_acceleration_mps2 = Vec3::Zero();
+  Vec3 boom_tip_m = Vec3::Zero();
+  Vec3 boom_tip_velocity_mps = Vec3::Zero();
+  Pose load;
+  Twist load_twist;
+  double rope_length_m = 0.0;       // distance A -> load centre (the joint coordinate)
+  double rope_rate_mps = 0.0;
+  double winch_length_m = 0.0;      // what the winch has paid out (unstretched length)
+  double rope_tension_N = 0.0;
+  bool rope_slack = false;
+};
+
+class Engine {
+ public:
+  explicit Engine(const EngineDef& def);
+  ~Engine();
+  Engine(const Engine&) = delete;
+  Engine& operator=(const Engine&) = delete;
+
+  /// The hydro wrench about the hull CoG (world frame) for the next step(s).
+  void SetHullWrench(const Wrench& wrench);
+  /// The winch's paid-out rope length and its rate for the next step.
+  void SetWinch(double length_m, double rate_mps);
+  /// Advances one fixed step of EngineDef::time_step_s.
+  void Step();
+
+  const EngineState& state() const { return state_; }
+  /// Kinetic + potential energy of the load and rope link (gravity), J; for tests.
+  double LoadEnergy() const;
+  /// sizeof(btScalar) as compiled into the engine, and whether the Bullet library
+  /// agrees with the headers about its layout (a float/double mismatch links silently).
+  static int ScalarBytes();
+  static bool LibraryLayoutAgrees();
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+  EngineState state_;
+  void ReadState();
+};
+
+}  // namespace heavesim

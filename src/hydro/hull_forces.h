@@ -1,0 +1,124 @@
+// Hull forces: hydrostatics plus Froude-Krylov wave forces.
+//   pressure model: integrate p = max(0, WaveField::Pressure) over the instantaneous
+//                   wetted part of the hull mesh (triangles clipped at p = 0), any shape.
+//   paper model:    the paper's closed forms, Formulas (2) and (3), for a box, plus linear
+//                   hydrostatic restoring about the equilibrium (the paper has none).
+// inputs: hull pose (hull-frame origin = centre of gravity), time   output: Wrench about the CoG
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "common/types.h"
+#include "hydro/hull_mesh.h"
+#include "scenario/scenario.h"
+#include "sea/wave_field.h"
+
+namespace heavesim {
+
+/// The hull as the hydrodynamics and the engine see it, derived once from HullParams.
+struct HullModel {
+  HullMesh mesh_body;          // vertices relative to the centre of gravity (body frame)
+  double mass_kg = 0.0;
+  Vec3 cog_in_hull_m = Vec3::Zero();        // centre of gravity in the hull (mesh) frame
+  Vec3 inertia_kgm2 = Vec3::Zero();         // principal, body axes, about the CoG
+  Vec3 added_mass_kg = Vec3::Zero();        // surge, sway, heave
+  Vec3 added_inertia_kgm2 = Vec3::Zero();   // roll, pitch, yaw
+  double equilibrium_draft_m = 0.0;         // keel depth below still water at rest, level
+  double equilibrium_cog_z_m = 0.0;         // world z of the CoG at rest
+  // hydrostatic stiffness at equilibrium: heave N/m, roll and pitch N m/rad
+  double heave_stiffness_Npm = 0.0;
+  double roll_stiffness_Nmprad = 0.0;
+  double pitch_stiffness_Nmprad = 0.0;
+  // linear radiation damping: N s/m and N m s/rad
+  double heave_damping_Nspm = 0.0;
+  double roll_damping_Nmsprad = 0.0;
+  double pitch_damping_Nmsprad = 0.0;
+  // soft mooring: stiffness and damping in surge/sway (N/m, N s/m) and yaw (N m/rad, N m s/rad)
+  double mooring_stiffness_Npm = 0.0;
+  double mooring_damping_Nspm = 0.0;
+  double yaw_mooring_stiffness_Nmprad = 0.0;
+  double yaw_mooring_damping_Nmsprad = 0.0;
+  // box dimensions when the hull is a box (the paper model needs them); for a mesh, the
+  // extent of its bounds in x and y (the paper model then treats it as that box)
+  double length_m = 0.0;
+  double beam_m = 0.0;
+};
+
+/// Builds the mesh, mass properties, equilibrium and stiffnesses (the loader has
+/// already made mesh_path absolute). Throws std::runtime_error on a bad mesh.
+HullModel BuildHullModel(const HullParams& params, double rho_kgpm3, double g_mps2);
+
+/// The equilibrium pose of the hull frame's CoG in still water (level, at its draft).
+Pose EquilibriumPose(const HullModel& hull);
+
+class HullForceModelBase {
+ public:
+  virtual ~HullForceModelBase() = default;
+  /// Hydrostatic + wave (Froude-Krylov) wrench about the CoG, world frame, at time t.
+  virtual Wrench Compute(const Pose& cog_pose, double t_s) const = 0;
+};
+
+std::unique_ptr<HullForceModelBase> MakeHullForces(const HullParams& params, const HullModel& hull,
+                                                   const WaveField& waves);
+
+/// Pressure integration over the wetted surface (the default model).
+/// Compute allocates nothing after the first call; it keeps scratch buffers, so one
+/// instance must not be used by two threads at once (make one per thread).
+class PressureHullForces final : public HullForceModelBase {
+ public:
+  PressureHullForces(const HullModel& hull, const WaveField& waves);
+  Wrench Compute(const Pose& cog_pose, double t_s) const override;
+  /// Area of the wetted surface in the last Compute, m^2 (diagnostics).
+  double last_wetted_area_m2() const { return last_wetted_area_m2_; }
+  /// Pressure evaluations (distinct vertices) and triangles integrated in the last Compute.
+  int last_pressure_points() const { return static_cast<int>(points_.size()); }
+  int last_active_triangles() const { return static_cast<int>(active_.size()); }
+
+ private:
+  const HullModel& hull_;
+  const WaveField& waves_;
+  std::vector<double> areas_;                 // per triangle, m^2
+  mutable std::vector<Vec3> world_vertices_;  // per vertex: R v (relative to the CoG)
+  mutable std::vector<double> pressure_;      // per vertex, Pa (valid where stamped)
+  mutable std::vector<unsigned> stamp_;       // per vertex: call that evaluated it
+  mutable unsigned generation_ = 0;
+  mutable std::vector<int> active_;           // triangles not certainly dry
+  mutable std::vector<int> point_vertex_;     // vertex of each evaluated point
+  mutable std::vector<Vec3> points_;          // world positions to evaluate
+  mutable std::vector<double> point_pressure_;
+  mutable double last_wetted_area_m2_ = 0.0;
+};
+
+/// The paper's Formulas (2) and (3) plus linear hydrostatics about the equilibrium.
+class PaperHullForces final : public HullForceModelBase {
+ public:
+  PaperHullForces(const HullModel& hull, const WaveField& waves, PaperForceReading reading);
+  Wrench Compute(const Pose& cog_pose, double t_s) const override;
+  /// Only the wave part (Formulas 2 and 3) in the hull's heading frame (x along the
+  /// hull's yaw, z up), moments about the CoG at its equilibrium height.
+  /// heading_rel_rad: the mean wave heading relative to the hull's x axis (each component
+  /// keeps its offset from the mean); at_m: world position of the box's waterplane centre,
+  /// whose horizontal position references the wave phase (cos w_n t there is the
+  /// elevation's phase).
+  Wrench WaveWrench(double heading_rel_rad, double t_s, const Vec3& at_m) const;
+
+ private:
+  const HullModel& hull_;
+  const WaveField& waves_;
+  PaperForceReading reading_;
+  Vec3 centre_from_cog_m_ = Vec3::Zero();  // box waterplane centre (x, y) from the CoG, body
+};
+
+/// Linear radiation damping (heave, roll, pitch) and the soft mooring (surge, sway,
+/// yaw, about the equilibrium pose `rest`), about the CoG, world frame. Cheap: the
+/// engine loop evaluates it every physics step.
+Wrench DampingAndMooring(const HullModel& hull, const Pose& cog_pose, const Twist& cog_twist,
+                         const Pose& rest);
+
+/// Exact linear Froude-Krylov heave force amplitude on a box bottom (deep water):
+/// rho g a e^{-k d} L B sinc(k L cos(phi)/2) sinc(k B sin(phi)/2). The oracle of the tests.
+double BoxHeaveForceAmplitude(double rho, double g, double a, double k, double draft, double L,
+                              double B, double phi);
+
+}  // namespace heavesim

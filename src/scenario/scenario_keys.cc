@@ -1,0 +1,298 @@
+#include "scenario/scenario_keys.h"
+
+#include <cstdio>
+#include <filesystem>
+#include <system_error>
+
+namespace heavesim::scenario_detail {
+namespace {
+
+namespace fs = std::filesystem;
+
+// draft the hydro block assumes when neither hull.mass_kg nor hull.box.draft_m is given
+constexpr double kDefaultDraftM = 2.0;
+
+std::string Approx(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.4g", v);
+  return buf;
+}
+
+// lo < hi (or <=) between two keys. Reported at the lower key when it was given,
+// else at the upper one; defaults always agree with each other.
+void CheckOrder(ReadContext& ctx, const std::string& lo_path, double lo, const std::string& hi_path,
+                double hi, bool allow_equal) {
+  if (ctx.HadError(lo_path) || ctx.HadError(hi_path)) return;
+  if (lo < hi || (allow_equal && lo == hi)) return;
+  if (const YNode* n = ctx.Given(lo_path)) {
+    ctx.Error(n->pos, lo_path,
+              std::string(allow_equal ? "must be <= " : "must be < ") + hi_path + " (" +
+                  FormatNumber(hi) + "), got " + n->text);
+  } else if (const YNode* m = ctx.Given(hi_path)) {
+    ctx.Error(m->pos, hi_path,
+              std::string(allow_equal ? "must be >= " : "must be > ") + lo_path + " (" +
+                  FormatNumber(lo) + "), got " + m->text);
+  }
+}
+
+void ReadChanges(ReadContext& ctx, MapView& sea, SeaParams* p) {
+  const std::string path = sea.KeyPath("changes");
+  const YNode* list = sea.Find("changes");
+  static const char* const kItemKeys[] = {"at_s", "heading_deg", "amplitude_m", "period_s"};
+  for (const char* k : kItemKeys) ctx.NoteKnown(path + "[]." + k);
+  if (!list) return;
+  // null clears changes inherited through extends
+  p->changes.clear();
+  if (list->IsNull()) return;
+  if (list->kind != YNode::Kind::kList) {
+    ctx.Error(list->pos, path,
+              "expected a list of {at_s, heading_deg, amplitude_m, period_s}, got " +
+                  Describe(*list));
+    return;
+  }
+  std::optional<double> previous_at_s;
+  for (size_t i = 0; i < list->items.size(); ++i) {
+    const YNode& item = list->items[i];
+    const std::string item_path = path + "[" + std::to_string(i) + "]";
+    if (item.kind != YNode::Kind::kMap) {
+      ctx.Error(item.pos, item_path,
+                "expected a map {at_s, heading_deg, amplitude_m, period_s}, got " + Describe(item));
+      continue;
+    }
+    SeaChange c;
+    MapView m(&ctx, &item, item_path);
+    const YNode* at = m.Find("at_s");
+    if (!at) {
+      ctx.Error(item.pos, m.KeyPath("at_s"), "required key is missing");
+    } else if (ReadNumber(ctx, *at, m.KeyPath("at_s"), Range::NonNegative(), &c.at_s)) {
+      // the sea block applies changes in order; an unsorted list is most likely a typo
+      if (previous_at_s && c.at_s <= *previous_at_s)
+        ctx.Error(at->pos, m.KeyPath("at_s"),
+                  "must be > " + FormatNumber(*previous_at_s) +
+                      " (changes are in time order), got " + at->text);
+      previous_at_s = c.at_s;
+    }
+    const YNode* heading = m.Number("heading_deg", &c.heading_deg, Range::Closed(-360, 360));
+    const YNode* amplitude = m.Number("amplitude_m", &c.amplitude_m, Range::Positive());
+    const YNode* period = m.Number("period_s", &c.period_s, Range::Positive());
+    const auto given = [](const YNode* n) { return n && !n->IsNull(); };
+    if (!given(heading) && !given(amplitude) && !given(period))
+      ctx.Error(item.pos, item_path, "give at least one of heading_deg, amplitude_m, period_s");
+    // a spectrum has no single amplitude or period to change
+    const std::pair<const char*, const YNode*> regular_only[] = {{"amplitude_m", amplitude},
+                                                                 {"period_s", period}};
+    for (const auto& [key, node] : regular_only)
+      if (given(node) && p->model != SeaModel::kRegular)
+        ctx.Error(node->pos, m.KeyPath(key), "applies to sea.model: regular only");
+    p->changes.push_back(c);
+  }
+}
+
+void ReadSea(ReadContext& ctx, MapView& sea, SeaParams* p) {
+  sea.Enum("model", &p->model,
+           {{"regular", SeaModel::kRegular},
+            {"jonswap", SeaModel::kJonswap},
+            {"pierson_moskowitz", SeaModel::kPiersonMoskowitz}});
+  // Formula (1)'s period -0.0014 U^3 + 0.042 U^2 + 5.6 turns negative above 33.5 m/s
+  sea.Number("wind_speed_mps", &p->wind_speed_mps, Range::Closed(0.0, 30.0));
+  sea.Number("amplitude_m", &p->amplitude_m, Range::Positive());
+  sea.Number("period_s", &p->period_s, Range::Positive());
+  sea.Enum("formula1_a", &p->formula1_a,
+           {{"height", Formula1Reading::kHeight}, {"amplitude", Formula1Reading::kAmplitude}});
+  sea.Enum("frequency", &p->frequency_reading,
+           {{"angular", FrequencyReading::kAngular},
+            {"paper_reciprocal", FrequencyReading::kPaperReciprocal}});
+  sea.Number("hs_m", &p->hs_m, Range::Positive());
+  sea.Number("tp_s", &p->tp_s, Range::Positive());
+  sea.Number("gamma", &p->gamma, Range::Closed(1.0, 10.0));
+  sea.Integer("components", &p->components, 1, 10000);
+  const YNode* spreading = sea.Number("spreading_s", &p->spreading_s, Range::NonNegative());
+  const YNode* directions = sea.Integer("directions", &p->directions, 1, 360);
+  sea.Number("heading_deg", &p->heading_deg, Range::Closed(-360.0, 360.0));
+  sea.Number("ramp_s", &p->ramp_s, Range::NonNegative());
+  sea.Number("water_density_kgpm3", &p->water_density_kgpm3, Range::Positive());
+  sea.Number("gravity_mps2", &p->gravity_mps2, Range::Positive());
+  ReadChanges(ctx, sea, p);
+
+  // spreading over a single direction would be silently long-crested
+  if (p->model != SeaModel::kRegular && p->spreading_s > 0.0 && p->directions < 2 &&
+      !ctx.HadError("sea.spreading_s") && !ctx.HadError("sea.directions")) {
+    if (directions)
+      ctx.Error(directions->pos, "sea.directions", "must be >= 2 when sea.spreading_s > 0, got " +
+                                                       directions->text);
+    else
+      ctx.Error(spreading->pos, "sea.spreading_s", "needs sea.directions >= 2 (the default is 1)");
+  }
+}
+
+void ReadMesh(ReadContext& ctx, const YNode& node, HullParams* p) {
+  std::string text;
+  if (!ReadString(ctx, node, "hull.mesh", &text)) return;
+  // relative to the file that wrote it, which under extends need not be the loaded one
+  const fs::path written(text);
+  const fs::path joined = written.is_absolute() ? written : node.pos.source->base_dir / written;
+  std::error_code ec;
+  const fs::path resolved = fs::absolute(joined, ec).lexically_normal();
+  if (ec || !fs::exists(resolved, ec)) {
+    ctx.Error(node.pos, "hull.mesh", "file not found: " + resolved.string());
+  } else if (!fs::is_regular_file(resolved, ec)) {
+    ctx.Error(node.pos, "hull.mesh", "not a regular file: " + resolved.string());
+  } else {
+    p->mesh_path = resolved.string();
+  }
+}
+
+void ReadHull(ReadContext& ctx, MapView& hull, const SeaParams& sea, HullParams* p) {
+  const YNode* box_node = hull.Find("box");
+  {
+    MapView box(&ctx, box_node, "hull.box");
+    box.Number("length_m", &p->length_m, Range::Positive());
+    box.Number("beam_m", &p->beam_m, Range::Positive());
+    box.Number("depth_m", &p->depth_m, Range::Positive());
+    box.Number("draft_m", &p->draft_m, Range::Positive());
+  }
+  const YNode* mesh = hull.Find("mesh");
+  if (mesh && !mesh->IsNull()) ReadMesh(ctx, *mesh, p);
+  hull.Number("panel_size_m", &p->panel_size_m, Range::Positive());
+  const YNode* mass = hull.Number("mass_kg", &p->mass_kg, Range::Positive());
+  hull.Vector3("cog_m", &p->cog_m, Range::Any());
+  hull.Vector3("radii_of_gyration_m", &p->radii_of_gyration_m, Range::Positive());
+  const YNode* forces = hull.Enum("forces", &p->forces,
+                                  {{"pressure", HullForceModel::kPressure},
+                                   {"paper", HullForceModel::kPaper}});
+  hull.Enum("paper_reading", &p->paper_reading,
+            {{"corrected", PaperForceReading::kCorrected},
+             {"literal", PaperForceReading::kLiteral}});
+  hull.Number("hydro_rate_hz", &p->hydro_rate_hz, Range::Positive());
+  {
+    MapView added = hull.Section("added_mass");
+    added.Number("surge", &p->added_mass_ratio[0], Range::NonNegative());
+    added.Number("sway", &p->added_mass_ratio[1], Range::NonNegative());
+    added.Number("heave", &p->added_mass_ratio[2], Range::NonNegative());
+    added.Number("roll", &p->added_inertia_ratio[0], Range::NonNegative());
+    added.Number("pitch", &p->added_inertia_ratio[1], Range::NonNegative());
+    added.Number("yaw", &p->added_inertia_ratio[2], Range::NonNegative());
+  }
+  {
+    MapView damping = hull.Section("damping");
+    damping.Number("heave", &p->heave_damping_ratio, Range::NonNegative());
+    damping.Number("roll", &p->roll_damping_ratio, Range::NonNegative());
+    damping.Number("pitch", &p->pitch_damping_ratio, Range::NonNegative());
+  }
+  {
+    MapView mooring = hull.Section("mooring");
+    mooring.Number("period_s", &p->mooring_period_s, Range::Positive());
+    mooring.Number("damping_ratio", &p->mooring_damping_ratio, Range::NonNegative());
+  }
+  {
+    MapView initial = hull.Section("initial");
+    initial.Number("heave_m", &p->initial_heave_m, Range::Open(-10.0, 10.0));
+    initial.Number("roll_deg", &p->initial_roll_deg, Range::Open(-45.0, 45.0));
+    initial.Number("pitch_deg", &p->initial_pitch_deg, Range::Open(-45.0, 45.0));
+  }
+
+  const bool has_box = box_node && !box_node->IsNull();
+  const bool has_mesh = mesh && !mesh->IsNull();
+  const YNode* given_mass = ctx.Given("hull.mass_kg");
+  const YNode* given_draft = ctx.Given("hull.box.draft_m");
+  if (given_mass && given_draft)
+    ctx.Error(mass->pos, "hull.mass_kg", "give hull.mass_kg or hull.box.draft_m, not both");
+  if (has_mesh && has_box)
+    ctx.Error(mesh->pos, "hull.mesh", "give hull.box or hull.mesh, not both");
+  if (has_mesh && !given_mass)
+    ctx.Error(mesh->pos, "hull.mesh", "a mesh hull needs hull.mass_kg (no box draft to take it from)");
+  if (has_mesh && p->forces == HullForceModel::kPaper && forces)
+    ctx.Error(forces->pos, "hull.forces", "paper (closed-form box forces) needs a box hull, not hull.mesh");
+  if (has_mesh || ctx.HadError("hull.box.depth_m")) return;
+
+  // the box must float with freeboard left, whichever way its draft is set
+  const double depth = p->depth_m;
+  if (p->draft_m && given_draft && !ctx.HadError("hull.box.draft_m")) {
+    CheckOrder(ctx, "hull.box.draft_m", *p->draft_m, "hull.box.depth_m", depth, false);
+  } else if (p->mass_kg && given_mass && !ctx.HadError("hull.mass_kg")) {
+    const double draft = *p->mass_kg / (sea.water_density_kgpm3 * p->length_m * p->beam_m);
+    if (draft >= depth)
+      ctx.Error(given_mass->pos, "hull.mass_kg",
+                "floats the box at a draft of " + Approx(draft) +
+                    " m, not less than hull.box.depth_m (" + FormatNumber(depth) + "), got " +
+                    given_mass->text);
+  } else if (!given_mass && !given_draft && depth <= kDefaultDraftM) {
+    if (const YNode* n = ctx.Given("hull.box.depth_m"))
+      ctx.Error(n->pos, "hull.box.depth_m",
+                "must be > 2 (the default draft; give hull.box.draft_m or hull.mass_kg), got " +
+                    n->text);
+  }
+}
+
+void ReadRope(MapView& rope, RopeParams* p) {
+  rope.Number("length_m", &p->length_m, Range::Positive());
+  rope.Number("speed_mps", &p->speed_mps, Range::Any());
+  rope.Number("min_length_m", &p->min_length_m, Range::Positive());
+  rope.Number("max_length_m", &p->max_length_m, Range::Positive());
+  rope.Number("axial_stiffness_N", &p->axial_stiffness_N, Range::NonNegative());
+  rope.Number("axial_damping_ratio", &p->axial_damping_ratio, Range::NonNegative());
+  rope.Number("speed_ramp_s", &p->speed_ramp_s, Range::NonNegative());
+  // at +-90 deg the load would hang level with the boom tip
+  rope.Number("initial_alpha_deg", &p->initial_alpha_deg, Range::Open(-90.0, 90.0));
+  rope.Number("initial_beta_deg", &p->initial_beta_deg, Range::Open(-90.0, 90.0));
+}
+
+}  // namespace
+
+void ReadScenario(ReadContext& ctx, const YNode& root, Scenario* s) {
+  MapView top(&ctx, &root, "");
+  top.String("name", &s->name);
+  // consumed by the loader before this; listed so that typos of it get a suggestion
+  top.Find("extends");
+  top.Number("duration_s", &s->duration_s, Range::Positive());
+  top.Unsigned("seed", &s->seed);
+  {
+    MapView sea = top.Section("sea");
+    ReadSea(ctx, sea, &s->sea);
+  }
+  {
+    MapView hull = top.Section("hull");
+    ReadHull(ctx, hull, s->sea, &s->hull);
+  }
+  {
+    MapView crane = top.Section("crane");
+    crane.Vector3("boom_tip_m", &s->crane.boom_tip_m, Range::Any());
+  }
+  {
+    MapView payload = top.Section("payload");
+    payload.Number("mass_kg", &s->payload.mass_kg, Range::Positive());
+    payload.Vector3("size_m", &s->payload.size_m, Range::Positive());
+  }
+  {
+    MapView rope = top.Section("rope");
+    ReadRope(rope, &s->rope);
+  }
+  {
+    MapView physics = top.Section("physics");
+    physics.Number("rate_hz", &s->physics.rate_hz, Range::Positive());
+    physics.Number("output_rate_hz", &s->physics.output_rate_hz, Range::Positive());
+    physics.Bool("fixed_hull", &s->physics.fixed_hull);
+  }
+
+  // the winch limits bracket the start length; the multi-rate loop needs the physics
+  // step to be the fastest rate
+  const RopeParams& r = s->rope;
+  CheckOrder(ctx, "rope.min_length_m", r.min_length_m, "rope.length_m", r.length_m, false);
+  CheckOrder(ctx, "rope.length_m", r.length_m, "rope.max_length_m", r.max_length_m, false);
+  CheckOrder(ctx, "physics.output_rate_hz", s->physics.output_rate_hz, "physics.rate_hz",
+             s->physics.rate_hz, true);
+  CheckOrder(ctx, "hull.hydro_rate_hz", s->hull.hydro_rate_hz, "physics.rate_hz",
+             s->physics.rate_hz, true);
+}
+
+std::vector<std::string> ScenarioKeyPaths() {
+  std::vector<Diagnostic> ignored;
+  ReadContext ctx(&ignored);
+  YNode empty;
+  empty.kind = YNode::Kind::kMap;
+  Scenario s;
+  ReadScenario(ctx, empty, &s);
+  return {ctx.known_paths().begin(), ctx.known_paths().end()};
+}
+
+}  // namespace heavesim::scenario_detail

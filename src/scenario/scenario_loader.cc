@@ -1,0 +1,290 @@
+#include "scenario/scenario_loader.h"
+
+#include <algorithm>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <system_error>
+#include <tuple>
+
+#include "scenario/scenario_keys.h"
+#include "scenario/yaml_read.h"
+#include "scenario/yaml_tree.h"
+
+namespace heavesim {
+
+std::string Diagnostic::Format() const {
+  std::string out = file + ":" + std::to_string(line) + ":" + std::to_string(column) + ": ";
+  if (!key.empty()) out += key + ": ";
+  return out + message;
+}
+
+namespace {
+
+using namespace scenario_detail;
+namespace fs = std::filesystem;
+
+// a scenario is a page of keys; anything bigger is the wrong file
+constexpr std::uintmax_t kMaxFileBytes = 1u << 20;
+
+bool ReadFileText(const fs::path& path, std::string* text, std::string* why) {
+  std::error_code ec;
+  if (!fs::exists(path, ec)) {
+    *why = "file not found: " + path.string();
+    return false;
+  }
+  if (!fs::is_regular_file(path, ec)) {
+    *why = "not a regular file: " + path.string();
+    return false;
+  }
+  const std::uintmax_t size = fs::file_size(path, ec);
+  if (!ec && size > kMaxFileBytes) {
+    *why = "file too large for a scenario (" + std::to_string(size) + " bytes): " + path.string();
+    return false;
+  }
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream buf;
+  if (in) buf << in.rdbuf();
+  if (!in || in.bad()) {
+    *why = "cannot read " + path.string() + ": " + std::strerror(errno);
+    return false;
+  }
+  *text = buf.str();
+  return true;
+}
+
+fs::path Identity(const fs::path& p) {
+  std::error_code ec;
+  fs::path c = fs::weakly_canonical(p, ec);
+  if (ec) c = fs::absolute(p, ec).lexically_normal();
+  return c;
+}
+
+std::string Fnv1a64Hex(std::string_view bytes) {
+  std::uint64_t h = 14695981039346656037ull;
+  for (unsigned char c : bytes) {
+    h ^= c;
+    h *= 1099511628211ull;
+  }
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
+  return hex;
+}
+
+std::string Trim(std::string s) {
+  const char* ws = " \t";
+  s.erase(0, s.find_first_not_of(ws));
+  s.erase(s.find_last_not_of(ws) + 1);
+  return s;
+}
+
+class Loader {
+ public:
+  std::vector<Diagnostic> errors;
+
+  /// Parses `text` and the chain of files it extends; returns the merged map, or
+  /// nothing when `text` itself gave no usable map.
+  std::optional<YNode> LoadChain(const std::string& text, const std::string& display_path) {
+    auto source = std::make_shared<const Source>(
+        Source{display_path, fs::path(display_path).parent_path()});
+    YNode root;
+    if (!ParseYaml(text, source, ParseOrigin{}, &root, &errors)) return std::nullopt;
+    if (root.IsNull()) {
+      errors.push_back(MakeDiagnostic(Pos{source, 1, 1}, "", "scenario is empty"));
+      return std::nullopt;
+    }
+    if (root.kind != YNode::Kind::kMap) {
+      errors.push_back(
+          MakeDiagnostic(root.pos, "", "a scenario is a map of keys, got " + Describe(root)));
+      return std::nullopt;
+    }
+    YNode merged;
+    merged.kind = YNode::Kind::kMap;
+    merged.pos = root.pos;
+    if (const YEntry* ext = root.Find("extends")) {
+      const YNode target = ext->value;
+      root.Erase("extends");
+      if (std::optional<YNode> base = LoadBase(target, *source)) merged = std::move(*base);
+    }
+    MergeInto(&merged, root);
+    return merged;
+  }
+
+  /// --set a.b.c=value: the value is YAML (scalar or flow), positioned in the
+  /// override string so that messages point at it.
+  void ApplyOverride(YNode* doc, const std::string& override_text) {
+    static const auto source = std::make_shared<const Source>(Source{"--set", fs::path()});
+    const size_t eq = override_text.find('=');
+    if (eq == std::string::npos) {
+      errors.push_back(MakeDiagnostic(Pos{source, 1, 1}, "",
+                                      "expected KEY=VALUE, got \"" + override_text + "\""));
+      return;
+    }
+    const std::string key = Trim(override_text.substr(0, eq));
+    const Pos value_pos{source, 1, static_cast<int>(eq) + 2};
+    std::vector<std::string> segments;
+    for (size_t start = 0;;) {
+      const size_t dot = key.find('.', start);
+      segments.push_back(key.substr(start, dot == std::string::npos ? dot : dot - start));
+      if (dot == std::string::npos) break;
+      start = dot + 1;
+    }
+    if (std::any_of(segments.begin(), segments.end(), [](const auto& s) { return s.empty(); })) {
+      errors.push_back(MakeDiagnostic(Pos{source, 1, 1}, key,
+                                      "expected KEY=VALUE with KEY like rope.length_m, got \"" +
+                                          override_text + "\""));
+      return;
+    }
+    if (segments[0] == "extends") {
+      errors.push_back(MakeDiagnostic(value_pos, "extends", "cannot be given with --set"));
+      return;
+    }
+    YNode node;
+    const ParseOrigin origin{0, static_cast<int>(eq) + 1, key};
+    if (!ParseYaml(override_text.substr(eq + 1), source, origin, &node, &errors)) return;
+    // a.b.c=v becomes {a: {b: {c: v}}}, built from the inside out
+    for (size_t i = segments.size(); i-- > 0;) {
+      YNode map;
+      map.kind = YNode::Kind::kMap;
+      map.pos = value_pos;
+      map.entries.push_back(YEntry{segments[i], value_pos, std::move(node)});
+      node = std::move(map);
+    }
+    MergeInto(doc, node);
+  }
+
+  void StartChain(const std::string& path) {
+    chain_ = {Identity(path)};
+    chain_names_ = {path};
+  }
+
+ private:
+  std::optional<YNode> LoadBase(const YNode& target, const Source& from) {
+    if (target.kind != YNode::Kind::kScalar || target.text.empty()) {
+      errors.push_back(MakeDiagnostic(target.pos, "extends",
+                                      "expected the path of a scenario file, got " +
+                                          Describe(target)));
+      return std::nullopt;
+    }
+    const fs::path written(target.text);
+    const fs::path path =
+        (written.is_absolute() ? written : from.base_dir / written).lexically_normal();
+    const fs::path id = Identity(path);
+    if (std::find(chain_.begin(), chain_.end(), id) != chain_.end()) {
+      std::string cycle;
+      for (const std::string& name : chain_names_) cycle += name + " -> ";
+      errors.push_back(MakeDiagnostic(target.pos, "extends", "cycle: " + cycle + path.string()));
+      return std::nullopt;
+    }
+    std::string text, why;
+    if (!ReadFileText(path, &text, &why)) {
+      errors.push_back(MakeDiagnostic(target.pos, "extends", why));
+      return std::nullopt;
+    }
+    chain_.push_back(id);
+    chain_names_.push_back(path.string());
+    std::optional<YNode> base = LoadChain(text, path.string());
+    chain_.pop_back();
+    chain_names_.pop_back();
+    // a run is named after the file it was started from, not after its ancestors
+    if (base) base->Erase("name");
+    return base;
+  }
+
+  std::vector<fs::path> chain_;  // files being loaded, outermost first, for cycles
+  std::vector<std::string> chain_names_;
+};
+
+// by file (in order of first report), then by position; one line per problem
+void SortDiagnostics(std::vector<Diagnostic>* diags) {
+  std::map<std::string, size_t> rank;
+  for (const Diagnostic& d : *diags) rank.emplace(d.file, rank.size());
+  std::stable_sort(diags->begin(), diags->end(), [&](const Diagnostic& a, const Diagnostic& b) {
+    return std::tuple(rank[a.file], a.line, a.column) < std::tuple(rank[b.file], b.line, b.column);
+  });
+  std::vector<Diagnostic> unique;
+  for (Diagnostic& d : *diags) {
+    const std::string text = d.Format();
+    if (std::none_of(unique.begin(), unique.end(),
+                     [&](const Diagnostic& u) { return u.Format() == text; }))
+      unique.push_back(std::move(d));
+  }
+  *diags = std::move(unique);
+}
+
+ScenarioLoad Load(const std::string* text_in_memory, const std::string& path,
+                  const std::vector<std::string>& overrides) {
+  ScenarioLoad out;
+  Loader loader;
+  std::optional<Scenario> candidate;
+  try {
+    std::string text, why;
+    bool have_text = true;
+    if (text_in_memory) {
+      text = *text_in_memory;
+    } else if (!ReadFileText(path, &text, &why)) {
+      loader.errors.push_back(Diagnostic{path, 1, 1, "", why});
+      have_text = false;
+    }
+    loader.StartChain(path);
+    std::optional<YNode> merged;
+    if (have_text) merged = loader.LoadChain(text, path);
+    if (merged) {
+      for (const std::string& o : overrides) loader.ApplyOverride(&*merged, o);
+      Scenario s;
+      s.source_path = path;
+      s.name = fs::path(path).stem().string();
+      ReadContext ctx(&loader.errors);
+      ReadScenario(ctx, *merged, &s);
+      ctx.ReportUnknowns();
+      // the resolved document stands on its own: its mesh path no longer depends on
+      // which file of the extends chain wrote it
+      if (YEntry* hull = merged->Find("hull"); hull && !s.hull.mesh_path.empty())
+        if (YEntry* mesh = hull->value.Find("mesh")) {
+          mesh->value.text = s.hull.mesh_path;
+          mesh->value.is_string = true;
+        }
+      out.resolved_yaml = EmitSorted(*merged);
+      s.content_hash = Fnv1a64Hex(out.resolved_yaml);
+      candidate = std::move(s);
+    }
+  } catch (const std::exception& e) {
+    loader.errors.push_back(Diagnostic{path, 1, 1, "", std::string("internal error: ") + e.what()});
+  } catch (...) {
+    loader.errors.push_back(Diagnostic{path, 1, 1, "", "internal error"});
+  }
+  SortDiagnostics(&loader.errors);
+  out.errors = std::move(loader.errors);
+  if (out.errors.empty() && candidate) out.scenario = std::move(candidate);
+  return out;
+}
+
+}  // namespace
+
+// Load() catches everything itself; this is the last line for errors in its handlers
+ScenarioLoad LoadScenario(const std::string& path, const std::vector<std::string>& overrides) {
+  try {
+    return Load(nullptr, path, overrides);
+  } catch (...) {
+    ScenarioLoad out;
+    out.errors.push_back(Diagnostic{path, 1, 1, "", "internal error"});
+    return out;
+  }
+}
+
+ScenarioLoad LoadScenarioFromString(const std::string& yaml_text, const std::string& virtual_path,
+                                    const std::vector<std::string>& overrides) {
+  try {
+    return Load(&yaml_text, virtual_path, overrides);
+  } catch (...) {
+    ScenarioLoad out;
+    out.errors.push_back(Diagnostic{virtual_path, 1, 1, "", "internal error"});
+    return out;
+  }
+}
+
+}  // namespace heavesim

@@ -1,0 +1,333 @@
+#include "scenario/yaml_tree.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <map>
+#include <optional>
+#include <sstream>
+
+#include <yaml-cpp/eventhandler.h>
+#include <yaml-cpp/exceptions.h>
+#include <yaml-cpp/parser.h>
+#include <yaml-cpp/yaml.h>
+
+namespace heavesim::scenario_detail {
+namespace {
+
+// aliases copy their anchor's subtree; this bounds "billion laughs" documents
+constexpr long kMaxNodes = 200000;
+
+struct TooManyNodes {};
+
+// yaml-cpp reads binary input as odd scalars or worse, so text is checked up front:
+// the first byte that is not UTF-8, or a control character YAML forbids, is reported
+// with its line and column (counted in characters).
+bool CheckText(const std::string& text, const std::shared_ptr<const Source>& source,
+               const ParseOrigin& origin, std::vector<Diagnostic>* errors) {
+  int line = 1, column = 1;
+  const auto* s = reinterpret_cast<const unsigned char*>(text.data());
+  const size_t n = text.size();
+  for (size_t i = 0; i < n;) {
+    const unsigned char c = s[i];
+    int len = c < 0x80 ? 1 : (c >> 5) == 0x6 ? 2 : (c >> 4) == 0xE ? 3 : (c >> 3) == 0x1E ? 4 : 0;
+    bool ok = len > 0 && i + len <= n;
+    for (int k = 1; ok && k < len; ++k) ok = (s[i + k] & 0xC0) == 0x80;
+    // overlong forms and surrogates are not UTF-8 either
+    if (ok && len == 2) ok = c >= 0xC2;
+    if (ok && len == 3) ok = !(c == 0xE0 && s[i + 1] < 0xA0) && !(c == 0xED && s[i + 1] >= 0xA0);
+    if (ok && len == 4) ok = c <= 0xF4 && !(c == 0xF0 && s[i + 1] < 0x90) && !(c == 0xF4 && s[i + 1] >= 0x90);
+    const bool control = len == 1 && (c < 0x20 || c == 0x7F) && c != '\t' && c != '\n' && c != '\r';
+    if (!ok || control) {
+      char hex[8];
+      std::snprintf(hex, sizeof hex, "0x%02x", c);
+      Pos pos{source, line + origin.line_offset, column + (line == 1 ? origin.column_offset : 0)};
+      errors->push_back(MakeDiagnostic(
+          pos, origin.key,
+          std::string(control ? "not a text file: control byte " : "not UTF-8 text: byte ") + hex));
+      return false;
+    }
+    if (c == '\n') {
+      ++line;
+      column = 1;
+    } else {
+      ++column;
+    }
+    i += len;
+  }
+  return true;
+}
+
+class TreeBuilder : public YAML::EventHandler {
+ public:
+  TreeBuilder(std::shared_ptr<const Source> source, const ParseOrigin& origin)
+      : source_(std::move(source)), origin_(origin) {}
+
+  std::optional<YNode> root;
+
+  void OnDocumentStart(const YAML::Mark&) override {}
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark& mark, YAML::anchor_t anchor) override {
+    YNode n;
+    n.pos = ToPos(mark);
+    Complete(std::move(n), anchor, 1);
+  }
+  void OnAlias(const YAML::Mark& mark, YAML::anchor_t anchor) override {
+    auto it = anchors_.find(anchor);
+    if (it == anchors_.end()) throw YAML::ParserException(mark, "unknown alias");
+    Complete(it->second.first, 0, it->second.second);
+  }
+  void OnScalar(const YAML::Mark& mark, const std::string& tag, YAML::anchor_t anchor,
+                const std::string& value) override {
+    YNode n;
+    n.kind = YNode::Kind::kScalar;
+    n.pos = ToPos(mark);
+    n.text = value;
+    // "?" is a plain scalar; "!" a quoted or block one; explicit tags resolve in full
+    n.is_string = tag == "!" || tag == "tag:yaml.org,2002:str";
+    Complete(std::move(n), anchor, 1);
+  }
+  void OnSequenceStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor,
+                       YAML::EmitterStyle::value) override {
+    Open(YNode::Kind::kList, mark, anchor);
+  }
+  void OnSequenceEnd() override { Close(); }
+  void OnMapStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor,
+                  YAML::EmitterStyle::value) override {
+    Open(YNode::Kind::kMap, mark, anchor);
+  }
+  void OnMapEnd() override { Close(); }
+
+ private:
+  struct Frame {
+    YNode node;
+    YAML::anchor_t anchor = 0;
+    long count = 1;
+    bool have_key = false;
+    std::string key;
+    Pos key_pos;
+  };
+
+  Pos ToPos(const YAML::Mark& m) const {
+    return Pos{source_, m.line + 1 + origin_.line_offset,
+               m.column + 1 + (m.line == 0 ? origin_.column_offset : 0)};
+  }
+
+  void Open(YNode::Kind kind, const YAML::Mark& mark, YAML::anchor_t anchor) {
+    Frame f;
+    f.node.kind = kind;
+    f.node.pos = ToPos(mark);
+    f.anchor = anchor;
+    stack_.push_back(std::move(f));
+  }
+
+  void Close() {
+    Frame f = std::move(stack_.back());
+    stack_.pop_back();
+    Complete(std::move(f.node), f.anchor, f.count);
+  }
+
+  void Complete(YNode n, YAML::anchor_t anchor, long count) {
+    total_ += count;
+    if (total_ > kMaxNodes) throw TooManyNodes{};
+    if (anchor != 0) anchors_[anchor] = {n, count};
+    if (stack_.empty()) {
+      root = std::move(n);
+      return;
+    }
+    Frame& top = stack_.back();
+    top.count += count;
+    if (top.node.kind == YNode::Kind::kList) {
+      top.node.items.push_back(std::move(n));
+    } else if (!top.have_key) {
+      // keys are names; a list or map used as a key shows up as an unknown key
+      if (n.kind == YNode::Kind::kScalar) {
+        top.key = n.text;
+      } else {
+        top.key = "<";
+        top.key += Describe(n);
+        top.key += ">";
+      }
+      top.key_pos = n.pos;
+      top.have_key = true;
+    } else {
+      // yaml-cpp marks an empty value at the next token, often the next key's line
+      if (n.IsNull() && n.pos.line > top.key_pos.line && n.pos.column <= top.key_pos.column)
+        n.pos = top.key_pos;
+      top.node.entries.push_back(YEntry{std::move(top.key), top.key_pos, std::move(n)});
+      top.have_key = false;
+    }
+  }
+
+  std::shared_ptr<const Source> source_;
+  ParseOrigin origin_;
+  std::vector<Frame> stack_;
+  std::map<YAML::anchor_t, std::pair<YNode, long>> anchors_;
+  long total_ = 0;
+};
+
+// keeps the first of duplicate keys (as yaml-cpp would) but reports every later one
+void RemoveDuplicates(YNode* node, const std::string& path, std::vector<Diagnostic>* errors) {
+  if (node->kind == YNode::Kind::kList) {
+    for (size_t i = 0; i < node->items.size(); ++i)
+      RemoveDuplicates(&node->items[i], path + "[" + std::to_string(i) + "]", errors);
+    return;
+  }
+  if (node->kind != YNode::Kind::kMap) return;
+  std::vector<YEntry> unique;
+  for (YEntry& e : node->entries) {
+    auto first = std::find_if(unique.begin(), unique.end(),
+                              [&](const YEntry& u) { return u.key == e.key; });
+    if (first != unique.end()) {
+      errors->push_back(MakeDiagnostic(e.key_pos, JoinKey(path, e.key),
+                                       "duplicate key (first given at " +
+                                           std::to_string(first->key_pos.line) + ":" +
+                                           std::to_string(first->key_pos.column) + ")"));
+      continue;
+    }
+    unique.push_back(std::move(e));
+  }
+  node->entries = std::move(unique);
+  for (YEntry& e : node->entries) RemoveDuplicates(&e.value, JoinKey(path, e.key), errors);
+}
+
+void Emit(YAML::Emitter& out, const YNode& n) {
+  switch (n.kind) {
+    case YNode::Kind::kNull:
+      out << YAML::Null;
+      break;
+    case YNode::Kind::kScalar:
+      if (n.is_string) out << YAML::DoubleQuoted;
+      out << n.text;
+      break;
+    case YNode::Kind::kList: {
+      // vectors such as [x, y, z] read best on one line
+      const bool flat = std::all_of(n.items.begin(), n.items.end(), [](const YNode& i) {
+        return i.kind == YNode::Kind::kScalar || i.IsNull();
+      });
+      if (flat) out << YAML::Flow;
+      out << YAML::BeginSeq;
+      for (const YNode& item : n.items) Emit(out, item);
+      out << YAML::EndSeq;
+      break;
+    }
+    case YNode::Kind::kMap: {
+      std::vector<const YEntry*> sorted;
+      for (const YEntry& e : n.entries) sorted.push_back(&e);
+      std::sort(sorted.begin(), sorted.end(),
+                [](const YEntry* a, const YEntry* b) { return a->key < b->key; });
+      out << YAML::BeginMap;
+      for (const YEntry* e : sorted) {
+        out << YAML::Key << e->key << YAML::Value;
+        Emit(out, e->value);
+      }
+      out << YAML::EndMap;
+      break;
+    }
+  }
+}
+
+}  // namespace
+
+const YEntry* YNode::Find(std::string_view key) const {
+  for (const YEntry& e : entries)
+    if (e.key == key) return &e;
+  return nullptr;
+}
+
+YEntry* YNode::Find(std::string_view key) {
+  for (YEntry& e : entries)
+    if (e.key == key) return &e;
+  return nullptr;
+}
+
+void YNode::Erase(std::string_view key) {
+  entries.erase(std::remove_if(entries.begin(), entries.end(),
+                               [&](const YEntry& e) { return e.key == key; }),
+                entries.end());
+}
+
+bool ParseYaml(const std::string& text, const std::shared_ptr<const Source>& source,
+               const ParseOrigin& origin, YNode* out, std::vector<Diagnostic>* errors) {
+  if (!CheckText(text, source, origin, errors)) return false;
+  auto syntax_error = [&](const YAML::Mark& m, const std::string& what) {
+    Pos pos{source, std::max(m.line, 0) + 1 + origin.line_offset,
+            std::max(m.column, 0) + 1 + (m.line <= 0 ? origin.column_offset : 0)};
+    errors->push_back(MakeDiagnostic(pos, origin.key, "YAML syntax error: " + what));
+  };
+  try {
+    std::istringstream in(text);
+    YAML::Parser parser(in);
+    TreeBuilder builder(source, origin);
+    if (!parser.HandleNextDocument(builder) || !builder.root) {
+      *out = YNode{};
+      out->pos = Pos{source, 1 + origin.line_offset, 1 + origin.column_offset};
+      return true;
+    }
+    // a second document would be dropped silently; say so instead
+    TreeBuilder rest(source, origin);
+    if (parser.HandleNextDocument(rest)) {
+      Pos where = rest.root ? rest.root->pos : builder.root->pos;
+      errors->push_back(MakeDiagnostic(where, origin.key,
+                                       "a scenario is one YAML document; found a second"));
+    }
+    *out = std::move(*builder.root);
+  } catch (const YAML::ParserException& e) {
+    syntax_error(e.mark, e.msg);
+    return false;
+  } catch (const TooManyNodes&) {
+    syntax_error(YAML::Mark(), "document expands to more than " + std::to_string(kMaxNodes) +
+                                   " nodes (aliases)");
+    return false;
+  }
+  RemoveDuplicates(out, origin.key, errors);
+  return true;
+}
+
+void MergeInto(YNode* base, const YNode& over) {
+  if (base->kind != YNode::Kind::kMap || over.kind != YNode::Kind::kMap) {
+    *base = over;
+    return;
+  }
+  for (const YEntry& e : over.entries) {
+    if (YEntry* mine = base->Find(e.key)) {
+      // unknown or bad keys are then reported where they were last given
+      mine->key_pos = e.key_pos;
+      MergeInto(&mine->value, e.value);
+    } else {
+      base->entries.push_back(e);
+    }
+  }
+}
+
+std::string EmitSorted(const YNode& root) {
+  YAML::Emitter out;
+  Emit(out, root);
+  return std::string(out.c_str()) + "\n";
+}
+
+std::string Describe(const YNode& node) {
+  switch (node.kind) {
+    case YNode::Kind::kNull: return "null";
+    case YNode::Kind::kList: return "a list";
+    case YNode::Kind::kMap: return "a map";
+    case YNode::Kind::kScalar: break;
+  }
+  return node.is_string ? "\"" + node.text + "\"" : node.text;
+}
+
+Diagnostic MakeDiagnostic(const Pos& pos, std::string key, std::string message) {
+  Diagnostic d;
+  d.file = pos.source ? pos.source->name : std::string();
+  d.line = pos.line;
+  d.column = pos.column;
+  d.key = std::move(key);
+  d.message = std::move(message);
+  return d;
+}
+
+std::string JoinKey(const std::string& path, std::string_view key) {
+  if (path.empty()) return std::string(key);
+  return path + "." + std::string(key);
+}
+
+}  // namespace heavesim::scenario_detail

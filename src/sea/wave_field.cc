@@ -1,0 +1,245 @@
+// Linear deep-water waves: regular (paper Formula 1) and irregular (spectra.cc), the
+// scheduled changes as epochs, and the evaluation of elevation, pressure and velocity.
+#include "sea/wave_field.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+#include "sea/spectra.h"
+
+namespace heavesim {
+namespace {
+
+// phase wrapped to [-pi, pi] so cos() sees small arguments even late in a long run
+double WrapPhase(double x) { return std::remainder(x, 2.0 * kPi); }
+
+// omega from the period under the chosen reading of the text after Formula (1)
+double OmegaFromPeriod(double period_s, FrequencyReading reading) {
+  return reading == FrequencyReading::kAngular ? 2.0 * kPi / period_s : 1.0 / period_s;
+}
+
+WaveComponent RegularComponent(double amplitude_m, double period_s, FrequencyReading reading,
+                               double heading_rad, double g) {
+  if (!(period_s > 0.0)) {
+    throw std::invalid_argument("sea.period_s: must be > 0, got " + std::to_string(period_s));
+  }
+  WaveComponent c;
+  c.amplitude_m = amplitude_m;
+  c.omega_rad_s = OmegaFromPeriod(period_s, reading);
+  c.wavenumber_rad_m = c.omega_rad_s * c.omega_rad_s / g;  // Formula (1): k = w^2 / g
+  c.direction_rad = heading_rad;
+  c.phase_rad = 0.0;
+  return c;
+}
+
+}  // namespace
+
+RegularWaveFromWind PaperFormula1(double wind_speed_mps) {
+  // Formula (1) as printed: amplitude_m holds the paper's `a` itself. The paper calls
+  // it the wave height but uses it as an amplitude in Formulas (2) and (3);
+  // SeaParams::formula1_a says which reading a run takes (FromParams applies it).
+  const double u = wind_speed_mps;
+  return {0.015 * u * u + 1.5, -0.0014 * u * u * u + 0.042 * u * u + 5.6};
+}
+
+WaveField WaveField::FromParams(const SeaParams& params, std::uint64_t seed) {
+  if (!(params.water_density_kgpm3 > 0.0) || !(params.gravity_mps2 > 0.0) ||
+      !(params.ramp_s >= 0.0)) {
+    throw std::invalid_argument(
+        "sea: water_density_kgpm3 and gravity_mps2 must be > 0 and "
+        "ramp_s >= 0");
+  }
+  WaveField f;
+  f.rho_ = params.water_density_kgpm3;
+  f.g_ = params.gravity_mps2;
+  f.ramp_s_ = params.ramp_s;
+
+  // the first epoch: the sea from t = -inf
+  const bool regular = params.model == SeaModel::kRegular;
+  const RegularWaveFromWind wind = PaperFormula1(params.wind_speed_mps);
+  const double wind_amplitude_m =
+      params.formula1_a == Formula1Reading::kHeight ? 0.5 * wind.amplitude_m : wind.amplitude_m;
+  double amplitude_m = params.amplitude_m.value_or(wind_amplitude_m);
+  double period_s = params.period_s.value_or(wind.period_s);
+  Epoch first;
+  first.start_s = -std::numeric_limits<double>::infinity();
+  first.heading_rad = DegToRad(params.heading_deg);
+  if (regular) {
+    first.components = {
+        RegularComponent(amplitude_m, period_s, params.frequency_reading, first.heading_rad, f.g_)};
+  } else {
+    first.components = sea_internal::DiscretiseSpectrum(params, seed, first.heading_rad);
+  }
+  f.epochs_.push_back(std::move(first));
+
+  // each scheduled change starts a new epoch from a copy of the previous one
+  std::vector<SeaChange> changes = params.changes;
+  std::stable_sort(changes.begin(), changes.end(),
+                   [](const SeaChange& a, const SeaChange& b) { return a.at_s < b.at_s; });
+  for (const SeaChange& ch : changes) {
+    Epoch e = f.epochs_.back();
+    e.start_s = ch.at_s;
+    if (ch.heading_deg) {
+      // rotate every component by the change of the mean heading (spreading kept)
+      const double new_heading = DegToRad(*ch.heading_deg);
+      for (WaveComponent& c : e.components) c.direction_rad += new_heading - e.heading_rad;
+      e.heading_rad = new_heading;
+    }
+    if (ch.amplitude_m || ch.period_s) {
+      if (!regular) {
+        throw std::invalid_argument(
+            "sea.changes: amplitude_m and period_s apply to a regular "
+            "sea only (change at " +
+            std::to_string(ch.at_s) + " s)");
+      }
+      if (ch.amplitude_m) amplitude_m = *ch.amplitude_m;
+      if (ch.period_s) period_s = *ch.period_s;
+      const WaveComponent old = e.components.front();
+      WaveComponent c =
+          RegularComponent(amplitude_m, period_s, params.frequency_reading, e.heading_rad, f.g_);
+      // keep the phase at the origin continuous across a change of frequency:
+      // -w_new t0 + ph_new = -w_old t0 + ph_old
+      c.phase_rad = WrapPhase(old.phase_rad + (c.omega_rad_s - old.omega_rad_s) * ch.at_s);
+      e.components = {c};
+    }
+    f.epochs_.push_back(std::move(e));
+  }
+  f.Finish();
+  return f;
+}
+
+WaveField WaveField::FromComponents(std::vector<WaveComponent> components, double rho_kgpm3,
+                                    double g_mps2, double ramp_s) {
+  WaveField f;
+  f.rho_ = rho_kgpm3;
+  f.g_ = g_mps2;
+  f.ramp_s_ = ramp_s;
+  Epoch e;
+  e.start_s = -std::numeric_limits<double>::infinity();
+  e.heading_rad = components.empty() ? 0.0 : components.front().direction_rad;
+  e.components = std::move(components);
+  f.epochs_.push_back(std::move(e));
+  f.Finish();
+  return f;
+}
+
+void WaveField::Finish() {
+  // the bound on |eta| covers every epoch, so callers can use it without a time
+  max_elevation_m_ = 0.0;
+  for (Epoch& e : epochs_) {
+    double sum = 0.0;
+    e.cached.clear();
+    for (const WaveComponent& c : e.components) {
+      sum += std::abs(c.amplitude_m);
+      e.cached.push_back({c.wavenumber_rad_m * std::cos(c.direction_rad),
+                          c.wavenumber_rad_m * std::sin(c.direction_rad), c.wavenumber_rad_m,
+                          rho_ * g_ * c.amplitude_m, c.omega_rad_s, c.phase_rad});
+    }
+    max_elevation_m_ = std::max(max_elevation_m_, sum);
+  }
+}
+
+const WaveField::Epoch& WaveField::EpochAt(double t_s) const {
+  // last epoch that has started; there are only a few, the first starts at -inf
+  static const Epoch kStillWater{-std::numeric_limits<double>::infinity(), 0.0, {}, {}};
+  if (epochs_.empty()) return kStillWater;  // a default-constructed field
+  std::size_t i = epochs_.size() - 1;
+  while (i > 0 && epochs_[i].start_s > t_s) --i;
+  return epochs_[i];
+}
+
+const std::vector<WaveComponent>& WaveField::ComponentsAt(double t_s) const {
+  return EpochAt(t_s).components;
+}
+
+double WaveField::HeadingAt(double t_s) const { return EpochAt(t_s).heading_rad; }
+
+double WaveField::RampFactor(double t_s) const {
+  // raised cosine from 0 at t = 0 to 1 at t = ramp_s; avoids the start-up transient
+  if (ramp_s_ <= 0.0 || t_s >= ramp_s_) return 1.0;
+  if (t_s <= 0.0) return 0.0;
+  return 0.5 * (1.0 - std::cos(kPi * t_s / ramp_s_));
+}
+
+double WaveField::MaxElevationBound() const { return max_elevation_m_; }
+
+double WaveField::Elevation(double x_m, double y_m, double t_s) const {
+  const double ramp = RampFactor(t_s);
+  double eta = 0.0;
+  const Epoch& e = EpochAt(t_s);
+  for (std::size_t i = 0; i < e.components.size(); ++i) {
+    const Cached& c = e.cached[i];
+    eta += e.components[i].amplitude_m *
+           std::cos(c.kx * x_m + c.ky * y_m + WrapPhase(c.phase - c.omega * t_s));
+  }
+  return ramp * eta;
+}
+
+double WaveField::DynamicPressure(const Vec3& point_m, double t_s) const {
+  return Pressure(point_m, t_s) + rho_ * g_ * point_m.z();
+}
+
+double WaveField::Pressure(const Vec3& p, double t_s) const {
+  // same operations in the same order as PressureAt, so both give identical numbers
+  double out = -rho_ * g_ * p.z();
+  const double ramp = RampFactor(t_s);
+  if (ramp == 0.0) return out;
+  for (const Cached& c : EpochAt(t_s).cached) {
+    const double amp = ramp * c.amp_rho_g;
+    const double tphase = WrapPhase(c.phase - c.omega * t_s);
+    // constant stretching: e^{k z} is held at 1 above still water, where the linear
+    // decay would grow without bound and put a crest's pressure far above the crest
+    const double decay = p.z() < 0.0 ? std::exp(c.k * p.z()) : 1.0;
+    out += amp * decay * std::cos(c.kx * p.x() + c.ky * p.y() + tphase);
+  }
+  return out;
+}
+
+void WaveField::PressureAt(const std::vector<Vec3>& points_m, double t_s,
+                           std::vector<double>& out) const {
+  // hydrostatic part first; resize allocates only when the point count grows
+  const std::size_t n = points_m.size();
+  out.resize(n);
+  const double rho_g = rho_ * g_;
+  for (std::size_t j = 0; j < n; ++j) out[j] = -rho_g * points_m[j].z();
+  const double ramp = RampFactor(t_s);
+  if (ramp == 0.0) return;
+
+  // components outside, points inside: the time phase and the amplitude are formed once
+  // per component and call; per point there is one cos and (below z = 0) one exp
+  for (const Cached& c : EpochAt(t_s).cached) {
+    const double amp = ramp * c.amp_rho_g;
+    if (amp == 0.0) continue;
+    const double tphase = WrapPhase(c.phase - c.omega * t_s);
+    const double kx = c.kx, ky = c.ky, k = c.k;
+    for (std::size_t j = 0; j < n; ++j) {
+      const Vec3& p = points_m[j];
+      const double decay = p.z() < 0.0 ? std::exp(k * p.z()) : 1.0;
+      out[j] += amp * decay * std::cos(kx * p.x() + ky * p.y() + tphase);
+    }
+  }
+}
+
+Vec3 WaveField::ParticleVelocity(const Vec3& p, double t_s) const {
+  // deep water: u_h = a w e^{kz} cos(th) along the direction, w = a w e^{kz} sin(th)
+  const double ramp = RampFactor(t_s);
+  Vec3 v = Vec3::Zero();
+  if (ramp == 0.0) return v;
+  const Epoch& e = EpochAt(t_s);
+  for (std::size_t i = 0; i < e.components.size(); ++i) {
+    const WaveComponent& wc = e.components[i];
+    const Cached& c = e.cached[i];
+    const double th = c.kx * p.x() + c.ky * p.y() + WrapPhase(c.phase - c.omega * t_s);
+    const double decay = p.z() < 0.0 ? std::exp(c.k * p.z()) : 1.0;
+    const double s = ramp * wc.amplitude_m * wc.omega_rad_s * decay;
+    const double horizontal = s * std::cos(th);
+    v += Vec3(horizontal * std::cos(wc.direction_rad), horizontal * std::sin(wc.direction_rad),
+              s * std::sin(th));
+  }
+  return v;
+}
+
+}  // namespace heavesim

@@ -1,0 +1,98 @@
+// WaveField: linear (Airy) deep-water waves as a sum of components.
+//   elevation   eta(x, y, t) = sum a_i cos(k_i (x cos th_i + y sin th_i) - w_i t + ph_i)
+//   pressure    p = rho g (-z) + rho g sum a_i e^{k_i min(z, 0)} cos(...)   (z up, 0 = still water)
+// The dynamic part is held constant above z = 0 (constant stretching), so the total
+// pressure is ~0 at the free surface to first order; callers clip p at 0 to find the
+// wetted surface. Regular seas come from the paper's Formula (1) or from amplitude and
+// period; irregular seas from JONSWAP / Pierson-Moskowitz spectra with seeded phases.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "common/types.h"
+#include "scenario/scenario.h"
+
+namespace heavesim {
+
+struct WaveComponent {
+  double amplitude_m = 0.0;
+  double omega_rad_s = 0.0;
+  double wavenumber_rad_m = 0.0;
+  double direction_rad = 0.0;  // direction of travel, from world +x, counter-clockwise
+  double phase_rad = 0.0;
+};
+
+/// The paper's Formula (1): a = 0.015 U^2 + 1.5, T_w = -0.0014 U^3 + 0.042 U^2 + 5.6.
+struct RegularWaveFromWind {
+  double amplitude_m;
+  double period_s;
+};
+RegularWaveFromWind PaperFormula1(double wind_speed_mps);
+
+/// Spectral densities S(w) in m^2 s / rad, from Hs and Tp.
+double JonswapDensity(double omega_rad_s, double hs_m, double tp_s, double gamma);
+double PiersonMoskowitzDensity(double omega_rad_s, double hs_m, double tp_s);
+
+/// Cos-2s directional spreading (Longuet-Higgins), D(th) ~ cos^{2s}(th / 2), th the offset
+/// from the mean heading, sampled at the centres of `directions` equal bins over
+/// [-90, +90] deg and normalised so the weights sum to 1 (energy kept exactly; the part
+/// of the cos-2s form beyond +/-90 deg is dropped). s <= 0 or directions <= 1: one bin.
+struct DirectionBin {
+  double offset_rad = 0.0;
+  double weight = 1.0;  // fraction of the frequency component's energy (a^2)
+};
+std::vector<DirectionBin> Cos2sSpreading(double s, int directions);
+
+class WaveField {
+ public:
+  /// Builds the components (and the scheduled changes) of a sea; `seed` draws the phases.
+  /// FrequencyReading applies to the regular sea (Formula 1); spectra use w = 2 pi / T.
+  static WaveField FromParams(const SeaParams& params, std::uint64_t seed);
+  /// A field of given components (tests).
+  static WaveField FromComponents(std::vector<WaveComponent> components, double rho_kgpm3 = 1025.0,
+                                  double g_mps2 = 9.81, double ramp_s = 0.0);
+
+  double Elevation(double x_m, double y_m, double t_s) const;
+  /// Total (hydrostatic + dynamic) pressure at a world point, not clipped, Pa.
+  double Pressure(const Vec3& point_m, double t_s) const;
+  /// Dynamic part only, Pa.
+  double DynamicPressure(const Vec3& point_m, double t_s) const;
+  /// Water particle velocity, m/s (held constant above z = 0 like the pressure).
+  Vec3 ParticleVelocity(const Vec3& point_m, double t_s) const;
+
+  /// Evaluates the total pressure at many points with one time (the hot path of
+  /// the pressure integration). `out` is resized to points.size().
+  void PressureAt(const std::vector<Vec3>& points_m, double t_s, std::vector<double>& out) const;
+
+  /// Components in force at time t (after scheduled changes), without the ramp.
+  const std::vector<WaveComponent>& ComponentsAt(double t_s) const;
+  /// Mean heading in force at time t (after scheduled changes), rad from world +x.
+  double HeadingAt(double t_s) const;
+  double RampFactor(double t_s) const;
+  /// Sum of amplitudes: a bound on |eta| (lets callers skip dry points cheaply).
+  double MaxElevationBound() const;
+  double water_density_kgpm3() const { return rho_; }
+  double gravity_mps2() const { return g_; }
+
+ private:
+  // per-component constants of the hot path, kept next to the components
+  struct Cached {
+    double kx, ky, k, amp_rho_g, omega, phase;
+  };
+  struct Epoch {
+    double start_s;
+    double heading_rad = 0.0;
+    std::vector<WaveComponent> components;
+    std::vector<Cached> cached;
+  };
+  void Finish();  // fills the caches and the elevation bound
+  const Epoch& EpochAt(double t_s) const;
+  std::vector<Epoch> epochs_;  // sorted by start, first starts at -inf
+  double rho_ = 1025.0;
+  double g_ = 9.81;
+  double ramp_s_ = 0.0;
+  double max_elevation_m_ = 0.0;
+};
+
+}  // namespace heavesim

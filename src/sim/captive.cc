@@ -1,0 +1,104 @@
+#include "sim/captive.h"
+
+#include <cmath>
+#include <filesystem>
+#include <vector>
+
+#include "hydro/hull_forces.h"
+#include "sea/wave_field.h"
+#include "sim/recorder.h"
+#include "sim/run.h"
+
+namespace heavesim {
+
+namespace {
+constexpr const char* kNames[6] = {"Fx_N", "Fy_N", "Fz_N", "Mx_Nm", "My_Nm", "Mz_Nm"};
+}
+
+CaptiveResult RunCaptiveTest(const Scenario& scenario, const std::string& out_dir) {
+  EnsureDirectory(out_dir);
+  const double rho = scenario.sea.water_density_kgpm3, g = scenario.sea.gravity_mps2;
+  const WaveField waves = WaveField::FromParams(scenario.sea, scenario.seed);
+  const WaveField still = WaveField::FromComponents({}, rho, g);
+  const HullModel hull = BuildHullModel(scenario.hull, rho, g);
+  const auto forces = MakeHullForces(scenario.hull, hull, waves);
+  const auto still_forces = MakeHullForces(scenario.hull, hull, still);
+  const Pose pose = EquilibriumPose(hull);
+  const Wrench rest = still_forces->Compute(pose, 0.0);
+
+  const double dt = 1.0 / scenario.physics.output_rate_hz;
+  const long rows = std::lround(scenario.duration_s / dt);
+  const std::filesystem::path dir(out_dir);
+  CsvWriter csv((dir / "forces.csv").string(),
+                {"time_s", "Fx_N", "Fy_N", "Fz_N", "Mx_Nm", "My_Nm", "Mz_Nm", "wave_elevation_m"});
+
+  // regular sea: project onto the wave frequency over whole periods after the ramp
+  const bool regular = scenario.sea.model == SeaModel::kRegular;
+  const auto& components = waves.ComponentsAt(scenario.duration_s);
+  const double omega = regular && !components.empty() ? components.front().omega_rad_s : 0.0;
+  const double fit_start = scenario.sea.ramp_s;
+  double fit_end = scenario.duration_s;
+  if (omega > 0) {
+    const double period = 2 * kPi / omega;
+    fit_end = fit_start + std::floor((scenario.duration_s - fit_start) / period) * period;
+  }
+  double c[6] = {}, s[6] = {}, sum[6] = {}, sum_sq[6] = {};
+  long fit_n = 0;
+  CsvLine line;
+  for (long k = 0; k <= rows; ++k) {
+    const double t = k * dt;
+    const Wrench w = forces->Compute(pose, t);
+    double v[6];
+    for (int i = 0; i < 3; ++i) {
+      v[i] = w.force_N[i] - rest.force_N[i];
+      v[i + 3] = w.moment_Nm[i] - rest.moment_Nm[i];
+    }
+    line.clear();
+    line << t;
+    for (double x : v) line << x;
+    line << waves.Elevation(pose.position_m.x(), pose.position_m.y(), t);
+    csv.Write(line);
+    if (t >= fit_start && t < fit_end - 0.5 * dt) {
+      for (int i = 0; i < 6; ++i) {
+        c[i] += v[i] * std::cos(omega * t);
+        s[i] += v[i] * std::sin(omega * t);
+        sum[i] += v[i];
+        sum_sq[i] += v[i] * v[i];
+      }
+      ++fit_n;
+    }
+  }
+  csv.Close();
+
+  CaptiveResult result;
+  nlohmann::ordered_json amplitudes;
+  for (int i = 0; i < 6; ++i) {
+    if (fit_n == 0) break;
+    if (omega > 0) {
+      result.amplitude[i] = 2.0 / double(fit_n) * std::hypot(c[i], s[i]);
+    } else {
+      const double mean = sum[i] / double(fit_n);
+      result.amplitude[i] = std::sqrt(2.0 * std::max(0.0, sum_sq[i] / double(fit_n) - mean * mean));
+    }
+    amplitudes[kNames[i]] = result.amplitude[i];
+  }
+  nlohmann::ordered_json summary;
+  summary["scenario"] = ScenarioIdentity(scenario);
+  summary["force_model"] = scenario.hull.forces == HullForceModel::kPressure ? "pressure" : "paper";
+  summary["pose"] = "held at the still-water equilibrium";
+  summary["amplitude_definition"] = omega > 0 ? "first harmonic at the wave frequency, whole periods after the ramp"
+                                              : "sqrt(2) x standard deviation after the ramp";
+  summary["amplitudes"] = amplitudes;
+  if (omega > 0 && hull.length_m > 0) {
+    const auto& wave = components.front();
+    const double heading = wave.direction_rad;  // hull at rest is aligned with world x
+    result.closed_form_heave_amplitude_N = BoxHeaveForceAmplitude(
+        rho, g, wave.amplitude_m, wave.wavenumber_rad_m, hull.equilibrium_draft_m, hull.length_m, hull.beam_m, heading);
+    summary["closed_form_heave_amplitude_N"] = result.closed_form_heave_amplitude_N;
+    summary["heave_amplitude_ratio"] = result.amplitude[2] / result.closed_form_heave_amplitude_N;
+  }
+  WriteJson((dir / "summary.json").string(), summary);
+  return result;
+}
+
+}  // namespace heavesim

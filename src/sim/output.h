@@ -1,0 +1,28 @@
+// Writing results safely: every file is written under a temporary name and renamed
+// into place when complete, so a reader never sees half a file under the final name.
+#pragma once
+
+#include <functional>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+namespace heavesim {
+
+/// Creates the directory (and parents) if needed; throws std::runtime_error on failure.
+void EnsureDirectory(const std::string& dir);
+
+/// Writes text to path via path.partial + rename.
+void WriteFileAtomically(const std::string& path, const std::string& text);
+void WriteJson(const std::string& path, const nlohmann::ordered_json& json);
+
+/// The progress callback of long commands: simulated time and total duration.
+using ProgressFn = std::function<void(double t_s, double duration_s)>;
+
+/// A numerical fault found during a run (NaN, inf, blow-up).
+struct RunFault {
+  bool failed = false;
+  std::string reason;
+};
+
+}  // namespace heavesim

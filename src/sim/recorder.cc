@@ -1,0 +1,105 @@
+#include "sim/recorder.h"
+
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+
+namespace heavesim {
+
+CsvLine& CsvLine::operator<<(double v) {
+  if (!line_.empty()) line_ += ',';
+  char buffer[40];
+  // to_chars is locale-independent and exact for a given precision: same bytes every run
+  auto res = std::to_chars(buffer, buffer + sizeof buffer, v, std::chars_format::general, 10);
+  line_.append(buffer, res.ptr);
+  return *this;
+}
+
+CsvLine& CsvLine::operator<<(long v) {
+  if (!line_.empty()) line_ += ',';
+  line_ += std::to_string(v);
+  return *this;
+}
+
+CsvWriter::CsvWriter(const std::string& path, const std::vector<std::string>& columns, int flush_every)
+    : path_(path), flush_every_(flush_every) {
+  file_ = std::fopen((path + ".partial").c_str(), "wb");
+  if (!file_) throw std::runtime_error(path + ".partial: cannot open for writing");
+  std::string header;
+  for (const auto& c : columns) header += (header.empty() ? "" : ",") + c;
+  header += '\n';
+  std::fputs(header.c_str(), file_);
+}
+
+CsvWriter::~CsvWriter() { Close(); }
+
+void CsvWriter::Close() {
+  if (!file_) return;
+  std::fclose(file_);
+  file_ = nullptr;
+  std::rename((path_ + ".partial").c_str(), path_.c_str());
+}
+
+void CsvWriter::Write(const CsvLine& line) {
+  std::fputs(line.str().c_str(), file_);
+  std::fputc('\n', file_);
+  if (++pending_ >= flush_every_) Flush();
+}
+
+void CsvWriter::Flush() {
+  std::fflush(file_);
+  pending_ = 0;
+}
+
+const std::vector<std::string>& TimeseriesColumns() {
+  static const std::vector<std::string> columns = {
+      "time_s",
+      "hull_x_m", "hull_y_m", "hull_z_m",
+      "hull_roll_rad", "hull_pitch_rad", "hull_yaw_rad",
+      "boom_tip_x_m", "boom_tip_y_m", "boom_tip_z_m",
+      "load_x_m", "load_y_m", "load_z_m",
+      "rope_length_m", "winch_length_m", "rope_tension_N",
+      "alpha_rad", "beta_rad",
+      "wave_elevation_m",
+      "hull_heave_m", "boom_tip_heave_m", "load_heave_m", "swing_heave_m"};
+  return columns;
+}
+
+namespace {
+// roll about x, pitch about y, yaw about z (z-y-x order), radians
+Vec3 RollPitchYaw(const Quat& q) {
+  const Eigen::Matrix3d r = q.toRotationMatrix();
+  const double pitch = std::asin(std::clamp(-r(2, 0), -1.0, 1.0));
+  const double roll = std::atan2(r(2, 1), r(2, 2));
+  const double yaw = std::atan2(r(1, 0), r(0, 0));
+  return Vec3(roll, pitch, yaw);
+}
+}  // namespace
+
+void AppendTimeseriesRow(const SimSample& s, CsvLine& line) {
+  const EngineState& e = s.engine;
+  const Vec3 rpy = RollPitchYaw(e.hull_cog.orientation);
+  line << s.time_s;
+  for (int i = 0; i < 3; ++i) line << e.hull_cog.position_m[i];
+  for (int i = 0; i < 3; ++i) line << rpy[i];
+  for (int i = 0; i < 3; ++i) line << e.boom_tip_m[i];
+  for (int i = 0; i < 3; ++i) line << e.load.position_m[i];
+  line << e.rope_length_m << e.winch_length_m << e.rope_tension_N;
+  line << s.swing.alpha_rad << s.swing.beta_rad;
+  line << s.wave_elevation_m;
+  line << s.hull_heave_m << s.boom_tip_heave_m << s.load_heave_m << s.swing_heave_m;
+}
+
+void RunningStats::Add(double x) {
+  ++n_;
+  const double delta = x - mean_;
+  mean_ += delta / double(n_);
+  m2_ += delta * (x - mean_);
+  min_ = std::min(min_, x);
+  max_ = std::max(max_, x);
+}
+
+double RunningStats::stddev() const { return n_ > 0 ? std::sqrt(m2_ / double(n_)) : 0.0; }
+
+}  // namespace heavesim

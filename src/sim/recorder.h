@@ -1,0 +1,68 @@
+// Streaming output: one CSV row per output sample, flushed as it goes, so memory does
+// not grow with duration and a run that stops early leaves a readable file.
+#pragma once
+
+#include <cstdio>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "sim/simulation.h"
+
+namespace heavesim {
+
+/// Appends numbers to a CSV line: 10 significant digits, locale-free, deterministic.
+class CsvLine {
+ public:
+  CsvLine& operator<<(double v);
+  CsvLine& operator<<(long v);
+  const std::string& str() const { return line_; }
+  void clear() { line_.clear(); }
+
+ private:
+  std::string line_;
+};
+
+/// A CSV file with a header row; rows are written and flushed every `flush_every`
+/// rows into path.partial, which Close() renames to path (also after a failed run:
+/// every row written is complete).
+class CsvWriter {
+ public:
+  CsvWriter(const std::string& path, const std::vector<std::string>& columns, int flush_every = 50);
+  ~CsvWriter();
+  CsvWriter(const CsvWriter&) = delete;
+  CsvWriter& operator=(const CsvWriter&) = delete;
+  void Write(const CsvLine& line);
+  void Flush();
+  void Close();
+
+ private:
+  std::string path_;
+  std::FILE* file_ = nullptr;
+  int flush_every_;
+  int pending_ = 0;
+};
+
+/// The columns of timeseries.csv, SI units in the names.
+const std::vector<std::string>& TimeseriesColumns();
+void AppendTimeseriesRow(const SimSample& s, CsvLine& line);
+
+/// Running mean / std / extremes (Welford): O(1) memory for any duration.
+class RunningStats {
+ public:
+  void Add(double x);
+  long count() const { return n_; }
+  double mean() const { return mean_; }
+  double stddev() const;  // population standard deviation
+  double min() const { return min_; }
+  double max() const { return max_; }
+  double max_abs() const { return std::max(std::abs(min_), std::abs(max_)); }
+
+ private:
+  long n_ = 0;
+  double mean_ = 0.0, m2_ = 0.0;
+  double min_ = std::numeric_limits<double>::infinity();
+  double max_ = -std::numeric_limits<double>::infinity();
+};
+
+}  // namespace heavesim

@@ -1,0 +1,73 @@
+// The simulation loop: the one place that knows the order of the blocks.
+//   sea (WaveField) -> hull forces (hydro, at hull.hydro_rate_hz, extrapolated between)
+//   -> damping and mooring (every step) -> winch command -> engine step
+// inputs: a validated Scenario   outputs: SimSample per step (engine state + derived)
+#pragma once
+
+#include <memory>
+
+#include "engine/engine.h"
+#include "hydro/hull_forces.h"
+#include "scenario/scenario.h"
+#include "sea/wave_field.h"
+#include "sim/payout.h"
+
+namespace heavesim {
+
+/// What a run reports at one instant (one row of timeseries.csv).
+struct SimSample {
+  double time_s = 0.0;
+  EngineState engine;
+  SwingAngles swing;             // world-frame inner / outer angles of the rope
+  double wave_elevation_m = 0.0; // at the hull CoG's horizontal position
+  double load_heave_m = 0.0;     // load z minus its z at t = 0
+  double boom_tip_heave_m = 0.0; // boom-tip z minus its z at t = 0
+  double hull_heave_m = 0.0;     // hull CoG z minus its equilibrium z
+  double swing_heave_m = 0.0;    // Formula (10): L cos(a) cos(b) - L
+};
+
+class Simulation {
+ public:
+  explicit Simulation(const Scenario& scenario);
+  ~Simulation();
+
+  /// One physics step of 1 / physics.rate_hz.
+  void Step();
+  SimSample Sample() const;
+
+  double time_s() const { return engine_->state().time_s; }
+  long steps() const { return engine_->state().steps; }
+  double dt_s() const { return dt_; }
+  const EngineState& engine_state() const { return engine_->state(); }
+  const HullModel& hull() const { return hull_; }
+  const WaveField& waves() const { return waves_; }
+  const Scenario& scenario() const { return scenario_; }
+  /// The hydro wrench applied in the last step (hydrostatic + wave + damping + mooring).
+  const Wrench& last_hull_wrench() const { return applied_; }
+
+  /// The hull's rest pose (static balance with the load hanging).
+  const Pose& rest_pose() const { return rest_pose_; }
+  /// The engine's definition (benchmarks build the bare world from it).
+  static EngineDef MakeEngineDef(const Scenario& scenario, const HullModel& hull, const Pose& hull_pose);
+
+ private:
+  Wrench HydroWrench();
+
+  Scenario scenario_;
+  double dt_ = 1e-3;
+  WaveField waves_;
+  HullModel hull_;
+  Pose rest_pose_;
+  std::unique_ptr<HullForceModelBase> forces_;
+  std::unique_ptr<Engine> engine_;
+  PayoutProfile payout_;
+  int hydro_every_ = 1;        // physics steps per hydro update
+  long steps_since_hydro_ = 0;
+  Wrench hydro_last_, hydro_previous_;
+  bool hydro_has_previous_ = false;
+  long hydro_updates_ = 0;
+  Wrench applied_;
+  double load_z0_ = 0.0, tip_z0_ = 0.0;
+};
+
+}  // namespace heavesim

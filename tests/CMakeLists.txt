@@ -1,0 +1,27 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# one binary per block keeps rebuilds small; each mirrors a folder of src/
+file(GLOB HEAVESIM_TEST_DIRS LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*)
+foreach(dir ${HEAVESIM_TEST_DIRS})
+  if(IS_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/${dir})
+    file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*_test.cc)
+    if(dir STREQUAL "app")
+      set(block heavesim_sim)
+    else()
+      set(block heavesim_${dir})
+    endif()
+    if(test_sources AND TARGET ${block})
+      set(target ${dir}_tests)
+      add_executable(${target} ${test_sources})
+      target_link_libraries(${target} PRIVATE ${block} nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main)
+      target_compile_definitions(${target} PRIVATE
+        HEAVESIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+        HEAVESIM_BINARY="${CMAKE_BINARY_DIR}/heavesim")
+      if(dir STREQUAL "app")
+        add_dependencies(${target} heavesim)
+      endif()
+      gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+    endif()
+  endif()
+endforeach()

@@ -1,0 +1,133 @@
+// The heavesim command as a user runs it: exit codes, messages, files, determinism.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <regex>
+#include <sstream>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CommandResult {
+  int exit_code = -1;
+  std::string output;  // stdout and stderr together
+};
+
+CommandResult Heavesim(const std::string& args) {
+  const std::string cmd = std::string(HEAVESIM_BINARY) + " " + args + " 2>&1";
+  CommandResult r;
+  std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(cmd.c_str(), "r"), pclose);
+  std::array<char, 4096> buffer;
+  while (fgets(buffer.data(), buffer.size(), pipe.get())) r.output += buffer.data();
+  const int status = pclose(pipe.release());
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+std::string ReadFile(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+fs::path TempDir(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("heavesim_cli_" + name);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+std::string Scenario(const std::string& rel) { return std::string(HEAVESIM_SOURCE_DIR) + "/" + rel; }
+
+TEST(CliTest, ValidateAcceptsEveryShippedCase) {
+  for (int i = 1; i <= 8; ++i) {
+    const auto r = Heavesim("validate " + Scenario("scenarios/paper/case" + std::to_string(i) + ".yaml"));
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+  }
+}
+
+TEST(CliTest, ValidateReportsFileLineColumnKey) {
+  const fs::path dir = TempDir("bad");
+  const fs::path bad = dir / "bad.yaml";
+  std::ofstream(bad) << "duration_s: 10\nrope:\n  length_m: -5\n  lenght_m: 3\n";
+  const auto r = Heavesim("validate " + bad.string());
+  EXPECT_EQ(r.exit_code, 2);
+  // the value node of length_m is at line 3, column 13
+  EXPECT_NE(r.output.find(bad.string() + ":3:13: rope.length_m: "), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find(bad.string() + ":4:3: rope.lenght_m: "), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("length_m"), std::string::npos);
+  fs::remove_all(dir);
+}
+
+TEST(CliTest, BadScenarioWritesNoOutput) {
+  const fs::path dir = TempDir("noout");
+  const fs::path bad = dir / "bad.yaml";
+  std::ofstream(bad) << "duration_s: -1\n";
+  const auto r = Heavesim("run " + bad.string() + " --out " + (dir / "out").string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_FALSE(fs::exists(dir / "out"));
+  fs::remove_all(dir);
+}
+
+TEST(CliTest, RunWritesTimeseriesAndSummary) {
+  const fs::path dir = TempDir("run");
+  const auto r = Heavesim("run " + Scenario("scenarios/paper/case1.yaml") + " --set duration_s=4 --out " +
+                          (dir / "out").string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::string csv = ReadFile(dir / "out" / "timeseries.csv");
+  EXPECT_EQ(csv.rfind("time_s,hull_x_m", 0), 0u);
+  // 4 s at 50 Hz plus the row at t = 0, plus the header
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 4 * 50 + 2);
+  const auto summary = nlohmann::json::parse(ReadFile(dir / "out" / "summary.json"));
+  EXPECT_EQ(summary["status"], "ok");
+  EXPECT_EQ(summary["steps"], 4000);
+  EXPECT_GT(summary["timing"]["real_time_factor"].get<double>(), 0.0);
+  EXPECT_EQ(summary["scenario"]["content_hash"].get<std::string>().size(), 16u);
+  fs::remove_all(dir);
+}
+
+TEST(CliTest, TwoRunsGiveIdenticalBytes) {
+  const fs::path dir = TempDir("det");
+  const std::string base = "run " + Scenario("scenarios/paper/case2.yaml") + " --set duration_s=5 --out ";
+  ASSERT_EQ(Heavesim(base + (dir / "a").string()).exit_code, 0);
+  ASSERT_EQ(Heavesim(base + (dir / "b").string()).exit_code, 0);
+  EXPECT_EQ(ReadFile(dir / "a" / "timeseries.csv"), ReadFile(dir / "b" / "timeseries.csv"));
+  // summary.json differs only in its wall-clock block
+  auto a = nlohmann::json::parse(ReadFile(dir / "a" / "summary.json"));
+  auto b = nlohmann::json::parse(ReadFile(dir / "b" / "summary.json"));
+  a.erase("timing");
+  b.erase("timing");
+  EXPECT_EQ(a.dump(), b.dump());
+  fs::remove_all(dir);
+}
+
+TEST(CliTest, SetOverridesAreValidated) {
+  const auto r = Heavesim("validate " + Scenario("scenarios/paper/case1.yaml") + " --set rope.length_m=abc");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("--set:1:15: rope.length_m: "), std::string::npos) << r.output;
+}
+
+TEST(CliTest, ForcesWritesCaptiveTest) {
+  const fs::path dir = TempDir("forces");
+  // 0.5 m waves: Case 1's 2.46 m trough is deeper than the 2 m draft, so a hull held
+  // still would lift its bottom out of the water there and leave the linear regime
+  const auto r = Heavesim("forces " + Scenario("scenarios/paper/case1.yaml") + " --set sea.amplitude_m=0.5 --out " +
+                          dir.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto summary = nlohmann::json::parse(ReadFile(dir / "summary.json"));
+  // the captive heave force against the exact linear closed form of a box bottom, 1 %
+  EXPECT_NEAR(summary["heave_amplitude_ratio"].get<double>(), 1.0, 0.01);
+  EXPECT_TRUE(fs::exists(dir / "forces.csv"));
+  fs::remove_all(dir);
+}
+
+}  // namespace

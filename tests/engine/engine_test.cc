@@ -1,0 +1,145 @@
+// Engine tests: the Bullet rope pendulum against closed forms.
+#include "engine/engine.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+namespace heavesim {
+namespace {
+
+constexpr double kG = 9.81;
+
+EngineDef FixedCraneDef(double length_m, double alpha_deg) {
+  EngineDef def;
+  def.hull_fixed = true;
+  def.hull_initial_pose.position_m = Vec3(0, 0, 0);
+  def.boom_tip_from_cog_m = Vec3(0, 0, 40);
+  def.payload_mass_kg = 1.0e4;
+  def.payload_size_m = Vec3(0.2, 0.2, 0.2);  // near a point mass: I/(m L^2) ~ 1e-5
+  def.rope_length_m = length_m;
+  def.initial_alpha_rad = DegToRad(alpha_deg);
+  def.gravity_mps2 = kG;
+  def.time_step_s = 1e-3;
+  return def;
+}
+
+// Times of upward zero crossings of alpha, linearly interpolated.
+std::vector<double> UpwardCrossings(Engine& engine, double duration_s) {
+  std::vector<double> crossings;
+  double previous = SwingAnglesFromRope(engine.state().load.position_m - engine.state().boom_tip_m).alpha_rad;
+  double t_prev = engine.state().time_s;
+  while (engine.state().time_s < duration_s) {
+    engine.Step();
+    const auto& s = engine.state();
+    const double a = SwingAnglesFromRope(s.load.position_m - s.boom_tip_m).alpha_rad;
+    if (previous < 0.0 && a >= 0.0) crossings.push_back(t_prev + (s.time_s - t_prev) * (-previous) / (a - previous));
+    previous = a;
+    t_prev = s.time_s;
+  }
+  return crossings;
+}
+
+TEST(EngineTest, BulletIsDoublePrecision) {
+  // Debian's bullet-float64: a float build would link and misbehave silently
+  EXPECT_EQ(Engine::ScalarBytes(), 8);
+  EXPECT_TRUE(Engine::LibraryLayoutAgrees());
+}
+
+TEST(EngineTest, SwingAnglesRoundTrip) {
+  const SwingAngles a{0.3, -0.2};
+  const SwingAngles b = SwingAnglesFromRope(RopeVectorFromAngles(25.0, a));
+  EXPECT_NEAR(b.alpha_rad, a.alpha_rad, 1e-12);
+  EXPECT_NEAR(b.beta_rad, a.beta_rad, 1e-12);
+}
+
+TEST(EngineTest, InitialPoseMatchesRequestedAngles) {
+  EngineDef def = FixedCraneDef(25.0, 10.0);
+  def.initial_beta_rad = DegToRad(-5.0);
+  def.hull_initial_pose.orientation = Quat(Eigen::AngleAxisd(0.3, Vec3::UnitZ()));
+  Engine engine(def);
+  const auto& s = engine.state();
+  const Vec3 r = s.load.position_m - s.boom_tip_m;
+  EXPECT_NEAR(r.norm(), 25.0, 1e-9);
+  const SwingAngles a = SwingAnglesFromRope(r);
+  EXPECT_NEAR(RadToDeg(a.alpha_rad), 10.0, 1e-9);
+  EXPECT_NEAR(RadToDeg(a.beta_rad), -5.0, 1e-9);
+}
+
+TEST(EngineTest, SmallAnglePendulumPeriod) {
+  // oracle: 2 pi sqrt(L/g); at 2 deg the finite-amplitude term (theta^2/16 = 8e-5)
+  // and the load's own inertia (1e-5) sit well inside the 0.1 % the issue allows
+  const double length = 25.0;
+  Engine engine(FixedCraneDef(length, 2.0));
+  const auto crossings = UpwardCrossings(engine, 65.0);
+  ASSERT_GE(crossings.size(), 6u);
+  const double period = (crossings.back() - crossings.front()) / double(crossings.size() - 1);
+  const double expected = 2.0 * kPi * std::sqrt(length / kG);
+  EXPECT_NEAR(period / expected, 1.0, 1e-3);
+}
+
+TEST(EngineTest, RopeTensionAtRestIsWeight) {
+  // oracle: a hanging load at rest, T = m g; 0.5 % tolerance per the issue
+  Engine engine(FixedCraneDef(25.0, 0.0));
+  for (int i = 0; i < 2000; ++i) engine.Step();
+  EXPECT_NEAR(engine.state().rope_tension_N / (1.0e4 * kG), 1.0, 5e-3);
+  EXPECT_NEAR(engine.state().rope_length_m, 25.0, 1e-6);
+}
+
+TEST(EngineTest, ElasticRopeTensionAtRestIsWeight) {
+  EngineDef def = FixedCraneDef(25.0, 0.0);
+  def.rope_axial_stiffness_N = 1.0e8;  // ~40 mm steel wire rope
+  def.rope_axial_damping_ratio = 0.5;
+  Engine engine(def);
+  for (int i = 0; i < 5000; ++i) engine.Step();
+  EXPECT_NEAR(engine.state().rope_tension_N / (1.0e4 * kG), 1.0, 5e-3);
+  // static stretch m g / (EA / L)
+  EXPECT_NEAR(engine.state().rope_length_m - 25.0, 1.0e4 * kG * 25.0 / 1.0e8, 1e-4);
+}
+
+TEST(EngineTest, FreeSwingEnergyDrift) {
+  // a 10 deg swing of a rigid rope conserves energy; the issue allows 0.5 % drift over
+  // 600 s, measured against the swing's own energy scale m g L (1 - cos a0)
+  const double length = 25.0;
+  const double alpha0 = DegToRad(10.0);
+  Engine engine(FixedCraneDef(length, 10.0));
+  const double e0 = engine.LoadEnergy();
+  const double scale = 1.0e4 * kG * length * (1.0 - std::cos(alpha0));
+  double worst = 0.0;
+  while (engine.state().time_s < 600.0) {
+    engine.Step();
+    worst = std::max(worst, std::abs(engine.LoadEnergy() - e0));
+  }
+  EXPECT_LT(worst / scale, 5e-3);
+}
+
+TEST(EngineTest, WinchPaysOutAtCommandedSpeed) {
+  Engine engine(FixedCraneDef(25.0, 0.0));
+  double length = 25.0;
+  const double speed = 0.2;
+  for (int i = 0; i < 5000; ++i) {
+    length += speed * 1e-3;
+    engine.SetWinch(length, speed);
+    engine.Step();
+  }
+  EXPECT_NEAR(engine.state().rope_length_m, 26.0, 1e-3);
+  EXPECT_NEAR(engine.state().rope_rate_mps, speed, 1e-3);
+  // constant pay-out speed: the load does not accelerate, tension stays m g
+  EXPECT_NEAR(engine.state().rope_tension_N / (1.0e4 * kG), 1.0, 5e-3);
+}
+
+TEST(EngineTest, RopeGoesSlackWhenPaidOutFasterThanFreeFall) {
+  Engine engine(FixedCraneDef(25.0, 0.0));
+  // the winch jumps 1 m out: the load falls freely until the rope catches it
+  engine.SetWinch(26.0, 0.0);
+  engine.Step();
+  EXPECT_NEAR(engine.state().rope_tension_N, 0.0, 1e-6);
+  EXPECT_TRUE(engine.state().rope_slack);
+  for (int i = 0; i < 100; ++i) engine.Step();
+  // after 0.1 s of free fall the load has dropped g t^2 / 2
+  EXPECT_NEAR(engine.state().rope_length_m - 25.0, 0.5 * kG * 0.101 * 0.101, 2e-3);
+}
+
+}  // namespace
+}  // namespace heavesim

@@ -1,0 +1,57 @@
+// Helpers shared by the scenario tests: formatted diagnostics, and a scratch folder
+// for the tests that need files on disk (extends, meshes).
+#pragma once
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "scenario/scenario_loader.h"
+
+namespace heavesim::testing_util {
+
+inline std::vector<std::string> Messages(const ScenarioLoad& load) {
+  std::vector<std::string> out;
+  for (const Diagnostic& d : load.errors) out.push_back(d.Format());
+  return out;
+}
+
+/// All messages on one line each, for failure output.
+inline std::string Joined(const ScenarioLoad& load) {
+  std::string out;
+  for (const std::string& m : Messages(load)) out += m + "\n";
+  return out;
+}
+
+/// A fresh folder under the system temp dir, removed at the end of the test.
+class ScratchDir {
+ public:
+  ScratchDir() {
+    std::string pattern =
+        (std::filesystem::temp_directory_path() / "heavesim_scenario_XXXXXX").string();
+    path_ = mkdtemp(pattern.data());
+  }
+  ~ScratchDir() {
+    std::error_code ec;
+    std::filesystem::remove_all(path_, ec);
+  }
+  ScratchDir(const ScratchDir&) = delete;
+  ScratchDir& operator=(const ScratchDir&) = delete;
+
+  const std::filesystem::path& path() const { return path_; }
+
+  /// Writes `text` to `relative` (creating folders) and returns the full path.
+  std::string Write(const std::string& relative, const std::string& text) const {
+    const std::filesystem::path p = path_ / relative;
+    std::filesystem::create_directories(p.parent_path());
+    std::ofstream(p, std::ios::binary) << text;
+    return p.string();
+  }
+
+ private:
+  std::filesystem::path path_;
+};
+
+}  // namespace heavesim::testing_util

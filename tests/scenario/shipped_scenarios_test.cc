@@ -1,0 +1,110 @@
+// The scenario files shipped under scenarios/: every one validates, the paper's cases
+// say what Section 5 of the seed paper says, and the README documents every key.
+// Oracle: the paper's text (Section 5) and the schema's own list of keys.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "scenario/scenario_keys.h"
+#include "scenario/scenario_loader.h"
+#include "scenario_test_util.h"
+
+namespace heavesim {
+namespace {
+
+using testing_util::Joined;
+
+const std::filesystem::path kScenarios = std::filesystem::path(HEAVESIM_SOURCE_DIR) / "scenarios";
+
+Scenario LoadShipped(const std::string& relative) {
+  const ScenarioLoad load = LoadScenario((kScenarios / relative).string());
+  EXPECT_TRUE(load.ok()) << Joined(load);
+  return load.scenario.value_or(Scenario{});
+}
+
+TEST(ShippedScenariosTest, EveryFileUnderScenariosValidates) {
+  int files = 0;
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(kScenarios)) {
+    if (entry.path().extension() != ".yaml") continue;
+    ++files;
+    const ScenarioLoad load = LoadScenario(entry.path().string());
+    EXPECT_TRUE(load.ok()) << entry.path() << "\n" << Joined(load);
+    EXPECT_TRUE(load.errors.empty());
+  }
+  // common + 8 cases + default + JONSWAP at least
+  EXPECT_GE(files, 11);
+}
+
+TEST(ShippedScenariosTest, PaperCasesShareTheSeaStateAndRope) {
+  for (int n = 1; n <= 8; ++n) {
+    SCOPED_TRACE("case " + std::to_string(n));
+    const Scenario s = LoadShipped("paper/case" + std::to_string(n) + ".yaml");
+    EXPECT_EQ(s.name, "case" + std::to_string(n));
+    EXPECT_EQ(s.duration_s, 60);
+    EXPECT_EQ(s.sea.model, SeaModel::kRegular);
+    EXPECT_EQ(s.sea.wind_speed_mps, 8);
+    // Formula (1) sets the wave, not a direct amplitude or period
+    EXPECT_FALSE(s.sea.amplitude_m.has_value());
+    EXPECT_FALSE(s.sea.period_s.has_value());
+    EXPECT_EQ(s.sea.heading_deg, 45);
+    EXPECT_EQ(s.rope.length_m, 25);
+  }
+}
+
+TEST(ShippedScenariosTest, PaperCasesDifferAsSection5Says) {
+  const double speed_mps[] = {0, 0.2, -0.2, 0, 0.2, -0.2, 0.2, 0.2};
+  for (int n = 1; n <= 8; ++n) {
+    const Scenario s = LoadShipped("paper/case" + std::to_string(n) + ".yaml");
+    EXPECT_EQ(s.rope.speed_mps, speed_mps[n - 1]) << "case " << n;
+    EXPECT_EQ(s.sea.changes.empty(), n != 7) << "case " << n;
+  }
+  const Scenario case7 = LoadShipped("paper/case7.yaml");
+  ASSERT_EQ(case7.sea.changes.size(), 1u);
+  EXPECT_EQ(case7.sea.changes[0].at_s, 30);
+  EXPECT_EQ(case7.sea.changes[0].heading_deg, 60);
+}
+
+TEST(ShippedScenariosTest, DefaultRunIsCase1) {
+  const ScenarioLoad def = LoadScenario((kScenarios / "default.yaml").string());
+  const ScenarioLoad case1 = LoadScenario((kScenarios / "paper/case1.yaml").string());
+  ASSERT_TRUE(def.ok() && case1.ok()) << Joined(def) << Joined(case1);
+  EXPECT_EQ(def.resolved_yaml, case1.resolved_yaml);
+  EXPECT_EQ(def.scenario->content_hash, case1.scenario->content_hash);
+}
+
+TEST(ShippedScenariosTest, SetOnCase1GivesCase2) {
+  const ScenarioLoad set =
+      LoadScenario((kScenarios / "paper/case1.yaml").string(), {"rope.speed_mps=0.2"});
+  const ScenarioLoad case2 = LoadScenario((kScenarios / "paper/case2.yaml").string());
+  ASSERT_TRUE(set.ok() && case2.ok()) << Joined(set) << Joined(case2);
+  EXPECT_EQ(set.scenario->content_hash, case2.scenario->content_hash);
+}
+
+TEST(ShippedScenariosTest, JonswapSea) {
+  const Scenario s = LoadShipped("irregular/jonswap_hs2.yaml");
+  EXPECT_EQ(s.sea.model, SeaModel::kJonswap);
+  EXPECT_EQ(s.sea.hs_m, 2);
+  EXPECT_EQ(s.sea.tp_s, 8);
+  EXPECT_EQ(s.sea.gamma, 3.3);
+  EXPECT_EQ(s.sea.components, 64);
+  EXPECT_EQ(s.sea.spreading_s, 10);
+  EXPECT_EQ(s.sea.directions, 8);
+  EXPECT_EQ(s.duration_s, 300);
+}
+
+TEST(ShippedScenariosTest, ReadmeDocumentsEveryKey) {
+  std::ifstream in(kScenarios / "README.md");
+  ASSERT_TRUE(in) << "scenarios/README.md is missing";
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::vector<std::string> keys = scenario_detail::ScenarioKeyPaths();
+  EXPECT_GT(keys.size(), 60u);
+  for (const std::string& key : keys)
+    EXPECT_NE(text.str().find("`" + key + "`"), std::string::npos) << key << " is not in the README";
+}
+
+}  // namespace
+}  // namespace heavesim
