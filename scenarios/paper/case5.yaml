@@ -1,6 +1,10 @@
 # Case 5: Case 2 with white noise added to the position loop's input (Section 5.2).
 # Paper, CE %: PI 85.9, ADRC 91.9, MPTP 92.9, PSO-MPTP 94.8.
-#
-# The sensor noise keys are added with the drive issue; until then this case runs
-# exactly as Case 2.
 extends: case2.yaml
+
+# The paper gives no noise level. A motion reference unit's usual heave accuracy is
+# 5 cm or 5 %, whichever is greater: sigma = max(0.05 m, 0.05 x the std of the
+# passive reference).
+sensors:
+  noise_sigma_m: 0.05
+  noise_fraction: 0.05

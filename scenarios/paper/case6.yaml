@@ -1,6 +1,10 @@
 # Case 6: Case 3 with white noise added to the position loop's input (Section 5.2).
 # Paper, CE %: PI 87.0, ADRC 91.0, MPTP 93.0, PSO-MPTP 94.2.
-#
-# The sensor noise keys are added with the drive issue; until then this case runs
-# exactly as Case 3.
 extends: case3.yaml
+
+# The paper gives no noise level. A motion reference unit's usual heave accuracy is
+# 5 cm or 5 %, whichever is greater: sigma = max(0.05 m, 0.05 x the std of the
+# passive reference).
+sensors:
+  noise_sigma_m: 0.05
+  noise_fraction: 0.05

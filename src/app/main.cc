@@ -1,16 +1,21 @@
-// The heavesim command line: run, validate, forces, pendulum.
+// The heavesim command line: run, validate, forces, pendulum, compare.
 // Exit codes: 0 ok, 1 internal error, 2 bad input (scenario or usage), 3 numerical fault.
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
 #include <exception>
+#include <fstream>
+#include <sstream>
+#include <thread>
 #include <iostream>
 #include <string>
 #include <vector>
 
 #include "app/progress.h"
 #include "scenario/scenario_loader.h"
+#include "plugin/plugin_host.h"
 #include "sim/captive.h"
+#include "sim/compare.h"
 #include "sim/pendulum_check.h"
 #include "sim/run.h"
 
@@ -30,6 +35,42 @@ std::optional<Scenario> LoadOrReport(const std::string& path, const std::vector<
 
 std::string DefaultOutDir(const Scenario& s, const std::string& out) {
   return out.empty() ? "runs/" + s.name : out;
+}
+
+// Validates every scenario with every controller before running any of them.
+int RunCompareCommand(const std::vector<std::string>& paths, const std::string& controller_list,
+                      const std::vector<std::string>& sets, int jobs, const std::string& out_dir) {
+  std::vector<std::string> controllers;
+  std::stringstream list(controller_list);
+  for (std::string c; std::getline(list, c, ',');) {
+    ControllerKind kind;
+    if (!ParseControllerKind(c, &kind)) {
+      std::cerr << "--controllers: unknown controller '" << c << "' (pi, adrc, mptp, pso-mptp)\n";
+      return kExitBadInput;
+    }
+    controllers.push_back(c);
+  }
+  std::vector<CompareJob> work;
+  bool bad = false;
+  for (const auto& path : paths) {
+    for (const auto& c : controllers) {
+      std::vector<std::string> with = sets;
+      with.push_back("control.controller=" + c);
+      auto scenario = LoadOrReport(path, with);
+      if (!scenario) {
+        bad = true;
+        break;
+      }
+      work.push_back({std::move(*scenario), c});
+    }
+  }
+  if (bad) return kExitBadInput;
+  ProgressBar bar("compare", "runs");
+  CompareOptions options{out_dir, jobs, [&](double done, double total) { bar.Update(done, total); }};
+  const int code = RunCompare(work, options);
+  std::ifstream table(out_dir + "/table.md");
+  std::cout << table.rdbuf();
+  return code;
 }
 
 }  // namespace
@@ -57,6 +98,15 @@ int main(int argc, char** argv) {
   add_common(forces, true);
   CLI::App* pendulum = app.add_subcommand("pendulum", "engine swing against the analytic spherical pendulum");
   add_common(pendulum, true);
+  CLI::App* compare = app.add_subcommand("compare", "every scenario with every controller: DIR/table.md, DIR/table.json");
+  std::vector<std::string> compare_paths;
+  std::string controllers = "pi,adrc,mptp,pso-mptp";
+  int jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  compare->add_option("scenarios", compare_paths, "scenario YAML files")->required();
+  compare->add_option("--controllers", controllers, "comma-separated: pi,adrc,mptp,pso-mptp");
+  compare->add_option("--jobs", jobs, "parallel runs (default: cores)")->check(CLI::PositiveNumber);
+  compare->add_option("--set", sets, "override a key in every scenario: a.b=value (repeatable)");
+  compare->add_option("--out", out_dir, "output directory")->required();
 
   try {
     app.parse(argc, argv);
@@ -66,6 +116,7 @@ int main(int argc, char** argv) {
   }
 
   try {
+    if (compare->parsed()) return RunCompareCommand(compare_paths, controllers, sets, jobs, out_dir);
     const auto scenario = LoadOrReport(scenario_path, sets);
     if (!scenario) return kExitBadInput;
     if (validate->parsed()) {
@@ -92,6 +143,9 @@ int main(int argc, char** argv) {
                    r.alpha_rms_diff_rad, r.alpha_amplitude_rad, r.beta_rms_diff_rad, r.beta_amplitude_rad);
       return r.exit_code;
     }
+  } catch (const PluginError& e) {
+    std::cerr << "heavesim: " << e.what() << "\n";
+    return kExitBadInput;
   } catch (const std::exception& e) {
     std::cerr << "heavesim: " << e.what() << "\n";
     return 1;

@@ -7,8 +7,8 @@
 
 namespace heavesim {
 
-ProgressBar::ProgressBar(std::string label)
-    : label_(std::move(label)), enabled_(isatty(STDERR_FILENO) == 1) {
+ProgressBar::ProgressBar(std::string label, std::string unit)
+    : label_(std::move(label)), unit_(std::move(unit)), enabled_(isatty(STDERR_FILENO) == 1) {
   start_ = last_ = std::chrono::steady_clock::now();
 }
 
@@ -29,8 +29,13 @@ void ProgressBar::Update(double t_s, double duration_s) {
   char bar[kWidth + 1];
   for (int i = 0; i < kWidth; ++i) bar[i] = i < filled ? '#' : '.';
   bar[kWidth] = '\0';
-  std::fprintf(stderr, "\r%s [%s] %5.1f%%  t = %.1f / %.1f s  %.0fx real time ", label_.c_str(), bar,
-               100.0 * fraction, t_s, duration_s, wall > 0 ? t_s / wall : 0.0);
+  if (unit_ == "s") {
+    std::fprintf(stderr, "\r%s [%s] %5.1f%%  t = %.1f / %.1f s  %.0fx real time ", label_.c_str(), bar,
+                 100.0 * fraction, t_s, duration_s, wall > 0 ? t_s / wall : 0.0);
+  } else {
+    std::fprintf(stderr, "\r%s [%s] %5.1f%%  %.0f / %.0f %s  %.0f s ", label_.c_str(), bar, 100.0 * fraction, t_s,
+                 duration_s, unit_.c_str(), wall);
+  }
   std::fflush(stderr);
   drawn_ = true;
 }

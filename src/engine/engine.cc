@@ -125,7 +125,11 @@ Engine::Engine(const EngineDef& def) : impl_(std::make_unique<Impl>()) {
   const btQuaternion jq = ToBt(joint);
   const btScalar jq_xyzw[4] = {jq.x(), jq.y(), jq.z(), jq.w()};
   mb.setJointPosMultiDof(kRopeLink, jq_xyzw);
-  mb.setJointPos(kLoadLink, def.rope_length_m);
+  // an elastic rope starts stretched by the load's weight (static stretch m g l / EA)
+  const double stretch = def.rope_axial_stiffness_N > 0.0
+                             ? def.payload_mass_kg * def.gravity_mps2 * def.rope_length_m / def.rope_axial_stiffness_N
+                             : 0.0;
+  mb.setJointPos(kLoadLink, def.rope_length_m + stretch);
 
   m.world.addMultiBody(&mb);
   for (int link = -1; link < 2; ++link) {

@@ -9,6 +9,9 @@
 #include <vector>
 
 #include "common/types.h"
+#include "control/position_controller.h"
+#include "drive/drive_params.h"
+#include "predict/predictor.h"
 
 namespace heavesim {
 
@@ -119,10 +122,46 @@ struct PhysicsParams {
   bool fixed_hull = false;  // hold the hull still (tests; the pendulum on a fixed crane)
 };
 
+/// The winch's sensors (Cases 4-6: white noise on the measured reference).
+struct SensorsParams {
+  // noise on the measured heave reference: sigma = max(noise_sigma_m, noise_fraction *
+  // std of the passive reference), the motion reference unit's "5 cm or 5 %"
+  double noise_sigma_m = 0.0;
+  double noise_fraction = 0.0;
+  double angle_noise_sigma_deg = 0.0;  // on the swing angles
+  double delay_s = 0.0;                // transport delay of every channel
+  double rate_hz = 100.0;              // sample rate of every channel
+};
+
+enum class WinchMode {
+  kPassive,  // no drive: the winch follows rope.speed_mps kinematically (issue-2 runs)
+  kBuiltin,  // HeaveSim's drive + position controller, control.controller
+  kPlugin,   // a user's shared library, control.plugin
+};
+
+/// The position controller of a scenario that gives no gain keys, as the loader makes
+/// it, on the default drive: DefaultControllerParams(kMptp, period_s, the drive's
+/// speed-loop w_n), limits LimitsFromRope(speed_max_mps, increment_max_mps, r, G)
+/// (160 and 80 rad/s at the defaults).
+ControllerParams DefaultScenarioController(double period_s, double speed_max_mps,
+                                           double increment_max_mps);
+
+struct ControlParams {
+  WinchMode mode = WinchMode::kPassive;  // `control.controller: none` is passive
+  std::string plugin_path;                // absolute after loading
+  double period_s = 0.01;                 // T, the position loop's period
+  double speed_max_mps = 1.0;             // Formula (37): |W| <= 1 m/s of rope
+  double increment_max_mps = 0.5;         // |dW| <= 0.5 m/s per control period
+  // gains etc.: DefaultControllerParams(kind, period_s, speed-loop bandwidth), then the
+  // keys the scenario gives; limits converted to motor units with the drive's r and G
+  ControllerParams controller = DefaultScenarioController(period_s, speed_max_mps, increment_max_mps);
+};
+
 struct Scenario {
   std::string name;        // from `name:` or the file stem
   std::string source_path; // the file it came from
   std::string content_hash;  // hex FNV-1a 64 of the merged, resolved scenario text
+  std::string resolved_yaml; // that text (extends and --set applied): the winch plugin's config
   double duration_s = 60.0;
   std::uint64_t seed = 1;
   SeaParams sea;
@@ -131,6 +170,10 @@ struct Scenario {
   PayloadParams payload;
   RopeParams rope;
   PhysicsParams physics;
+  DriveParams drive;
+  ControlParams control;
+  PredictorParams predict;
+  SensorsParams sensors;
 };
 
 }  // namespace heavesim

@@ -4,22 +4,12 @@
 #include <filesystem>
 #include <system_error>
 
+#include "scenario/scenario_keys_sections.h"
+
 namespace heavesim::scenario_detail {
-namespace {
 
 namespace fs = std::filesystem;
 
-// draft the hydro block assumes when neither hull.mass_kg nor hull.box.draft_m is given
-constexpr double kDefaultDraftM = 2.0;
-
-std::string Approx(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.4g", v);
-  return buf;
-}
-
-// lo < hi (or <=) between two keys. Reported at the lower key when it was given,
-// else at the upper one; defaults always agree with each other.
 void CheckOrder(ReadContext& ctx, const std::string& lo_path, double lo, const std::string& hi_path,
                 double hi, bool allow_equal) {
   if (ctx.HadError(lo_path) || ctx.HadError(hi_path)) return;
@@ -33,6 +23,56 @@ void CheckOrder(ReadContext& ctx, const std::string& lo_path, double lo, const s
               std::string(allow_equal ? "must be >= " : "must be > ") + lo_path + " (" +
                   FormatNumber(lo) + "), got " + m->text);
   }
+}
+
+bool ReadExistingFile(ReadContext& ctx, const YNode& node, const std::string& path,
+                      std::string* resolved) {
+  std::string text;
+  if (!ReadString(ctx, node, path, &text)) return false;
+  const fs::path written(text);
+  const fs::path joined = written.is_absolute() ? written : node.pos.source->base_dir / written;
+  std::error_code ec;
+  const fs::path absolute = fs::absolute(joined, ec).lexically_normal();
+  if (ec || !fs::exists(absolute, ec)) {
+    ctx.Error(node.pos, path, "file not found: " + absolute.string());
+    return false;
+  }
+  if (!fs::is_regular_file(absolute, ec)) {
+    ctx.Error(node.pos, path, "not a regular file: " + absolute.string());
+    return false;
+  }
+  *resolved = absolute.string();
+  return true;
+}
+
+void ReportBlockError(ReadContext& ctx, const std::string& what, const std::string& section,
+                      const std::vector<std::pair<std::string, std::string>>& renames,
+                      const Pos& fallback) {
+  // "drive.winch.gear_ratio: must be > 0, got -1" -> key and message
+  std::string key = section, message = what;
+  if (const size_t cut = what.find(": "); cut != std::string::npos) {
+    key = what.substr(0, cut);
+    message = what.substr(cut + 2);
+  }
+  for (const auto& [from, to] : renames)
+    if (key.compare(0, from.size(), from) == 0) {
+      key = to + key.substr(from.size());
+      break;
+    }
+  const YNode* at = ctx.Given(key);
+  if (!at) at = ctx.Given(section);
+  ctx.Error(at ? at->pos : fallback, key, message);
+}
+
+namespace {
+
+// draft the hydro block assumes when neither hull.mass_kg nor hull.box.draft_m is given
+constexpr double kDefaultDraftM = 2.0;
+
+std::string Approx(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.4g", v);
+  return buf;
 }
 
 void ReadChanges(ReadContext& ctx, MapView& sea, SeaParams* p) {
@@ -126,20 +166,9 @@ void ReadSea(ReadContext& ctx, MapView& sea, SeaParams* p) {
 }
 
 void ReadMesh(ReadContext& ctx, const YNode& node, HullParams* p) {
-  std::string text;
-  if (!ReadString(ctx, node, "hull.mesh", &text)) return;
   // relative to the file that wrote it, which under extends need not be the loaded one
-  const fs::path written(text);
-  const fs::path joined = written.is_absolute() ? written : node.pos.source->base_dir / written;
-  std::error_code ec;
-  const fs::path resolved = fs::absolute(joined, ec).lexically_normal();
-  if (ec || !fs::exists(resolved, ec)) {
-    ctx.Error(node.pos, "hull.mesh", "file not found: " + resolved.string());
-  } else if (!fs::is_regular_file(resolved, ec)) {
-    ctx.Error(node.pos, "hull.mesh", "not a regular file: " + resolved.string());
-  } else {
-    p->mesh_path = resolved.string();
-  }
+  std::string resolved;
+  if (ReadExistingFile(ctx, node, "hull.mesh", &resolved)) p->mesh_path = resolved;
 }
 
 void ReadHull(ReadContext& ctx, MapView& hull, const SeaParams& sea, HullParams* p) {
@@ -272,6 +301,23 @@ void ReadScenario(ReadContext& ctx, const YNode& root, Scenario* s) {
     physics.Number("rate_hz", &s->physics.rate_hz, Range::Positive());
     physics.Number("output_rate_hz", &s->physics.output_rate_hz, Range::Positive());
     physics.Bool("fixed_hull", &s->physics.fixed_hull);
+  }
+  // the winch: control reads the drive (defaults, limits) and the physics step
+  {
+    MapView drive = top.Section("drive");
+    ReadDrive(ctx, drive, root.pos, &s->drive);
+  }
+  {
+    MapView control = top.Section("control");
+    ReadControl(ctx, control, *s, root.pos, &s->control);
+  }
+  {
+    MapView predict = top.Section("predict");
+    ReadPredict(predict, &s->predict);
+  }
+  {
+    MapView sensors = top.Section("sensors");
+    ReadSensors(sensors, &s->sensors);
   }
 
   // the winch limits bracket the start length; the multi-rate loop needs the physics

@@ -9,7 +9,9 @@
 #include <map>
 #include <sstream>
 #include <system_error>
+#include <string_view>
 #include <tuple>
+#include <utility>
 
 #include "scenario/scenario_keys.h"
 #include "scenario/yaml_read.h"
@@ -216,6 +218,30 @@ void SortDiagnostics(std::vector<Diagnostic>* diags) {
   *diags = std::move(unique);
 }
 
+void SetResolvedPath(YNode* root, std::string_view section, std::string_view key,
+                     const std::string& absolute) {
+  if (absolute.empty()) return;
+  if (YEntry* sec = root->Find(section))
+    if (YEntry* value = sec->value.Find(key)) {
+      value->value.text = absolute;
+      value->value.is_string = true;
+    }
+}
+
+YNode Scalar(std::string text) {
+  YNode n;
+  n.kind = YNode::Kind::kScalar;
+  n.text = std::move(text);
+  return n;
+}
+
+YNode MapOf(std::vector<std::pair<std::string, YNode>> entries) {
+  YNode m;
+  m.kind = YNode::Kind::kMap;
+  for (auto& [key, value] : entries) m.entries.push_back(YEntry{key, Pos{}, std::move(value)});
+  return m;
+}
+
 ScenarioLoad Load(const std::string* text_in_memory, const std::string& path,
                   const std::vector<std::string>& overrides) {
   ScenarioLoad out;
@@ -241,15 +267,13 @@ ScenarioLoad Load(const std::string* text_in_memory, const std::string& path,
       ReadContext ctx(&loader.errors);
       ReadScenario(ctx, *merged, &s);
       ctx.ReportUnknowns();
-      // the resolved document stands on its own: its mesh path no longer depends on
-      // which file of the extends chain wrote it
-      if (YEntry* hull = merged->Find("hull"); hull && !s.hull.mesh_path.empty())
-        if (YEntry* mesh = hull->value.Find("mesh")) {
-          mesh->value.text = s.hull.mesh_path;
-          mesh->value.is_string = true;
-        }
+      // the resolved document stands on its own: its mesh and plugin paths no longer
+      // depend on which file of the extends chain wrote them
+      SetResolvedPath(&*merged, "hull", "mesh", s.hull.mesh_path);
+      SetResolvedPath(&*merged, "control", "plugin", s.control.plugin_path);
       out.resolved_yaml = EmitSorted(*merged);
       s.content_hash = Fnv1a64Hex(out.resolved_yaml);
+      s.resolved_yaml = out.resolved_yaml;
       candidate = std::move(s);
     }
   } catch (const std::exception& e) {
@@ -285,6 +309,30 @@ ScenarioLoad LoadScenarioFromString(const std::string& yaml_text, const std::str
     out.errors.push_back(Diagnostic{virtual_path, 1, 1, "", "internal error"});
     return out;
   }
+}
+
+std::string WinchConfigYaml(const ScenarioLoad& load) {
+  return load.ok() ? WinchConfigYaml(*load.scenario) : std::string();
+}
+
+std::string WinchConfigYaml(const Scenario& s) {
+  // the resolved document parses: it was emitted from a tree that did
+  YNode resolved;
+  std::vector<Diagnostic> ignored;
+  static const auto source = std::make_shared<const Source>(Source{"resolved", fs::path()});
+  if (!ParseYaml(s.resolved_yaml, source, ParseOrigin{}, &resolved, &ignored)) return {};
+  // the values every check of drive and control compares against, written out even
+  // when defaulted, so that this document validates exactly when the whole one did
+  YNode doc = MapOf({
+      {"seed", Scalar(std::to_string(s.seed))},
+      {"duration_s", Scalar(FormatNumber(s.duration_s))},
+      {"physics", MapOf({{"rate_hz", Scalar(FormatNumber(s.physics.rate_hz))},
+                         {"output_rate_hz", Scalar(FormatNumber(s.physics.output_rate_hz))}})},
+      {"hull", MapOf({{"hydro_rate_hz", Scalar(FormatNumber(s.hull.hydro_rate_hz))}})},
+  });
+  for (const char* section : {"drive", "control"})
+    if (const YEntry* e = resolved.Find(section)) doc.entries.push_back(*e);
+  return EmitSorted(doc);
 }
 
 }  // namespace heavesim

@@ -37,4 +37,17 @@ ScenarioLoad LoadScenario(const std::string& path, const std::vector<std::string
 ScenarioLoad LoadScenarioFromString(const std::string& yaml_text, const std::string& virtual_path,
                                     const std::vector<std::string>& overrides = {});
 
+/// The part of a loaded scenario a winch plugin needs, as a scenario document of its
+/// own: the resolved `drive` and `control` sections as written (control.plugin made
+/// absolute), `seed`, `duration_s`, and the rates the control period and the physics
+/// step are checked against (physics.rate_hz, physics.output_rate_hz,
+/// hull.hydro_rate_hz), these written out even when defaulted. LoadScenarioFromString
+/// of this text gives the same drive and control as `load` (the built-in plugin parses
+/// its configuration so). Empty when `load` is not ok().
+std::string WinchConfigYaml(const ScenarioLoad& load);
+/// The same from a loaded Scenario (its resolved_yaml and values). Built from the
+/// document, not the structs: change a loaded scenario's winch with an override at
+/// load time (--set control.controller=pi), not by editing its fields afterwards.
+std::string WinchConfigYaml(const Scenario& scenario);
+
 }  // namespace heavesim

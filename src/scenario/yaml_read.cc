@@ -137,6 +137,16 @@ void ReadContext::Error(const Pos& pos, const std::string& key, std::string mess
   errors_->push_back(MakeDiagnostic(pos, key, std::move(message)));
 }
 
+bool ReadContext::HadErrorIn(const std::string& section) const {
+  for (auto it = bad_.lower_bound(section); it != bad_.end(); ++it) {
+    if (it->compare(0, section.size(), section) != 0) break;
+    if (it->size() == section.size() || (*it)[section.size()] == '.' ||
+        (*it)[section.size()] == '[')
+      return true;
+  }
+  return false;
+}
+
 const YNode* ReadContext::Given(const std::string& path) const {
   auto it = given_.find(path);
   return it == given_.end() || it->second->IsNull() ? nullptr : it->second;

@@ -53,6 +53,8 @@ class ReadContext {
   /// True when `path` itself was reported: checks across keys then stay quiet
   /// rather than compare against a default the bad value left in place.
   bool HadError(const std::string& path) const { return bad_.count(path) > 0; }
+  /// True when `section` or any key below it (`section.x`, `section[0]`) was reported.
+  bool HadErrorIn(const std::string& section) const;
 
   /// Where each leaf value was given (absent: defaulted), for checks across keys.
   const YNode* Given(const std::string& path) const;

@@ -48,7 +48,10 @@ struct DiffStats {
 PendulumCheckResult RunPendulumCheck(const Scenario& scenario, const std::string& out_dir,
                                      const ProgressFn& progress) {
   EnsureDirectory(out_dir);
-  Simulation sim(scenario);
+  // the pendulum is checked on the engine alone: the winch follows the pay-out profile
+  SimulationOptions passive;
+  passive.force_passive = true;
+  Simulation sim(scenario, passive);
   const long total_steps = std::lround(scenario.duration_s * scenario.physics.rate_hz);
   const long output_every = std::max(1L, std::lround(scenario.physics.rate_hz / scenario.physics.output_rate_hz));
 

@@ -66,8 +66,6 @@ const std::vector<std::string>& TimeseriesColumns() {
   return columns;
 }
 
-namespace {
-// roll about x, pitch about y, yaw about z (z-y-x order), radians
 Vec3 RollPitchYaw(const Quat& q) {
   const Eigen::Matrix3d r = q.toRotationMatrix();
   const double pitch = std::asin(std::clamp(-r(2, 0), -1.0, 1.0));
@@ -75,7 +73,6 @@ Vec3 RollPitchYaw(const Quat& q) {
   const double yaw = std::atan2(r(1, 0), r(0, 0));
   return Vec3(roll, pitch, yaw);
 }
-}  // namespace
 
 void AppendTimeseriesRow(const SimSample& s, CsvLine& line) {
   const EngineState& e = s.engine;

@@ -43,6 +43,9 @@ class CsvWriter {
   int pending_ = 0;
 };
 
+/// roll about x, pitch about y, yaw about z (z-y-x order), radians.
+Vec3 RollPitchYaw(const Quat& q);
+
 /// The columns of timeseries.csv, SI units in the names.
 const std::vector<std::string>& TimeseriesColumns();
 void AppendTimeseriesRow(const SimSample& s, CsvLine& line);

@@ -3,7 +3,9 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <optional>
 
+#include "sim/metrics.h"
 #include "sim/recorder.h"
 #include "sim/simulation.h"
 
@@ -33,26 +35,106 @@ std::string NonFiniteQuantity(const EngineState& e) {
 }
 
 namespace {
+
 nlohmann::ordered_json StatsJson(const RunningStats& s) {
   return {{"std", s.stddev()}, {"mean", s.mean()}, {"min", s.min()}, {"max", s.max()}, {"max_abs", s.max_abs()}};
 }
+
+long OutputEvery(const Scenario& s) {
+  return std::max(1L, std::lround(s.physics.rate_hz / s.physics.output_rate_hz));
+}
+
+// The passive pre-run of a driven scenario: the same sea and seed, the winch following
+// only the pay-out profile. It gives h of Formula (41) and the oracle's record.
+struct PassiveRun {
+  PassiveRecord record;
+  PassiveStats stats;
+};
+
+PassiveRun RunPassive(const Scenario& scenario) {
+  PassiveRun out;
+  SimulationOptions options;
+  options.force_passive = true;
+  Simulation sim(scenario, options);
+  const long total = std::lround(scenario.duration_s * scenario.physics.rate_hz);
+  const long control_every = std::max(1L, std::lround(scenario.control.period_s * scenario.physics.rate_hz));
+  const long output_every = OutputEvery(scenario);
+  RunningStats reference;
+  for (long k = 0;; ++k) {
+    if (k % control_every == 0 || k % output_every == 0) {
+      const SimSample s = sim.Sample();
+      if (k % control_every == 0) {
+        out.record.reference_m.push_back(s.reference_m);
+        reference.Add(s.reference_m);
+      }
+      if (k % output_every == 0) {
+        out.stats.load_error_m.Add(s.load_error_m);
+        out.stats.boom_tip_heave_m.Add(s.boom_tip_heave_m);
+      }
+    }
+    if (k == total) break;
+    sim.Step();
+    if (!NonFiniteQuantity(sim.engine_state()).empty()) break;
+  }
+  // a preview past the end of the run is never needed beyond Np periods: hold the last
+  out.record.reference_std_m = reference.stddev();
+  return out;
+}
+
+std::vector<std::string> Columns(const Simulation& sim) {
+  std::vector<std::string> columns = TimeseriesColumns();
+  for (const char* c : {"setpoint_z_m", "load_error_m", "reference_m"}) columns.push_back(c);
+  if (WinchLoop* loop = sim.winch_loop()) {
+    columns.push_back("measured_reference_m");
+    columns.push_back("predicted_reference_m");
+    for (const auto& name : loop->telemetry_names())
+      if (name.rfind("timing_", 0) != 0) columns.push_back(name);  // wall-clock: summary only
+  }
+  return columns;
+}
+
+void AppendRow(Simulation& sim, const SimSample& s, CsvLine& line) {
+  AppendTimeseriesRow(s, line);
+  line << s.setpoint_z_m << s.load_error_m << s.reference_m;
+  if (WinchLoop* loop = sim.winch_loop()) {
+    line << s.measured_reference_m << s.predicted_reference_m;
+    const auto& names = loop->telemetry_names();
+    const auto& values = loop->Telemetry();
+    for (std::size_t i = 0; i < names.size(); ++i)
+      if (names[i].rfind("timing_", 0) != 0) line << values[i];
+  }
+}
+
 }  // namespace
 
 int RunScenario(const Scenario& scenario, const RunOptions& options) {
   const auto wall_start = std::chrono::steady_clock::now();
+  const bool driven = scenario.control.mode != WinchMode::kPassive;
+
+  // the passive pre-run first (a driven scenario needs its h and its oracle record)
+  std::optional<PassiveRun> passive;
+  if (driven) passive = RunPassive(scenario);
+
+  SimulationOptions sim_options;
+  sim_options.passive = passive ? &passive->record : nullptr;
+  sim_options.plugin_config = scenario.resolved_yaml;
+  Simulation sim(scenario, sim_options);
+
   EnsureDirectory(options.out_dir);
   const std::filesystem::path dir(options.out_dir);
-
-  Simulation sim(scenario);
-  CsvWriter timeseries((dir / "timeseries.csv").string(), TimeseriesColumns());
+  CsvWriter timeseries((dir / "timeseries.csv").string(), Columns(sim));
   const long total_steps = std::lround(scenario.duration_s * scenario.physics.rate_hz);
-  const long output_every = std::max(1L, std::lround(scenario.physics.rate_hz / scenario.physics.output_rate_hz));
+  const long output_every = OutputEvery(scenario);
+  const long control_every = std::max(1L, std::lround(scenario.control.period_s * scenario.physics.rate_hz));
+  std::optional<DriveMetrics> drive;
+  if (WinchLoop* loop = sim.winch_loop())
+    drive.emplace(loop->telemetry_names(), scenario.control.speed_max_mps, scenario.control.increment_max_mps);
 
-  RunningStats load_heave, tip_heave, hull_heave, tension, alpha, beta, waves;
+  RunningStats load_heave, tip_heave, hull_heave, tension, alpha, beta, waves, error;
   CsvLine line;
   auto record = [&](const SimSample& s) {
     line.clear();
-    AppendTimeseriesRow(s, line);
+    AppendRow(sim, s, line);
     timeseries.Write(line);
     load_heave.Add(s.load_heave_m);
     tip_heave.Add(s.boom_tip_heave_m);
@@ -61,18 +143,25 @@ int RunScenario(const Scenario& scenario, const RunOptions& options) {
     alpha.Add(s.swing.alpha_rad);
     beta.Add(s.swing.beta_rad);
     waves.Add(s.wave_elevation_m);
+    error.Add(s.load_error_m);
   };
   record(sim.Sample());
 
   RunFault fault;
   for (long k = 1; k <= total_steps; ++k) {
-    sim.Step();
+    try {
+      sim.Step();
+    } catch (const std::runtime_error& e) {
+      fault = {true, e.what()};
+      break;
+    }
     const std::string bad = NonFiniteQuantity(sim.engine_state());
     if (!bad.empty()) {
       fault = {true, bad + " became NaN or inf at t = " + std::to_string(sim.time_s()) + " s (step " +
                          std::to_string(k) + ")"};
       break;
     }
+    if (drive) drive->Add(sim.winch_loop()->Telemetry(), (k - 1) % control_every == 0, sim.dt_s());
     if (k % output_every == 0) {
       record(sim.Sample());
       if (options.progress) options.progress(sim.time_s(), scenario.duration_s);
@@ -104,8 +193,34 @@ int RunScenario(const Scenario& scenario, const RunOptions& options) {
   summary["rope_tension_N"] = StatsJson(tension);
   summary["alpha_max_abs_deg"] = RadToDeg(alpha.max_abs());
   summary["beta_max_abs_deg"] = RadToDeg(beta.max_abs());
+  if (driven) {
+    WinchLoop* loop = sim.winch_loop();
+    const double std_d = error.stddev();
+    const double std_h = passive->stats.load_error_m.stddev();
+    const double std_h_ship = passive->stats.boom_tip_heave_m.stddev();
+    nlohmann::ordered_json c;
+    c["winch"] = loop->plugin_name();
+    c["controller"] = scenario.control.mode == WinchMode::kBuiltin ? ControllerKindName(scenario.control.controller.kind) : "plugin";
+    c["predictor"] = loop->predictor_name();
+    c["preview_rms_error_m"] = loop->preview_rms_error_m();
+    c["ce_percent"] = CompensationEfficiency(std_d, std_h);
+    c["ce_paper_literal_percent"] = CompensationEfficiency(std_d, std_h_ship);
+    c["std_d_m"] = std_d;
+    c["std_h_m"] = std_h;
+    c["std_h_ship_heave_m"] = std_h_ship;
+    c["max_abs_d_m"] = error.max_abs();
+    c["passive_max_abs_h_m"] = passive->stats.load_error_m.max_abs();
+    c["drive"] = drive->Json();
+    c["rope_tension_peak_N"] = tension.max();
+    c["rope_tension_min_N"] = tension.min();
+    summary["compensation"] = c;
+  } else {
+    summary["load_error_m"] = StatsJson(error);
+  }
   // wall-clock figures vary run to run: kept in their own block so the rest is byte-stable
-  summary["timing"] = {{"wall_time_s", wall_s}, {"real_time_factor", sim.time_s() / std::max(wall_s, 1e-9)}};
+  nlohmann::ordered_json timing = {{"wall_time_s", wall_s}, {"real_time_factor", sim.time_s() / std::max(wall_s, 1e-9)}};
+  if (drive) timing.update(drive->TimingJson());
+  summary["timing"] = timing;
   WriteJson((dir / "summary.json").string(), summary);
   return fault.failed ? 3 : 0;
 }

@@ -34,7 +34,7 @@ EngineDef Simulation::MakeEngineDef(const Scenario& s, const HullModel& hull, co
   return def;
 }
 
-Simulation::Simulation(const Scenario& scenario)
+Simulation::Simulation(const Scenario& scenario, const SimulationOptions& options)
     : scenario_(scenario),
       dt_(1.0 / scenario.physics.rate_hz),
       waves_(WaveField::FromParams(scenario.sea, scenario.seed)),
@@ -50,6 +50,16 @@ Simulation::Simulation(const Scenario& scenario)
   steps_since_hydro_ = hydro_every_;  // update on the first step
   load_z0_ = engine_->state().load.position_m.z();
   tip_z0_ = engine_->state().boom_tip_m.z();
+  initial_length_m_ = scenario.rope.length_m;
+  if (scenario.control.mode != WinchMode::kPassive && !options.force_passive) {
+    winch_loop_ = std::make_unique<WinchLoop>(scenario_, options.plugin_config, options.passive,
+                                              engine_->state(), dt_);
+  }
+}
+
+double Simulation::SetpointZ(double payout_length_m) const {
+  // the load is to follow the pay-out profile alone: down by what has been paid out
+  return load_z0_ - (payout_length_m - initial_length_m_);
 }
 
 Simulation::~Simulation() = default;
@@ -79,8 +89,14 @@ void Simulation::Step() {
     applied_ = HydroWrench();
     engine_->SetHullWrench(applied_);
   }
-  const PayoutState winch = payout_.Advance(t, dt_);
-  engine_->SetWinch(winch.length_m, winch.rate_mps);
+  const double setpoint = SetpointZ(payout_.state().length_m);
+  const PayoutState profile = payout_.Advance(t, dt_);
+  if (winch_loop_) {
+    const hs_winch_command cmd = winch_loop_->Command(engine_->state(), profile, setpoint);
+    engine_->SetWinch(cmd.winch_length_m, cmd.winch_rate_mps);
+  } else {
+    engine_->SetWinch(profile.length_m, profile.rate_mps);
+  }
   engine_->Step();
 }
 
@@ -95,6 +111,13 @@ SimSample Simulation::Sample() const {
   out.boom_tip_heave_m = s.boom_tip_m.z() - tip_z0_;
   out.hull_heave_m = s.hull_cog.position_m.z() - rest_pose_.position_m.z();
   out.swing_heave_m = SwingHeave(s.rope_length_m, out.swing.alpha_rad, out.swing.beta_rad);
+  out.setpoint_z_m = SetpointZ(payout_.state().length_m);
+  out.load_error_m = s.load.position_m.z() - out.setpoint_z_m;
+  out.reference_m = TrueReference(s, out.setpoint_z_m);
+  if (winch_loop_) {
+    out.measured_reference_m = winch_loop_->measured_reference_m();
+    out.predicted_reference_m = winch_loop_->predicted_reference_m();
+  }
   return out;
 }
 

@@ -11,6 +11,7 @@
 #include "scenario/scenario.h"
 #include "sea/wave_field.h"
 #include "sim/payout.h"
+#include "sim/winch_loop.h"
 
 namespace heavesim {
 
@@ -24,11 +25,23 @@ struct SimSample {
   double boom_tip_heave_m = 0.0; // boom-tip z minus its z at t = 0
   double hull_heave_m = 0.0;     // hull CoG z minus its equilibrium z
   double swing_heave_m = 0.0;    // Formula (10): L cos(a) cos(b) - L
+  double setpoint_z_m = 0.0;     // z*(t): the load's set-point trajectory
+  double load_error_m = 0.0;     // z_G - z*: d with compensation, h without (Formula 41)
+  double reference_m = 0.0;      // true l_ref(t) (rope length that puts the load on z*)
+  double measured_reference_m = 0.0;   // what the controller got (sensors), closed loop
+  double predicted_reference_m = 0.0;  // the predictor's l_ref(k + Np), closed loop
+};
+
+/// How a Simulation drives its winch.
+struct SimulationOptions {
+  bool force_passive = false;                // ignore control: follow the pay-out profile
+  const PassiveRecord* passive = nullptr;    // the passive pre-run (oracle, noise scale)
+  std::string plugin_config;                 // YAML handed to the winch plugin's init
 };
 
 class Simulation {
  public:
-  explicit Simulation(const Scenario& scenario);
+  explicit Simulation(const Scenario& scenario, const SimulationOptions& options = {});
   ~Simulation();
 
   /// One physics step of 1 / physics.rate_hz.
@@ -42,6 +55,8 @@ class Simulation {
   const HullModel& hull() const { return hull_; }
   const WaveField& waves() const { return waves_; }
   const Scenario& scenario() const { return scenario_; }
+  /// The winch loop when the winch is driven (null when passive).
+  WinchLoop* winch_loop() const { return winch_loop_.get(); }
   /// The hydro wrench applied in the last step (hydrostatic + wave + damping + mooring).
   const Wrench& last_hull_wrench() const { return applied_; }
 
@@ -52,6 +67,7 @@ class Simulation {
 
  private:
   Wrench HydroWrench();
+  double SetpointZ(double payout_length_m) const;
 
   Scenario scenario_;
   double dt_ = 1e-3;
@@ -61,6 +77,8 @@ class Simulation {
   std::unique_ptr<HullForceModelBase> forces_;
   std::unique_ptr<Engine> engine_;
   PayoutProfile payout_;
+  std::unique_ptr<WinchLoop> winch_loop_;
+  double initial_length_m_ = 0.0;
   int hydro_every_ = 1;        // physics steps per hydro update
   long steps_since_hydro_ = 0;
   Wrench hydro_last_, hydro_previous_;

@@ -92,6 +92,9 @@ TEST(EngineTest, ElasticRopeTensionAtRestIsWeight) {
   def.rope_axial_stiffness_N = 1.0e8;  // ~40 mm steel wire rope
   def.rope_axial_damping_ratio = 0.5;
   Engine engine(def);
+  // it starts with its static stretch: no transient from the first step on
+  engine.Step();
+  EXPECT_NEAR(engine.state().rope_tension_N / (1.0e4 * kG), 1.0, 5e-3);
   for (int i = 0; i < 5000; ++i) engine.Step();
   EXPECT_NEAR(engine.state().rope_tension_N / (1.0e4 * kG), 1.0, 5e-3);
   // static stretch m g / (EA / L)

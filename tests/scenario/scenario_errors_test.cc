@@ -12,29 +12,12 @@
 namespace heavesim {
 namespace {
 
+using testing_util::Contains;
+using testing_util::ErrorsOf;
 using testing_util::Joined;
 using testing_util::Messages;
+using testing_util::OnlyError;
 using testing_util::ScratchDir;
-
-std::vector<std::string> ErrorsOf(const std::string& yaml,
-                                  const std::vector<std::string>& overrides = {}) {
-  const ScenarioLoad load = LoadScenarioFromString(yaml, "case.yaml", overrides);
-  EXPECT_FALSE(load.ok());
-  EXPECT_FALSE(load.scenario.has_value());
-  return Messages(load);
-}
-
-::testing::AssertionResult Contains(const std::string& text, const std::string& part) {
-  if (text.find(part) != std::string::npos) return ::testing::AssertionSuccess();
-  return ::testing::AssertionFailure() << "\"" << text << "\" does not contain \"" << part << "\"";
-}
-
-// the one error of `yaml`, formatted
-std::string OnlyError(const std::string& yaml, const std::vector<std::string>& overrides = {}) {
-  const std::vector<std::string> errors = ErrorsOf(yaml, overrides);
-  EXPECT_EQ(errors.size(), 1u) << ::testing::PrintToString(errors);
-  return errors.empty() ? std::string() : errors.front();
-}
 
 TEST(ScenarioErrorsTest, OutOfRangeValueNamesFileLineColumnKeyAndNumber) {
   // the example of STYLE.md: line 14, the value at column 13
@@ -57,13 +40,12 @@ TEST(ScenarioErrorsTest, UnknownKeyInTheWrongSectionPointsToWhereItBelongs) {
 }
 
 TEST(ScenarioErrorsTest, UnknownKeyFarFromAnyListsTheValidKeys) {
-  EXPECT_EQ(OnlyError("physics:\n  controller: pi\n"),
-            "case.yaml:2:3: physics.controller: unknown key; valid keys here: rate_hz, "
+  EXPECT_EQ(OnlyError("physics:\n  wobble: 1\n"),
+            "case.yaml:2:3: physics.wobble: unknown key; valid keys here: rate_hz, "
             "output_rate_hz, fixed_hull");
-}
-
-TEST(ScenarioErrorsTest, DriveAndControlKeysAreNotAcceptedYet) {
-  EXPECT_TRUE(Contains(OnlyError("drive:\n  rs_ohm: 4\n"), "case.yaml:1:1: drive: unknown key"));
+  EXPECT_EQ(OnlyError("physics:\n  controller: pi\n"),
+            "case.yaml:2:3: physics.controller: unknown key here; did you mean "
+            "\"control.controller\"?");
 }
 
 TEST(ScenarioErrorsTest, WrongTypes) {

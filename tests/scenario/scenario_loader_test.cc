@@ -8,19 +8,14 @@
 #include <filesystem>
 
 #include "scenario_test_util.h"
+#include "winch_test_util.h"
 
 namespace heavesim {
 namespace {
 
 using testing_util::Joined;
+using testing_util::MustLoad;
 using testing_util::ScratchDir;
-
-Scenario MustLoad(const std::string& yaml, const std::string& path = "test.yaml",
-                  const std::vector<std::string>& overrides = {}) {
-  const ScenarioLoad load = LoadScenarioFromString(yaml, path, overrides);
-  EXPECT_TRUE(load.ok()) << Joined(load);
-  return load.scenario.value_or(Scenario{});
-}
 
 // every parameter of two scenarios, field by field (name, path and hash excluded)
 void ExpectSameParameters(const Scenario& a, const Scenario& b) {
@@ -76,6 +71,10 @@ void ExpectSameParameters(const Scenario& a, const Scenario& b) {
   EXPECT_EQ(a.physics.rate_hz, b.physics.rate_hz);
   EXPECT_EQ(a.physics.output_rate_hz, b.physics.output_rate_hz);
   EXPECT_EQ(a.physics.fixed_hull, b.physics.fixed_hull);
+  testing_util::ExpectSameDrive(a.drive, b.drive);
+  testing_util::ExpectSameControl(a.control, b.control);
+  testing_util::ExpectSamePredict(a.predict, b.predict);
+  testing_util::ExpectSameSensors(a.sensors, b.sensors);
 }
 
 // the defaults of scenario.h, written out key by key as scenarios/README.md lists them
@@ -348,6 +347,7 @@ TEST(ScenarioLoaderTest, ContentHashIsFnv1aOfTheResolvedText) {
   const ScenarioLoad load = LoadScenarioFromString("seed: 3\n", "x.yaml");
   ASSERT_TRUE(load.ok());
   EXPECT_EQ(load.resolved_yaml, "seed: 3\n");
+  EXPECT_EQ(load.scenario->resolved_yaml, load.resolved_yaml);
   // FNV-1a 64 by hand: offset basis, then xor and multiply per byte
   std::uint64_t h = 14695981039346656037ull;
   for (unsigned char c : load.resolved_yaml) h = (h ^ c) * 1099511628211ull;

@@ -1,6 +1,8 @@
-// Helpers shared by the scenario tests: formatted diagnostics, and a scratch folder
-// for the tests that need files on disk (extends, meshes).
+// Helpers shared by the scenario tests: loading inline YAML, formatted diagnostics, and
+// a scratch folder for the tests that need files on disk (extends, meshes, plugins).
 #pragma once
+
+#include <gtest/gtest.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -23,6 +25,36 @@ inline std::string Joined(const ScenarioLoad& load) {
   std::string out;
   for (const std::string& m : Messages(load)) out += m + "\n";
   return out;
+}
+
+/// The scenario of `yaml` (loaded as `path`), expecting no errors.
+inline Scenario MustLoad(const std::string& yaml, const std::string& path = "test.yaml",
+                         const std::vector<std::string>& overrides = {}) {
+  const ScenarioLoad load = LoadScenarioFromString(yaml, path, overrides);
+  EXPECT_TRUE(load.ok()) << Joined(load);
+  return load.scenario.value_or(Scenario{});
+}
+
+/// The formatted errors of `yaml` (loaded as case.yaml), expecting some.
+inline std::vector<std::string> ErrorsOf(const std::string& yaml,
+                                         const std::vector<std::string>& overrides = {}) {
+  const ScenarioLoad load = LoadScenarioFromString(yaml, "case.yaml", overrides);
+  EXPECT_FALSE(load.ok());
+  EXPECT_FALSE(load.scenario.has_value());
+  return Messages(load);
+}
+
+/// The one error of `yaml`, formatted.
+inline std::string OnlyError(const std::string& yaml,
+                             const std::vector<std::string>& overrides = {}) {
+  const std::vector<std::string> errors = ErrorsOf(yaml, overrides);
+  EXPECT_EQ(errors.size(), 1u) << ::testing::PrintToString(errors);
+  return errors.empty() ? std::string() : errors.front();
+}
+
+inline ::testing::AssertionResult Contains(const std::string& text, const std::string& part) {
+  if (text.find(part) != std::string::npos) return ::testing::AssertionSuccess();
+  return ::testing::AssertionFailure() << "\"" << text << "\" does not contain \"" << part << "\"";
 }
 
 /// A fresh folder under the system temp dir, removed at the end of the test.

@@ -1,6 +1,8 @@
-// The scenario files shipped under scenarios/: every one validates, the paper's cases
-// say what Section 5 of the seed paper says, and the README documents every key.
-// Oracle: the paper's text (Section 5) and the schema's own list of keys.
+// The scenario files shipped under scenarios/: every one validates (and so does its
+// winch configuration on its own), the paper's cases say what Section 5 of the seed
+// paper says, and the README documents every key.
+// Oracle: the paper's text (Section 5), the drive block's Case8MotorChange, and the
+// schema's own list of keys.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -11,6 +13,7 @@
 #include "scenario/scenario_keys.h"
 #include "scenario/scenario_loader.h"
 #include "scenario_test_util.h"
+#include "winch_test_util.h"
 
 namespace heavesim {
 namespace {
@@ -33,6 +36,12 @@ TEST(ShippedScenariosTest, EveryFileUnderScenariosValidates) {
     const ScenarioLoad load = LoadScenario(entry.path().string());
     EXPECT_TRUE(load.ok()) << entry.path() << "\n" << Joined(load);
     EXPECT_TRUE(load.errors.empty());
+    if (!load.ok()) continue;
+    // what the winch plugin gets stands on its own and gives the same winch
+    const ScenarioLoad winch = LoadScenarioFromString(WinchConfigYaml(load), "winch-config");
+    ASSERT_TRUE(winch.ok()) << entry.path() << "\n" << Joined(winch);
+    testing_util::ExpectSameDrive(winch.scenario->drive, load.scenario->drive);
+    testing_util::ExpectSameControl(winch.scenario->control, load.scenario->control);
   }
   // common + 8 cases + default + JONSWAP at least
   EXPECT_GE(files, 11);
@@ -51,6 +60,16 @@ TEST(ShippedScenariosTest, PaperCasesShareTheSeaStateAndRope) {
     EXPECT_FALSE(s.sea.period_s.has_value());
     EXPECT_EQ(s.sea.heading_deg, 45);
     EXPECT_EQ(s.rope.length_m, 25);
+    // what the paper leaves open: a load the drive can carry, the paper's method with
+    // the future reference known, and the drive's defaults (the paper's R_s, L_d, L_q)
+    EXPECT_EQ(s.payload.mass_kg, 1000);
+    EXPECT_EQ(s.payload.size_m, Vec3(1, 1, 1));
+    EXPECT_EQ(s.control.mode, WinchMode::kBuiltin);
+    EXPECT_EQ(s.control.controller.kind, ControllerKind::kMptp);
+    EXPECT_EQ(s.predict.kind, PredictorKind::kOracle);
+    EXPECT_EQ(s.drive.motor.electrical.R_s_ohm, 4);
+    EXPECT_EQ(s.drive.motor.electrical.L_d_H, 0.07e-3);
+    EXPECT_EQ(s.drive.motor.electrical.L_q_H, 0.07e-3);
   }
 }
 
@@ -60,11 +79,20 @@ TEST(ShippedScenariosTest, PaperCasesDifferAsSection5Says) {
     const Scenario s = LoadShipped("paper/case" + std::to_string(n) + ".yaml");
     EXPECT_EQ(s.rope.speed_mps, speed_mps[n - 1]) << "case " << n;
     EXPECT_EQ(s.sea.changes.empty(), n != 7) << "case " << n;
+    EXPECT_EQ(s.drive.schedule.empty(), n != 8) << "case " << n;
+    // cases 4-6: an MRU's 5 cm or 5 %; the others measure without noise
+    const bool noisy = n >= 4 && n <= 6;
+    EXPECT_EQ(s.sensors.noise_sigma_m, noisy ? 0.05 : 0.0) << "case " << n;
+    EXPECT_EQ(s.sensors.noise_fraction, noisy ? 0.05 : 0.0) << "case " << n;
   }
   const Scenario case7 = LoadShipped("paper/case7.yaml");
   ASSERT_EQ(case7.sea.changes.size(), 1u);
   EXPECT_EQ(case7.sea.changes[0].at_s, 30);
   EXPECT_EQ(case7.sea.changes[0].heading_deg, 60);
+  // Case 8: R_s 4 -> 5 ohm, L_d = L_q 0.07 -> 0.08 mH at 30 s
+  DriveParams case8_drive;
+  case8_drive.schedule = {Case8MotorChange()};
+  testing_util::ExpectSameDrive(LoadShipped("paper/case8.yaml").drive, case8_drive);
 }
 
 TEST(ShippedScenariosTest, DefaultRunIsCase1) {

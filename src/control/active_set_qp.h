@@ -1,0 +1,67 @@
+// Exact solver of the dense QP of qp_data.h by the primal active-set method
+// (Nocedal & Wright, Numerical Optimization, 2nd ed., Algorithm 16.3), for the MPTP's
+// Formula (39) with Nc > 1. The equality-constrained subproblems are solved in range
+// space with a Cholesky factor of H (H is positive definite: Formula 38 with R > 0, or
+// R = 0 and Phi of full column rank).
+// Shape (STYLE.md habit 6): QpSettings -> Setup (allocates) -> fill data() -> Solve
+// (allocates nothing) -> x(), multipliers, info().
+// Multipliers follow OSQP's sign: H x + g + y_box + A' y_rows = 0, y_i > 0 where the
+// upper bound is active, y_i < 0 where the lower bound is active, 0 where inactive.
+#pragma once
+
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "control/qp_data.h"
+#include "control/solve_info.h"
+
+namespace heavesim {
+
+class ActiveSetQp {
+ public:
+  /// n variables, m general rows (m may be 0). Allocates every buffer Solve uses.
+  void Setup(int n, int m, const QpSettings& settings = {});
+
+  /// The problem; overwrite its entries (not its sizes) before each Solve.
+  QpData& data() { return data_; }
+  const QpData& data() const { return data_; }
+
+  /// Solves from a feasible start (projected onto the box first; the rows must hold
+  /// within 1e-9 relative, else kSolveInfeasibleStart). Allocates nothing.
+  const SolveInfo& Solve(const Eigen::VectorXd& x_start);
+
+  const Eigen::VectorXd& x() const { return x_; }
+  const Eigen::VectorXd& y_box() const { return y_box_; }
+  const Eigen::VectorXd& y_rows() const { return y_rows_; }
+  const SolveInfo& info() const { return info_; }
+  /// Number of constraints in the final working set.
+  int active_count() const { return working_; }
+
+ private:
+  // a'x and a'v of constraint c (c < n: box of x_c; else row c - n)
+  double Dot(int c, const Eigen::VectorXd& v) const;
+  // solves the equality-constrained step at x_ for the current working set into p_, mu_
+  bool SolveEqualityStep();
+
+  QpSettings settings_;
+  QpData data_;
+  int n_ = 0, m_ = 0;
+  Eigen::MatrixXd L_;        // Cholesky factor of H (lower)
+  Eigen::MatrixXd V_, M_;    // L^-1 A_w', and A_w H^-1 A_w' (its factor in place)
+  Eigen::VectorXd x_, q_, p_, h_, mu_, y_box_, y_rows_;
+  std::vector<int> active_;  // working set: constraint index ...
+  std::vector<int> side_;    // ... and its side: +1 lower bound, -1 upper bound
+  std::vector<char> in_set_; // n + m flags
+  int working_ = 0;
+  SolveInfo info_;
+};
+
+/// In-place Cholesky of the leading k x k block of `a` (lower triangle used and
+/// overwritten); false if that block is not positive definite. Allocates nothing.
+bool CholeskyInPlace(Eigen::MatrixXd& a, int k);
+/// Solves L z = b (forward) or L' z = b (backward) in place on z, leading k x k of L.
+void CholeskyForward(const Eigen::MatrixXd& l, int k, Eigen::VectorXd& z);
+void CholeskyBackward(const Eigen::MatrixXd& l, int k, Eigen::VectorXd& z);
+
+}  // namespace heavesim

@@ -1,0 +1,68 @@
+// What every controller does last: hold W inside Formula (37)'s limits, exactly as a
+// caller checks them in floating point, and remember W(k-1) for the next call.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "control/position_controller.h"
+
+namespace heavesim {
+
+/// The command nearest `candidate` with |W| <= Wmax and |W - previous| <= dWmax, both
+/// true as computed in double (previous + dWmax may round one ulp past the bound, so
+/// the result is stepped inward ulp by ulp). Needs |previous| <= Wmax, which holds
+/// because previous is this function's own last result.
+inline double LimitCommand(double candidate, double previous, const ControlLimits& lim) {
+  const double wmax = lim.speed_max_rad_s, dwmax = lim.increment_max_rad_s;
+  if (!std::isfinite(candidate)) candidate = previous;
+  double w = std::clamp(candidate, previous - dwmax, previous + dwmax);
+  w = std::clamp(w, -wmax, wmax);
+  for (int i = 0; i < 8 && w - previous > dwmax; ++i) w = std::nextafter(w, -wmax);
+  for (int i = 0; i < 8 && w - previous < -dwmax; ++i) w = std::nextafter(w, wmax);
+  return w;
+}
+
+/// True if the input can be used: finite values, T > 0, c in (0, 1], a reference.
+inline bool InputIsValid(const PositionControlInput& in) {
+  return std::isfinite(in.period_s) && in.period_s > 0.0 && std::isfinite(in.motor_angle_rad) &&
+         std::isfinite(in.motor_speed_rad_s) && in.projection > 0.0 && in.projection <= 1.0 &&
+         in.reference_rad != nullptr && in.reference_count >= 1 &&
+         std::isfinite(in.reference_rad[0]);
+}
+
+/// W(k-1) and theta_r(k-1), shared by all four controllers. The first call after a
+/// reset starts from the measured motor speed (clipped to Wmax), so switching a
+/// controller in on a moving drum does not jump; theta_r(k-1) is unknown until then.
+struct CommandMemory {
+  bool started = false;
+  double previous_command_rad_s = 0.0;
+  double previous_reference_rad = std::numeric_limits<double>::quiet_NaN();
+
+  void Start(const PositionControlInput& in, const ControlLimits& lim) {
+    if (started) return;
+    started = true;
+    previous_command_rad_s =
+        std::clamp(in.motor_speed_rad_s, -lim.speed_max_rad_s, lim.speed_max_rad_s);
+  }
+  /// Commits W(k) and returns the output fields.
+  PositionControlOutput Commit(double command, const PositionControlInput& in, SolveInfo info) {
+    PositionControlOutput out;
+    out.speed_command_rad_s = command;
+    out.increment_rad_s = command - previous_command_rad_s;
+    out.info = info;
+    previous_command_rad_s = command;
+    previous_reference_rad = in.reference_rad[0];
+    return out;
+  }
+  /// The answer to an invalid input: hold W(k-1), report the status.
+  PositionControlOutput Hold() const {
+    PositionControlOutput out;
+    out.speed_command_rad_s = previous_command_rad_s;
+    out.info.status = kSolveInvalidInput;
+    return out;
+  }
+};
+
+}  // namespace heavesim

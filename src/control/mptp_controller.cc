@@ -1,0 +1,53 @@
+#include "control/mptp_controller.h"
+
+#include <chrono>
+
+namespace heavesim {
+
+MptpController::MptpController(const MptpParams& params, const ControlLimits& limits,
+                               const QpSettings& settings)
+    : params_(params), limits_(limits) {
+  const int nc = params.control_horizon;
+  problem_.Setup(params);
+  qp_.Setup(nc, nc - 1, settings);
+  start_.setZero(nc);
+}
+
+void MptpController::Reset() { memory_ = CommandMemory{}; }
+
+PositionControlOutput MptpController::Step(const PositionControlInput& in) {
+  const auto t0 = std::chrono::steady_clock::now();
+  if (!InputIsValid(in)) return memory_.Hold();
+  memory_.Start(in, limits_);
+  const double w_prev = memory_.previous_command_rad_s;
+
+  // Formulas (29)-(39) for this step
+  MptpStep step;
+  step.period_s = in.period_s;
+  step.projection = in.projection;
+  step.motor_angle_rad = in.motor_angle_rad;
+  step.previous_command_rad_s = w_prev;
+  step.previous_reference_rad = memory_.previous_reference_rad;
+  step.reference_rad = in.reference_rad;
+  step.reference_count = in.reference_count;
+  problem_.Build(step, limits_, qp_.data());
+
+  // exact solution: closed form for Nc = 1, active set otherwise
+  SolveInfo info;
+  double dw = 0.0;
+  if (params_.control_horizon == 1) {
+    dw = SolveScalarQp(qp_.data());
+    info.cost = qp_.data().Objective(&dw);
+  } else {
+    info = qp_.Solve(start_);
+    // the iterate is feasible even at the iteration cap; on failure hold W(k-1)
+    if (info.status > 0) dw = qp_.x()(0);
+  }
+
+  // Formula (40), held inside (37) to the last ulp
+  const double w = LimitCommand(w_prev + dw, w_prev, limits_);
+  info.solve_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return memory_.Commit(w, in, info);
+}
+
+}  // namespace heavesim

@@ -1,0 +1,76 @@
+// The MPTP's condensed QP at one control step (paper Formulas 22-39), written into the
+// QpData that both solvers take.
+//
+// Prediction (Formulas 24-29). With the preview theta_r(k..k+Np) the motor angle is
+// predicted directly,
+//   theta_m(k+i) = theta_m(k) + T c sum_{j=0}^{i-1} W(k+j),   e_i = theta_m(k+i) - theta_r(k+i)
+//   W(k+j) = W(k-1) + sum_{l=0}^{min(j,Nc-1)} dW_l  (+ the tail below for j >= Nc),
+// so e = E + Phi dW with Phi(i, l) = T c max(0, i - l): the paper's Phi_k of (29), whose
+// entry c~ a~^(i-1-l) b~ equals (i - l) b_k. In kPaperDeviation form the tail is
+// W_r(k+j) - W_r(k+Nc-1), i.e. dW~ = 0 after Nc as in (27)-(29), and e equals
+// Psi_k theta(k) + Phi_k dW~ of (29) exactly, with the reference speed
+// W_r(k+j) = (theta_r(k+j+1) - theta_r(k+j)) / (T c) that makes theta_r obey (24) and
+// theta(k) = [theta_m(k) - theta_r(k), W(k-1) - W_r(k-1)] (26). In kHoldSpeed form
+// W is held after Nc and no reference speed enters (insensitive to reference noise).
+//
+// Cost (Formula 31): J = Q sum_{i=1}^{Np} e_i^2 + R sum_{l=0}^{Nc-1} (dW_l - s_l)^2,
+// s_l = dW_r,l = W_r(k+l) - W_r(k+l-1) (deviation form: R weighs dW~) or 0 (hold form).
+// The paper's second sum runs i = 1..Nc-1, which is empty for its own Nc = 1 and skips
+// dW(k); HeaveSim sums l = 0..Nc-1, the moves actually chosen.
+// As Formula (38): J = 1/2 dW' H dW + g' dW + constant, H = 2 (Q Phi'Phi + R I),
+// g = 2 (Q Phi'E - R s) (the paper's H_k, G_k up to the factor 2 of (38) vs (39)).
+//
+// Constraints (Formulas 34-37) on the physical W and dW, l = 0..Nc-1:
+//   box   -dWmax <= dW_l <= dWmax,  and for l = 0 also -Wmax <= W(k-1) + dW_0 <= Wmax
+//   rows  -Wmax - W(k-1) <= sum_{l'<=j} dW_l' <= Wmax - W(k-1),  j = 1..Nc-1 (M of 35)
+// The paper writes (36) on W~ but gives (37) on W; HeaveSim bounds W, the speed the
+// drum can do. Row j = 0 of (36) is a box bound, so it is folded into dW_0's interval.
+#pragma once
+
+#include <Eigen/Core>
+
+#include "control/position_controller.h"
+#include "control/qp_data.h"
+
+namespace heavesim {
+
+/// What the condensed problem reads at one step (rad, rad/s, s).
+struct MptpStep {
+  double period_s = 0.01;
+  double projection = 1.0;
+  double motor_angle_rad = 0.0;
+  double previous_command_rad_s = 0.0;  // W(k-1), |W(k-1)| <= Wmax
+  double previous_reference_rad = 0.0;  // theta_r(k-1); NaN: unknown, W_r(k-1) = W_r(k)
+  const double* reference_rad = nullptr;
+  int reference_count = 0;  // < Np + 1: the last value is held
+};
+
+class MptpProblem {
+ public:
+  /// Allocates for Np and Nc (1 <= Nc <= Np).
+  void Setup(const MptpParams& params);
+  /// Writes H, g, constant, box and rows of this step into qp, which must be sized
+  /// Resize(Nc, Nc - 1). Allocates nothing.
+  void Build(const MptpStep& step, const ControlLimits& limits, QpData& qp);
+
+  int prediction_horizon() const { return params_.prediction_horizon; }
+  int control_horizon() const { return params_.control_horizon; }
+  /// After Build: the free response E (e at dW = 0), Phi and s.
+  const Eigen::VectorXd& free_response() const { return free_; }
+  const Eigen::MatrixXd& phi() const { return phi_; }
+  const Eigen::VectorXd& increment_offset() const { return s_; }
+
+ private:
+  MptpParams params_;
+  Eigen::VectorXd r_;    // theta_r(k..k+Np), padded: Np + 1
+  Eigen::VectorXd dr_;   // theta_r(k+j+1) - theta_r(k+j), j = 0..Np-1
+  Eigen::VectorXd free_; // E_i, i = 1..Np
+  Eigen::MatrixXd phi_;  // Np x Nc
+  Eigen::VectorXd s_;    // Nc
+};
+
+/// The Nc = 1 QP exactly: -g / H clipped to [x_lower, x_upper] (a convex parabola on an
+/// interval). Returns the minimiser.
+double SolveScalarQp(const QpData& qp);
+
+}  // namespace heavesim

@@ -1,0 +1,144 @@
+// The factory, its validation, the tuning rule and the limit conversion.
+#include "control/position_controller.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+#include <string>
+
+#include "control/adrc_controller.h"
+#include "control/mptp_controller.h"
+#include "control/pi_controller.h"
+#include "control/pso_mptp_controller.h"
+
+namespace heavesim {
+namespace {
+
+// STYLE.md habit 4: the field, the rule and the value in the message
+void Require(bool ok, const char* field, const char* rule, double value) {
+  if (ok) return;
+  char number[32];
+  std::snprintf(number, sizeof number, "%.17g", value);
+  throw std::invalid_argument(std::string("control.") + field + ": must be " + rule + ", got " +
+                              number);
+}
+
+bool Finite(double v) { return std::isfinite(v); }
+
+void Validate(const ControllerParams& p) {
+  const ControlLimits& l = p.limits;
+  Require(Finite(l.speed_max_rad_s) && l.speed_max_rad_s > 0, "limits.speed_max_rad_s", "> 0",
+          l.speed_max_rad_s);
+  Require(Finite(l.increment_max_rad_s) && l.increment_max_rad_s > 0,
+          "limits.increment_max_rad_s", "> 0", l.increment_max_rad_s);
+  switch (p.kind) {
+    case ControllerKind::kPi:
+      Require(Finite(p.pi.kp_1_s) && p.pi.kp_1_s >= 0, "pi.kp_1_s", ">= 0", p.pi.kp_1_s);
+      Require(Finite(p.pi.ki_1_s2) && p.pi.ki_1_s2 >= 0, "pi.ki_1_s2", ">= 0", p.pi.ki_1_s2);
+      return;
+    case ControllerKind::kAdrc:
+      Require(Finite(p.adrc.b0) && p.adrc.b0 > 0, "adrc.b0", "> 0", p.adrc.b0);
+      Require(Finite(p.adrc.controller_bandwidth_rad_s) && p.adrc.controller_bandwidth_rad_s > 0,
+              "adrc.controller_bandwidth_rad_s", "> 0", p.adrc.controller_bandwidth_rad_s);
+      Require(Finite(p.adrc.observer_bandwidth_rad_s) && p.adrc.observer_bandwidth_rad_s > 0,
+              "adrc.observer_bandwidth_rad_s", "> 0", p.adrc.observer_bandwidth_rad_s);
+      return;
+    case ControllerKind::kMptp:
+    case ControllerKind::kPsoMptp:
+      break;
+  }
+  const MptpParams& m = p.mptp;
+  Require(m.prediction_horizon >= 1 && m.prediction_horizon <= 10000, "mptp.prediction_horizon",
+          "in [1, 10000]", m.prediction_horizon);
+  Require(m.control_horizon >= 1 && m.control_horizon <= std::min(m.prediction_horizon, 100),
+          "mptp.control_horizon", "in [1, min(prediction_horizon, 100)]", m.control_horizon);
+  Require(Finite(m.q_weight) && m.q_weight > 0, "mptp.q_weight", "> 0", m.q_weight);
+  Require(Finite(m.r_weight) && m.r_weight >= 0, "mptp.r_weight", ">= 0", m.r_weight);
+  if (p.kind == ControllerKind::kMptp) {
+    Require(p.qp.max_iterations >= 0, "qp.max_iterations", ">= 0", p.qp.max_iterations);
+    Require(Finite(p.qp.dual_tolerance) && p.qp.dual_tolerance >= 0, "qp.dual_tolerance", ">= 0",
+            p.qp.dual_tolerance);
+    return;
+  }
+  const PsoSettings& s = p.pso;
+  Require(s.swarm_size >= 1 && s.swarm_size <= 100000, "pso.swarm_size", "in [1, 100000]",
+          s.swarm_size);
+  Require(s.iterations >= 0, "pso.iterations", ">= 0", s.iterations);
+  Require(Finite(s.inertia) && s.inertia >= 0, "pso.inertia", ">= 0", s.inertia);
+  Require(Finite(s.cognitive) && s.cognitive >= 0, "pso.cognitive", ">= 0", s.cognitive);
+  Require(Finite(s.social) && s.social >= 0, "pso.social", ">= 0", s.social);
+  Require(Finite(s.velocity_clamp) && s.velocity_clamp > 0, "pso.velocity_clamp", "> 0",
+          s.velocity_clamp);
+  Require(Finite(s.penalty_factor) && s.penalty_factor >= 1, "pso.penalty_factor", ">= 1",
+          s.penalty_factor);
+}
+
+}  // namespace
+
+ControlLimits LimitsFromRope(double rope_speed_max_mps, double rope_increment_max_mps,
+                             double drum_radius_m, double gear_ratio) {
+  Require(Finite(drum_radius_m) && drum_radius_m > 0, "drum_radius_m", "> 0", drum_radius_m);
+  Require(Finite(gear_ratio) && gear_ratio > 0, "gear_ratio", "> 0", gear_ratio);
+  // Formula (15) in radians: motor angle = rope length * G / r, so speeds scale alike
+  const double k = gear_ratio / drum_radius_m;
+  return ControlLimits{rope_speed_max_mps * k, rope_increment_max_mps * k};
+}
+
+const char* ControllerKindName(ControllerKind kind) {
+  switch (kind) {
+    case ControllerKind::kPi: return "pi";
+    case ControllerKind::kAdrc: return "adrc";
+    case ControllerKind::kMptp: return "mptp";
+    case ControllerKind::kPsoMptp: return "pso-mptp";
+  }
+  return "?";
+}
+
+bool ParseControllerKind(std::string_view name, ControllerKind* kind) {
+  for (ControllerKind k : {ControllerKind::kPi, ControllerKind::kAdrc, ControllerKind::kMptp,
+                           ControllerKind::kPsoMptp}) {
+    if (name == ControllerKindName(k)) {
+      *kind = k;
+      return true;
+    }
+  }
+  return false;
+}
+
+ControllerParams DefaultControllerParams(ControllerKind kind, double period_s,
+                                         double speed_loop_bandwidth_rad_s) {
+  Require(Finite(period_s) && period_s > 0, "period_s", "> 0", period_s);
+  Require(Finite(speed_loop_bandwidth_rad_s) && speed_loop_bandwidth_rad_s > 0,
+          "speed_loop_bandwidth_rad_s", "> 0", speed_loop_bandwidth_rad_s);
+  ControllerParams p;
+  p.kind = kind;
+  // one position-loop bandwidth for both baselines: 5x below the speed loop and 5x
+  // below the sampling rate 1/T
+  const double wc = std::min(speed_loop_bandwidth_rad_s / 5.0, 1.0 / (5.0 * period_s));
+  p.pi.kp_1_s = wc;
+  p.pi.ki_1_s2 = wc * wc / 4.0;  // closed-loop double pole at -wc/2, crossover ~ wc
+  p.adrc.b0 = 1.0;
+  p.adrc.controller_bandwidth_rad_s = wc;
+  p.adrc.observer_bandwidth_rad_s = 4.0 * wc;
+  // R is a tenth of Q's curvature T^2 sum i^2 of the Nc = 1 cost (README.md)
+  const double np = p.mptp.prediction_horizon;
+  const double sum_i2 = np * (np + 1.0) * (2.0 * np + 1.0) / 6.0;
+  p.mptp.q_weight = 1.0;
+  p.mptp.r_weight = 0.1 * p.mptp.q_weight * period_s * period_s * sum_i2;
+  return p;
+}
+
+std::unique_ptr<PositionController> MakeController(const ControllerParams& p) {
+  Validate(p);
+  switch (p.kind) {
+    case ControllerKind::kPi: return std::make_unique<PiController>(p.pi, p.limits);
+    case ControllerKind::kAdrc: return std::make_unique<AdrcController>(p.adrc, p.limits);
+    case ControllerKind::kMptp: return std::make_unique<MptpController>(p.mptp, p.limits, p.qp);
+    case ControllerKind::kPsoMptp:
+      return std::make_unique<PsoMptpController>(p.mptp, p.limits, p.pso, p.seed);
+  }
+  throw std::invalid_argument("control.kind: unknown controller kind");
+}
+
+}  // namespace heavesim

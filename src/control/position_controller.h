@@ -1,0 +1,117 @@
+// The position loop of the winch drive (paper Section 4, Formulas 15-40): every control
+// period T it reads the motor angle and the reference over the horizon and returns the
+// motor speed reference W for the speed loop (src/drive).
+//   inputs:  motor_angle_rad (theta_m), reference_rad[0..Np] (theta_r(k..k+Np)),
+//            projection (c = cos(alpha) cos(beta), Formulas 16, 23, 24), period_s (T)
+//   outputs: speed_command_rad_s (W(k)), increment_rad_s (W(k) - W(k-1)), SolveInfo
+// Angles are motor-shaft radians: theta = rope_length_change * G / r (Formula 15 without
+// its 180/pi: the paper works in degrees, HeaveSim in radians). Speeds are rad/s at the
+// motor. Four controllers behind one interface: pi, adrc, mptp (exact QP), pso-mptp.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string_view>
+
+#include "control/qp_data.h"
+#include "control/solve_info.h"
+
+namespace heavesim {
+
+/// One call of the position loop.
+struct PositionControlInput {
+  double time_s = 0.0;
+  double period_s = 0.01;            // T: the time until the next call (default 10 ms)
+  double motor_angle_rad = 0.0;      // theta_m(k), measured
+  double motor_speed_rad_s = 0.0;    // measured; only read once, to start bumplessly
+  double projection = 1.0;           // c in (0, 1]; 1 when theta is the motor angle itself
+  const double* reference_rad = nullptr;  // theta_r(k), theta_r(k+1), ..., theta_r(k+Np)
+  int reference_count = 0;                // Np + 1 (fewer: the last value is held)
+};
+
+struct PositionControlOutput {
+  double speed_command_rad_s = 0.0;  // W(k), |W| <= Wmax
+  double increment_rad_s = 0.0;      // W(k) - W(k-1), |dW| <= dWmax
+  SolveInfo info;
+};
+
+/// Formula (37), in motor units: |W| <= speed_max, |W(k) - W(k-1)| <= increment_max.
+/// The defaults are the paper's 1 m/s and 0.5 m/s on a drum with r / G = 1 m (so 1 m/s
+/// of rope is 1 rad/s of motor); convert the drive's real values with LimitsFromRope.
+struct ControlLimits {
+  double speed_max_rad_s = 1.0;
+  double increment_max_rad_s = 0.5;  // per control period
+};
+/// W = v G / r for both limits.
+ControlLimits LimitsFromRope(double rope_speed_max_mps, double rope_increment_max_mps,
+                             double drum_radius_m, double gear_ratio);
+
+enum class ControllerKind { kPi, kAdrc, kMptp, kPsoMptp };
+/// "pi", "adrc", "mptp", "pso-mptp".
+const char* ControllerKindName(ControllerKind kind);
+/// Parses the names above; false (and *kind untouched) for anything else.
+bool ParseControllerKind(std::string_view name, ControllerKind* kind);
+
+/// W = Kp e + Ki sum(e T), e = theta_r - theta_m; conditional-integration anti-windup.
+struct PiGains {
+  double kp_1_s = 20.0;     // rad/s of W per rad of error
+  double ki_1_s2 = 100.0;   // rad/s of W per rad.s of integrated error
+};
+
+/// Linear ADRC (Gao 2003) of theta' = b0 W + f, discrete ESO (current form).
+struct AdrcGains {
+  double b0 = 1.0;                         // W is the plant's input speed: theta' = W + f
+  double controller_bandwidth_rad_s = 20.0; // w_c: closed-loop pole at -w_c
+  double observer_bandwidth_rad_s = 80.0;   // w_o: both ESO poles at -w_o
+};
+
+/// How the speed is predicted beyond the control horizon (Nc moves).
+enum class MptpForm {
+  // Formulas (22)-(29) as printed: the deviation W~ = W - W_r is held after Nc, and R
+  // weighs dW~; W_r(k+j) = (theta_r(k+j+1) - theta_r(k+j)) / (T c) from the preview
+  kPaperDeviation,
+  // W itself is held after Nc and R weighs dW (no reference speed enters)
+  kHoldSpeed,
+};
+
+struct MptpParams {
+  int prediction_horizon = 20;  // Np (paper)
+  int control_horizon = 1;      // Nc (paper)
+  double q_weight = 1.0;        // Q, 1/rad^2
+  double r_weight = 0.0287;     // R, s^2/rad^2: 0.1 Q T^2 sum_{i=1..Np} i^2 at T = 10 ms
+  MptpForm form = MptpForm::kPaperDeviation;
+};
+
+struct ControllerParams {
+  ControllerKind kind = ControllerKind::kMptp;
+  ControlLimits limits;
+  PiGains pi;
+  AdrcGains adrc;
+  MptpParams mptp;
+  QpSettings qp;
+  PsoSettings pso;
+  std::uint64_t seed = 1;  // PSO's random source (STYLE.md habit 12)
+};
+
+/// The tuning rule of README.md, from the control period T and an assumed speed-loop
+/// bandwidth w_s: w_c = min(w_s / 5, 1 / (5 T)); PI Kp = w_c, Ki = w_c^2 / 4; ADRC
+/// w_o = 4 w_c, b0 = 1; MPTP Q = 1, R = 0.1 Q T^2 sum i^2. At T = 10 ms, w_s = 100 rad/s
+/// this is exactly ControllerParams{} (with `kind` set).
+ControllerParams DefaultControllerParams(ControllerKind kind, double period_s,
+                                         double speed_loop_bandwidth_rad_s);
+
+/// The position loop. Step is called once per control period; it allocates nothing.
+class PositionController {
+ public:
+  virtual ~PositionController() = default;
+  /// Back to the state after construction (integrators, W(k-1), PSO seed).
+  virtual void Reset() {}
+  virtual PositionControlOutput Step(const PositionControlInput& in) = 0;
+  virtual const char* name() const { return "position-controller"; }
+};
+
+/// Builds the controller of params.kind. Throws std::invalid_argument, naming the field
+/// and its value, when a parameter is out of range.
+std::unique_ptr<PositionController> MakeController(const ControllerParams& params);
+
+}  // namespace heavesim

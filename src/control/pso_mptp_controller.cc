@@ -1,0 +1,44 @@
+#include "control/pso_mptp_controller.h"
+
+#include <chrono>
+
+namespace heavesim {
+
+PsoMptpController::PsoMptpController(const MptpParams& params, const ControlLimits& limits,
+                                     const PsoSettings& settings, std::uint64_t seed)
+    : params_(params), limits_(limits), seed_(seed) {
+  const int nc = params.control_horizon;
+  problem_.Setup(params);
+  pso_.Setup(nc, nc - 1, settings, seed);
+}
+
+void PsoMptpController::Reset() {
+  memory_ = CommandMemory{};
+  pso_.Reseed(seed_);
+}
+
+PositionControlOutput PsoMptpController::Step(const PositionControlInput& in) {
+  const auto t0 = std::chrono::steady_clock::now();
+  if (!InputIsValid(in)) return memory_.Hold();
+  memory_.Start(in, limits_);
+  const double w_prev = memory_.previous_command_rad_s;
+
+  // the same Formulas (29)-(39) as the exact MPTP
+  MptpStep step;
+  step.period_s = in.period_s;
+  step.projection = in.projection;
+  step.motor_angle_rad = in.motor_angle_rad;
+  step.previous_command_rad_s = w_prev;
+  step.previous_reference_rad = memory_.previous_reference_rad;
+  step.reference_rad = in.reference_rad;
+  step.reference_count = in.reference_count;
+  problem_.Build(step, limits_, pso_.data());
+
+  // the swarm's best first move; its box is dW_0's exact interval
+  SolveInfo info = pso_.Solve();
+  const double w = LimitCommand(w_prev + pso_.x()(0), w_prev, limits_);
+  info.solve_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return memory_.Commit(w, in, info);
+}
+
+}  // namespace heavesim

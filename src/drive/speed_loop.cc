@@ -1,0 +1,37 @@
+#include "drive/speed_loop.h"
+
+#include <algorithm>
+
+namespace heavesim {
+
+SpeedLoopGains DesignSpeedLoop(double design_inertia_kg_m2, double torque_constant_Nm_A,
+                               double current_limit_A, const SpeedLoopParams& p) {
+  // poles of J s^2 + K_t Kp s + K_t Ki at -zeta w_n +- w_n sqrt(zeta^2 - 1)
+  SpeedLoopGains g;
+  g.period_s = 1.0 / p.rate_Hz;
+  g.design_inertia_kg_m2 = design_inertia_kg_m2;
+  g.torque_constant_Nm_A = torque_constant_Nm_A;
+  g.current_limit_A = current_limit_A;
+  const double w_n = p.natural_frequency_rad_s;
+  g.kp_A_s_rad = 2.0 * p.damping_ratio * w_n * design_inertia_kg_m2 / torque_constant_Nm_A;
+  g.ki_A_rad = w_n * w_n * design_inertia_kg_m2 / torque_constant_Nm_A;
+  return g;
+}
+
+SpeedLoopCommand UpdateSpeedLoop(const SpeedLoopGains& g, double speed_reference_rad_s,
+                                 double speed_rad_s, SpeedLoopState* s) {
+  // PI, then the current limit
+  const double e = speed_reference_rad_s - speed_rad_s;
+  const double free = g.kp_A_s_rad * e + s->integral_A;
+  SpeedLoopCommand c;
+  c.i_q_ref_A = std::clamp(free, -g.current_limit_A, g.current_limit_A);
+  c.current_limited = c.i_q_ref_A != free;
+
+  // forward-Euler integral with back-calculation (T_t = T_i = Kp / Ki), then bounded
+  const double kit = g.ki_A_rad * g.period_s;
+  s->integral_A += kit * (e + (c.i_q_ref_A - free) / g.kp_A_s_rad);
+  s->integral_A = std::clamp(s->integral_A, -g.current_limit_A, g.current_limit_A);
+  return c;
+}
+
+}  // namespace heavesim

@@ -1,0 +1,52 @@
+// Winch mechanics between the motor shaft and the rope: motor -> gearbox (ratio G,
+// motor turns G times per drum turn) -> drum (radius r) -> rope.
+//
+//   inputs : rope_tension_N (from the engine), motor angle and speed
+//   outputs: load torque at the motor, rope paid out and its rate
+//
+//   drum angle      theta_drum = theta_m / G
+//   rope paid out   s = theta_drum r          (positive pays out, lowers the load;
+//                                              Formula 15 read as theta = Delta Z / r in rad)
+//   rope rate       s' = w_m r / G
+//   load torque     T_L = F r / (G eta)       (acts in the pay-out sense, see pmsm.h)
+//   shaft inertia   J = J_rotor + J_drum / G^2
+//
+// eta is a constant sizing margin, not a loss model: with eta < 1 the load looks
+// heavier in both directions (a real gearbox loses power in the direction it flows).
+// Keep eta = 1 (the default) when energy must balance. The payload's own inertia is
+// not in J: the engine simulates the load and its inertia reaches the drive through
+// the rope tension.
+#pragma once
+
+namespace heavesim {
+
+struct WinchParams {
+  double gear_ratio = 40.0;                  // G: 1528 rpm at the motor for 1 m/s of rope
+  double drum_radius_m = 0.25;               // r, to the rope's centre (one layer)
+  double drum_inertia_kg_m2 = 20.0;          // drum shell + flanges + rope on it
+  double gear_efficiency = 1.0;              // eta in (0, 1]
+  double viscous_friction_Nm_s_rad = 0.004;  // b at the motor shaft: ~100 W at 1 m/s
+};
+
+inline double ShaftInertia(const WinchParams& w, double rotor_inertia_kg_m2) {
+  return rotor_inertia_kg_m2 + w.drum_inertia_kg_m2 / (w.gear_ratio * w.gear_ratio);
+}
+
+/// T_L at the motor; a rope cannot push, so a negative tension is taken as slack.
+inline double LoadTorqueAtMotor(const WinchParams& w, double rope_tension_N) {
+  const double tension = rope_tension_N > 0.0 ? rope_tension_N : 0.0;
+  return tension * w.drum_radius_m / (w.gear_ratio * w.gear_efficiency);
+}
+
+/// Rope metres per motor radian (r / G); rope speed = this * motor speed.
+inline double RopePerMotorRadian(const WinchParams& w) {
+  return w.drum_radius_m / w.gear_ratio;
+}
+
+/// Motor speed (rad/s) for a rope speed (m/s, positive pays out): the conversion a
+/// position controller needs for its speed reference.
+inline double MotorSpeedForRopeSpeed(const WinchParams& w, double rope_speed_mps) {
+  return rope_speed_mps / RopePerMotorRadian(w);
+}
+
+}  // namespace heavesim

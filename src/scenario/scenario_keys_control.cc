@@ -1,0 +1,167 @@
+// The `control`, `predict` and `sensors` sections of the schema. The position
+// controller's defaults follow from the control period and the drive
+// (DefaultControllerParams, LimitsFromRope in src/control/position_controller.h); the
+// keys a scenario gives are laid over them, and MakeController's own validation runs last.
+#include <cmath>
+#include <cstdio>
+#include <optional>
+#include <stdexcept>
+
+#include "scenario/scenario_keys_sections.h"
+
+namespace heavesim::scenario_detail {
+namespace {
+
+// how close period_s * rate_hz must come to a whole number, relative to it
+constexpr double kWholeStepTolerance = 1e-9;
+
+std::string Steps(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
+}
+
+// the loop in sim/ starts a control period on a physics step: T = n / rate, n >= 1
+void CheckWholeSteps(ReadContext& ctx, double period_s, double rate_hz) {
+  if (ctx.HadError("control.period_s") || ctx.HadError("physics.rate_hz")) return;
+  const double steps = period_s * rate_hz;
+  const double whole = std::round(steps);
+  if (whole >= 1.0 && std::abs(steps - whole) <= kWholeStepTolerance * steps) return;
+  const std::string step = "the physics step 1/physics.rate_hz = " + FormatNumber(1.0 / rate_hz) +
+                           " s (within 1e-9 relative)";
+  if (const YNode* n = ctx.Given("control.period_s")) {
+    ctx.Error(n->pos, "control.period_s",
+              "must be a whole multiple of " + step + ", got " + n->text + " (" + Steps(steps) +
+                  " steps)");
+  } else if (const YNode* m = ctx.Given("physics.rate_hz")) {
+    ctx.Error(m->pos, "physics.rate_hz",
+              "must make control.period_s (" + FormatNumber(period_s) +
+                  ") a whole multiple of the physics step 1/physics.rate_hz (within 1e-9 "
+                  "relative), got " +
+                  m->text + " (" + Steps(steps) + " steps)");
+  }
+}
+
+// control.controller: none or one of the built-in kinds; nullopt is none (or a bad name)
+std::optional<ControllerKind> ReadControllerChoice(ReadContext& ctx, MapView& control) {
+  static const ControllerKind kKinds[] = {ControllerKind::kPi, ControllerKind::kAdrc,
+                                          ControllerKind::kMptp, ControllerKind::kPsoMptp};
+  std::vector<std::string> names = {"none"};
+  for (ControllerKind k : kKinds) names.emplace_back(ControllerKindName(k));
+  const YNode* given = control.Find("controller");
+  if (!given) return std::nullopt;
+  const int i = ReadChoice(ctx, *given, control.KeyPath("controller"), names);
+  if (i <= 0) return std::nullopt;  // none, or reported
+  return kKinds[i - 1];
+}
+
+// the gain keys, laid over the defaults already in *c
+void ReadGains(ReadContext& ctx, MapView& control, ControllerParams* c) {
+  {
+    MapView pi = control.Section("pi");
+    pi.Number("kp_1_s", &c->pi.kp_1_s, Range::NonNegative());
+    pi.Number("ki_1_s2", &c->pi.ki_1_s2, Range::NonNegative());
+  }
+  {
+    MapView adrc = control.Section("adrc");
+    adrc.Number("b0", &c->adrc.b0, Range::Positive());
+    adrc.Number("controller_bandwidth_rad_s", &c->adrc.controller_bandwidth_rad_s,
+                Range::Positive());
+    adrc.Number("observer_bandwidth_rad_s", &c->adrc.observer_bandwidth_rad_s, Range::Positive());
+  }
+  {
+    MapView mptp = control.Section("mptp");
+    mptp.Integer("prediction_horizon", &c->mptp.prediction_horizon, 1, 200);
+    mptp.Integer("control_horizon", &c->mptp.control_horizon, 1, 200);
+    CheckOrder(ctx, "control.mptp.control_horizon", c->mptp.control_horizon,
+               "control.mptp.prediction_horizon", c->mptp.prediction_horizon, true);
+    mptp.Number("q_weight", &c->mptp.q_weight, Range::Positive());
+    mptp.Number("r_weight", &c->mptp.r_weight, Range::NonNegative());
+    mptp.Enum("form", &c->mptp.form,
+              {{"paper_deviation", MptpForm::kPaperDeviation}, {"hold_speed", MptpForm::kHoldSpeed}});
+  }
+  {
+    // a swarm is allocated when the controller is built (here too, to validate it)
+    MapView pso = control.Section("pso");
+    pso.Integer("swarm_size", &c->pso.swarm_size, 1, 10000);
+    pso.Integer("iterations", &c->pso.iterations, 0, 100000);
+    pso.Number("inertia", &c->pso.inertia, Range::NonNegative());
+    pso.Number("cognitive", &c->pso.cognitive, Range::NonNegative());
+    pso.Number("social", &c->pso.social, Range::NonNegative());
+    pso.Number("velocity_clamp", &c->pso.velocity_clamp, Range::Positive());
+    pso.Number("penalty_factor", &c->pso.penalty_factor, Range{1.0, Range{}.hi, false, false});
+  }
+  {
+    MapView qp = control.Section("qp");
+    qp.Integer("max_iterations", &c->qp.max_iterations, 0, 1000000);
+    qp.Number("dual_tolerance", &c->qp.dual_tolerance, Range::NonNegative());
+  }
+}
+
+}  // namespace
+
+void ReadControl(ReadContext& ctx, MapView& control, const Scenario& s, const Pos& fallback,
+                 ControlParams* p) {
+  // which winch: passive (none), a built-in controller, or a user's plugin
+  const std::optional<ControllerKind> kind = ReadControllerChoice(ctx, control);
+  const YNode* plugin = control.Find("plugin");
+  if (plugin && plugin->IsNull()) p->plugin_path.clear();  // null drops an inherited plugin
+  const bool has_plugin = plugin && !plugin->IsNull();
+  if (has_plugin) {
+    std::string resolved;
+    if (ReadExistingFile(ctx, *plugin, "control.plugin", &resolved)) p->plugin_path = resolved;
+    if (kind)
+      ctx.Error(plugin->pos, "control.plugin",
+                std::string("give control.plugin or a built-in control.controller (") +
+                    ControllerKindName(*kind) + "), not both; set control.controller: none to "
+                                                "run the plugin");
+  }
+  p->mode = has_plugin ? WinchMode::kPlugin : kind ? WinchMode::kBuiltin : WinchMode::kPassive;
+
+  control.Number("period_s", &p->period_s, Range::Positive());
+  control.Number("speed_max_mps", &p->speed_max_mps, Range::Positive());
+  control.Number("increment_max_mps", &p->increment_max_mps, Range::Positive());
+  CheckOrder(ctx, "control.period_s", p->period_s, "duration_s", s.duration_s, true);
+  CheckWholeSteps(ctx, p->period_s, s.physics.rate_hz);
+
+  // defaults from the tuning rule at this period and the drive's speed-loop bandwidth,
+  // Formula (37)'s limits in motor units through the drum and gearbox
+  try {
+    p->controller = DefaultControllerParams(kind.value_or(ControllerKind::kMptp), p->period_s,
+                                            s.drive.speed_loop.natural_frequency_rad_s);
+    p->controller.limits = LimitsFromRope(p->speed_max_mps, p->increment_max_mps,
+                                          s.drive.winch.drum_radius_m, s.drive.winch.gear_ratio);
+  } catch (const std::invalid_argument& e) {
+    ReportBlockError(ctx, e.what(), "control", {}, fallback);
+  }
+  p->controller.seed = s.seed;
+  ReadGains(ctx, control, &p->controller);
+
+  // the controller's own validation, as the run will meet it
+  if (p->mode != WinchMode::kBuiltin || ctx.HadErrorIn("control") || ctx.HadErrorIn("drive"))
+    return;
+  try {
+    MakeController(p->controller);
+  } catch (const std::invalid_argument& e) {
+    ReportBlockError(ctx, e.what(), "control", {}, fallback);
+  }
+}
+
+void ReadPredict(MapView& predict, PredictorParams* p) {
+  predict.Enum("mode", &p->kind,
+               {{"oracle", PredictorKind::kOracle}, {"ar", PredictorKind::kAutoregressive}});
+  predict.Integer("ar_order", &p->ar_order, 1, 64);
+  predict.Number("ar_forgetting", &p->ar_forgetting, Range{0.0, 1.0, true, false});
+  predict.Integer("ar_decimation", &p->ar_decimation, 1, 1000);
+}
+
+void ReadSensors(MapView& sensors, SensorsParams* p) {
+  sensors.Number("noise_sigma_m", &p->noise_sigma_m, Range::NonNegative());
+  // a fraction: 5 % is 0.05, and 5 is most likely that mistake
+  sensors.Number("noise_fraction", &p->noise_fraction, Range::Closed(0.0, 1.0));
+  sensors.Number("angle_noise_sigma_deg", &p->angle_noise_sigma_deg, Range::NonNegative());
+  sensors.Number("delay_s", &p->delay_s, Range::NonNegative());
+  sensors.Number("rate_hz", &p->rate_hz, Range::Positive());
+}
+
+}  // namespace heavesim::scenario_detail

@@ -1,0 +1,116 @@
+// The `drive` section of the schema: DriveParams (src/drive/drive_params.h) key by key,
+// with the field names as key names, then the drive block's own ValidateDriveParams.
+#include <optional>
+#include <stdexcept>
+
+#include "scenario/scenario_keys_sections.h"
+
+namespace heavesim::scenario_detail {
+namespace {
+
+constexpr const char* kChangeKeys = "{at_s, R_s_ohm, L_d_H, L_q_H}";
+
+// drive.changes: Case 8's change of the motor's electrical parameters
+void ReadChanges(ReadContext& ctx, MapView& drive, std::vector<PmsmChange>* schedule) {
+  const std::string path = drive.KeyPath("changes");
+  const YNode* list = drive.Find("changes");
+  static const char* const kItemKeys[] = {"at_s", "R_s_ohm", "L_d_H", "L_q_H"};
+  for (const char* k : kItemKeys) ctx.NoteKnown(path + "[]." + k);
+  if (!list) return;
+  // null clears changes inherited through extends
+  schedule->clear();
+  if (list->IsNull()) return;
+  if (list->kind != YNode::Kind::kList) {
+    ctx.Error(list->pos, path,
+              std::string("expected a list of ") + kChangeKeys + ", got " + Describe(*list));
+    return;
+  }
+  std::optional<double> previous_at_s;
+  for (size_t i = 0; i < list->items.size(); ++i) {
+    const YNode& item = list->items[i];
+    const std::string item_path = path + "[" + std::to_string(i) + "]";
+    if (item.kind != YNode::Kind::kMap) {
+      ctx.Error(item.pos, item_path,
+                std::string("expected a map ") + kChangeKeys + ", got " + Describe(item));
+      continue;
+    }
+    PmsmChange c;
+    MapView m(&ctx, &item, item_path);
+    const YNode* at = m.Find("at_s");
+    if (!at) {
+      ctx.Error(item.pos, m.KeyPath("at_s"), "required key is missing");
+    } else if (ReadNumber(ctx, *at, m.KeyPath("at_s"), Range::NonNegative(), &c.at_s)) {
+      // the drive applies changes in order; an unsorted list is most likely a typo
+      if (previous_at_s && c.at_s <= *previous_at_s)
+        ctx.Error(at->pos, m.KeyPath("at_s"),
+                  "must be > " + FormatNumber(*previous_at_s) +
+                      " (changes are in time order), got " + at->text);
+      previous_at_s = c.at_s;
+    }
+    const YNode* r = m.Number("R_s_ohm", &c.R_s_ohm, Range::Positive());
+    const YNode* ld = m.Number("L_d_H", &c.L_d_H, Range::Positive());
+    const YNode* lq = m.Number("L_q_H", &c.L_q_H, Range::Positive());
+    const auto given = [](const YNode* n) { return n && !n->IsNull(); };
+    if (!given(r) && !given(ld) && !given(lq))
+      ctx.Error(item.pos, item_path, "give at least one of R_s_ohm, L_d_H, L_q_H");
+    schedule->push_back(c);
+  }
+}
+
+}  // namespace
+
+void ReadDrive(ReadContext& ctx, MapView& drive, const Pos& fallback, DriveParams* p) {
+  {
+    // the nominal electrical values sit in PmsmParams::electrical; the keys are flat
+    MapView motor = drive.Section("motor");
+    motor.Number("R_s_ohm", &p->motor.electrical.R_s_ohm, Range::Positive());
+    motor.Number("L_d_H", &p->motor.electrical.L_d_H, Range::Positive());
+    motor.Number("L_q_H", &p->motor.electrical.L_q_H, Range::Positive());
+    motor.Number("psi_f_Wb", &p->motor.psi_f_Wb, Range::Positive());
+    motor.Integer("pole_pairs", &p->motor.pole_pairs, 1, 100);
+    motor.Number("rotor_inertia_kg_m2", &p->motor.rotor_inertia_kg_m2, Range::Positive());
+  }
+  {
+    MapView winch = drive.Section("winch");
+    winch.Number("gear_ratio", &p->winch.gear_ratio, Range::Positive());
+    winch.Number("drum_radius_m", &p->winch.drum_radius_m, Range::Positive());
+    winch.Number("drum_inertia_kg_m2", &p->winch.drum_inertia_kg_m2, Range::NonNegative());
+    winch.Number("gear_efficiency", &p->winch.gear_efficiency,
+                 Range{0.0, 1.0, /*lo_open=*/true, /*hi_open=*/false});
+    winch.Number("viscous_friction_Nm_s_rad", &p->winch.viscous_friction_Nm_s_rad,
+                 Range::NonNegative());
+  }
+  {
+    MapView inverter = drive.Section("inverter");
+    inverter.Number("dc_bus_V", &p->inverter.dc_bus_V, Range::Positive());
+    inverter.Number("current_limit_A", &p->inverter.current_limit_A, Range::Positive());
+  }
+  {
+    MapView current = drive.Section("current_loop");
+    current.Number("rate_Hz", &p->current_loop.rate_Hz, Range::Positive());
+    current.Integer("substeps_per_period", &p->current_loop.substeps_per_period, 1, 1000);
+    current.Number("bandwidth_rad_s", &p->current_loop.bandwidth_rad_s, Range::Positive());
+  }
+  {
+    MapView speed = drive.Section("speed_loop");
+    speed.Number("rate_Hz", &p->speed_loop.rate_Hz, Range::Positive());
+    speed.Number("natural_frequency_rad_s", &p->speed_loop.natural_frequency_rad_s,
+                 Range::Positive());
+    speed.Number("damping_ratio", &p->speed_loop.damping_ratio, Range::Positive());
+    speed.Number("design_payload_kg", &p->speed_loop.design_payload_kg, Range::NonNegative());
+  }
+  ReadChanges(ctx, drive, &p->schedule);
+
+  // the drive block's own checks, e.g. the speed loop's period a whole number of
+  // current-loop periods; after a bad key the defaults left in place would mislead
+  if (ctx.HadErrorIn("drive")) return;
+  try {
+    ValidateDriveParams(*p);
+  } catch (const std::invalid_argument& e) {
+    ReportBlockError(ctx, e.what(), "drive",
+                     {{"drive.motor.electrical.", "drive.motor."}, {"drive.schedule[", "drive.changes["}},
+                     fallback);
+  }
+}
+
+}  // namespace heavesim::scenario_detail

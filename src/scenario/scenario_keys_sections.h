@@ -1,0 +1,47 @@
+// The parts of the scenario schema that live outside scenario_keys.cc (the winch:
+// drive, control, predict, sensors), and the helpers the schema files share.
+// Private to the scenario block; ReadScenario (scenario_keys.h) calls them in order.
+#pragma once
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "scenario/scenario.h"
+#include "scenario/yaml_read.h"
+
+namespace heavesim::scenario_detail {
+
+/// lo < hi (or <=) between two keys. Reported at the lower key when it was given,
+/// else at the upper one; defaults always agree with each other.
+void CheckOrder(ReadContext& ctx, const std::string& lo_path, double lo, const std::string& hi_path,
+                double hi, bool allow_equal);
+
+/// A path written in the scenario, relative to the file that wrote it (under extends
+/// not necessarily the loaded one), resolved to an absolute path of an existing
+/// regular file. Reports at the value and returns false otherwise.
+bool ReadExistingFile(ReadContext& ctx, const YNode& node, const std::string& path,
+                      std::string* resolved);
+
+/// Turns a block's own validation message, "field: rule, got value" (the text of the
+/// std::invalid_argument thrown by ValidateDriveParams or MakeController), into a
+/// diagnostic. `renames` map the block's field prefixes to key paths, e.g.
+/// {"drive.motor.electrical.", "drive.motor."}. The diagnostic points at the value when
+/// that key was given, else at the section `section` (else at `fallback`).
+void ReportBlockError(ReadContext& ctx, const std::string& what, const std::string& section,
+                      const std::vector<std::pair<std::string, std::string>>& renames,
+                      const Pos& fallback);
+
+/// drive.*: motor, winch, inverter, current and speed loops, scheduled changes;
+/// then ValidateDriveParams on the result.
+void ReadDrive(ReadContext& ctx, MapView& drive, const Pos& fallback, DriveParams* p);
+
+/// control.*: needs s.duration_s, s.seed, s.physics and s.drive already read (the
+/// controller's defaults and limits follow from the drive).
+void ReadControl(ReadContext& ctx, MapView& control, const Scenario& s, const Pos& fallback,
+                 ControlParams* p);
+
+void ReadPredict(MapView& predict, PredictorParams* p);
+void ReadSensors(MapView& sensors, SensorsParams* p);
+
+}  // namespace heavesim::scenario_detail

@@ -1,0 +1,68 @@
+// Sensors: what the hardware measures of a true signal. A channel samples at its own
+// rate, reports what it sampled `delay_s` ago (a transport delay), adds seeded white
+// Gaussian noise, and may drop out (then the last good value is held).
+//   input: true value at time t   output: measured value (held between samples)
+//   y(t_n) = x(t_n - d(t_n)) + sigma * w_n,   t_n = n / rate_hz,  w_n ~ N(0, 1) iid
+// x between fed times is linearly interpolated; before the first fed value is d old,
+// the oldest fed value stands in. Dropout windows are [from_s, to_s).
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <deque>
+#include <utility>
+#include <vector>
+
+namespace heavesim {
+
+/// A step change of a channel's delay at a given time (fault injection).
+struct DelayChange {
+  double at_s = 0.0;
+  double delay_s = 0.0;
+};
+
+/// A time window in which the channel delivers nothing new (dropout).
+struct Dropout {
+  double from_s = 0.0;
+  double to_s = 0.0;
+};
+
+struct SensorChannelParams {
+  double rate_hz = 100.0;     // sampling rate; <= 0 samples every call
+  double delay_s = 0.0;       // transport delay
+  double noise_sigma = 0.0;   // standard deviation of the white noise, channel units
+  std::vector<DelayChange> delay_changes;  // sorted by at_s
+  std::vector<Dropout> dropouts;
+};
+
+class SensorChannel {
+ public:
+  /// Throws std::invalid_argument on a negative delay or sigma, unsorted delay changes
+  /// or a dropout that ends before it starts (the message names the value).
+  SensorChannel(const SensorChannelParams& params, std::uint64_t seed);
+  /// Feeds the true value at time t (called every physics or control step, t
+  /// increasing) and returns the measurement available at t.
+  double Measure(double t_s, double true_value);
+  double last() const { return held_; }
+  long dropped_samples() const { return dropped_; }
+  /// False until the first sample outside a dropout (until then last() is 0).
+  bool has_value() const { return has_value_; }
+  /// Fed (time, value) pairs kept for the delay; bounded by max delay x feed rate + 2.
+  std::size_t history_size() const { return history_.size(); }
+  /// Changes the noise level (the MRU's "5 cm or 5 %" needs the signal's size first).
+  void set_noise_sigma(double sigma) { params_.noise_sigma = sigma; }
+
+ private:
+  double Gaussian();
+  double DelayAt(double t_s) const;
+  SensorChannelParams params_;
+  double max_delay_s_ = 0.0;  // the largest delay the channel will ever apply
+  std::uint64_t rng_state_;   // splitmix64 state (sensors/portable_random.h)
+  double next_sample_s_ = -1e300;
+  std::deque<std::pair<double, double>> history_;  // (time, true value), for the delay
+  double held_ = 0.0;
+  bool has_value_ = false;
+  long dropped_ = 0;
+};
+
+}  // namespace heavesim

@@ -1,0 +1,149 @@
+#include "sim/compare.h"
+
+#include <atomic>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <mutex>
+#include <sstream>
+#include <thread>
+
+#include "sim/run.h"
+
+namespace heavesim {
+
+double PaperCe(const std::string& scenario_name, const std::string& controller) {
+  // Section 5 of the paper, CE in %: PI, ADRC, MPTP, PSO-MPTP for Cases 1 to 8
+  static const std::map<std::string, std::array<double, 4>> kPaper = {
+      {"case1", {95.7, 98.1, 99.3, 99.7}}, {"case2", {94.3, 95.3, 99.0, 99.8}},
+      {"case3", {95.4, 98.1, 99.2, 99.9}}, {"case4", {85.3, 91.3, 93.3, 94.1}},
+      {"case5", {85.9, 91.9, 92.9, 94.8}}, {"case6", {87.0, 91.0, 93.0, 94.2}},
+      {"case7", {89.0, 94.1, 98.3, 99.7}}, {"case8", {90.1, 94.3, 98.8, 99.7}}};
+  static const std::map<std::string, int> kColumn = {{"pi", 0}, {"adrc", 1}, {"mptp", 2}, {"pso-mptp", 3}};
+  const auto row = kPaper.find(scenario_name);
+  const auto col = kColumn.find(controller);
+  if (row == kPaper.end() || col == kColumn.end()) return -1.0;
+  return row->second[col->second];
+}
+
+namespace {
+
+struct JobResult {
+  int exit_code = 0;
+  nlohmann::json summary;
+};
+
+std::string Fixed(double v, int digits) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.*f", digits, v);
+  return b;
+}
+
+}  // namespace
+
+int RunCompare(const std::vector<CompareJob>& jobs, const CompareOptions& options) {
+  EnsureDirectory(options.out_dir);
+  const std::filesystem::path dir(options.out_dir);
+  std::vector<JobResult> results(jobs.size());
+
+  // a fixed list of jobs taken in turn by the workers: each run is independent and
+  // deterministic, so the bytes do not depend on the number of workers
+  std::atomic<std::size_t> next{0};
+  std::atomic<std::size_t> done{0};
+  std::mutex progress_mutex;
+  auto worker = [&] {
+    for (std::size_t i = next++; i < jobs.size(); i = next++) {
+      const CompareJob& job = jobs[i];
+      const auto run_dir = dir / job.scenario.name / job.controller;
+      RunOptions run;
+      run.out_dir = run_dir.string();
+      try {
+        results[i].exit_code = RunScenario(job.scenario, run);
+        std::ifstream in(run_dir / "summary.json");
+        results[i].summary = nlohmann::json::parse(in);
+      } catch (const std::exception& e) {
+        results[i].exit_code = 1;
+        results[i].summary = {{"status", "failed"}, {"reason", e.what()}};
+      }
+      const std::size_t n = ++done;
+      if (options.progress) {
+        std::lock_guard<std::mutex> lock(progress_mutex);
+        options.progress(double(n), double(jobs.size()));
+      }
+    }
+  };
+  const int workers = std::max(1, std::min<int>(options.jobs, static_cast<int>(jobs.size())));
+  std::vector<std::thread> pool;
+  for (int w = 1; w < workers; ++w) pool.emplace_back(worker);
+  worker();
+  for (auto& t : pool) t.join();
+
+  // the tables, in the order the jobs were given
+  nlohmann::ordered_json table = nlohmann::ordered_json::array();
+  std::vector<std::string> scenario_order, controller_order;
+  std::map<std::pair<std::string, std::string>, std::size_t> index;
+  int status = 0;
+  for (std::size_t i = 0; i < jobs.size(); ++i) {
+    const auto& s = jobs[i].scenario.name;
+    const auto& c = jobs[i].controller;
+    if (std::find(scenario_order.begin(), scenario_order.end(), s) == scenario_order.end()) scenario_order.push_back(s);
+    if (std::find(controller_order.begin(), controller_order.end(), c) == controller_order.end()) controller_order.push_back(c);
+    index[{s, c}] = i;
+    const nlohmann::json& sum = results[i].summary;
+    nlohmann::ordered_json row;
+    row["scenario"] = s;
+    row["controller"] = c;
+    row["status"] = sum.value("status", "failed");
+    if (sum.contains("reason")) row["reason"] = sum["reason"];
+    if (sum.contains("compensation")) {
+      const auto& comp = sum["compensation"];
+      row["ce_percent"] = comp["ce_percent"];
+      row["ce_paper_literal_percent"] = comp["ce_paper_literal_percent"];
+      row["max_abs_d_m"] = comp["max_abs_d_m"];
+      row["W_violations"] = comp["drive"]["W_violations"];
+      row["dW_violations"] = comp["drive"]["dW_violations"];
+      row["peak_current_A"] = comp["drive"]["peak_current_A"];
+    }
+    const double paper = PaperCe(s, c);
+    if (paper >= 0) row["paper_ce_percent"] = paper;
+    table.push_back(row);
+    if (results[i].exit_code != 0) status = 3;
+  }
+  WriteJson((dir / "table.json").string(), table);
+
+  std::ostringstream md;
+  md << "# Compensation efficiency, HeaveSim against the paper\n\n"
+     << "CE = (1 - std(d)/std(h)) x 100 %, h from the passive run of the same scenario; each cell is\n"
+     << "**HeaveSim** / paper, with the paper-literal CE (h = ship heave at the boom tip) in brackets\n"
+     << "and the W / dW constraint violations (control periods) after it.\n\n| scenario |";
+  for (const auto& c : controller_order) md << " " << c << " |";
+  md << "\n|---|";
+  for (std::size_t k = 0; k < controller_order.size(); ++k) md << "---|";
+  md << "\n";
+  for (const auto& s : scenario_order) {
+    md << "| " << s << " |";
+    for (const auto& c : controller_order) {
+      const auto it = index.find({s, c});
+      if (it == index.end()) {
+        md << " |";
+        continue;
+      }
+      const auto& row = table[it->second];
+      if (!row.contains("ce_percent")) {
+        md << " failed |";
+        continue;
+      }
+      md << " **" << Fixed(row["ce_percent"].get<double>(), 1) << "**";
+      if (row.contains("paper_ce_percent")) md << " / " << Fixed(row["paper_ce_percent"].get<double>(), 1);
+      md << " (" << Fixed(row["ce_paper_literal_percent"].get<double>(), 1) << ")";
+      md << " " << row["W_violations"].get<long>() << "/" << row["dW_violations"].get<long>() << " |";
+    }
+    md << "\n";
+  }
+  WriteFileAtomically((dir / "table.md").string(), md.str());
+  return status;
+}
+
+}  // namespace heavesim

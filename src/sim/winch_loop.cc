@@ -1,0 +1,102 @@
+#include "sim/winch_loop.h"
+
+#include <cmath>
+
+#include "sim/recorder.h"
+
+namespace heavesim {
+
+namespace {
+
+SensorChannelParams Channel(const SensorsParams& s, double sigma) {
+  SensorChannelParams p;
+  p.rate_hz = s.rate_hz;
+  p.delay_s = s.delay_s;
+  p.noise_sigma = sigma;
+  return p;
+}
+
+double Projection(double alpha, double beta) { return std::max(0.1, std::cos(alpha) * std::cos(beta)); }
+
+// every random source from the scenario seed, one stream per channel (STYLE habit 12)
+constexpr std::uint64_t kHeaveStream = 0x4d52550001ULL, kAlphaStream = 0x4d52550002ULL, kBetaStream = 0x4d52550003ULL;
+
+}  // namespace
+
+double TrueReference(const EngineState& e, double setpoint_z_m) {
+  const SwingAngles a = SwingAnglesFromRope(e.load.position_m - e.boom_tip_m);
+  return (e.boom_tip_m.z() - setpoint_z_m) / Projection(a.alpha_rad, a.beta_rad);
+}
+
+WinchLoop::WinchLoop(const Scenario& s, const std::string& plugin_config, const PassiveRecord* passive,
+                     const EngineState& initial, double dt_s)
+    : scenario_(s),
+      heave_(Channel(s.sensors, std::max(s.sensors.noise_sigma_m,
+                                         s.sensors.noise_fraction * (passive ? passive->reference_std_m : 0.0))),
+             s.seed ^ kHeaveStream),
+      alpha_(Channel(s.sensors, DegToRad(s.sensors.angle_noise_sigma_deg)), s.seed ^ kAlphaStream),
+      beta_(Channel(s.sensors, DegToRad(s.sensors.angle_noise_sigma_deg)), s.seed ^ kBetaStream),
+      dt_(dt_s) {
+  const std::string path = s.control.mode == WinchMode::kPlugin ? s.control.plugin_path : BuiltinPluginPath();
+  plugin_ = WinchPlugin::Load(path);
+  plugin_->Init(plugin_config, s.seed, initial.winch_length_m, initial.rope_tension_N);
+  control_every_ = std::max(1, static_cast<int>(std::lround(s.control.period_s / dt_s)));
+  if (s.predict.kind == PredictorKind::kOracle) {
+    predictor_ = MakeOraclePredictor(passive ? passive->reference_m : std::vector<double>{}, s.control.period_s);
+  } else {
+    predictor_ = MakeArPredictor(s.predict, s.control.period_s);
+  }
+  preview_.assign(static_cast<std::size_t>(s.control.controller.mptp.prediction_horizon) + 1, initial.winch_length_m);
+}
+
+WinchLoop::~WinchLoop() = default;
+
+hs_winch_command WinchLoop::Command(const EngineState& e, const PayoutState& payout, double setpoint_z_m) {
+  const double t = e.time_s;
+  const SwingAngles swing = SwingAnglesFromRope(e.load.position_m - e.boom_tip_m);
+  // the sensors run every step (they keep their own sample clocks)
+  const double tip_z = heave_.Measure(t, e.boom_tip_m.z());
+  const double alpha = alpha_.Measure(t, swing.alpha_rad);
+  const double beta = beta_.Measure(t, swing.beta_rad);
+
+  hs_winch_measurements m{};
+  m.control_due = step_ % control_every_ == 0 ? 1 : 0;
+  if (m.control_due) {
+    measured_reference_m_ = (tip_z - setpoint_z_m) / Projection(alpha, beta);
+    predictor_->Observe(t, measured_reference_m_);
+    predictor_->Predict(static_cast<int>(preview_.size()) - 1, preview_.data());
+    const double err = preview_.front() - TrueReference(e, setpoint_z_m);
+    preview_sq_sum_ += err * err;
+    ++preview_n_;
+  }
+  ++step_;
+  m.time_s = t;
+  m.dt_s = dt_;
+  m.rope_tension_N = e.rope_tension_N;
+  m.rope_length_m = e.rope_length_m;
+  for (int i = 0; i < 3; ++i) {
+    m.hull_position_m[i] = e.hull_cog.position_m[i];
+    m.hull_velocity_mps[i] = e.hull_twist.linear_mps[i];
+    m.boom_tip_m[i] = e.boom_tip_m[i];
+    m.boom_tip_velocity_mps[i] = e.boom_tip_velocity_mps[i];
+    m.load_position_m[i] = e.load.position_m[i];
+  }
+  m.boom_tip_m[2] = tip_z;
+  const Vec3 rpy = RollPitchYaw(e.hull_cog.orientation);
+  for (int i = 0; i < 3; ++i) m.hull_roll_pitch_yaw_rad[i] = rpy[i];
+  m.alpha_rad = alpha;
+  m.beta_rad = beta;
+  m.control_period_s = scenario_.control.period_s;
+  m.reference_length_m = preview_.data();
+  m.reference_count = static_cast<int>(preview_.size());
+  m.payout_length_m = payout.length_m;
+  m.payout_rate_mps = payout.rate_mps;
+
+  hs_winch_command cmd{e.winch_length_m, 0.0};
+  if (!plugin_->Step(m, cmd)) throw std::runtime_error(plugin_->name() + ": plugin asked to stop at t = " + std::to_string(t) + " s");
+  return cmd;
+}
+
+double WinchLoop::preview_rms_error_m() const { return preview_n_ ? std::sqrt(preview_sq_sum_ / double(preview_n_)) : 0.0; }
+
+}  // namespace heavesim

@@ -1,0 +1,70 @@
+// The default design's sizing claims (drive_params.h, README.md) and the validation
+// messages at the edge.
+#include "drive/drive_params.h"
+
+#include <gtest/gtest.h>
+
+#include <stdexcept>
+#include <string>
+
+namespace heavesim {
+namespace {
+
+constexpr double kG = 9.81;
+
+TEST(DriveParamsTest, DefaultDesignCarriesTheTonneAtOneMetrePerSecond) {
+  // oracle: the hand calculation in drive_params.h; numbers to 0.2 % (they are rounded
+  // there to three or four digits)
+  const DriveSizing s = SizeDrive(DriveParams{}, 1000.0, 1.0, 2.0, kG);
+  EXPECT_NEAR(s.torque_constant_Nm_A, 2.34, 1e-12);
+  EXPECT_NEAR(s.shaft_inertia_kg_m2, 0.0525, 1e-12);
+  EXPECT_NEAR(s.voltage_limit_V, 433.0, 0.2);
+  EXPECT_NEAR(s.motor_speed_rad_s, 160.0, 1e-9);
+  EXPECT_NEAR(s.back_emf_V, 249.6, 1e-9);
+  EXPECT_NEAR(s.hover_torque_Nm, 61.3125, 1e-9);
+  EXPECT_NEAR(s.hover_current_A, 26.20, 0.01);
+  EXPECT_NEAR(s.hoist_voltage_V, 354.4, 0.3);
+  EXPECT_NEAR(s.rope_power_W, 9810.0, 1e-9);
+  EXPECT_NEAR(s.hoist_copper_loss_W, 4119.0, 8.0);
+  EXPECT_NEAR(s.hoist_power_W, s.rope_power_W + s.hoist_copper_loss_W, 1e-6);
+  EXPECT_NEAR(s.peak_current_A, 38.7, 0.08);
+  EXPECT_NEAR(s.peak_voltage_V, 404.4, 0.8);
+
+  // the claims themselves: hover well inside the current limit, every operating point
+  // inside the voltage limit
+  const DriveParams p;
+  EXPECT_LT(s.hover_current_A, 0.6 * p.inverter.current_limit_A);
+  EXPECT_LT(s.peak_current_A, 0.8 * p.inverter.current_limit_A);
+  EXPECT_LT(s.hoist_voltage_V, 0.85 * s.voltage_limit_V);
+  EXPECT_LT(s.peak_voltage_V, 0.95 * s.voltage_limit_V);
+}
+
+std::string ErrorOf(const DriveParams& p) {
+  try {
+    ValidateDriveParams(p);
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(DriveParamsTest, ValidationNamesTheFieldAndTheValue) {
+  // oracle: the message format of STYLE.md item 4
+  EXPECT_EQ(ErrorOf(DriveParams{}), "");
+  DriveParams p;
+  p.motor.electrical.R_s_ohm = -1.0;
+  EXPECT_EQ(ErrorOf(p), "drive.motor.electrical.R_s_ohm: must be > 0 and finite, got -1");
+  p = DriveParams{};
+  p.speed_loop.rate_Hz = 3000.0;
+  EXPECT_NE(ErrorOf(p).find("speed_loop.rate_Hz"), std::string::npos);
+  p = DriveParams{};
+  p.schedule = {Case8MotorChange(), Case8MotorChange()};
+  p.schedule[1].at_s = 10.0;
+  EXPECT_EQ(ErrorOf(p), "drive.schedule[1].at_s: must be >= the previous change's at_s, got 10");
+  p.schedule[1].at_s = 40.0;
+  p.schedule[1].L_q_H = 0.0;
+  EXPECT_EQ(ErrorOf(p), "drive.schedule[1].L_q_H: must be > 0 and finite, got 0");
+}
+
+}  // namespace
+}  // namespace heavesim

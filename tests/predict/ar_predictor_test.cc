@@ -1,0 +1,178 @@
+// The causal AR predictor: accuracy on waves, hold before the model exists,
+// determinism, and no allocation in steady state.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <functional>
+#include <numbers>
+#include <random>
+#include <stdexcept>
+#include <vector>
+
+#include "alloc_counter.h"
+#include "predict/predictor.h"
+
+namespace heavesim {
+namespace {
+
+constexpr double kT = 0.01;     // control period: 100 Hz
+constexpr int kAhead = 20;      // 0.2 s
+constexpr double kWarmUp_s = 30.0;
+
+// a rope-length-like reference: a level of tens of metres under a heave of a metre
+double OneWave(double t) {
+  return 25.0 + 1.2 * std::sin(2 * std::numbers::pi * t / 7.57 + 0.3);
+}
+double TwoWaves(double t) {
+  return 25.0 + 1.0 * std::sin(2 * std::numbers::pi * t / 7.57 + 0.3) +
+         0.6 * std::sin(2 * std::numbers::pi * t / 5.1 + 1.9);
+}
+
+// RMS of (prediction kAhead steps ahead - truth) over [warm-up, end); `noise` is added
+// to the measurement only
+double RmsAheadError(const std::function<double(double)>& y, double end_s, double noise = 0.0,
+                     bool hold = false) {
+  auto pred = MakeArPredictor(PredictorParams{}, kT);
+  std::mt19937_64 gen(5);
+  std::vector<double> out(kAhead + 1);
+  double sum2 = 0.0;
+  int n = 0;
+  for (int k = 0; k * kT < end_s; ++k) {
+    const double t = k * kT;
+    const double u1 = ((gen() >> 11) + 1) * 0x1.0p-53, u2 = (gen() >> 11) * 0x1.0p-53;
+    const double w = std::sqrt(-2 * std::log(u1)) * std::cos(2 * std::numbers::pi * u2);
+    pred->Observe(t, y(t) + noise * w);
+    pred->Predict(kAhead, out.data());
+    if (t < kWarmUp_s) continue;
+    const double guess = hold ? y(t) + noise * w : out[kAhead];
+    const double e = guess - y((k + kAhead) * kT);
+    sum2 += e * e;
+    ++n;
+  }
+  return std::sqrt(sum2 / n);
+}
+
+TEST(ArPredictorTest, PredictsASinusoidAFifthOfASecondAhead) {
+  // oracle: the sinusoid itself at t + 0.2 s; tolerance 1 % of the amplitude (RMS over
+  // 30..120 s). Why achievable: a sampled sinusoid minus its running mean is exactly an
+  // AR(3) sequence, so RLS finds an exact model; what remains is the linear
+  // interpolation between 20 Hz points, at most (0.05 s)^2 / 8 w^2 A = 2e-4 A.
+  const double rms = RmsAheadError(OneWave, 120.0);
+  EXPECT_LT(rms, 0.01 * 1.2);
+  std::printf("[ info ] one wave: RMS error %.2e of the amplitude\n", rms / 1.2);
+}
+
+TEST(ArPredictorTest, PredictsTwoSinusoidsAFifthOfASecondAhead) {
+  // oracle: the sum itself at t + 0.2 s; tolerance 3 % of the larger amplitude (1.0 m;
+  // the peak of the sum is 1.6 m). An exact AR(5) exists; the margin covers the slower
+  // convergence of RLS with two frequencies to separate.
+  const double rms = RmsAheadError(TwoWaves, 120.0);
+  EXPECT_LT(rms, 0.03 * 1.0);
+  std::printf("[ info ] two waves: RMS error %.2e of the larger amplitude\n", rms);
+}
+
+TEST(ArPredictorTest, BeatsHoldingTheLastValueUnderMeasurementNoise) {
+  // oracle: the hold predictor's error on the same noisy data (the "no model" baseline:
+  // 0.2 s of wave, 2 A sin(w 0.1 s) / sqrt 2 = 0.12 A, plus the noise). With noise of
+  // 5 % of the amplitude the model passes about its own noise level into the
+  // prediction (measured 0.52 x hold); the bound 0.75 x hold leaves room for the seed.
+  const double noise = 0.05 * 1.2;
+  const double ar = RmsAheadError(OneWave, 300.0, noise);
+  const double hold = RmsAheadError(OneWave, 300.0, noise, true);
+  EXPECT_LT(ar, 0.75 * hold);
+  std::printf("[ info ] 5 %% noise: AR %.3f m, hold %.3f m RMS\n", ar, hold);
+}
+
+TEST(ArPredictorTest, StaysAccurateOverTwelveHours) {
+  // oracle: the sinusoid at t + 0.2 s, 1 % of the amplitude, over the last minute of a
+  // 12 h run. A pure sinusoid excites 3 of the 8 directions of P; without the trace
+  // guard the other 5 grow by 1 / 0.999 per decimated sample, pass 1e29 after 50 min
+  // and overflow near 10 h, after which the prediction is NaN.
+  auto pred = MakeArPredictor(PredictorParams{}, kT);
+  std::vector<double> out(kAhead + 1);
+  const long end = 12L * 3600 * 100;
+  double sum2 = 0.0;
+  int n = 0;
+  for (long k = 0; k < end; ++k) {
+    pred->Observe(k * kT, OneWave(k * kT));
+    if (k < end - 6000) continue;
+    pred->Predict(kAhead, out.data());
+    const double e = out[kAhead] - OneWave((k + kAhead) * kT);
+    sum2 += e * e;
+    ++n;
+  }
+  const double rms = std::sqrt(sum2 / n);
+  ASSERT_TRUE(std::isfinite(rms));
+  EXPECT_LT(rms, 0.01 * 1.2);
+}
+
+TEST(ArPredictorTest, HoldsTheLastValueUntilTheModelHasSeenOrderPlusOneSamples) {
+  // oracle: the definition. Order 8, decimation 5: samples at k = 0, 5, .., so the 9th
+  // arrives at k = 40; before it every value of the horizon is the last measurement.
+  auto pred = MakeArPredictor(PredictorParams{}, kT);
+  EXPECT_STREQ(pred->name(), "ar");
+  std::vector<double> out(31);
+  for (int k = 0; k < 40; ++k) {
+    pred->Observe(k * kT, OneWave(k * kT));
+    pred->Predict(30, out.data());
+    for (double v : out) ASSERT_EQ(v, OneWave(k * kT)) << "k = " << k;
+  }
+  pred->Observe(40 * kT, OneWave(40 * kT));
+  pred->Predict(30, out.data());
+  EXPECT_EQ(out[0], OneWave(40 * kT));  // the horizon starts at the measurement
+  EXPECT_NE(out[30], out[0]);
+}
+
+TEST(ArPredictorTest, IsDeterministic) {
+  // oracle: bit equality of two predictors fed the same series
+  auto a = MakeArPredictor(PredictorParams{}, kT);
+  auto b = MakeArPredictor(PredictorParams{}, kT);
+  std::vector<double> oa(41), ob(41);
+  for (int k = 0; k < 6000; ++k) {
+    a->Observe(k * kT, TwoWaves(k * kT));
+    b->Observe(k * kT, TwoWaves(k * kT));
+    a->Predict(40, oa.data());
+    b->Predict(40, ob.data());
+    ASSERT_EQ(std::memcmp(oa.data(), ob.data(), oa.size() * sizeof(double)), 0) << k;
+  }
+}
+
+TEST(ArPredictorTest, ObserveAndPredictDoNotAllocateInSteadyState) {
+  // oracle: a count of calls to malloc and operator new (alloc_counter.h) around
+  // Observe and Predict after the first Predict of the horizon
+  if (!alloc_counter::kAvailable) GTEST_SKIP() << "malloc counting needs glibc, without ASan";
+  auto pred = MakeArPredictor(PredictorParams{}, kT);
+  std::vector<double> out(301);
+  for (int k = 0; k < 100; ++k) {
+    pred->Observe(k * kT, TwoWaves(k * kT));
+    pred->Predict(300, out.data());
+  }
+  alloc_counter::Start();
+  for (int k = 100; k < 3000; ++k) {
+    pred->Observe(k * kT, TwoWaves(k * kT));
+    pred->Predict(300, out.data());
+  }
+  EXPECT_EQ(alloc_counter::Stop(), 0);
+}
+
+TEST(ArPredictorTest, RejectsBadParametersWithTheValue) {
+  PredictorParams p;
+  p.ar_order = 0;
+  try {
+    MakeArPredictor(p, kT);
+    FAIL() << "no throw";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("got 0"), std::string::npos) << e.what();
+  }
+  p = PredictorParams{};
+  p.ar_forgetting = 1.5;
+  EXPECT_THROW(MakeArPredictor(p, kT), std::invalid_argument);
+  p = PredictorParams{};
+  p.ar_decimation = 0;
+  EXPECT_THROW(MakeArPredictor(p, kT), std::invalid_argument);
+  EXPECT_THROW(MakeArPredictor(PredictorParams{}, -0.01), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace heavesim

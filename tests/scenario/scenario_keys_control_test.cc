@@ -1,0 +1,269 @@
+// The `control`, `predict` and `sensors` keys (src/scenario/scenario_keys_control.cc):
+// the winch mode, the controller's defaults from the tuning rule and the drive, the
+// overlay of given gains, the plugin path, the errors, and WinchConfigYaml.
+// Oracle: DefaultControllerParams and LimitsFromRope (src/control/position_controller.h)
+// called directly, values written inline, positions counted by hand in the inline YAML.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "scenario/scenario_loader.h"
+#include "scenario_test_util.h"
+#include "winch_test_util.h"
+
+namespace heavesim {
+namespace {
+
+using testing_util::ErrorsOf;
+using testing_util::ExpectSameControl;
+using testing_util::ExpectSameController;
+using testing_util::ExpectSameDrive;
+using testing_util::ExpectSamePredict;
+using testing_util::ExpectSameSensors;
+using testing_util::Joined;
+using testing_util::Messages;
+using testing_util::MustLoad;
+using testing_util::OnlyError;
+using testing_util::ScratchDir;
+
+// the rule's speed-loop bandwidth: the default drive's w_n = 2 pi 20 Hz
+const double kDriveSpeedLoopRadS = DriveParams{}.speed_loop.natural_frequency_rad_s;
+
+ControllerParams Expected(ControllerKind kind, double period_s, double w_s_rad_s,
+                          std::uint64_t seed = 1) {
+  ControllerParams p = DefaultControllerParams(kind, period_s, w_s_rad_s);
+  p.limits = LimitsFromRope(1.0, 0.5, 0.25, 40.0);
+  p.seed = seed;
+  return p;
+}
+
+TEST(ScenarioKeysControlTest, DefaultIsThePassiveWinch) {
+  const Scenario s = MustLoad("seed: 1\n");
+  EXPECT_EQ(s.control.mode, WinchMode::kPassive);
+  EXPECT_TRUE(s.control.plugin_path.empty());
+  EXPECT_EQ(s.control.period_s, 0.01);
+  EXPECT_EQ(s.control.speed_max_mps, 1.0);
+  EXPECT_EQ(s.control.increment_max_mps, 0.5);
+  ExpectSameController(s.control.controller, Expected(ControllerKind::kMptp, 0.01, kDriveSpeedLoopRadS));
+  // Formula (37) in motor units: 1 m/s x G / r = 160 rad/s
+  EXPECT_EQ(s.control.controller.limits.speed_max_rad_s, 160.0);
+  EXPECT_EQ(s.control.controller.limits.increment_max_rad_s, 80.0);
+  ExpectSamePredict(s.predict, PredictorParams{});
+  ExpectSameSensors(s.sensors, SensorsParams{});
+}
+
+TEST(ScenarioKeysControlTest, ControllerNamesSelectTheBuiltinWinch) {
+  const std::pair<const char*, ControllerKind> kinds[] = {{"pi", ControllerKind::kPi},
+                                                          {"adrc", ControllerKind::kAdrc},
+                                                          {"mptp", ControllerKind::kMptp},
+                                                          {"pso-mptp", ControllerKind::kPsoMptp}};
+  for (const auto& [name, kind] : kinds) {
+    const Scenario s = MustLoad(std::string("seed: 9\ncontrol: {controller: ") + name + "}\n");
+    EXPECT_EQ(s.control.mode, WinchMode::kBuiltin) << name;
+    ExpectSameController(s.control.controller, Expected(kind, 0.01, kDriveSpeedLoopRadS, 9));
+  }
+  EXPECT_EQ(MustLoad("control: {controller: none}\n").control.mode, WinchMode::kPassive);
+}
+
+TEST(ScenarioKeysControlTest, DefaultsFollowThePeriodAndTheDrivesSpeedLoop) {
+  // at T = 5 ms the speed loop binds: w_c = w_n / 5 = 50 / 5 = 10 rad/s, so Kp = 10
+  const Scenario s = MustLoad(
+      "drive: {speed_loop: {natural_frequency_rad_s: 50}}\n"
+      "control: {controller: pi, period_s: 0.005}\n");
+  ExpectSameController(s.control.controller, Expected(ControllerKind::kPi, 0.005, 50.0));
+  EXPECT_DOUBLE_EQ(s.control.controller.pi.kp_1_s, 10.0);
+  EXPECT_DOUBLE_EQ(s.control.controller.pi.ki_1_s2, 25.0);
+  // and the limits follow the drum and gearbox: 2 m/s x 20 / 0.5 m = 80 rad/s
+  const Scenario t = MustLoad(
+      "drive: {winch: {drum_radius_m: 0.5, gear_ratio: 20}}\n"
+      "control: {speed_max_mps: 2, increment_max_mps: 0.25}\n");
+  EXPECT_EQ(t.control.controller.limits.speed_max_rad_s, 80.0);
+  EXPECT_EQ(t.control.controller.limits.increment_max_rad_s, 10.0);
+}
+
+TEST(ScenarioKeysControlTest, GivenGainsAreLaidOverTheRule) {
+  const Scenario s = MustLoad("control: {controller: pi, pi: {kp_1_s: 30}}\n");
+  EXPECT_EQ(s.control.controller.pi.kp_1_s, 30.0);
+  EXPECT_EQ(s.control.controller.pi.ki_1_s2, 100.0);  // still the rule's w_c^2 / 4
+}
+
+TEST(ScenarioKeysControlTest, EveryKeyReachesItsField) {
+  const Scenario s = MustLoad(R"(
+duration_s: 30
+seed: 42
+control:
+  controller: pso-mptp
+  period_s: 0.02
+  speed_max_mps: 0.8
+  increment_max_mps: 0.4
+  pi: {kp_1_s: 12, ki_1_s2: 40}
+  adrc: {b0: 1.1, controller_bandwidth_rad_s: 15, observer_bandwidth_rad_s: 70}
+  mptp: {prediction_horizon: 30, control_horizon: 3, q_weight: 2, r_weight: 0.05,
+         form: hold_speed}
+  pso: {swarm_size: 40, iterations: 80, inertia: 0.6, cognitive: 1.4, social: 1.6,
+        velocity_clamp: 0.4, penalty_factor: 20}
+  qp: {max_iterations: 500, dual_tolerance: 1.0e-10}
+predict: {mode: ar, ar_order: 12, ar_forgetting: 0.99, ar_decimation: 2}
+sensors: {noise_sigma_m: 0.05, noise_fraction: 0.05, angle_noise_sigma_deg: 0.1,
+          delay_s: 0.02, rate_hz: 50}
+)");
+  ControlParams want;
+  want.mode = WinchMode::kBuiltin;
+  want.period_s = 0.02;
+  want.speed_max_mps = 0.8;
+  want.increment_max_mps = 0.4;
+  ControllerParams& c = want.controller;
+  c.kind = ControllerKind::kPsoMptp;
+  c.limits = LimitsFromRope(0.8, 0.4, 0.25, 40.0);
+  c.pi = PiGains{12, 40};
+  c.adrc = AdrcGains{1.1, 15, 70};
+  c.mptp = MptpParams{30, 3, 2, 0.05, MptpForm::kHoldSpeed};
+  c.pso = PsoSettings{40, 80, 0.6, 1.4, 1.6, 0.4, 20};
+  c.qp = QpSettings{500, 1e-10};
+  c.seed = 42;
+  ExpectSameControl(s.control, want);
+  ExpectSamePredict(s.predict, PredictorParams{PredictorKind::kAutoregressive, 12, 0.99, 2});
+  ExpectSameSensors(s.sensors, SensorsParams{0.05, 0.05, 0.1, 0.02, 50});
+}
+
+TEST(ScenarioKeysControlTest, PluginPathIsRelativeToTheFileThatWritesIt) {
+  ScratchDir dir;
+  const std::string lib = dir.Write("plugins/libmine.so", "not really a library\n");
+  dir.Write("plugins/winch.yaml", "control: {plugin: libmine.so}\n");
+  const std::string top = dir.Write("runs/run.yaml", "extends: ../plugins/winch.yaml\n");
+  const ScenarioLoad load = LoadScenario(top);
+  ASSERT_TRUE(load.ok()) << Joined(load);
+  const std::string expected = std::filesystem::absolute(lib).lexically_normal().string();
+  EXPECT_EQ(load.scenario->control.mode, WinchMode::kPlugin);
+  EXPECT_EQ(load.scenario->control.plugin_path, expected);
+  EXPECT_NE(load.resolved_yaml.find(expected), std::string::npos) << load.resolved_yaml;
+  // null drops an inherited plugin, and a built-in controller may then run
+  const ScenarioLoad child = LoadScenario(top, {"control.plugin=~", "control.controller=pi"});
+  ASSERT_TRUE(child.ok()) << Joined(child);
+  EXPECT_EQ(child.scenario->control.mode, WinchMode::kBuiltin);
+  EXPECT_TRUE(child.scenario->control.plugin_path.empty());
+}
+
+TEST(ScenarioKeysControlTest, BadControllerNameSuggestsTheClosest) {
+  EXPECT_EQ(OnlyError("control:\n  controller: pso_mptp\n"),
+            "case.yaml:2:15: control.controller: must be one of none, pi, adrc, mptp, pso-mptp; "
+            "got \"pso_mptp\" (did you mean pso-mptp?)");
+  EXPECT_EQ(OnlyError("control:\n  mptp: {form: hold}\n"),
+            "case.yaml:2:16: control.mptp.form: must be one of paper_deviation, hold_speed; got "
+            "\"hold\" (did you mean hold_speed?)");
+  EXPECT_EQ(OnlyError("control:\n  period: 0.01\n"),
+            "case.yaml:2:3: control.period: unknown key; did you mean \"control.period_s\"?");
+  EXPECT_EQ(OnlyError("predict:\n  mode: AR\n"),
+            "case.yaml:2:9: predict.mode: must be one of oracle, ar; got \"AR\" (did you mean ar?)");
+}
+
+TEST(ScenarioKeysControlTest, PeriodMustBeAWholeNumberOfPhysicsSteps) {
+  EXPECT_EQ(OnlyError("control:\n  period_s: 0.0015\n"),
+            "case.yaml:2:13: control.period_s: must be a whole multiple of the physics step "
+            "1/physics.rate_hz = 0.001 s (within 1e-9 relative), got 0.0015 (1.5 steps)");
+  EXPECT_EQ(OnlyError("control:\n  period_s: 0.0005\n"),
+            "case.yaml:2:13: control.period_s: must be a whole multiple of the physics step "
+            "1/physics.rate_hz = 0.001 s (within 1e-9 relative), got 0.0005 (0.5 steps)");
+  // the default period against a given rate is reported at the rate
+  EXPECT_EQ(OnlyError("physics:\n  rate_hz: 333\n"),
+            "case.yaml:2:12: physics.rate_hz: must make control.period_s (0.01) a whole multiple "
+            "of the physics step 1/physics.rate_hz (within 1e-9 relative), got 333 (3.33 steps)");
+  // round-off of a whole multiple is no error: 0.03 s at 300 Hz is 9 steps
+  EXPECT_EQ(MustLoad("physics: {rate_hz: 300}\ncontrol: {period_s: 0.03}\n").control.period_s, 0.03);
+  EXPECT_EQ(OnlyError("duration_s: 0.005\n"),
+            "case.yaml:1:13: duration_s: must be >= control.period_s (0.01), got 0.005");
+  EXPECT_EQ(OnlyError("duration_s: 1\ncontrol: {period_s: 2}\n"),
+            "case.yaml:2:21: control.period_s: must be <= duration_s (1), got 2");
+}
+
+TEST(ScenarioKeysControlTest, PluginProblems) {
+  ScratchDir dir;
+  dir.Write("lib.so", "x\n");
+  const std::string missing = dir.Write("missing.yaml", "control:\n  plugin: nowhere/libx.so\n");
+  EXPECT_EQ(Messages(LoadScenario(missing)),
+            std::vector<std::string>{
+                missing + ":2:11: control.plugin: file not found: " +
+                std::filesystem::absolute(dir.path() / "nowhere/libx.so").lexically_normal().string()});
+  const std::string both = dir.Write("both.yaml", "control:\n  controller: pi\n  plugin: lib.so\n");
+  EXPECT_EQ(Messages(LoadScenario(both)),
+            std::vector<std::string>{both + ":3:11: control.plugin: give control.plugin or a "
+                                            "built-in control.controller (pi), not both; set "
+                                            "control.controller: none to run the plugin"});
+  const std::string none =
+      dir.Write("none.yaml", "control:\n  controller: none\n  plugin: lib.so\n");
+  EXPECT_TRUE(LoadScenario(none).ok());
+  const std::string folder = dir.Write("folder.yaml", "control: {plugin: .}\n");
+  EXPECT_EQ(Messages(LoadScenario(folder)),
+            std::vector<std::string>{folder + ":1:19: control.plugin: not a regular file: " +
+                                     std::filesystem::absolute(dir.path() / ".")
+                                         .lexically_normal()
+                                         .string()});
+}
+
+TEST(ScenarioKeysControlTest, GainRangesAndHorizons) {
+  EXPECT_EQ(OnlyError("control:\n  pi: {kp_1_s: -1}\n"),
+            "case.yaml:2:16: control.pi.kp_1_s: must be >= 0, got -1");
+  EXPECT_EQ(OnlyError("control:\n  adrc: {b0: 0}\n"),
+            "case.yaml:2:14: control.adrc.b0: must be > 0, got 0");
+  EXPECT_EQ(OnlyError("control:\n  mptp: {prediction_horizon: 201}\n"),
+            "case.yaml:2:30: control.mptp.prediction_horizon: must be in [1, 200], got 201");
+  EXPECT_EQ(OnlyError("control:\n  mptp: {prediction_horizon: 10, control_horizon: 12}\n"),
+            "case.yaml:2:51: control.mptp.control_horizon: must be <= "
+            "control.mptp.prediction_horizon (10), got 12");
+  EXPECT_EQ(OnlyError("control:\n  pso: {penalty_factor: 0.5}\n"),
+            "case.yaml:2:25: control.pso.penalty_factor: must be >= 1, got 0.5");
+  EXPECT_EQ(OnlyError("control:\n  qp: {max_iterations: -1}\n"),
+            "case.yaml:2:24: control.qp.max_iterations: must be in [0, 1000000], got -1");
+  EXPECT_EQ(OnlyError("predict:\n  ar_forgetting: 0\n"),
+            "case.yaml:2:18: predict.ar_forgetting: must be in (0, 1], got 0");
+  EXPECT_EQ(OnlyError("predict:\n  ar_order: 65\n"),
+            "case.yaml:2:13: predict.ar_order: must be in [1, 64], got 65");
+  EXPECT_EQ(OnlyError("sensors:\n  noise_fraction: 5\n"),
+            "case.yaml:2:19: sensors.noise_fraction: must be in [0, 1], got 5");
+  EXPECT_EQ(OnlyError("sensors:\n  delay_s: -0.1\n"),
+            "case.yaml:2:12: sensors.delay_s: must be >= 0, got -0.1");
+}
+
+TEST(ScenarioKeysControlTest, MakeControllerRunsInsideTheLoader) {
+  // Nc = 150 <= Np passes the keys; the controller itself allows at most 100
+  const std::string yaml =
+      "control:\n  controller: mptp\n  mptp: {prediction_horizon: 200, control_horizon: 150}\n";
+  EXPECT_EQ(OnlyError(yaml),
+            "case.yaml:3:52: control.mptp.control_horizon: must be in [1, min(prediction_horizon, "
+            "100)], got 150");
+  // only a controller that will run is built
+  EXPECT_TRUE(LoadScenarioFromString(yaml, "case.yaml", {"control.controller=none"}).ok());
+}
+
+TEST(ScenarioKeysControlTest, WinchConfigValidatesOnItsOwnAndGivesTheSameWinch) {
+  // a slow physics rate, so that the defaulted hydro and output rates must be carried
+  const ScenarioLoad load = LoadScenarioFromString(R"(
+duration_s: 100
+seed: 77
+physics: {rate_hz: 40, output_rate_hz: 20}
+hull: {hydro_rate_hz: 20}
+rope: {length_m: 30}
+drive:
+  winch: {gear_ratio: 50}
+  changes: [{at_s: 30, R_s_ohm: 5}]
+control: {controller: adrc, period_s: 0.05, adrc: {b0: 2}}
+)",
+                                                   "case.yaml");
+  ASSERT_TRUE(load.ok()) << Joined(load);
+  const std::string config = WinchConfigYaml(load);
+  EXPECT_EQ(config.find("rope"), std::string::npos) << config;
+  EXPECT_EQ(config.find("sea"), std::string::npos) << config;
+  const ScenarioLoad winch = LoadScenarioFromString(config, "winch-config");
+  ASSERT_TRUE(winch.ok()) << Joined(winch) << config;
+  ExpectSameDrive(winch.scenario->drive, load.scenario->drive);
+  ExpectSameControl(winch.scenario->control, load.scenario->control);
+  EXPECT_EQ(winch.scenario->seed, 77u);
+  EXPECT_EQ(winch.scenario->physics.rate_hz, 40);
+  // the same text from the loaded Scenario alone
+  EXPECT_EQ(WinchConfigYaml(*load.scenario), config);
+  // nothing to configure from a scenario that did not load
+  EXPECT_EQ(WinchConfigYaml(LoadScenarioFromString("seed: x\n", "bad.yaml")), "");
+}
+
+}  // namespace
+}  // namespace heavesim

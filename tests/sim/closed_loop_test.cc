@@ -1,0 +1,102 @@
+// The winch in the loop: drive + position controller (through the plugin ABI) on the
+// paper's Case 1, scored by Formula (41) against the passive run of the same sea.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "scenario/scenario_loader.h"
+#include "sim/compare.h"
+#include "sim/run.h"
+
+namespace heavesim {
+namespace {
+
+namespace fs = std::filesystem;
+
+Scenario Case1(std::vector<std::string> sets) {
+  ScenarioLoad load = LoadScenario(std::string(HEAVESIM_SOURCE_DIR) + "/scenarios/paper/case1.yaml", sets);
+  if (!load.ok()) throw std::runtime_error(load.errors.empty() ? "load failed" : load.errors.front().Format());
+  return *load.scenario;
+}
+
+nlohmann::json RunAndRead(const Scenario& s, const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("heavesim_closed_loop_" + name);
+  fs::remove_all(dir);
+  EXPECT_EQ(RunScenario(s, {dir.string(), {}}), 0);
+  std::ifstream in(dir / "summary.json");
+  nlohmann::json j = nlohmann::json::parse(in);
+  fs::remove_all(dir);
+  return j;
+}
+
+TEST(ClosedLoopTest, MptpWithOracleCompensatesAFeasibleCase1) {
+  // Case 1 with 0.6 m waves: the compensation needs ~0.7 m/s of rope, inside the
+  // paper's |W| <= 1 m/s and the drive's voltage; there the predictive loop must
+  // remove nearly all of the load's heave. Oracle: the passive run of the same sea.
+  const auto j = RunAndRead(Case1({"control.controller=mptp", "sea.amplitude_m=0.6", "duration_s=40"}), "feasible");
+  const auto& c = j["compensation"];
+  EXPECT_EQ(c["predictor"], "oracle");
+  EXPECT_GT(c["ce_percent"].get<double>(), 95.0);
+  EXPECT_EQ(c["drive"]["W_violations"].get<long>(), 0);
+  EXPECT_EQ(c["drive"]["dW_violations"].get<long>(), 0);
+}
+
+TEST(ClosedLoopTest, Case1AsShippedKeepsTheConstraints) {
+  // the shipped Case 1 needs ~1.3 m/s of rope: |W| <= 1 m/s binds, CE drops, and
+  // neither MPTP nor PSO-MPTP may break the limits to do better
+  for (const char* controller : {"mptp", "pso-mptp"}) {
+    const auto j = RunAndRead(Case1({std::string("control.controller=") + controller, "duration_s=30"}), controller);
+    const auto& c = j["compensation"];
+    EXPECT_EQ(c["drive"]["W_violations"].get<long>(), 0) << controller;
+    EXPECT_EQ(c["drive"]["dW_violations"].get<long>(), 0) << controller;
+    EXPECT_GT(c["ce_percent"].get<double>(), 50.0) << controller;  // it still compensates
+    EXPECT_LT(c["ce_percent"].get<double>(), 95.0) << controller;  // but the limit costs
+  }
+}
+
+TEST(ClosedLoopTest, PsoMptpMatchesExactMptpForNc1) {
+  // with Nc = 1 PSO reaches the exact QP optimum (tests/control); the closed loops then
+  // agree to well under a tenth of a percent of CE
+  const auto exact = RunAndRead(Case1({"control.controller=mptp", "duration_s=20"}), "exact");
+  const auto pso = RunAndRead(Case1({"control.controller=pso-mptp", "duration_s=20"}), "pso");
+  EXPECT_NEAR(exact["compensation"]["ce_percent"].get<double>(), pso["compensation"]["ce_percent"].get<double>(), 0.1);
+}
+
+TEST(ClosedLoopTest, UserPluginThroughTheScenarioPath) {
+  // the example C plugin (src/plugin/example/ideal_winch.c): an ideal winch with a 50 ms
+  // lag on the reference. Oracle: it follows the oracle preview, so CE is high.
+  const std::string plugin = std::string(HEAVESIM_BUILD_DIR_FOR_TESTS) + "/libideal_winch.so";
+  const auto j = RunAndRead(Case1({"control.controller=none", "control.plugin=" + plugin, "duration_s=30"}), "plugin");
+  EXPECT_EQ(j["compensation"]["winch"], "ideal-winch");
+  EXPECT_GT(j["compensation"]["ce_percent"].get<double>(), 90.0);
+}
+
+TEST(ClosedLoopTest, CompareGivesTheSameBytesOnOneOrTwoWorkers) {
+  std::vector<CompareJob> jobs;
+  for (const char* c : {"pi", "mptp"}) jobs.push_back({Case1({std::string("control.controller=") + c, "duration_s=8"}), c});
+  const fs::path one = fs::temp_directory_path() / "heavesim_compare_1";
+  const fs::path two = fs::temp_directory_path() / "heavesim_compare_2";
+  fs::remove_all(one);
+  fs::remove_all(two);
+  ASSERT_EQ(RunCompare(jobs, {one.string(), 1, {}}), 0);
+  ASSERT_EQ(RunCompare(jobs, {two.string(), 2, {}}), 0);
+  auto read = [](const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  EXPECT_EQ(read(one / "table.json"), read(two / "table.json"));
+  EXPECT_EQ(read(one / "table.md"), read(two / "table.md"));
+  EXPECT_EQ(read(one / "case1" / "mptp" / "timeseries.csv"), read(two / "case1" / "mptp" / "timeseries.csv"));
+  EXPECT_NE(read(one / "table.md").find("| case1 |"), std::string::npos);
+  fs::remove_all(one);
+  fs::remove_all(two);
+}
+
+}  // namespace
+}  // namespace heavesim
