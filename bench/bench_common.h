@@ -12,9 +12,11 @@
 
 namespace heavesim::bench {
 
+/// Case 1 with the winch following its pay-out profile: the engine spine of issue 2
+/// (bench_closed_loop measures the drive and controllers on top of it).
 inline Scenario LoadCase1(double duration_s) {
   ScenarioLoad load = LoadScenario(std::string(HEAVESIM_SOURCE_DIR) + "/scenarios/paper/case1.yaml",
-                                   {"duration_s=" + std::to_string(duration_s)});
+                                   {"duration_s=" + std::to_string(duration_s), "control.controller=none"});
   if (!load.ok()) {
     for (const auto& d : load.errors) std::cerr << d.Format() << "\n";
     std::exit(2);

@@ -122,6 +122,8 @@ int RunScenario(const Scenario& scenario, const RunOptions& options) {
 
   EnsureDirectory(options.out_dir);
   const std::filesystem::path dir(options.out_dir);
+  // the resolved scenario beside the results: the run can be re-made, and rendered
+  WriteFileAtomically((dir / "scenario.yaml").string(), scenario.resolved_yaml);
   CsvWriter timeseries((dir / "timeseries.csv").string(), Columns(sim));
   const long total_steps = std::lround(scenario.duration_s * scenario.physics.rate_hz);
   const long output_every = OutputEvery(scenario);

@@ -1,0 +1,64 @@
+// Real-time factor of the closed loop (engine + drive + controller) on Case 2 against
+// the engine-only run of the same scenario (the winch following the pay-out profile),
+// measured one after the other in one process, printed as ratios. The passive pre-run
+// that a driven `heavesim run` also makes (for h of Formula 41 and the oracle) is
+// built once beforehand and not counted: it is the engine-only run itself.
+#include <chrono>
+#include <cstdio>
+#include <string>
+
+#include "scenario/scenario_loader.h"
+#include "sim/simulation.h"
+#include "sim/winch_loop.h"
+
+using namespace heavesim;
+
+namespace {
+
+Scenario Case2(const std::string& controller, double duration) {
+  ScenarioLoad load = LoadScenario(std::string(HEAVESIM_SOURCE_DIR) + "/scenarios/paper/case2.yaml",
+                                   {"control.controller=" + controller, "duration_s=" + std::to_string(duration)});
+  if (!load.ok()) {
+    std::fprintf(stderr, "%s\n", load.errors.front().Format().c_str());
+    std::exit(2);
+  }
+  return *load.scenario;
+}
+
+double TimeRun(const Scenario& s, const SimulationOptions& options, PassiveRecord* record) {
+  Simulation sim(s, options);
+  const long steps = std::lround(s.duration_s * s.physics.rate_hz);
+  const long control_every = std::lround(s.control.period_s * s.physics.rate_hz);
+  const auto t0 = std::chrono::steady_clock::now();
+  for (long k = 0; k < steps; ++k) {
+    if (record && k % control_every == 0) record->reference_m.push_back(sim.Sample().reference_m);
+    sim.Step();
+  }
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const double duration = argc > 1 ? std::atof(argv[1]) : 60.0;
+  PassiveRecord record;
+  SimulationOptions passive;
+  passive.force_passive = true;
+  const Scenario base = Case2("mptp", duration);
+  const double engine_only = TimeRun(base, passive, &record);
+
+  std::printf("Case 2, %.0f s at %.0f Hz physics, control period %.0f ms\n", duration, base.physics.rate_hz,
+              1e3 * base.control.period_s);
+  std::printf("engine only (kinematic winch): %.3f s wall, %.0fx real time\n", engine_only, duration / engine_only);
+  for (const char* controller : {"mptp", "pso-mptp", "pi", "adrc"}) {
+    const Scenario s = Case2(controller, duration);
+    SimulationOptions closed;
+    closed.passive = &record;
+    closed.plugin_config = s.resolved_yaml;
+    const double wall = TimeRun(s, closed, nullptr);
+    std::printf("closed loop %-8s: %.3f s wall, %.0fx real time, %.2f x engine only (adds %+.0f %%)\n", controller, wall,
+                duration / wall, wall / engine_only, 100.0 * (wall / engine_only - 1.0));
+  }
+  std::printf("targets: exact MPTP adds at most 50 %%, PSO-MPTP at most 3 x the engine-only cost\n");
+  return 0;
+}

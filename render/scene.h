@@ -1,0 +1,48 @@
+// What the renderer draws at one instant: plain poses and numbers, no physics. The
+// sim side fills it from a run (live, or read back from DIR/timeseries.csv); the sea
+// surface comes as a height callback so the renderer needs no wave model.
+#pragma once
+
+#include <array>
+#include <functional>
+#include <string>
+
+namespace heavesim::render {
+
+struct Vec3d {
+  double x = 0, y = 0, z = 0;
+};
+
+/// Orientation as a unit quaternion (w, x, y, z).
+struct Quatd {
+  double w = 1, x = 0, y = 0, z = 0;
+};
+
+struct SceneSnapshot {
+  double time_s = 0.0;
+  Vec3d hull_position_m;        // hull CoG, world frame (x east, y north, z up)
+  Quatd hull_orientation;
+  Vec3d hull_cog_in_mesh_m;     // where the CoG sits in the hull mesh's own frame
+  Vec3d boom_tip_m;             // hoisting point A, world
+  Vec3d crane_base_in_mesh_m;   // pedestal foot on deck, hull mesh frame
+  Vec3d load_position_m;
+  Quatd load_orientation;
+  double rope_length_m = 0.0;
+  double load_error_m = 0.0;    // the running compensation error d (overlay)
+  bool has_load_error = false;
+};
+
+/// The sea: elevation eta(x, y) at the snapshot's time, metres above still water.
+using SeaSurface = std::function<double(double x_m, double y_m)>;
+
+struct RenderSettings {
+  int width_px = 1280;
+  int height_px = 720;
+  double fps = 30.0;
+  std::string camera = "side";  // side | overview | follow-load
+  std::string hull_mesh_path;   // OBJ/glTF of the hull (the same one the hydro integrates)
+  std::string assets_dir;       // crane, hook and payload meshes
+  Vec3d payload_size_m{2, 2, 2};
+};
+
+}  // namespace heavesim::render
