@@ -13,6 +13,11 @@ endif()
 
 option(HEAVESIM_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(HEAVESIM_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(HEAVESIM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+if(HEAVESIM_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 find_package(PkgConfig REQUIRED)
 # Debian ships single and double precision Bullet; the float64 one defines

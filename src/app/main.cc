@@ -34,7 +34,14 @@ std::optional<Scenario> LoadOrReport(const std::string& path, const std::vector<
 }
 
 std::string DefaultOutDir(const Scenario& s, const std::string& out) {
-  return out.empty() ? "runs/" + s.name : out;
+  return out.empty() ? "runs/" + SafeName(s.name) : out;
+}
+
+// Results are never overwritten by accident.
+bool RefuseExisting(const std::string& dir, bool force) {
+  if (force || !NonEmptyDirectory(dir)) return false;
+  std::cerr << dir << ": output directory exists and is not empty; pass --force to overwrite it\n";
+  return true;
 }
 
 // Validates every scenario with every controller before running any of them.
@@ -83,11 +90,15 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "heavesim 0.1.0");
 
   std::string scenario_path, out_dir;
+  bool force = false;
   std::vector<std::string> sets;
   auto add_common = [&](CLI::App* cmd, bool with_out) {
     cmd->add_option("scenario", scenario_path, "scenario YAML file")->required();
     cmd->add_option("--set", sets, "override a key: a.b=value (repeatable)");
-    if (with_out) cmd->add_option("--out", out_dir, "output directory (default runs/<scenario name>)");
+    if (with_out) {
+      cmd->add_option("--out", out_dir, "output directory (default runs/<scenario name>)");
+      cmd->add_flag("--force", force, "overwrite an existing output directory");
+    }
   };
 
   CLI::App* run = app.add_subcommand("run", "simulate a scenario: DIR/timeseries.csv and DIR/summary.json");
@@ -107,6 +118,7 @@ int main(int argc, char** argv) {
   compare->add_option("--jobs", jobs, "parallel runs (default: cores)")->check(CLI::PositiveNumber);
   compare->add_option("--set", sets, "override a key in every scenario: a.b=value (repeatable)");
   compare->add_option("--out", out_dir, "output directory")->required();
+  compare->add_flag("--force", force, "overwrite an existing output directory");
 
   try {
     app.parse(argc, argv);
@@ -116,7 +128,10 @@ int main(int argc, char** argv) {
   }
 
   try {
-    if (compare->parsed()) return RunCompareCommand(compare_paths, controllers, sets, jobs, out_dir);
+    if (compare->parsed()) {
+      if (RefuseExisting(out_dir, force)) return kExitBadInput;
+      return RunCompareCommand(compare_paths, controllers, sets, jobs, out_dir);
+    }
     const auto scenario = LoadOrReport(scenario_path, sets);
     if (!scenario) return kExitBadInput;
     if (validate->parsed()) {
@@ -124,6 +139,7 @@ int main(int argc, char** argv) {
       return 0;
     }
     const std::string dir = DefaultOutDir(*scenario, out_dir);
+    if (RefuseExisting(dir, force)) return kExitBadInput;
     if (run->parsed()) {
       ProgressBar bar("run " + scenario->name);
       RunOptions options{dir, [&](double t, double d) { bar.Update(t, d); }};

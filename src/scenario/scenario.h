@@ -12,6 +12,7 @@
 #include "control/position_controller.h"
 #include "drive/drive_params.h"
 #include "predict/predictor.h"
+#include "sensors/sensors.h"
 
 namespace heavesim {
 
@@ -111,6 +112,7 @@ struct RopeParams {
   double axial_stiffness_N = 0.0;  // EA; 0 = inextensible
   double axial_damping_ratio = 0.05;
   double speed_ramp_s = 2.0;    // winch speed reaches rope.speed_mps over this time
+  double max_stretch_fraction = 0.05;  // an elastic rope stretched further: numerical fault
   // initial swing of the load, world frame (inner angle alpha about y, outer beta about x)
   double initial_alpha_deg = 0.0;
   double initial_beta_deg = 0.0;
@@ -120,6 +122,7 @@ struct PhysicsParams {
   double rate_hz = 1000.0;
   double output_rate_hz = 50.0;
   bool fixed_hull = false;  // hold the hull still (tests; the pendulum on a fixed crane)
+  double max_tension_factor = 50.0;  // rope tension above this x payload weight: blow-up
 };
 
 /// The winch's sensors (Cases 4-6: white noise on the measured reference).
@@ -131,6 +134,8 @@ struct SensorsParams {
   double angle_noise_sigma_deg = 0.0;  // on the swing angles
   double delay_s = 0.0;                // transport delay of every channel
   double rate_hz = 100.0;              // sample rate of every channel
+  std::vector<Dropout> dropouts;           // no new samples: the controller holds the last
+  std::vector<DelayChange> delay_changes;  // step changes of the delay
 };
 
 enum class WinchMode {

@@ -1,5 +1,7 @@
 #include "scenario/scenario_keys.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <system_error>
@@ -68,6 +70,22 @@ namespace {
 
 // draft the hydro block assumes when neither hull.mass_kg nor hull.box.draft_m is given
 constexpr double kDefaultDraftM = 2.0;
+
+// Upper bounds where a finite but huge value would make a run hang or exhaust memory
+// rather than fail: the loop steps duration x rate times, the hull block allocates its
+// panels up front.
+constexpr double kMaxDurationS = 86400.0;       // a day of simulated time
+constexpr double kMaxPhysicsRateHz = 1e5;       // 100 x the default step rate
+constexpr double kMaxBoxSideM = 1000.0;         // twice the longest ship afloat
+constexpr double kMaxBoxTriangles = 1e6;        // 1000 x the default box's 976
+
+// triangles of the generated box: two per panel, n = ceil(side / panel) panels a side
+// (MakeBoxHull in src/hydro/hull_mesh.cc)
+double BoxTriangles(double length_m, double beam_m, double depth_m, double panel_m) {
+  const auto n = [&](double side) { return std::max(1.0, std::ceil(side / panel_m - 1e-9)); };
+  const double nx = n(length_m), ny = n(beam_m), nz = n(depth_m);
+  return 4.0 * (nx * ny + ny * nz + nz * nx);
+}
 
 std::string Approx(double v) {
   char buf[32];
@@ -175,9 +193,10 @@ void ReadHull(ReadContext& ctx, MapView& hull, const SeaParams& sea, HullParams*
   const YNode* box_node = hull.Find("box");
   {
     MapView box(&ctx, box_node, "hull.box");
-    box.Number("length_m", &p->length_m, Range::Positive());
-    box.Number("beam_m", &p->beam_m, Range::Positive());
-    box.Number("depth_m", &p->depth_m, Range::Positive());
+    const Range side{0.0, kMaxBoxSideM, true, false};
+    box.Number("length_m", &p->length_m, side);
+    box.Number("beam_m", &p->beam_m, side);
+    box.Number("depth_m", &p->depth_m, side);
     box.Number("draft_m", &p->draft_m, Range::Positive());
   }
   const YNode* mesh = hull.Find("mesh");
@@ -232,7 +251,26 @@ void ReadHull(ReadContext& ctx, MapView& hull, const SeaParams& sea, HullParams*
     ctx.Error(mesh->pos, "hull.mesh", "a mesh hull needs hull.mass_kg (no box draft to take it from)");
   if (has_mesh && p->forces == HullForceModel::kPaper && forces)
     ctx.Error(forces->pos, "hull.forces", "paper (closed-form box forces) needs a box hull, not hull.mesh");
-  if (has_mesh || ctx.HadError("hull.box.depth_m")) return;
+  if (has_mesh) return;
+
+  // the hull block builds every panel of the box before the first step
+  const bool sizes_ok = !ctx.HadError("hull.box.length_m") && !ctx.HadError("hull.box.beam_m") &&
+                        !ctx.HadError("hull.box.depth_m") && !ctx.HadError("hull.panel_size_m");
+  if (sizes_ok) {
+    const double triangles = BoxTriangles(p->length_m, p->beam_m, p->depth_m, p->panel_size_m);
+    if (triangles > kMaxBoxTriangles) {
+      const YNode* at = ctx.Given("hull.panel_size_m");
+      const std::string key = at ? "hull.panel_size_m" : "hull.box";
+      if (!at) at = ctx.Given("hull.box");
+      // over the limit, a size or the panel was given: the hull section exists
+      ctx.Error(at ? at->pos : hull.node()->pos, key,
+                "makes " + FormatWhole(triangles) + " triangles of the box hull (at most " +
+                    FormatWhole(kMaxBoxTriangles) + "); give a larger hull.panel_size_m, got " +
+                    FormatNumber(p->panel_size_m) + " m on a " + FormatNumber(p->length_m) +
+                    " x " + FormatNumber(p->beam_m) + " x " + FormatNumber(p->depth_m) + " m box");
+    }
+  }
+  if (ctx.HadError("hull.box.depth_m")) return;
 
   // the box must float with freeboard left, whichever way its draft is set
   const double depth = p->depth_m;
@@ -261,6 +299,7 @@ void ReadRope(MapView& rope, RopeParams* p) {
   rope.Number("axial_stiffness_N", &p->axial_stiffness_N, Range::NonNegative());
   rope.Number("axial_damping_ratio", &p->axial_damping_ratio, Range::NonNegative());
   rope.Number("speed_ramp_s", &p->speed_ramp_s, Range::NonNegative());
+  rope.Number("max_stretch_fraction", &p->max_stretch_fraction, Range::Positive());
   // at +-90 deg the load would hang level with the boom tip
   rope.Number("initial_alpha_deg", &p->initial_alpha_deg, Range::Open(-90.0, 90.0));
   rope.Number("initial_beta_deg", &p->initial_beta_deg, Range::Open(-90.0, 90.0));
@@ -273,7 +312,7 @@ void ReadScenario(ReadContext& ctx, const YNode& root, Scenario* s) {
   top.String("name", &s->name);
   // consumed by the loader before this; listed so that typos of it get a suggestion
   top.Find("extends");
-  top.Number("duration_s", &s->duration_s, Range::Positive());
+  top.Number("duration_s", &s->duration_s, Range{0.0, kMaxDurationS, true, false});
   top.Unsigned("seed", &s->seed);
   {
     MapView sea = top.Section("sea");
@@ -298,9 +337,12 @@ void ReadScenario(ReadContext& ctx, const YNode& root, Scenario* s) {
   }
   {
     MapView physics = top.Section("physics");
-    physics.Number("rate_hz", &s->physics.rate_hz, Range::Positive());
+    physics.Number("rate_hz", &s->physics.rate_hz, Range{0.0, kMaxPhysicsRateHz, true, false});
     physics.Number("output_rate_hz", &s->physics.output_rate_hz, Range::Positive());
     physics.Bool("fixed_hull", &s->physics.fixed_hull);
+    // the hanging load pulls with its weight: a factor <= 1 would fault at rest
+    physics.Number("max_tension_factor", &s->physics.max_tension_factor,
+                   Range{1.0, Range{}.hi, true, false});
   }
   // the winch: control reads the drive (defaults, limits) and the physics step
   {
@@ -317,7 +359,7 @@ void ReadScenario(ReadContext& ctx, const YNode& root, Scenario* s) {
   }
   {
     MapView sensors = top.Section("sensors");
-    ReadSensors(sensors, &s->sensors);
+    ReadSensors(ctx, sensors, &s->sensors);
   }
 
   // the winch limits bracket the start length; the multi-rate loop needs the physics

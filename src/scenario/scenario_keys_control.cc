@@ -1,4 +1,4 @@
-// The `control`, `predict` and `sensors` sections of the schema. The position
+// The `control` and `predict` sections of the schema. The position
 // controller's defaults follow from the control period and the drive
 // (DefaultControllerParams, LimitsFromRope in src/control/position_controller.h); the
 // keys a scenario gives are laid over them, and MakeController's own validation runs last.
@@ -14,6 +14,9 @@ namespace {
 
 // how close period_s * rate_hz must come to a whole number, relative to it
 constexpr double kWholeStepTolerance = 1e-9;
+
+// particle evaluations of pso-mptp per control period: 550 x the default 30 x 61
+constexpr double kMaxPsoEvaluations = 1e6;
 
 std::string Steps(double v) {
   char buf[32];
@@ -90,6 +93,20 @@ void ReadGains(ReadContext& ctx, MapView& control, ControllerParams* c) {
     pso.Number("social", &c->pso.social, Range::NonNegative());
     pso.Number("velocity_clamp", &c->pso.velocity_clamp, Range::Positive());
     pso.Number("penalty_factor", &c->pso.penalty_factor, Range{1.0, Range{}.hi, false, false});
+    // the swarm runs every control period: a budget that would stall the run, not fail it
+    const double evaluations =
+        static_cast<double>(c->pso.swarm_size) * (static_cast<double>(c->pso.iterations) + 1.0);
+    if (evaluations > kMaxPsoEvaluations && !ctx.HadErrorIn("control.pso")) {
+      const YNode* at = ctx.Given("control.pso.iterations");
+      const std::string key = at ? "control.pso.iterations" : "control.pso.swarm_size";
+      if (!at) at = ctx.Given("control.pso.swarm_size");
+      if (at)
+        ctx.Error(at->pos, key,
+                  "makes " + FormatWhole(evaluations) +
+                      " cost evaluations per control period (swarm_size x (iterations + 1), at "
+                      "most " +
+                      FormatWhole(kMaxPsoEvaluations) + "), got " + at->text);
+    }
   }
   {
     MapView qp = control.Section("qp");
@@ -153,15 +170,6 @@ void ReadPredict(MapView& predict, PredictorParams* p) {
   predict.Integer("ar_order", &p->ar_order, 1, 64);
   predict.Number("ar_forgetting", &p->ar_forgetting, Range{0.0, 1.0, true, false});
   predict.Integer("ar_decimation", &p->ar_decimation, 1, 1000);
-}
-
-void ReadSensors(MapView& sensors, SensorsParams* p) {
-  sensors.Number("noise_sigma_m", &p->noise_sigma_m, Range::NonNegative());
-  // a fraction: 5 % is 0.05, and 5 is most likely that mistake
-  sensors.Number("noise_fraction", &p->noise_fraction, Range::Closed(0.0, 1.0));
-  sensors.Number("angle_noise_sigma_deg", &p->angle_noise_sigma_deg, Range::NonNegative());
-  sensors.Number("delay_s", &p->delay_s, Range::NonNegative());
-  sensors.Number("rate_hz", &p->rate_hz, Range::Positive());
 }
 
 }  // namespace heavesim::scenario_detail

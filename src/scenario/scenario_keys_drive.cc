@@ -10,6 +10,10 @@ namespace {
 
 constexpr const char* kChangeKeys = "{at_s, R_s_ohm, L_d_H, L_q_H}";
 
+// 1 MHz is 10 x the fastest PWM of a SiC drive; 1e7 steps/s is 500 x the default 2e4
+constexpr double kMaxCurrentLoopRateHz = 1e6;
+constexpr double kMaxElectricalStepsPerS = 1e7;
+
 // drive.changes: Case 8's change of the motor's electrical parameters
 void ReadChanges(ReadContext& ctx, MapView& drive, std::vector<PmsmChange>* schedule) {
   const std::string path = drive.KeyPath("changes");
@@ -87,9 +91,24 @@ void ReadDrive(ReadContext& ctx, MapView& drive, const Pos& fallback, DriveParam
   }
   {
     MapView current = drive.Section("current_loop");
-    current.Number("rate_Hz", &p->current_loop.rate_Hz, Range::Positive());
-    current.Integer("substeps_per_period", &p->current_loop.substeps_per_period, 1, 1000);
+    // the drive integrates rate x substeps electrical steps per simulated second (2e4 by
+    // default); a huge rate would hang the run rather than fail it
+    const YNode* rate = current.Number("rate_Hz", &p->current_loop.rate_Hz,
+                                       Range{0.0, kMaxCurrentLoopRateHz, true, false});
+    const YNode* substeps =
+        current.Integer("substeps_per_period", &p->current_loop.substeps_per_period, 1, 1000);
     current.Number("bandwidth_rad_s", &p->current_loop.bandwidth_rad_s, Range::Positive());
+    const double per_second = p->current_loop.rate_Hz * p->current_loop.substeps_per_period;
+    if (per_second > kMaxElectricalStepsPerS && !ctx.HadErrorIn("drive.current_loop")) {
+      const std::string key = substeps ? "drive.current_loop.substeps_per_period"
+                                       : "drive.current_loop.rate_Hz";
+      ctx.Error((substeps ? substeps : rate)->pos, key,
+                "makes " + FormatWhole(per_second) +
+                    " electrical steps per simulated second (rate_Hz x substeps_per_period, at "
+                    "most " +
+                    FormatWhole(kMaxElectricalStepsPerS) + "), got " +
+                    (substeps ? substeps : rate)->text);
+    }
   }
   {
     MapView speed = drive.Section("speed_loop");

@@ -42,6 +42,7 @@ void ReadControl(ReadContext& ctx, MapView& control, const Scenario& s, const Po
                  ControlParams* p);
 
 void ReadPredict(MapView& predict, PredictorParams* p);
-void ReadSensors(MapView& sensors, SensorsParams* p);
+/// sensors.*: noise, delay, rate, and the faults (dropouts, delay changes).
+void ReadSensors(ReadContext& ctx, MapView& sensors, SensorsParams* p);
 
 }  // namespace heavesim::scenario_detail

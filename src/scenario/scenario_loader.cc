@@ -19,10 +19,44 @@
 
 namespace heavesim {
 
+namespace {
+
+// A diagnostic is one line of a terminal: control characters (a quoted key with "\n" in
+// it, a --set with a carriage return; found by tests/fuzz) are written as escapes, and
+// echoes of huge names and values are cut, at a UTF-8 character boundary.
+std::string Printable(std::string_view text, size_t max_bytes) {
+  std::string out;
+  for (const char ch : text) {
+    const unsigned char c = static_cast<unsigned char>(ch);
+    if (c == '\n') {
+      out += "\\n";
+    } else if (c == '\r') {
+      out += "\\r";
+    } else if (c == '\t') {
+      out += "\\t";
+    } else if (c < 0x20 || c == 0x7F) {
+      char hex[8];
+      std::snprintf(hex, sizeof hex, "\\x%02x", c);
+      out += hex;
+    } else {
+      out += ch;
+    }
+  }
+  if (out.size() <= max_bytes) return out;
+  size_t cut = max_bytes - 3;
+  while (cut > 0 && (static_cast<unsigned char>(out[cut]) & 0xC0) == 0x80) --cut;
+  return out.substr(0, cut) + "...";
+}
+
+}  // namespace
+
 std::string Diagnostic::Format() const {
-  std::string out = file + ":" + std::to_string(line) + ":" + std::to_string(column) + ": ";
-  if (!key.empty()) out += key + ": ";
-  return out + message;
+  // long enough for every key of the schema and every message of the loader
+  constexpr size_t kMaxPathBytes = 4096, kMaxKeyBytes = 200, kMaxMessageBytes = 1000;
+  std::string out = Printable(file, kMaxPathBytes) + ":" + std::to_string(line) + ":" +
+                    std::to_string(column) + ": ";
+  if (!key.empty()) out += Printable(key, kMaxKeyBytes) + ": ";
+  return out + Printable(message, kMaxMessageBytes);
 }
 
 namespace {
@@ -32,6 +66,10 @@ namespace fs = std::filesystem;
 
 // a scenario is a page of keys; anything bigger is the wrong file
 constexpr std::uintmax_t kMaxFileBytes = 1u << 20;
+
+// files extending one another below the loaded one; the shipped chains are 3 deep, and
+// a deeper one is generated or a mistake (each level is a file read and a merge)
+constexpr size_t kMaxExtendsDepth = 32;
 
 bool ReadFileText(const fs::path& path, std::string* text, std::string* why) {
   std::error_code ec;
@@ -48,14 +86,26 @@ bool ReadFileText(const fs::path& path, std::string* text, std::string* why) {
     *why = "file too large for a scenario (" + std::to_string(size) + " bytes): " + path.string();
     return false;
   }
+  // the size a file reports is not a bound (files of /proc report 0 and may never end):
+  // read at most one byte more than allowed
   std::ifstream in(path, std::ios::binary);
-  std::ostringstream buf;
-  if (in) buf << in.rdbuf();
-  if (!in || in.bad()) {
+  if (!in) {
     *why = "cannot read " + path.string() + ": " + std::strerror(errno);
     return false;
   }
-  *text = buf.str();
+  std::string buf(kMaxFileBytes + 1, '\0');
+  in.read(buf.data(), static_cast<std::streamsize>(buf.size()));
+  if (in.bad()) {
+    *why = "cannot read " + path.string() + ": " + std::strerror(errno);
+    return false;
+  }
+  buf.resize(static_cast<size_t>(in.gcount()));
+  if (buf.size() > kMaxFileBytes) {
+    *why = "file too large for a scenario (more than " + std::to_string(kMaxFileBytes) +
+           " bytes): " + path.string();
+    return false;
+  }
+  *text = std::move(buf);
   return true;
 }
 
@@ -100,8 +150,10 @@ class Loader {
       return std::nullopt;
     }
     if (root.kind != YNode::Kind::kMap) {
-      errors.push_back(
-          MakeDiagnostic(root.pos, "", "a scenario is a map of keys, got " + Describe(root)));
+      const std::string got = root.kind == YNode::Kind::kScalar && !root.is_string
+                                  ? "the text \"" + Describe(root) + "\""
+                                  : Describe(root);
+      errors.push_back(MakeDiagnostic(root.pos, "", "a scenario is a map of keys, got " + got));
       return std::nullopt;
     }
     YNode merged;
@@ -135,7 +187,12 @@ class Loader {
       if (dot == std::string::npos) break;
       start = dot + 1;
     }
-    if (std::any_of(segments.begin(), segments.end(), [](const auto& s) { return s.empty(); })) {
+    // the schema's keys are ASCII names; the value is checked as YAML text below
+    const bool printable = std::all_of(key.begin(), key.end(), [](char c) {
+      return static_cast<unsigned char>(c) >= 0x20 && static_cast<unsigned char>(c) < 0x7F;
+    });
+    if (!printable ||
+        std::any_of(segments.begin(), segments.end(), [](const auto& s) { return s.empty(); })) {
       errors.push_back(MakeDiagnostic(Pos{source, 1, 1}, key,
                                       "expected KEY=VALUE with KEY like rope.length_m, got \"" +
                                           override_text + "\""));
@@ -180,6 +237,13 @@ class Loader {
       std::string cycle;
       for (const std::string& name : chain_names_) cycle += name + " -> ";
       errors.push_back(MakeDiagnostic(target.pos, "extends", "cycle: " + cycle + path.string()));
+      return std::nullopt;
+    }
+    if (chain_.size() > kMaxExtendsDepth) {
+      errors.push_back(MakeDiagnostic(
+          target.pos, "extends",
+          "too deep: at most " + std::to_string(kMaxExtendsDepth) + " levels of extends below " +
+              chain_names_.front() + ", got more"));
       return std::nullopt;
     }
     std::string text, why;

@@ -56,7 +56,7 @@ bool IsIntegerText(std::string_view t) {
 // for type errors: quote scalars, and say when quotes made a number a string
 std::string Got(const YNode& node) {
   if (node.kind != YNode::Kind::kScalar) return Describe(node);
-  return (node.is_string ? "the string \"" : "\"") + node.text + "\"";
+  return (node.is_string ? "the string \"" : "\"") + Abbreviate(node.text) + "\"";
 }
 
 // "unit" suffixes are often left out or mistyped: duration vs duration_s
@@ -85,12 +85,14 @@ bool Range::Contains(double v) const {
 }
 
 std::string Range::Describe() const {
+  // bounds read as written in the README: 100000, not 1e+05
+  const auto text = FormatWhole;
   const bool has_lo = std::isfinite(lo), has_hi = std::isfinite(hi);
   if (has_lo && has_hi)
-    return std::string("in ") + (lo_open ? "(" : "[") + FormatNumber(lo) + ", " + FormatNumber(hi) +
+    return std::string("in ") + (lo_open ? "(" : "[") + text(lo) + ", " + text(hi) +
            (hi_open ? ")" : "]");
-  if (has_lo) return (lo_open ? "> " : ">= ") + FormatNumber(lo);
-  if (has_hi) return (hi_open ? "< " : "<= ") + FormatNumber(hi);
+  if (has_lo) return (lo_open ? "> " : ">= ") + text(lo);
+  if (has_hi) return (hi_open ? "< " : "<= ") + text(hi);
   return "finite";
 }
 
@@ -98,6 +100,11 @@ std::string FormatNumber(double v) {
   char buf[64];
   const auto r = std::to_chars(buf, buf + sizeof buf, v);
   return std::string(buf, r.ptr);
+}
+
+std::string FormatWhole(double v) {
+  return v == std::trunc(v) && std::abs(v) < 1e15 ? std::to_string(static_cast<long long>(v))
+                                                   : FormatNumber(v);
 }
 
 int EditDistance(std::string_view a, std::string_view b) {
@@ -199,7 +206,7 @@ bool ReadNumber(ReadContext& ctx, const YNode& node, const std::string& path, Ra
               (kind == NumberText::kNonFinite
                    ? (want == "finite" ? std::string("must be finite") : "must be finite and " + want)
                    : "must be " + want) +
-                  ", got " + node.text);
+                  ", got " + Abbreviate(node.text));
     return false;
   }
   *out = v;
@@ -217,7 +224,7 @@ bool ReadInteger(ReadContext& ctx, const YNode& node, const std::string& path, l
     ctx.Error(node.pos, path,
               ParseNumberText(node.text, &ignored) == NumberText::kNotANumber
                   ? "expected an integer, got " + Got(node)
-                  : "must be an integer, got " + node.text);
+                  : "must be an integer, got " + Abbreviate(node.text));
     return false;
   }
   long long v = 0;
@@ -229,7 +236,7 @@ bool ReadInteger(ReadContext& ctx, const YNode& node, const std::string& path, l
     ctx.Error(node.pos, path,
               (open_top ? "must be >= " + std::to_string(lo)
                         : "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]") +
-                  ", got " + node.text);
+                  ", got " + Abbreviate(node.text));
     return false;
   }
   *out = v;
@@ -252,7 +259,7 @@ bool ReadUnsigned(ReadContext& ctx, const YNode& node, const std::string& path,
   std::uint64_t v = 0;
   const auto r = std::from_chars(t.data(), t.data() + t.size(), v);
   if (r.ec != std::errc()) {
-    ctx.Error(node.pos, path, "must be < 2^64, got " + node.text);
+    ctx.Error(node.pos, path, "must be < 2^64, got " + Abbreviate(node.text));
     return false;
   }
   *out = v;
@@ -314,7 +321,7 @@ int ReadChoice(ReadContext& ctx, const YNode& node, const std::string& path,
     if (node.text == names[i]) return static_cast<int>(i);
   const std::string near = ClosestMatch(node.text, names);
   ctx.Error(node.pos, path,
-            "must be one of " + list + "; got \"" + node.text + "\"" +
+            "must be one of " + list + "; got \"" + Abbreviate(node.text) + "\"" +
                 (near.empty() ? "" : " (did you mean " + near + "?)"));
   return -1;
 }

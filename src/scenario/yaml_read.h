@@ -39,6 +39,10 @@ struct Range {
 /// Shortest text that reads back as the same double: 25, 0.2, 1312000.
 std::string FormatNumber(double v);
 
+/// The same, but whole numbers below 1e15 written out in full, for limits and counts in
+/// messages: 100000, not 1e+05.
+std::string FormatWhole(double v);
+
 /// Damerau (optimal string alignment) distance, for did-you-mean suggestions.
 int EditDistance(std::string_view a, std::string_view b);
 

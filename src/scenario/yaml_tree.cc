@@ -57,10 +57,29 @@ bool CheckText(const std::string& text, const std::shared_ptr<const Source>& sou
   return true;
 }
 
+// yaml-cpp reports a tab in the indentation as "illegal map value" or the like; name it
+std::string TabHint(const std::string& text, int line0) {
+  if (line0 < 0) return "";
+  size_t start = 0;
+  for (int i = 0; i < line0 && start != std::string::npos; ++i) {
+    start = text.find('\n', start);
+    if (start != std::string::npos) ++start;
+  }
+  if (start == std::string::npos) return "";
+  const size_t content = text.find_first_not_of(" \t", start);
+  const size_t end = content == std::string::npos ? text.size() : content;
+  if (text.find('\t', start) >= end) return "";
+  return " (line " + std::to_string(line0 + 1) + " is indented with a tab; YAML indents with spaces)";
+}
+
 class TreeBuilder : public YAML::EventHandler {
  public:
-  TreeBuilder(std::shared_ptr<const Source> source, const ParseOrigin& origin)
-      : source_(std::move(source)), origin_(origin) {}
+  TreeBuilder(std::shared_ptr<const Source> source, const ParseOrigin& origin,
+              std::string_view text)
+      : source_(std::move(source)), origin_(origin), text_(text) {
+    // yaml-cpp counts its positions after a byte order mark
+    if (text_.substr(0, 3) == "\xEF\xBB\xBF") text_.remove_prefix(3);
+  }
 
   std::optional<YNode> root;
 
@@ -84,6 +103,7 @@ class TreeBuilder : public YAML::EventHandler {
     n.text = value;
     // "?" is a plain scalar; "!" a quoted or block one; explicit tags resolve in full
     n.is_string = tag == "!" || tag == "tag:yaml.org,2002:str";
+    if (tag == "!") CheckClosed(mark);
     Complete(std::move(n), anchor, 1);
   }
   void OnSequenceStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor,
@@ -106,6 +126,29 @@ class TreeBuilder : public YAML::EventHandler {
     std::string key;
     Pos key_pos;
   };
+
+  // yaml-cpp ends a quoted scalar that is never closed at the end of the text without a
+  // word, so one stray quote would swallow the rest of the file into a string (found
+  // with tests/bad_scenarios/syntax_unclosed_quote.yaml); scan for its closing quote
+  void CheckClosed(const YAML::Mark& mark) const {
+    if (mark.pos < 0 || static_cast<size_t>(mark.pos) >= text_.size()) return;
+    const size_t open = static_cast<size_t>(mark.pos);
+    const char quote = text_[open];
+    if (quote != '"' && quote != '\'') return;  // a block scalar
+    for (size_t i = open + 1; i < text_.size(); ++i) {
+      if (quote == '"' && text_[i] == '\\') {
+        ++i;  // an escape: \" does not close
+      } else if (text_[i] == quote) {
+        if (quote == '\'' && i + 1 < text_.size() && text_[i + 1] == '\'') {
+          ++i;  // '' is a quote inside single quotes
+          continue;
+        }
+        return;
+      }
+    }
+    throw YAML::ParserException(mark, std::string("the string opened by ") + quote +
+                                          " here is never closed (it runs to the end)");
+  }
 
   Pos ToPos(const YAML::Mark& m) const {
     return Pos{source_, m.line + 1 + origin_.line_offset,
@@ -160,6 +203,7 @@ class TreeBuilder : public YAML::EventHandler {
 
   std::shared_ptr<const Source> source_;
   ParseOrigin origin_;
+  std::string_view text_;  // what the parser reads, for CheckClosed
   std::vector<Frame> stack_;
   std::map<YAML::anchor_t, std::pair<YNode, long>> anchors_;
   long total_ = 0;
@@ -252,19 +296,20 @@ bool ParseYaml(const std::string& text, const std::shared_ptr<const Source>& sou
   auto syntax_error = [&](const YAML::Mark& m, const std::string& what) {
     Pos pos{source, std::max(m.line, 0) + 1 + origin.line_offset,
             std::max(m.column, 0) + 1 + (m.line <= 0 ? origin.column_offset : 0)};
-    errors->push_back(MakeDiagnostic(pos, origin.key, "YAML syntax error: " + what));
+    errors->push_back(MakeDiagnostic(pos, origin.key,
+                                     "YAML syntax error: " + what + TabHint(text, m.line)));
   };
   try {
     std::istringstream in(text);
     YAML::Parser parser(in);
-    TreeBuilder builder(source, origin);
+    TreeBuilder builder(source, origin, text);
     if (!parser.HandleNextDocument(builder) || !builder.root) {
       *out = YNode{};
       out->pos = Pos{source, 1 + origin.line_offset, 1 + origin.column_offset};
       return true;
     }
     // a second document would be dropped silently; say so instead
-    TreeBuilder rest(source, origin);
+    TreeBuilder rest(source, origin, text);
     if (parser.HandleNextDocument(rest)) {
       Pos where = rest.root ? rest.root->pos : builder.root->pos;
       errors->push_back(MakeDiagnostic(where, origin.key,
@@ -312,7 +357,15 @@ std::string Describe(const YNode& node) {
     case YNode::Kind::kMap: return "a map";
     case YNode::Kind::kScalar: break;
   }
-  return node.is_string ? "\"" + node.text + "\"" : node.text;
+  return node.is_string ? "\"" + Abbreviate(node.text) + "\"" : Abbreviate(node.text);
+}
+
+std::string Abbreviate(std::string_view text) {
+  constexpr size_t kKeep = 40, kMax = 60;
+  if (text.size() <= kMax) return std::string(text);
+  size_t cut = kKeep;
+  while (cut > 0 && (static_cast<unsigned char>(text[cut]) & 0xC0) == 0x80) --cut;
+  return std::string(text.substr(0, cut)) + "... (" + std::to_string(text.size()) + " characters)";
 }
 
 Diagnostic MakeDiagnostic(const Pos& pos, std::string key, std::string message) {

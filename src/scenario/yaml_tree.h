@@ -70,8 +70,12 @@ void MergeInto(YNode* base, const YNode& over);
 /// Block YAML with the keys of every map sorted, so equal documents give equal text.
 std::string EmitSorted(const YNode& root);
 
-/// "a map", "a list", "null", or the scalar as written (strings in quotes).
+/// "a map", "a list", "null", or the scalar as written (strings in quotes, abbreviated).
 std::string Describe(const YNode& node);
+
+/// Text a message repeats, cut to its first 40 bytes (at a character boundary) with the
+/// length added when it is longer than 60: "10000000000... (401 characters)".
+std::string Abbreviate(std::string_view text);
 
 Diagnostic MakeDiagnostic(const Pos& pos, std::string key, std::string message);
 

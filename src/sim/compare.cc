@@ -56,7 +56,7 @@ int RunCompare(const std::vector<CompareJob>& jobs, const CompareOptions& option
   auto worker = [&] {
     for (std::size_t i = next++; i < jobs.size(); i = next++) {
       const CompareJob& job = jobs[i];
-      const auto run_dir = dir / job.scenario.name / job.controller;
+      const auto run_dir = dir / SafeName(job.scenario.name) / SafeName(job.controller);
       RunOptions run;
       run.out_dir = run_dir.string();
       try {

@@ -12,6 +12,14 @@ namespace heavesim {
 /// Creates the directory (and parents) if needed; throws std::runtime_error on failure.
 void EnsureDirectory(const std::string& dir);
 
+/// A name from a scenario made safe as one path component: letters, digits, '.', '-'
+/// and '_' kept, anything else (a '/', "..") replaced, so no file lands outside the
+/// output directory whatever the scenario says.
+std::string SafeName(const std::string& name);
+
+/// True when `dir` exists and holds anything: the commands refuse it without --force.
+bool NonEmptyDirectory(const std::string& dir);
+
 /// Writes text to path via path.partial + rename.
 void WriteFileAtomically(const std::string& path, const std::string& text);
 void WriteJson(const std::string& path, const nlohmann::ordered_json& json);

@@ -1,10 +1,13 @@
 #include "sim/run.h"
 
+#include <sys/resource.h>
+
 #include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <optional>
 
+#include "sim/fault_monitor.h"
 #include "sim/metrics.h"
 #include "sim/recorder.h"
 #include "sim/simulation.h"
@@ -74,7 +77,7 @@ PassiveRun RunPassive(const Scenario& scenario) {
     }
     if (k == total) break;
     sim.Step();
-    if (!NonFiniteQuantity(sim.engine_state()).empty()) break;
+    if (!CheckState(sim.engine_state(), FaultLimitsFor(scenario)).empty()) break;
   }
   // a preview past the end of the run is never needed beyond Np periods: hold the last
   out.record.reference_std_m = reference.stddev();
@@ -105,6 +108,36 @@ void AppendRow(Simulation& sim, const SimSample& s, CsvLine& line) {
   }
 }
 
+// Slack and snap: a rope that goes slack when a crest lifts the load and then snaps
+// taut again; the snap load is the peak tension in the second after re-tautening.
+class RopeEvents {
+ public:
+  void Add(const EngineState& e) {
+    const bool slack = e.rope_tension_N <= 0.0;
+    if (slack && !slack_) ++slack_events_;
+    if (slack) slack_time_s_ += dt(e);
+    if (!slack && slack_) snap_until_s_ = e.time_s + 1.0;
+    if (e.time_s <= snap_until_s_) snap_peak_N_ = std::max(snap_peak_N_, e.rope_tension_N);
+    slack_ = slack;
+    last_t_ = e.time_s;
+  }
+  nlohmann::ordered_json Json() const {
+    return {{"slack_events", slack_events_}, {"slack_time_s", slack_time_s_}, {"snap_peak_tension_N", snap_peak_N_}};
+  }
+
+ private:
+  double dt(const EngineState& e) const { return last_t_ < 0 ? 0.0 : e.time_s - last_t_; }
+  bool slack_ = false;
+  long slack_events_ = 0;
+  double slack_time_s_ = 0.0, snap_until_s_ = -1.0, snap_peak_N_ = 0.0, last_t_ = -1.0;
+};
+
+long PeakRssKb() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return usage.ru_maxrss;  // kB on Linux
+}
+
 }  // namespace
 
 int RunScenario(const Scenario& scenario, const RunOptions& options) {
@@ -132,7 +165,8 @@ int RunScenario(const Scenario& scenario, const RunOptions& options) {
   if (WinchLoop* loop = sim.winch_loop())
     drive.emplace(loop->telemetry_names(), scenario.control.speed_max_mps, scenario.control.increment_max_mps);
 
-  RunningStats load_heave, tip_heave, hull_heave, tension, alpha, beta, waves, error;
+  RunningStats load_heave, tip_heave, hull_heave, tension, alpha, beta, waves, error, drift;
+  const Vec3 hull_start = sim.engine_state().hull_cog.position_m;
   CsvLine line;
   auto record = [&](const SimSample& s) {
     line.clear();
@@ -146,9 +180,12 @@ int RunScenario(const Scenario& scenario, const RunOptions& options) {
     beta.Add(s.swing.beta_rad);
     waves.Add(s.wave_elevation_m);
     error.Add(s.load_error_m);
+    drift.Add((s.engine.hull_cog.position_m - hull_start).head<2>().norm());
   };
   record(sim.Sample());
 
+  const FaultLimits limits = FaultLimitsFor(scenario);
+  RopeEvents rope;
   RunFault fault;
   for (long k = 1; k <= total_steps; ++k) {
     try {
@@ -157,12 +194,14 @@ int RunScenario(const Scenario& scenario, const RunOptions& options) {
       fault = {true, e.what()};
       break;
     }
-    const std::string bad = NonFiniteQuantity(sim.engine_state());
+    const EngineState& e = sim.engine_state();
+    const std::string bad = CheckState(e, limits);
     if (!bad.empty()) {
-      fault = {true, bad + " became NaN or inf at t = " + std::to_string(sim.time_s()) + " s (step " +
-                         std::to_string(k) + ")"};
+      fault = {true, bad};
+      record(sim.Sample());  // the state that tripped the check, for the post-mortem
       break;
     }
+    rope.Add(e);
     if (drive) drive->Add(sim.winch_loop()->Telemetry(), (k - 1) % control_every == 0, sim.dt_s());
     if (k % output_every == 0) {
       record(sim.Sample());
@@ -193,6 +232,7 @@ int RunScenario(const Scenario& scenario, const RunOptions& options) {
   summary["hull_heave_m"] = StatsJson(hull_heave);
   summary["wave_elevation_m"] = StatsJson(waves);
   summary["rope_tension_N"] = StatsJson(tension);
+  summary["hull_drift_max_m"] = drift.max();  // horizontal distance from the start
   summary["alpha_max_abs_deg"] = RadToDeg(alpha.max_abs());
   summary["beta_max_abs_deg"] = RadToDeg(beta.max_abs());
   if (driven) {
@@ -213,14 +253,19 @@ int RunScenario(const Scenario& scenario, const RunOptions& options) {
     c["max_abs_d_m"] = error.max_abs();
     c["passive_max_abs_h_m"] = passive->stats.load_error_m.max_abs();
     c["drive"] = drive->Json();
+    c["drive"]["motor_parameter_changes"] = scenario.drive.schedule.size();
     c["rope_tension_peak_N"] = tension.max();
     c["rope_tension_min_N"] = tension.min();
     summary["compensation"] = c;
   } else {
     summary["load_error_m"] = StatsJson(error);
   }
+  summary["rope"] = rope.Json();
+  if (WinchLoop* loop = sim.winch_loop()) summary["sensors"] = loop->SensorReport();
   // wall-clock figures vary run to run: kept in their own block so the rest is byte-stable
-  nlohmann::ordered_json timing = {{"wall_time_s", wall_s}, {"real_time_factor", sim.time_s() / std::max(wall_s, 1e-9)}};
+  nlohmann::ordered_json timing = {{"wall_time_s", wall_s},
+                                   {"real_time_factor", sim.time_s() / std::max(wall_s, 1e-9)},
+                                   {"peak_rss_kB", PeakRssKb()}};
   if (drive) timing.update(drive->TimingJson());
   summary["timing"] = timing;
   WriteJson((dir / "summary.json").string(), summary);

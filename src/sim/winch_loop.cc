@@ -13,6 +13,8 @@ SensorChannelParams Channel(const SensorsParams& s, double sigma) {
   p.rate_hz = s.rate_hz;
   p.delay_s = s.delay_s;
   p.noise_sigma = sigma;
+  p.dropouts = s.dropouts;
+  p.delay_changes = s.delay_changes;
   return p;
 }
 
@@ -37,6 +39,11 @@ WinchLoop::WinchLoop(const Scenario& s, const std::string& plugin_config, const 
       alpha_(Channel(s.sensors, DegToRad(s.sensors.angle_noise_sigma_deg)), s.seed ^ kAlphaStream),
       beta_(Channel(s.sensors, DegToRad(s.sensors.angle_noise_sigma_deg)), s.seed ^ kBetaStream),
       dt_(dt_s) {
+  heave_noise_sigma_m_ = std::max(s.sensors.noise_sigma_m,
+                                  s.sensors.noise_fraction * (passive ? passive->reference_std_m : 0.0));
+  delay_at_end_s_ = s.sensors.delay_s;
+  for (const auto& c : s.sensors.delay_changes)
+    if (c.at_s <= s.duration_s) delay_at_end_s_ = c.delay_s;
   const std::string path = s.control.mode == WinchMode::kPlugin ? s.control.plugin_path : BuiltinPluginPath();
   plugin_ = WinchPlugin::Load(path);
   plugin_->Init(plugin_config, s.seed, initial.winch_length_m, initial.rope_tension_N);
@@ -95,6 +102,14 @@ hs_winch_command WinchLoop::Command(const EngineState& e, const PayoutState& pay
   hs_winch_command cmd{e.winch_length_m, 0.0};
   if (!plugin_->Step(m, cmd)) throw std::runtime_error(plugin_->name() + ": plugin asked to stop at t = " + std::to_string(t) + " s");
   return cmd;
+}
+
+nlohmann::ordered_json WinchLoop::SensorReport() const {
+  return {{"heave_noise_sigma_m", heave_noise_sigma_m_},
+          {"dropped_samples", heave_.dropped_samples()},
+          {"dropouts", scenario_.sensors.dropouts.size()},
+          {"delay_changes", scenario_.sensors.delay_changes.size()},
+          {"delay_s_at_end", delay_at_end_s_}};
 }
 
 double WinchLoop::preview_rms_error_m() const { return preview_n_ ? std::sqrt(preview_sq_sum_ / double(preview_n_)) : 0.0; }

@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "engine/engine.h"
 #include "plugin/plugin_host.h"
 #include "predict/predictor.h"
@@ -52,6 +54,8 @@ class WinchLoop {
   /// RMS of the oracle's l_ref(k) against the true reference of this run (how exact a
   /// preview recorded from the passive run stays once the winch moves), m.
   double preview_rms_error_m() const;
+  /// What the sensors did: noise level, dropped samples, delay changes.
+  nlohmann::ordered_json SensorReport() const;
 
  private:
   Scenario scenario_;
@@ -65,6 +69,8 @@ class WinchLoop {
   double measured_reference_m_ = 0.0;
   double preview_sq_sum_ = 0.0;
   long preview_n_ = 0;
+  double heave_noise_sigma_m_ = 0.0;
+  double delay_at_end_s_ = 0.0;
 };
 
 }  // namespace heavesim

@@ -42,7 +42,7 @@ TEST(ScenarioErrorsTest, UnknownKeyInTheWrongSectionPointsToWhereItBelongs) {
 TEST(ScenarioErrorsTest, UnknownKeyFarFromAnyListsTheValidKeys) {
   EXPECT_EQ(OnlyError("physics:\n  wobble: 1\n"),
             "case.yaml:2:3: physics.wobble: unknown key; valid keys here: rate_hz, "
-            "output_rate_hz, fixed_hull");
+            "output_rate_hz, fixed_hull, max_tension_factor");
   EXPECT_EQ(OnlyError("physics:\n  controller: pi\n"),
             "case.yaml:2:3: physics.controller: unknown key here; did you mean "
             "\"control.controller\"?");
@@ -77,9 +77,9 @@ TEST(ScenarioErrorsTest, NonPositiveSizesMassesPeriodsDurationsAndRates) {
   EXPECT_EQ(OnlyError("hull:\n  mass_kg: -1.0e6\n"),
             "case.yaml:2:12: hull.mass_kg: must be > 0, got -1.0e6");
   EXPECT_EQ(OnlyError("sea:\n  period_s: -7\n"), "case.yaml:2:13: sea.period_s: must be > 0, got -7");
-  EXPECT_EQ(OnlyError("duration_s: 0\n"), "case.yaml:1:13: duration_s: must be > 0, got 0");
+  EXPECT_EQ(OnlyError("duration_s: 0\n"), "case.yaml:1:13: duration_s: must be in (0, 86400], got 0");
   EXPECT_EQ(OnlyError("physics:\n  rate_hz: 0\n"),
-            "case.yaml:2:12: physics.rate_hz: must be > 0, got 0");
+            "case.yaml:2:12: physics.rate_hz: must be in (0, 100000], got 0");
   EXPECT_EQ(OnlyError("rope:\n  axial_stiffness_N: -1\n"),
             "case.yaml:2:22: rope.axial_stiffness_N: must be >= 0, got -1");
   EXPECT_EQ(OnlyError("sea:\n  wind_speed_mps: 40\n"),
@@ -90,7 +90,7 @@ TEST(ScenarioErrorsTest, NonPositiveSizesMassesPeriodsDurationsAndRates) {
 
 TEST(ScenarioErrorsTest, NanAndInfinityAreOutOfRange) {
   EXPECT_EQ(OnlyError("duration_s: .nan\n"),
-            "case.yaml:1:13: duration_s: must be finite and > 0, got .nan");
+            "case.yaml:1:13: duration_s: must be finite and in (0, 86400], got .nan");
   EXPECT_EQ(OnlyError("sea:\n  heading_deg: .inf\n"),
             "case.yaml:2:16: sea.heading_deg: must be finite and in [-360, 360], got .inf");
   EXPECT_EQ(OnlyError("rope:\n  speed_mps: -.inf\n"),
@@ -240,7 +240,7 @@ TEST(ScenarioErrorsTest, ErrorsInABaseFileNameTheBaseFile) {
   const std::string base = dir.Write("base.yaml", "rope:\n  length_m: -1\n");
   const std::string top = dir.Write("top.yaml", "extends: base.yaml\nduration_s: 0\n");
   EXPECT_EQ(Messages(LoadScenario(top)),
-            (std::vector<std::string>{top + ":2:13: duration_s: must be > 0, got 0",
+            (std::vector<std::string>{top + ":2:13: duration_s: must be in (0, 86400], got 0",
                                       base + ":2:13: rope.length_m: must be > 0, got -1"}));
 }
 
@@ -282,10 +282,10 @@ TEST(ScenarioErrorsTest, SetOverridesAreValidatedLikeFileValues) {
             "--set:1:15: rope.length_m: YAML sy");
   // an override replaces the file's value, errors and all
   EXPECT_EQ(ErrorsOf("seed: -2\n", {"seed=3", "duration_s=0"}),
-            std::vector<std::string>{"--set:1:12: duration_s: must be > 0, got 0"});
+            std::vector<std::string>{"--set:1:12: duration_s: must be in (0, 86400], got 0"});
   // file errors come first, then the overrides'
   EXPECT_EQ(ErrorsOf("duration_s: -1\n", {"seed=x"}),
-            (std::vector<std::string>{"case.yaml:1:13: duration_s: must be > 0, got -1",
+            (std::vector<std::string>{"case.yaml:1:13: duration_s: must be in (0, 86400], got -1",
                                       "--set:1:6: seed: expected an integer, got \"x\""}));
 }
 

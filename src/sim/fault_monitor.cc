@@ -1,0 +1,49 @@
+#include "sim/fault_monitor.h"
+
+#include <cmath>
+#include <cstdio>
+
+#include "sim/run.h"
+
+namespace heavesim {
+
+FaultLimits FaultLimitsFor(const Scenario& s) {
+  FaultLimits f;
+  const double weight = s.payload.mass_kg * s.sea.gravity_mps2;
+  f.max_tension_N = s.physics.max_tension_factor * weight;
+  f.max_stretch_fraction = s.rope.max_stretch_fraction;
+  // free fall from the boom tip to the water, ten times over: nothing real is faster
+  f.max_load_speed_mps = 10.0 * std::sqrt(2.0 * s.sea.gravity_mps2 * std::max(s.crane.boom_tip_m.z(), 1.0));
+  f.elastic_rope = s.rope.axial_stiffness_N > 0.0;
+  return f;
+}
+
+std::string CheckState(const EngineState& e, const FaultLimits& limits) {
+  char where[96];
+  std::snprintf(where, sizeof where, " at t = %.6g s (step %ld)", e.time_s, e.steps);
+  const std::string bad = NonFiniteQuantity(e);
+  if (!bad.empty()) return bad + " became NaN or inf" + where;
+  char message[256];
+  if (e.rope_tension_N > limits.max_tension_N) {
+    std::snprintf(message, sizeof message, "rope tension %.4g N exceeds %.4g N (physics.max_tension_factor x payload weight)",
+                  e.rope_tension_N, limits.max_tension_N);
+    return message + std::string(where);
+  }
+  if (limits.elastic_rope && e.winch_length_m > 0.0) {
+    const double stretch = (e.rope_length_m - e.winch_length_m) / e.winch_length_m;
+    if (stretch > limits.max_stretch_fraction) {
+      std::snprintf(message, sizeof message, "rope stretched by %.3g %% of its length, past rope.max_stretch_fraction (%.3g %%)",
+                    100.0 * stretch, 100.0 * limits.max_stretch_fraction);
+      return message + std::string(where);
+    }
+  }
+  const double speed = e.load_twist.linear_mps.norm();
+  if (speed > limits.max_load_speed_mps) {
+    std::snprintf(message, sizeof message, "load kinetic energy blew up: speed %.4g m/s above %.4g m/s", speed,
+                  limits.max_load_speed_mps);
+    return message + std::string(where);
+  }
+  return "";
+}
+
+}  // namespace heavesim

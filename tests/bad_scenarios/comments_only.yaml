@@ -1,0 +1,2 @@
+# a file of comments only
+# is an empty scenario

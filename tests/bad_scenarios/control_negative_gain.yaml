@@ -1,0 +1,5 @@
+# a negative proportional gain
+control:
+  controller: pi
+  pi:
+    kp_1_s: -20

@@ -1,0 +1,3 @@
+# mpc is not a controller
+control:
+  controller: mpc

@@ -1,0 +1,4 @@
+# a change that changes nothing
+drive:
+  changes:
+    - {at_s: 30}

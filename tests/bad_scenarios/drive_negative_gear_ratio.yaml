@@ -1,0 +1,4 @@
+# a gearbox ratio is positive
+drive:
+  winch:
+    gear_ratio: -40

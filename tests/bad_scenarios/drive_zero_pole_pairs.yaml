@@ -1,0 +1,4 @@
+# a motor has pole pairs
+drive:
+  motor:
+    pole_pairs: 0

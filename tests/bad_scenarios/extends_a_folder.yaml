@@ -1,0 +1,2 @@
+# extends names a folder
+extends: deep_chain

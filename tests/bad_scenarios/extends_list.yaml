@@ -1,0 +1,2 @@
+# extends takes one path
+extends: [a.yaml, b.yaml]

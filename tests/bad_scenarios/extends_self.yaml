@@ -1,0 +1,2 @@
+# a file extending itself
+extends: extends_self.yaml

@@ -1,0 +1,4 @@
+# a THz PWM
+drive:
+  current_loop:
+    rate_Hz: 1.0e12

@@ -1,0 +1,4 @@
+# a count beyond any integer type
+sea:
+  model: jonswap
+  components: 99999999999999999999

@@ -1,0 +1,3 @@
+# infinity inside a vector
+crane:
+  boom_tip_m: [0, 12, .inf]

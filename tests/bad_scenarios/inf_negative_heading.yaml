@@ -1,0 +1,3 @@
+# minus infinity
+sea:
+  heading_deg: -.inf

@@ -1,0 +1,3 @@
+# an infinite winch speed
+rope:
+  speed_mps: .inf

@@ -1,0 +1,2 @@
+# the base scenario does not exist
+extends: no_such_base.yaml

@@ -1,0 +1,4 @@
+# the plugin file does not exist
+control:
+  controller: none
+  plugin: no_such_plugin.so

@@ -1,0 +1,2 @@
+# NaN is not a duration
+duration_s: .nan

@@ -1,0 +1,3 @@
+# NaN as people type it
+payload:
+  mass_kg: NaN

@@ -1,0 +1,2 @@
+# time runs forward
+duration_s: -60

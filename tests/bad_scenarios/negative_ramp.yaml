@@ -1,0 +1,3 @@
+# the wave ramp is a duration
+sea:
+  ramp_s: -10

@@ -1,0 +1,3 @@
+# kalman is not a predictor
+predict:
+  mode: kalman

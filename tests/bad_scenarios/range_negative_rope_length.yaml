@@ -1,0 +1,3 @@
+# the STYLE.md example
+rope:
+  length_m: -5

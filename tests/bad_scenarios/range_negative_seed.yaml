@@ -1,0 +1,2 @@
+# seeds are unsigned
+seed: -1

@@ -1,0 +1,3 @@
+# 5 % is 0.05
+sensors:
+  noise_fraction: 5

@@ -1,0 +1,3 @@
+# a load has mass
+payload:
+  mass_kg: 0

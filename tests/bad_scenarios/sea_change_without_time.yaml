@@ -1,0 +1,4 @@
+# every change needs at_s
+sea:
+  changes:
+    - {heading_deg: 60}

@@ -1,0 +1,4 @@
+# spreading over a single direction is long-crested
+sea:
+  model: jonswap
+  spreading_s: 10

@@ -1,0 +1,2 @@
+# a plain value cannot hold ": "; quote it
+name: case: one

@@ -1,0 +1,2 @@
+# a flow map used as a key
+{rope: 1}: 25

@@ -1,0 +1,3 @@
+# YAML forbids tabs for indentation
+rope:
+	length_m: 25

@@ -1,0 +1,4 @@
+# a second document would be dropped silently
+duration_s: 60
+---
+duration_s: 30

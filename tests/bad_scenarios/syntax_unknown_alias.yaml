@@ -1,0 +1,2 @@
+# an alias without its anchor
+rope: *long_rope

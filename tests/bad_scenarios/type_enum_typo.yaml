@@ -1,0 +1,3 @@
+# a misspelt choice
+hull:
+  forces: presure

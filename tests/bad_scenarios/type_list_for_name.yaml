@@ -1,0 +1,2 @@
+# the name is one string
+name: [case, one]

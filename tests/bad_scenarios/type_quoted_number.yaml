@@ -1,0 +1,3 @@
+# quotes make a number a string
+payload:
+  mass_kg: "1000"

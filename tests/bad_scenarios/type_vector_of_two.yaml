@@ -1,0 +1,3 @@
+# a vector needs three numbers
+payload:
+  size_m: [1, 1]

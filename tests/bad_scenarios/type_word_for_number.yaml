@@ -1,0 +1,2 @@
+# a number written as a word
+duration_s: sixty

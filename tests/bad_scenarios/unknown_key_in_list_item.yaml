@@ -1,0 +1,4 @@
+# heading_deg, not heading
+sea:
+  changes:
+    - {at_s: 30, heading: 60}

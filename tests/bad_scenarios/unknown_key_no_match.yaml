@@ -1,0 +1,3 @@
+# nothing like it in physics
+physics:
+  wobble: 1

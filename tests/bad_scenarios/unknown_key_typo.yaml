@@ -1,0 +1,3 @@
+# a typo of rope.length_m
+rope:
+  lenght_m: 20

@@ -1,0 +1,54 @@
+# The libFuzzer target of the scenario loader, as a project of its own: it needs clang and
+# its sanitizers, which the main build does not. Builds the scenario block and the blocks
+# it reads from (drive, control, predict: the loader builds a controller to validate it)
+# from their sources, instrumented; yaml-cpp is the system library, not instrumented.
+#
+#   cmake -S tests/fuzz -B build-fuzz -DCMAKE_CXX_COMPILER=clang++
+#   cmake --build build-fuzz -j2
+#   ./build-fuzz/scenario_fuzzer -max_total_time=60 -max_len=4096 \
+#       -dict=tests/fuzz/scenario.dict build-fuzz/corpus scenarios
+#
+# or tests/fuzz/run_fuzz.sh SECONDS, which does all of it. See docs/fuzzing.md.
+cmake_minimum_required(VERSION 3.25)
+project(HeaveSimFuzz LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  message(FATAL_ERROR "libFuzzer needs clang: configure with -DCMAKE_CXX_COMPILER=clang++ "
+                      "(got ${CMAKE_CXX_COMPILER_ID})")
+endif()
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+
+get_filename_component(HEAVESIM_ROOT ${CMAKE_CURRENT_SOURCE_DIR}/../.. ABSOLUTE)
+set(blocks scenario drive control predict)
+set(sources)
+foreach(block ${blocks})
+  file(GLOB block_sources CONFIGURE_DEPENDS ${HEAVESIM_ROOT}/src/${block}/*.cc)
+  list(APPEND sources ${block_sources})
+endforeach()
+
+# UB is an error, not a warning: the fuzzer must stop on it to report it
+set(HEAVESIM_FUZZ_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=all
+                        -fno-omit-frame-pointer)
+
+# the blocks get coverage instrumentation without libFuzzer's main
+add_library(heavesim_fuzz_blocks STATIC ${sources})
+target_include_directories(heavesim_fuzz_blocks PUBLIC ${HEAVESIM_ROOT}/src)
+target_compile_options(heavesim_fuzz_blocks PUBLIC ${HEAVESIM_FUZZ_FLAGS}
+                       PRIVATE -fsanitize=fuzzer-no-link)
+target_link_libraries(heavesim_fuzz_blocks PUBLIC Eigen3::Eigen yaml-cpp)
+
+add_executable(scenario_fuzzer scenario_fuzzer.cc)
+target_compile_options(scenario_fuzzer PRIVATE -fsanitize=fuzzer)
+target_link_options(scenario_fuzzer PRIVATE -fsanitize=fuzzer ${HEAVESIM_FUZZ_FLAGS})
+target_link_libraries(scenario_fuzzer PRIVATE heavesim_fuzz_blocks)
+
+# libFuzzer writes the inputs it finds into the first corpus folder it is given
+file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/corpus)

@@ -1,0 +1,124 @@
+// Faults: numerical blow-ups stop the run with exit 3 and leave readable files; faults
+// inside the simulated system (sensor dropout, a delay step, a slack rope, motor
+// parameter drift) leave the run stable and are reported in summary.json.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "scenario/scenario_loader.h"
+#include "sim/run.h"
+
+namespace heavesim {
+namespace {
+
+namespace fs = std::filesystem;
+
+Scenario Load(const std::string& rel, std::vector<std::string> sets) {
+  ScenarioLoad load = LoadScenario(std::string(HEAVESIM_SOURCE_DIR) + "/" + rel, sets);
+  if (!load.ok()) throw std::runtime_error(load.errors.empty() ? "load failed" : load.errors.front().Format());
+  return *load.scenario;
+}
+
+struct Outcome {
+  int exit_code;
+  nlohmann::json summary;
+  std::string csv;
+};
+
+Outcome RunCase(const Scenario& s, const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("heavesim_faults_" + name);
+  fs::remove_all(dir);
+  Outcome o;
+  o.exit_code = RunScenario(s, {dir.string(), {}});
+  std::ifstream in(dir / "summary.json");
+  o.summary = nlohmann::json::parse(in);
+  std::ifstream csv(dir / "timeseries.csv");
+  std::stringstream ss;
+  ss << csv.rdbuf();
+  o.csv = ss.str();
+  EXPECT_FALSE(fs::exists(dir / "timeseries.csv.partial"));
+  fs::remove_all(dir);
+  return o;
+}
+
+TEST(FaultsTest, BlowUpStopsWithExit3AndKeepsReadableFiles) {
+  // a 1e9 N rope at a 100 Hz step: omega dt = 2, the explicit rope spring diverges
+  const Outcome o = RunCase(Load("scenarios/paper/case1.yaml", {"control.controller=none", "rope.axial_stiffness_N=1e9",
+                                                           "physics.rate_hz=100", "duration_s=20"}),
+                        "blowup");
+  EXPECT_EQ(o.exit_code, 3);
+  EXPECT_EQ(o.summary["status"], "failed");
+  const std::string reason = o.summary["reason"];
+  EXPECT_NE(reason.find("rope"), std::string::npos) << reason;
+  EXPECT_NE(reason.find(" at t = "), std::string::npos) << reason;
+  EXPECT_NE(reason.find("(step "), std::string::npos) << reason;
+  EXPECT_LT(o.summary["simulated_s"].get<double>(), 20.0);
+  // every row written is complete: as many fields as the header, and a final newline
+  ASSERT_FALSE(o.csv.empty());
+  EXPECT_EQ(o.csv.back(), '\n');
+  std::istringstream lines(o.csv);
+  std::string header, line;
+  std::getline(lines, header);
+  const auto fields = std::count(header.begin(), header.end(), ',');
+  int rows = 0;
+  while (std::getline(lines, line)) {
+    EXPECT_EQ(std::count(line.begin(), line.end(), ','), fields);
+    ++rows;
+  }
+  EXPECT_GT(rows, 1);
+}
+
+TEST(FaultsTest, SensorDropoutHoldsTheLastValue) {
+  // 2 s without MRU samples at 100 Hz: 200 missed samples, the loop holds and recovers
+  const Outcome o = RunCase(Load("scenarios/paper/case1.yaml",
+                             {"duration_s=40", "sensors.dropouts=[{from_s: 20, to_s: 22}]"}),
+                        "dropout");
+  EXPECT_EQ(o.exit_code, 0);
+  EXPECT_EQ(o.summary["sensors"]["dropped_samples"].get<long>(), 200);
+  EXPECT_GT(o.summary["compensation"]["ce_percent"].get<double>(), 50.0);
+}
+
+TEST(FaultsTest, StepChangeOfSensorDelayStaysStable) {
+  const Outcome o = RunCase(Load("scenarios/paper/case1.yaml",
+                             {"duration_s=40", "sensors.delay_changes=[{at_s: 20, delay_s: 0.2}]"}),
+                        "delay");
+  EXPECT_EQ(o.exit_code, 0);
+  EXPECT_DOUBLE_EQ(o.summary["sensors"]["delay_s_at_end"].get<double>(), 0.2);
+  // a 0.2 s delay on a 7.6 s wave costs CE but must not destabilise the loop
+  EXPECT_GT(o.summary["compensation"]["ce_percent"].get<double>(), 30.0);
+  EXPECT_LT(o.summary["compensation"]["max_abs_d_m"].get<double>(),
+            o.summary["compensation"]["passive_max_abs_h_m"].get<double>());
+}
+
+TEST(FaultsTest, SlackRopeAndSnapLoadAreReported) {
+  // 2.5 m waves of 4 s, at the barge's heave resonance: the boom tip drops faster than
+  // the load falls, the rope goes slack and snaps taut again
+  const Outcome o = RunCase(Load("scenarios/paper/case1.yaml", {"control.controller=none", "sea.period_s=4",
+                                                           "sea.amplitude_m=2.5", "duration_s=40"}),
+                        "slack");
+  EXPECT_EQ(o.exit_code, 0);
+  EXPECT_GT(o.summary["rope"]["slack_events"].get<long>(), 0);
+  EXPECT_GT(o.summary["rope"]["snap_peak_tension_N"].get<double>(), 1000.0 * 9.81);  // above the weight
+  EXPECT_EQ(o.summary["rope_tension_N"]["min"].get<double>(), 0.0);
+}
+
+TEST(FaultsTest, MotorParameterDriftStaysStable) {
+  // Case 8's change twice over: R_s 4 -> 5 -> 6 ohm, L 0.07 -> 0.08 -> 0.09 mH
+  const Outcome o = RunCase(Load("scenarios/paper/case1.yaml",
+                             {"duration_s=40", "drive.changes=[{at_s: 15, R_s_ohm: 5, L_d_H: 0.08e-3, L_q_H: 0.08e-3}, "
+                                               "{at_s: 25, R_s_ohm: 6, L_d_H: 0.09e-3, L_q_H: 0.09e-3}]"}),
+                        "drift");
+  EXPECT_EQ(o.exit_code, 0);
+  EXPECT_EQ(o.summary["compensation"]["drive"]["motor_parameter_changes"].get<long>(), 2);
+  EXPECT_GT(o.summary["compensation"]["ce_percent"].get<double>(), 50.0);
+}
+
+}  // namespace
+}  // namespace heavesim
