@@ -33,6 +33,7 @@ struct SceneSnapshot {
 };
 
 /// The sea: elevation eta(x, y) at the snapshot's time, metres above still water.
+/// Called (sea_cells + 1)^2 times per frame, from RenderSettings::sea_threads threads.
 using SeaSurface = std::function<double(double x_m, double y_m)>;
 
 struct RenderSettings {
@@ -41,8 +42,17 @@ struct RenderSettings {
   double fps = 30.0;
   std::string camera = "side";  // side | overview | follow-load
   std::string hull_mesh_path;   // OBJ/glTF of the hull (the same one the hydro integrates)
-  std::string assets_dir;       // crane, hook and payload meshes
+  std::string assets_dir;       // crane, hook and payload meshes; empty: the source tree's assets/
   Vec3d payload_size_m{2, 2, 2};
+  // additions of the render block (defaults suit the paper's cases)
+  Vec3d hull_box_m{40, 16, 5};  // L, B, D of the generated box hull when hull_mesh_path is empty
+  int msaa_samples = 0;         // 0 = no anti-aliasing; 4 smooths edges at ~2x the render time
+  int sea_cells = 80;           // sea grid cells per side (the SeaSurface is called (n+1)^2 times)
+  int sea_threads = 1;          // threads calling SeaSurface at once; > 1 only for a thread-safe
+                                // callback (WaveField::Elevation is const: 2 is safe with it)
+  double sea_radius_m = 400.0;  // half-width of the sea grid (spacing 2.5 m at the centre, grows outwards)
+  double haze_distance_m = 320.0;  // fog; 0 = none
+  bool overlay = true;          // time, rope length, compensation error in the corner
 };
 
 }  // namespace heavesim::render

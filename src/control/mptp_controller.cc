@@ -22,15 +22,7 @@ PositionControlOutput MptpController::Step(const PositionControlInput& in) {
   const double w_prev = memory_.previous_command_rad_s;
 
   // Formulas (29)-(39) for this step
-  MptpStep step;
-  step.period_s = in.period_s;
-  step.projection = in.projection;
-  step.motor_angle_rad = in.motor_angle_rad;
-  step.previous_command_rad_s = w_prev;
-  step.previous_reference_rad = memory_.previous_reference_rad;
-  step.reference_rad = in.reference_rad;
-  step.reference_count = in.reference_count;
-  problem_.Build(step, limits_, qp_.data());
+  problem_.Build(MakeMptpStep(in, w_prev, memory_.previous_reference_rad), limits_, qp_.data());
 
   // exact solution: closed form for Nc = 1, active set otherwise
   SolveInfo info;

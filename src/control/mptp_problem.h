@@ -45,6 +45,21 @@ struct MptpStep {
   int reference_count = 0;  // < Np + 1: the last value is held
 };
 
+/// The step of Formulas (29)-(39) from the loop's input and the controller's memory of
+/// W(k-1) and theta_r(k-1); shared by the exact and the swarm solvers.
+inline MptpStep MakeMptpStep(const PositionControlInput& in, double previous_command_rad_s,
+                             double previous_reference_rad) {
+  MptpStep step;
+  step.period_s = in.period_s;
+  step.projection = in.projection;
+  step.motor_angle_rad = in.motor_angle_rad;
+  step.previous_command_rad_s = previous_command_rad_s;
+  step.previous_reference_rad = previous_reference_rad;
+  step.reference_rad = in.reference_rad;
+  step.reference_count = in.reference_count;
+  return step;
+}
+
 class MptpProblem {
  public:
   /// Allocates for Np and Nc (1 <= Nc <= Np).

@@ -24,15 +24,7 @@ PositionControlOutput PsoMptpController::Step(const PositionControlInput& in) {
   const double w_prev = memory_.previous_command_rad_s;
 
   // the same Formulas (29)-(39) as the exact MPTP
-  MptpStep step;
-  step.period_s = in.period_s;
-  step.projection = in.projection;
-  step.motor_angle_rad = in.motor_angle_rad;
-  step.previous_command_rad_s = w_prev;
-  step.previous_reference_rad = memory_.previous_reference_rad;
-  step.reference_rad = in.reference_rad;
-  step.reference_count = in.reference_count;
-  problem_.Build(step, limits_, pso_.data());
+  problem_.Build(MakeMptpStep(in, w_prev, memory_.previous_reference_rad), limits_, pso_.data());
 
   // the swarm's best first move; its box is dW_0's exact interval
   SolveInfo info = pso_.Solve();

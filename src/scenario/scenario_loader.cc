@@ -87,19 +87,25 @@ bool ReadFileText(const fs::path& path, std::string* text, std::string* why) {
     return false;
   }
   // the size a file reports is not a bound (files of /proc report 0 and may never end):
-  // read at most one byte more than allowed
+  // read in blocks (some of /proc want multiples of 8 bytes) until one byte too many
   std::ifstream in(path, std::ios::binary);
   if (!in) {
     *why = "cannot read " + path.string() + ": " + std::strerror(errno);
     return false;
   }
-  std::string buf(kMaxFileBytes + 1, '\0');
-  in.read(buf.data(), static_cast<std::streamsize>(buf.size()));
+  constexpr size_t kBlock = 1 << 16;
+  std::string buf;
+  while (buf.size() <= kMaxFileBytes) {
+    const size_t have = buf.size();
+    buf.resize(have + kBlock);
+    in.read(buf.data() + have, static_cast<std::streamsize>(kBlock));
+    buf.resize(have + static_cast<size_t>(in.gcount()));
+    if (!in) break;
+  }
   if (in.bad()) {
     *why = "cannot read " + path.string() + ": " + std::strerror(errno);
     return false;
   }
-  buf.resize(static_cast<size_t>(in.gcount()));
   if (buf.size() > kMaxFileBytes) {
     *why = "file too large for a scenario (more than " + std::to_string(kMaxFileBytes) +
            " bytes): " + path.string();
