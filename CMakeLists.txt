@@ -73,9 +73,13 @@ target_link_libraries(ideal_winch PRIVATE m)
 set_target_properties(heavesim_winch ideal_winch PROPERTIES
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR} C_VISIBILITY_PRESET hidden CXX_VISIBILITY_PRESET hidden)
 
+# render/ (OSMesa + FFmpeg, their headers private to it) and the gnuplot figures
+add_subdirectory(render)
+heavesim_block(plot)
+
 file(GLOB HEAVESIM_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/app/*.cc)
 add_executable(heavesim ${HEAVESIM_APP_SOURCES})
-target_link_libraries(heavesim PRIVATE heavesim_sim)
+target_link_libraries(heavesim PRIVATE heavesim_sim heavesim_render heavesim_plot)
 add_dependencies(heavesim heavesim_winch ideal_winch)
 if(TARGET CLI11::CLI11)
   target_link_libraries(heavesim PRIVATE CLI11::CLI11)

@@ -19,7 +19,7 @@ int main(int argc, char** argv) {
   // the full run, exactly as `heavesim run` does it (CSV and summary written)
   const auto dir = std::filesystem::temp_directory_path() / "heavesim_bench_realtime";
   const auto t0 = clock::now();
-  RunScenario(s, {dir.string(), {}});
+  RunScenario(s, RunOptions{dir.string(), {}, {}});
   const double full_s = std::chrono::duration<double>(clock::now() - t0).count();
   std::filesystem::remove_all(dir);
 

@@ -1,10 +1,12 @@
-// The heavesim command line: run, validate, forces, pendulum, compare.
+// The heavesim command line: run, validate, forces, pendulum, compare, render, plot.
 // Exit codes: 0 ok, 1 internal error, 2 bad input (scenario or usage), 3 numerical fault.
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
 #include <exception>
 #include <fstream>
+#include <memory>
+#include <stdexcept>
 #include <sstream>
 #include <thread>
 #include <iostream>
@@ -12,6 +14,8 @@
 #include <vector>
 
 #include "app/progress.h"
+#include "app/render_command.h"
+#include "plot/plots.h"
 #include "scenario/scenario_loader.h"
 #include "plugin/plugin_host.h"
 #include "sim/captive.h"
@@ -103,6 +107,27 @@ int main(int argc, char** argv) {
 
   CLI::App* run = app.add_subcommand("run", "simulate a scenario: DIR/timeseries.csv and DIR/summary.json");
   add_common(run, true);
+  RenderRequest render_request;
+  std::string size = "1280x720", live_render;
+  run->add_option("--render", live_render, "also render the run while it simulates, to this MP4");
+  auto add_render_options = [&](CLI::App* cmd) {
+    cmd->add_option("--fps", render_request.fps, "frames per second (default 30)")->check(CLI::Range(1.0, 240.0));
+    cmd->add_option("--size", size, "frame size WIDTHxHEIGHT (default 1280x720)");
+    cmd->add_option("--camera", render_request.camera, "side | overview | follow-load (default side)");
+    cmd->add_option("--from", render_request.from_s, "start time, s");
+    cmd->add_option("--to", render_request.to_s, "end time, s (default: the end)");
+  };
+  add_render_options(run);
+  CLI::App* render_cmd = app.add_subcommand("render", "render a saved run to an H.264 MP4 (or PNG frames)");
+  std::string run_dir;
+  render_cmd->add_option("run_dir", run_dir, "a directory written by heavesim run")->required();
+  render_cmd->add_option("--out", render_request.out_path, "FILE.mp4");
+  render_cmd->add_option("--frames", render_request.frames_dir, "write PNG frames into this directory instead");
+  add_render_options(render_cmd);
+  CLI::App* plot_cmd = app.add_subcommand("plot", "PNG plots of a run or a compare directory (gnuplot)");
+  std::string plot_in;
+  plot_cmd->add_option("dir", plot_in, "RUN_DIR or COMPARE_DIR")->required();
+  plot_cmd->add_option("--out", out_dir, "directory for the PNGs")->required();
   CLI::App* validate = app.add_subcommand("validate", "check a scenario file; exit 2 and FILE:LINE:COL messages if bad");
   add_common(validate, false);
   CLI::App* forces = app.add_subcommand("forces", "captive test: hull held at rest in the waves: DIR/forces.csv");
@@ -128,6 +153,26 @@ int main(int argc, char** argv) {
   }
 
   try {
+    if (render_cmd->parsed() || (run->parsed() && !live_render.empty())) {
+      if (!ParseSize(size, &render_request.width_px, &render_request.height_px)) {
+        std::cerr << "--size: expected WIDTHxHEIGHT with even numbers, e.g. 1280x720, got " << size << "\n";
+        return kExitBadInput;
+      }
+    }
+    if (render_cmd->parsed()) {
+      if (render_request.out_path.empty() == render_request.frames_dir.empty()) {
+        std::cerr << "render: give one of --out FILE.mp4 or --frames DIR\n";
+        return kExitBadInput;
+      }
+      return RenderRunDirectory(run_dir, render_request);
+    }
+    if (plot_cmd->parsed()) {
+      const plot::PlotResult r = plot::MakePlots(plot_in, out_dir);
+      for (const auto& w : r.written) std::cerr << "wrote " << w << "\n";
+      for (const auto& k : r.skipped) std::cerr << "skipped " << k << "\n";
+      if (!r.ok) std::cerr << "plot: " << r.error << "\n";
+      return r.ok ? 0 : 1;
+    }
     if (compare->parsed()) {
       if (RefuseExisting(out_dir, force)) return kExitBadInput;
       return RunCompareCommand(compare_paths, controllers, sets, jobs, out_dir);
@@ -142,8 +187,18 @@ int main(int argc, char** argv) {
     if (RefuseExisting(dir, force)) return kExitBadInput;
     if (run->parsed()) {
       ProgressBar bar("run " + scenario->name);
-      RunOptions options{dir, [&](double t, double d) { bar.Update(t, d); }};
+      RunOptions options{dir, [&](double t, double d) { bar.Update(t, d); }, {}};
+      std::unique_ptr<LiveRender> live;
+      if (!live_render.empty()) {
+        render_request.out_path = live_render;
+        live = std::make_unique<LiveRender>(*scenario, render_request);
+        options.on_step = [&](const Simulation& sim) { live->OnStep(sim); };
+      }
       const int code = RunScenario(*scenario, options);
+      if (live) {
+        live->Finish();
+        std::cerr << "wrote " << live_render << "\n";
+      }
       std::cerr << (code == 0 ? "wrote " : "FAILED, partial results in ") << dir << "/timeseries.csv and summary.json\n";
       return code;
     }
@@ -159,6 +214,9 @@ int main(int argc, char** argv) {
                    r.alpha_rms_diff_rad, r.alpha_amplitude_rad, r.beta_rms_diff_rad, r.beta_amplitude_rad);
       return r.exit_code;
     }
+  } catch (const std::invalid_argument& e) {  // e.g. an unknown camera name
+    std::cerr << "heavesim: " << e.what() << "\n";
+    return kExitBadInput;
   } catch (const PluginError& e) {
     std::cerr << "heavesim: " << e.what() << "\n";
     return kExitBadInput;

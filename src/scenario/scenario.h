@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -162,6 +163,13 @@ struct ControlParams {
   ControllerParams controller = DefaultScenarioController(period_s, speed_max_mps, increment_max_mps);
 };
 
+/// Where a value was written: the file (or "--set") and its 1-based line and column.
+struct SourcePosition {
+  std::string file;
+  int line = 1;
+  int column = 1;
+};
+
 struct Scenario {
   std::string name;        // from `name:` or the file stem
   std::string source_path; // the file it came from
@@ -179,6 +187,9 @@ struct Scenario {
   ControlParams control;
   PredictorParams predict;
   SensorsParams sensors;
+  // where each key of the resolved document was given ("hull.mesh", "sea.changes[0].at_s",
+  // sections too); absent: defaulted. For stages that reject a value after loading.
+  std::map<std::string, SourcePosition> given_at;
 };
 
 }  // namespace heavesim

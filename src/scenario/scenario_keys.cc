@@ -134,7 +134,8 @@ void ReadChanges(ReadContext& ctx, MapView& sea, SeaParams* p) {
     const YNode* amplitude = m.Number("amplitude_m", &c.amplitude_m, Range::Positive());
     const YNode* period = m.Number("period_s", &c.period_s, Range::Positive());
     const auto given = [](const YNode* n) { return n && !n->IsNull(); };
-    if (!given(heading) && !given(amplitude) && !given(period))
+    // a misspelt key is reported as unknown, with a suggestion, and says it better
+    if (!given(heading) && !given(amplitude) && !given(period) && !HasOtherKeys(item, kItemKeys))
       ctx.Error(item.pos, item_path, "give at least one of heading_deg, amplitude_m, period_s");
     // a spectrum has no single amplitude or period to change
     const std::pair<const char*, const YNode*> regular_only[] = {{"amplitude_m", amplitude},

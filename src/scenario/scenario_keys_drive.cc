@@ -55,7 +55,8 @@ void ReadChanges(ReadContext& ctx, MapView& drive, std::vector<PmsmChange>* sche
     const YNode* ld = m.Number("L_d_H", &c.L_d_H, Range::Positive());
     const YNode* lq = m.Number("L_q_H", &c.L_q_H, Range::Positive());
     const auto given = [](const YNode* n) { return n && !n->IsNull(); };
-    if (!given(r) && !given(ld) && !given(lq))
+    // a misspelt key is reported as unknown, with a suggestion, and says it better
+    if (!given(r) && !given(ld) && !given(lq) && !HasOtherKeys(item, kItemKeys))
       ctx.Error(item.pos, item_path, "give at least one of R_s_ohm, L_d_H, L_q_H");
     schedule->push_back(c);
   }

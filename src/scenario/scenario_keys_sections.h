@@ -17,6 +17,17 @@ namespace heavesim::scenario_detail {
 void CheckOrder(ReadContext& ctx, const std::string& lo_path, double lo, const std::string& hi_path,
                 double hi, bool allow_equal);
 
+/// True when the map `item` has a key that is not in `keys` (it is reported as unknown).
+template <size_t N>
+bool HasOtherKeys(const YNode& item, const char* const (&keys)[N]) {
+  for (const YEntry& e : item.entries) {
+    bool known = false;
+    for (const char* k : keys) known = known || e.key == k;
+    if (!known) return true;
+  }
+  return false;
+}
+
 /// A path written in the scenario, relative to the file that wrote it (under extends
 /// not necessarily the loaded one), resolved to an absolute path of an existing
 /// regular file. Reports at the value and returns false otherwise.

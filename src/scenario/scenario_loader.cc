@@ -337,6 +337,9 @@ ScenarioLoad Load(const std::string* text_in_memory, const std::string& path,
       ReadContext ctx(&loader.errors);
       ReadScenario(ctx, *merged, &s);
       ctx.ReportUnknowns();
+      for (const auto& [key, node] : ctx.given())
+        if (node && node->pos.source)
+          s.given_at[key] = SourcePosition{node->pos.source->name, node->pos.line, node->pos.column};
       // the resolved document stands on its own: its mesh and plugin paths no longer
       // depend on which file of the extends chain wrote them
       SetResolvedPath(&*merged, "hull", "mesh", s.hull.mesh_path);
@@ -379,6 +382,16 @@ ScenarioLoad LoadScenarioFromString(const std::string& yaml_text, const std::str
     out.errors.push_back(Diagnostic{virtual_path, 1, 1, "", "internal error"});
     return out;
   }
+}
+
+Diagnostic DiagnosticAt(const Scenario& scenario, const std::string& key, std::string message) {
+  Diagnostic d{scenario.source_path, 1, 1, key, std::move(message)};
+  if (auto it = scenario.given_at.find(key); it != scenario.given_at.end()) {
+    d.file = it->second.file;
+    d.line = it->second.line;
+    d.column = it->second.column;
+  }
+  return d;
 }
 
 std::string WinchConfigYaml(const ScenarioLoad& load) {

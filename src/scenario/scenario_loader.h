@@ -50,4 +50,11 @@ std::string WinchConfigYaml(const ScenarioLoad& load);
 /// load time (--set control.controller=pi), not by editing its fields afterwards.
 std::string WinchConfigYaml(const Scenario& scenario);
 
+/// A problem a later stage finds with a loaded value, positioned like the loader's own:
+/// at the value of `key` where the scenario gave it (Scenario::given_at), else at the
+/// scenario file's 1:1. E.g. the hull block failing to read a mesh:
+/// DiagnosticAt(s, "hull.mesh", "no triangles in the file").Format() is
+/// "scenarios/mesh/x.yaml:9:9: hull.mesh: no triangles in the file".
+Diagnostic DiagnosticAt(const Scenario& scenario, const std::string& key, std::string message);
+
 }  // namespace heavesim

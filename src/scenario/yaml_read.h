@@ -62,6 +62,7 @@ class ReadContext {
 
   /// Where each leaf value was given (absent: defaulted), for checks across keys.
   const YNode* Given(const std::string& path) const;
+  const std::map<std::string, const YNode*>& given() const { return given_; }
   void NoteGiven(const std::string& path, const YNode* node) { given_[path] = node; }
 
   /// Every key the schema asked for, as dotted paths (list items as `list[].key`).

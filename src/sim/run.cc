@@ -202,6 +202,7 @@ int RunScenario(const Scenario& scenario, const RunOptions& options) {
       break;
     }
     rope.Add(e);
+    if (options.on_step) options.on_step(sim);
     if (drive) drive->Add(sim.winch_loop()->Telemetry(), (k - 1) % control_every == 0, sim.dt_s());
     if (k % output_every == 0) {
       record(sim.Sample());

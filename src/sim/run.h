@@ -1,6 +1,7 @@
 // `heavesim run`: a scenario to DIR/timeseries.csv and DIR/summary.json, streamed.
 #pragma once
 
+#include <functional>
 #include <string>
 
 #include "scenario/scenario.h"
@@ -8,9 +9,12 @@
 
 namespace heavesim {
 
+class Simulation;
+
 struct RunOptions {
   std::string out_dir;
   ProgressFn progress;  // may be empty
+  std::function<void(const Simulation&)> on_step;  // after every physics step (live render)
 };
 
 /// Exit status of a run: 0 complete, 3 stopped by a numerical fault (the files written

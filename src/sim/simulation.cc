@@ -113,7 +113,7 @@ SimSample Simulation::Sample() const {
   out.swing_heave_m = SwingHeave(s.rope_length_m, out.swing.alpha_rad, out.swing.beta_rad);
   out.setpoint_z_m = SetpointZ(payout_.state().length_m);
   out.load_error_m = s.load.position_m.z() - out.setpoint_z_m;
-  out.reference_m = TrueReference(s, out.setpoint_z_m);
+  out.reference_m = TrueReference(s, out.setpoint_z_m, StaticStretchFactor(scenario_));
   if (winch_loop_) {
     out.measured_reference_m = winch_loop_->measured_reference_m();
     out.predicted_reference_m = winch_loop_->predicted_reference_m();

@@ -25,9 +25,14 @@ constexpr std::uint64_t kHeaveStream = 0x4d52550001ULL, kAlphaStream = 0x4d52550
 
 }  // namespace
 
-double TrueReference(const EngineState& e, double setpoint_z_m) {
+double TrueReference(const EngineState& e, double setpoint_z_m, double stretch_factor) {
   const SwingAngles a = SwingAnglesFromRope(e.load.position_m - e.boom_tip_m);
-  return (e.boom_tip_m.z() - setpoint_z_m) / Projection(a.alpha_rad, a.beta_rad);
+  return (e.boom_tip_m.z() - setpoint_z_m) / Projection(a.alpha_rad, a.beta_rad) / stretch_factor;
+}
+
+double StaticStretchFactor(const Scenario& s) {
+  const double ea = s.rope.axial_stiffness_N;
+  return ea > 0.0 ? 1.0 + s.payload.mass_kg * s.sea.gravity_mps2 / ea : 1.0;
 }
 
 WinchLoop::WinchLoop(const Scenario& s, const std::string& plugin_config, const PassiveRecord* passive,
@@ -38,7 +43,8 @@ WinchLoop::WinchLoop(const Scenario& s, const std::string& plugin_config, const 
              s.seed ^ kHeaveStream),
       alpha_(Channel(s.sensors, DegToRad(s.sensors.angle_noise_sigma_deg)), s.seed ^ kAlphaStream),
       beta_(Channel(s.sensors, DegToRad(s.sensors.angle_noise_sigma_deg)), s.seed ^ kBetaStream),
-      dt_(dt_s) {
+      dt_(dt_s),
+      stretch_factor_(StaticStretchFactor(s)) {
   heave_noise_sigma_m_ = std::max(s.sensors.noise_sigma_m,
                                   s.sensors.noise_fraction * (passive ? passive->reference_std_m : 0.0));
   delay_at_end_s_ = s.sensors.delay_s;
@@ -69,10 +75,10 @@ hs_winch_command WinchLoop::Command(const EngineState& e, const PayoutState& pay
   hs_winch_measurements m{};
   m.control_due = step_ % control_every_ == 0 ? 1 : 0;
   if (m.control_due) {
-    measured_reference_m_ = (tip_z - setpoint_z_m) / Projection(alpha, beta);
+    measured_reference_m_ = (tip_z - setpoint_z_m) / Projection(alpha, beta) / stretch_factor_;
     predictor_->Observe(t, measured_reference_m_);
     predictor_->Predict(static_cast<int>(preview_.size()) - 1, preview_.data());
-    const double err = preview_.front() - TrueReference(e, setpoint_z_m);
+    const double err = preview_.front() - TrueReference(e, setpoint_z_m, stretch_factor_);
     preview_sq_sum_ += err * err;
     ++preview_n_;
   }

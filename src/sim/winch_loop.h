@@ -30,8 +30,11 @@ struct PassiveRecord {
 };
 
 /// The true reference from the engine state (no sensor): the oracle's record and the
-/// accuracy check of the measured one.
-double TrueReference(const EngineState& e, double setpoint_z_m);
+/// accuracy check of the measured one. `stretch_factor` = 1 + m g / EA turns the
+/// geometric rope length into the unstretched length the winch pays out (1: rigid rope).
+double TrueReference(const EngineState& e, double setpoint_z_m, double stretch_factor);
+/// 1 + m g / EA of a scenario's rope under its static load.
+double StaticStretchFactor(const Scenario& s);
 
 class WinchLoop {
  public:
@@ -71,6 +74,7 @@ class WinchLoop {
   long preview_n_ = 0;
   double heave_noise_sigma_m_ = 0.0;
   double delay_at_end_s_ = 0.0;
+  double stretch_factor_ = 1.0;
 };
 
 }  // namespace heavesim

@@ -47,6 +47,9 @@ struct Expectation {
   std::string substring;  // expected on stderr
 };
 
+// gtest names a failing parameter by this
+void PrintTo(const Expectation& e, std::ostream* os) { *os << e.file; }
+
 std::vector<Expectation> ReadManifest() {
   std::vector<Expectation> out;
   std::ifstream in(kCorpus / "expected.txt");

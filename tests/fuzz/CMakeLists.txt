@@ -5,8 +5,9 @@
 #
 #   cmake -S tests/fuzz -B build-fuzz -DCMAKE_CXX_COMPILER=clang++
 #   cmake --build build-fuzz -j2
-#   ./build-fuzz/scenario_fuzzer -max_total_time=60 -max_len=4096 \
-#       -dict=tests/fuzz/scenario.dict build-fuzz/corpus scenarios
+#   ./build-fuzz/scenario_fuzzer -max_total_time=60 -max_len=4096 -timeout=10 \
+#       -rss_limit_mb=2048 -dict=tests/fuzz/scenario.dict -artifact_prefix=build-fuzz/ \
+#       build-fuzz/corpus scenarios tests/bad_scenarios
 #
 # or tests/fuzz/run_fuzz.sh SECONDS, which does all of it. See docs/fuzzing.md.
 cmake_minimum_required(VERSION 3.25)
@@ -49,6 +50,8 @@ add_executable(scenario_fuzzer scenario_fuzzer.cc)
 target_compile_options(scenario_fuzzer PRIVATE -fsanitize=fuzzer)
 target_link_options(scenario_fuzzer PRIVATE -fsanitize=fuzzer ${HEAVESIM_FUZZ_FLAGS})
 target_link_libraries(scenario_fuzzer PRIVATE heavesim_fuzz_blocks)
+target_compile_definitions(scenario_fuzzer PRIVATE
+  HEAVESIM_FUZZ_PATH="${HEAVESIM_ROOT}/scenarios/paper/fuzz.yaml")
 
 # libFuzzer writes the inputs it finds into the first corpus folder it is given
 file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/corpus)

@@ -29,7 +29,6 @@ while IFS= read -r -d '' f; do
 done < <(find "$root/scenarios" "$root/tests/bad_scenarios" -type f -print0 2>/dev/null)
 echo "run_fuzz.sh: $n seed files, $seconds s, $jobs job(s)"
 
-# the scenario files name each other relative to the folder they are read from
 cd "$root"
 # several jobs: libFuzzer's fork mode, the processes sharing the corpus folder
 parallel=()

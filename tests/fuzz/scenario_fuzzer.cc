@@ -11,7 +11,9 @@
 //     document (it is the winch plugin's configuration and the content hash's input),
 //     and a winch configuration document (WinchConfigYaml) that loads too.
 // The same text is loaded a second time with two --set overrides taken from the input:
-// its first line as written, and one known key set to its last line.
+// its first line as written, and one known key set to its last line. The input is read
+// as scenarios/paper/fuzz.yaml (that file need not exist), so relative paths in it
+// resolve against scenarios/paper/.
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
@@ -28,7 +30,9 @@ using heavesim::Diagnostic;
 using heavesim::LoadScenarioFromString;
 using heavesim::ScenarioLoad;
 
-constexpr const char* kPath = "fuzz.yaml";
+// the input is read as if it were a file next to the paper's cases, so that the seeds'
+// `extends: common.yaml` resolve and the valid part of the input space is reached
+const char* const kPath = HEAVESIM_FUZZ_PATH;
 
 [[noreturn]] void Fail(const char* what, const std::string& detail) {
   std::fprintf(stderr, "scenario_fuzzer: %s\n%s\n", what, detail.c_str());

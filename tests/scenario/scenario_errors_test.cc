@@ -142,12 +142,13 @@ TEST(ScenarioErrorsTest, SeaChangesNeedATimeInOrder) {
             "case.yaml:3:14: sea.changes[0].at_s: must be >= 0, got -1");
   EXPECT_EQ(OnlyError("sea:\n  changes:\n    - {at_s: 3}\n"),
             "case.yaml:3:7: sea.changes[0]: give at least one of heading_deg, amplitude_m, period_s");
-  EXPECT_EQ(ErrorsOf("sea:\n  changes:\n    - {at_s: 3, heding_deg: 60}\n"),
-            (std::vector<std::string>{
-                "case.yaml:3:7: sea.changes[0]: give at least one of heading_deg, amplitude_m, "
-                "period_s",
-                "case.yaml:3:17: sea.changes[0].heding_deg: unknown key; did you mean "
-                "\"sea.changes[0].heading_deg\"?"}));
+  // a misspelt key is the one problem, not also a change that changes nothing
+  EXPECT_EQ(OnlyError("sea:\n  changes:\n    - {at_s: 3, heding_deg: 60}\n"),
+            "case.yaml:3:17: sea.changes[0].heding_deg: unknown key; did you mean "
+            "\"sea.changes[0].heading_deg\"?");
+  EXPECT_EQ(OnlyError("drive:\n  changes:\n    - {at_s: 3, R_s: 5}\n"),
+            "case.yaml:3:17: drive.changes[0].R_s: unknown key; did you mean "
+            "\"drive.changes[0].R_s_ohm\"?");
 }
 
 TEST(ScenarioErrorsTest, DuplicateKeysAreReportedAtTheSecond) {

@@ -123,7 +123,13 @@ sensors: {noise_sigma_m: 0.05, noise_fraction: 0.05, angle_noise_sigma_deg: 0.1,
   c.seed = 42;
   ExpectSameControl(s.control, want);
   ExpectSamePredict(s.predict, PredictorParams{PredictorKind::kAutoregressive, 12, 0.99, 2});
-  ExpectSameSensors(s.sensors, SensorsParams{0.05, 0.05, 0.1, 0.02, 50});
+  SensorsParams sensors;
+  sensors.noise_sigma_m = 0.05;
+  sensors.noise_fraction = 0.05;
+  sensors.angle_noise_sigma_deg = 0.1;
+  sensors.delay_s = 0.02;
+  sensors.rate_hz = 50;
+  ExpectSameSensors(s.sensors, sensors);
 }
 
 TEST(ScenarioKeysControlTest, PluginPathIsRelativeToTheFileThatWritesIt) {

@@ -80,8 +80,10 @@ TEST(ScenarioLimitsTest, ATabInTheIndentationIsNamed) {
 // a chain of `depth` files below top.yaml: top -> l1 -> ... -> l<depth>
 std::string WriteChain(const ScratchDir& dir, int depth) {
   for (int i = 1; i <= depth; ++i) {
-    const std::string next = i < depth ? "extends: l" + std::to_string(i + 1) + ".yaml\n" : "seed: 7\n";
-    dir.Write("l" + std::to_string(i) + ".yaml", next);
+    std::string name = "l", next = "extends: l";
+    name += std::to_string(i) + ".yaml";
+    next += std::to_string(i + 1) + ".yaml\n";
+    dir.Write(name, i < depth ? next : "seed: 7\n");
   }
   return dir.Write("top.yaml", "extends: l1.yaml\n");
 }

@@ -356,5 +356,23 @@ TEST(ScenarioLoaderTest, ContentHashIsFnv1aOfTheResolvedText) {
   EXPECT_EQ(load.scenario->content_hash, hex);
 }
 
+TEST(ScenarioLoaderTest, DiagnosticAtPointsLaterStagesAtTheValue) {
+  ScratchDir dir;
+  dir.Write("hull.obj", "o empty\n");
+  dir.Write("base.yaml", "hull:\n  mesh: hull.obj\n  mass_kg: 1e6\n");
+  const std::string top = dir.Write("sub/top.yaml", "extends: ../base.yaml\nduration_s: 5\n");
+  const ScenarioLoad load = LoadScenario(top, {"rope.length_m=30"});
+  ASSERT_TRUE(load.ok()) << Joined(load);
+  const Scenario& s = *load.scenario;
+  // in the file that wrote it, through extends and --set
+  EXPECT_EQ(DiagnosticAt(s, "hull.mesh", "no triangles in the file").Format(),
+            (dir.path() / "base.yaml").string() + ":2:9: hull.mesh: no triangles in the file");
+  EXPECT_EQ(DiagnosticAt(s, "duration_s", "too long").Format(), top + ":2:13: duration_s: too long");
+  EXPECT_EQ(DiagnosticAt(s, "rope.length_m", "x").Format(), "--set:1:15: rope.length_m: x");
+  // a defaulted key: the scenario file itself
+  EXPECT_EQ(DiagnosticAt(s, "control.plugin", "cannot load").Format(),
+            top + ":1:1: control.plugin: cannot load");
+}
+
 }  // namespace
 }  // namespace heavesim

@@ -86,6 +86,16 @@ inline void ExpectSameSensors(const SensorsParams& a, const SensorsParams& b) {
   EXPECT_EQ(a.angle_noise_sigma_deg, b.angle_noise_sigma_deg);
   EXPECT_EQ(a.delay_s, b.delay_s);
   EXPECT_EQ(a.rate_hz, b.rate_hz);
+  ASSERT_EQ(a.dropouts.size(), b.dropouts.size());
+  for (size_t i = 0; i < a.dropouts.size(); ++i) {
+    EXPECT_EQ(a.dropouts[i].from_s, b.dropouts[i].from_s) << i;
+    EXPECT_EQ(a.dropouts[i].to_s, b.dropouts[i].to_s) << i;
+  }
+  ASSERT_EQ(a.delay_changes.size(), b.delay_changes.size());
+  for (size_t i = 0; i < a.delay_changes.size(); ++i) {
+    EXPECT_EQ(a.delay_changes[i].at_s, b.delay_changes[i].at_s) << i;
+    EXPECT_EQ(a.delay_changes[i].delay_s, b.delay_changes[i].delay_s) << i;
+  }
 }
 
 }  // namespace heavesim::testing_util

@@ -28,7 +28,7 @@ Scenario Case1(std::vector<std::string> sets) {
 nlohmann::json RunAndRead(const Scenario& s, const std::string& name) {
   const fs::path dir = fs::temp_directory_path() / ("heavesim_closed_loop_" + name);
   fs::remove_all(dir);
-  EXPECT_EQ(RunScenario(s, {dir.string(), {}}), 0);
+  EXPECT_EQ(RunScenario(s, RunOptions{dir.string(), {}, {}}), 0);
   std::ifstream in(dir / "summary.json");
   nlohmann::json j = nlohmann::json::parse(in);
   fs::remove_all(dir);

@@ -1,0 +1,25 @@
+# render/: the OSMesa renderer and the FFmpeg video writer. OSMesa, FFmpeg and libpng
+# are PRIVATE: no other folder sees their headers. Link libOSMesa only (it carries the
+# GL entry points); adding libGL makes every GL call go nowhere.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+pkg_check_modules(FFMPEG REQUIRED IMPORTED_TARGET libavcodec libavformat libavutil libswscale)
+find_package(PNG REQUIRED)
+if(NOT TARGET assimp::assimp)
+  find_package(assimp REQUIRED)
+endif()
+
+file(GLOB HEAVESIM_RENDER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
+list(REMOVE_ITEM HEAVESIM_RENDER_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/bench_render.cc)
+add_library(heavesim_render STATIC ${HEAVESIM_RENDER_SOURCES})
+target_include_directories(heavesim_render PUBLIC ${CMAKE_SOURCE_DIR})
+target_compile_definitions(heavesim_render PRIVATE
+  GL_GLEXT_PROTOTYPES
+  HEAVESIM_ASSETS_DIR="${CMAKE_SOURCE_DIR}/assets")
+target_link_libraries(heavesim_render PRIVATE PkgConfig::OSMESA PkgConfig::FFMPEG assimp::assimp PNG::PNG)
+
+# render + encode speed at 1280x720 of a synthetic moving scene (docs/rendering.md)
+if(NOT DEFINED HEAVESIM_BUILD_BENCH OR HEAVESIM_BUILD_BENCH)
+  add_executable(bench_render bench_render.cc)
+  target_link_libraries(bench_render PRIVATE heavesim_render)
+endif()

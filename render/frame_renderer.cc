@@ -1,0 +1,275 @@
+#include "render/frame_renderer.h"
+
+#include <GL/osmesa.h>
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "render/camera.h"
+#include "render/gl_util.h"
+#include "render/mesh.h"
+#include "render/overlay.h"
+#include "render/scene_layout.h"
+#include "render/sea_grid.h"
+#include "render/shaders.h"
+
+#ifndef HEAVESIM_ASSETS_DIR
+#define HEAVESIM_ASSETS_DIR "assets"
+#endif
+
+namespace heavesim::render {
+
+namespace {
+
+const V3 kSunDirection = Normalize(V3{0.55f, 0.45f, 0.60f});  // 40 degrees up, from the bow quarter
+const V3 kRopeColour{0.12f, 0.12f, 0.13f};
+
+// the OSMesa context; declared first in Impl so that it outlives every GL object
+struct Context {
+  OSMesaContext ctx = nullptr;
+  ~Context() {
+    if (ctx) OSMesaDestroyContext(ctx);
+  }
+};
+
+void Check(bool ok, const std::string& message) {
+  if (!ok) throw std::invalid_argument("render settings: " + message);
+}
+
+}  // namespace
+
+struct FrameRenderer::Impl {
+  Context context;
+  RenderSettings settings;
+  int w = 0, h = 0;
+  // OSMesa's colour buffer, top row first (OSMESA_Y_UP = 0; OSMesa's default is bottom-up).
+  // RGBA: llvmpipe draws garbage into an OSMESA_RGB buffer (Mesa 22.3), so one copy
+  // drops the alpha after glFinish
+  std::vector<uint8_t> osmesa_rgba;
+  std::vector<uint8_t> rgb;  // the finished frame, top row first
+  GLuint fbo = 0, colour_rb = 0, depth_rb = 0, sky_vao = 0;
+  GLuint mesh_program = 0, sea_program = 0, sky_program = 0;
+  int samples = 0;
+  GpuMesh hull, pedestal, boom, hook, payload, cylinder;
+  PartDims dims;
+  std::unique_ptr<SeaGrid> sea;
+  M4 view_proj;
+  int mesh_triangles = 0;
+
+  void MakeCurrent() {
+    if (!OSMesaMakeCurrent(context.ctx, osmesa_rgba.data(), GL_UNSIGNED_BYTE, w, h))
+      throw std::runtime_error("render: OSMesaMakeCurrent failed");
+    OSMesaPixelStore(OSMESA_Y_UP, 0);
+  }
+
+  ~Impl() {
+    if (!context.ctx) return;
+    OSMesaMakeCurrent(context.ctx, osmesa_rgba.data(), GL_UNSIGNED_BYTE, w, h);
+    sea.reset();
+    hull = GpuMesh(), pedestal = GpuMesh(), boom = GpuMesh(), hook = GpuMesh(), payload = GpuMesh();
+    cylinder = GpuMesh();
+    if (fbo) glDeleteFramebuffers(1, &fbo);
+    if (colour_rb) glDeleteRenderbuffers(1, &colour_rb);
+    if (depth_rb) glDeleteRenderbuffers(1, &depth_rb);
+    if (sky_vao) glDeleteVertexArrays(1, &sky_vao);
+    if (mesh_program) glDeleteProgram(mesh_program);
+    if (sky_program) glDeleteProgram(sky_program);
+    if (sea_program) glDeleteProgram(sea_program);
+  }
+
+  const GpuMesh& MeshOf(Part part) const {
+    switch (part) {
+      case Part::kHull: return hull;
+      case Part::kPedestal: return pedestal;
+      case Part::kBoom: return boom;
+      case Part::kHook: return hook;
+      case Part::kPayload: return payload;
+      case Part::kRope:
+      case Part::kSling: break;
+    }
+    return cylinder;  // ropes and slings: the unit cylinder, stretched
+  }
+
+  // the per-part uniforms of the mesh program
+  void SetModel(const M4& model) {
+    float normal_matrix[9];
+    NormalMatrix(model, normal_matrix);
+    glUniformMatrix4fv(glGetUniformLocation(mesh_program, "u_model"), 1, GL_FALSE, model.m);
+    glUniformMatrix3fv(glGetUniformLocation(mesh_program, "u_normal_matrix"), 1, GL_FALSE, normal_matrix);
+  }
+
+  // the uniforms the mesh and sea programs share
+  void SetLighting(GLuint program, const Camera& camera) {
+    glUseProgram(program);
+    glUniformMatrix4fv(glGetUniformLocation(program, "u_view_proj"), 1, GL_FALSE, view_proj.m);
+    glUniform3f(glGetUniformLocation(program, "u_sun"), kSunDirection.x, kSunDirection.y, kSunDirection.z);
+    glUniform3f(glGetUniformLocation(program, "u_eye"), camera.eye_m.x, camera.eye_m.y, camera.eye_m.z);
+    const double haze = settings.haze_distance_m;
+    glUniform1f(glGetUniformLocation(program, "u_fog_density"), haze > 0 ? float(1.0 / haze) : 0.0f);
+  }
+};
+
+FrameRenderer::FrameRenderer(const RenderSettings& settings) : impl_(std::make_unique<Impl>()) {
+  Impl& r = *impl_;
+  r.settings = settings;
+  // validate at the edge, with the numbers in the message
+  Check(settings.width_px >= 16 && settings.width_px <= 8192 && settings.height_px >= 16 && settings.height_px <= 8192,
+        "size must be 16..8192 px per side, got " + std::to_string(settings.width_px) + "x" +
+            std::to_string(settings.height_px));
+  CheckCameraPreset(settings.camera);
+  Check(settings.payload_size_m.x > 0 && settings.payload_size_m.y > 0 && settings.payload_size_m.z > 0,
+        "payload_size_m must be > 0 on every axis");
+  Check(!settings.hull_mesh_path.empty() ||
+            (settings.hull_box_m.x > 0 && settings.hull_box_m.y > 0 && settings.hull_box_m.z > 0),
+        "hull_box_m must be > 0 on every axis");
+  Check(settings.msaa_samples >= 0 && settings.msaa_samples <= 16,
+        "msaa_samples must be 0..16, got " + std::to_string(settings.msaa_samples));
+  Check(settings.sea_cells >= 2 && settings.sea_cells <= 1000 && settings.sea_radius_m > 0 &&
+            settings.sea_threads >= 1 && settings.sea_threads <= 16,
+        "the sea grid needs 2..1000 cells, a radius > 0 and 1..16 threads, got " + std::to_string(settings.sea_cells) +
+            ", " + std::to_string(settings.sea_radius_m) + " m and " + std::to_string(settings.sea_threads));
+  r.w = settings.width_px;
+  r.h = settings.height_px;
+
+  // an OpenGL 4.5 core context rendering into our own buffer (no display, no GPU)
+  // clang-format off
+  const int attribs[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 24, OSMESA_STENCIL_BITS, 0,
+                         OSMESA_ACCUM_BITS, 0, OSMESA_PROFILE, OSMESA_CORE_PROFILE,
+                         OSMESA_CONTEXT_MAJOR_VERSION, 4, OSMESA_CONTEXT_MINOR_VERSION, 5, 0};
+  // clang-format on
+  r.context.ctx = OSMesaCreateContextAttribs(attribs, nullptr);
+  if (!r.context.ctx) throw std::runtime_error("render: OSMesaCreateContextAttribs (GL 4.5 core) failed");
+  r.osmesa_rgba.assign(static_cast<std::size_t>(r.w) * r.h * 4, 0);
+  r.rgb.assign(static_cast<std::size_t>(r.w) * r.h * 3, 0);
+  r.MakeCurrent();
+
+  r.mesh_program = BuildProgram(kMeshVertex, kMeshFragment, "mesh");
+  r.sea_program = BuildProgram(kSeaVertex, kColourFragment, "sea");
+  r.sky_program = BuildProgram(kSkyVertex, kSkyFragment, "sky");
+  glGenVertexArrays(1, &r.sky_vao);
+
+  // a multisampled framebuffer, resolved into OSMesa's buffer after each frame
+  GLint max_samples = 0;
+  glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
+  r.samples = std::min(settings.msaa_samples, int(max_samples));
+  if (r.samples > 1) {
+    glGenFramebuffers(1, &r.fbo);
+    glBindFramebuffer(GL_FRAMEBUFFER, r.fbo);
+    glGenRenderbuffers(1, &r.colour_rb);
+    glBindRenderbuffer(GL_RENDERBUFFER, r.colour_rb);
+    glRenderbufferStorageMultisample(GL_RENDERBUFFER, r.samples, GL_RGBA8, r.w, r.h);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, r.colour_rb);
+    glGenRenderbuffers(1, &r.depth_rb);
+    glBindRenderbuffer(GL_RENDERBUFFER, r.depth_rb);
+    glRenderbufferStorageMultisample(GL_RENDERBUFFER, r.samples, GL_DEPTH_COMPONENT24, r.w, r.h);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, r.depth_rb);
+    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+      throw std::runtime_error("render: multisampled framebuffer incomplete (" + std::to_string(r.samples) +
+                               " samples)");
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  } else {
+    r.samples = 0;
+  }
+
+  // the meshes: the hull from its file (or a box), the rest from assets/
+  const std::string assets = settings.assets_dir.empty() ? std::string(HEAVESIM_ASSETS_DIR) : settings.assets_dir;
+  const Vec3d& box = settings.hull_box_m;
+  const CpuMesh hull = settings.hull_mesh_path.empty()
+                           ? MakeBoxMesh({float(-box.x / 2), float(-box.y / 2), 0.0f},
+                                         {float(box.x / 2), float(box.y / 2), float(box.z)}, {}, true)
+                           : LoadMesh(settings.hull_mesh_path, Palette::kHull);
+  const CpuMesh pedestal = LoadMesh(assets + "/crane/pedestal.obj", Palette::kGrey);
+  const CpuMesh boom = LoadMesh(assets + "/crane/boom.obj", Palette::kGrey);
+  const CpuMesh hook = LoadMesh(assets + "/hook/hook.obj", Palette::kGrey);
+  const CpuMesh payload = LoadMesh(assets + "/payload/payload.obj", Palette::kGrey);
+  const CpuMesh cylinder = MakeUnitCylinderX(10, kRopeColour);
+  r.dims.boom_foot_z_m = pedestal.max_m.z;
+  r.dims.hook_depth_m = -hook.min_m.z;
+  r.hull = GpuMesh(hull), r.pedestal = GpuMesh(pedestal), r.boom = GpuMesh(boom);
+  r.hook = GpuMesh(hook), r.payload = GpuMesh(payload), r.cylinder = GpuMesh(cylinder);
+  const std::size_t vertices = hull.vertices.size() + pedestal.vertices.size() + boom.vertices.size() +
+                               hook.vertices.size() + payload.vertices.size() + 5 * cylinder.vertices.size();
+  r.mesh_triangles = static_cast<int>(vertices / 3);
+  r.sea = std::make_unique<SeaGrid>(settings.sea_cells, settings.sea_radius_m, settings.sea_threads);
+}
+
+FrameRenderer::~FrameRenderer() = default;
+
+void FrameRenderer::Draw(const SceneSnapshot& scene, const SeaSurface& sea) {
+  Impl& r = *impl_;
+  r.MakeCurrent();
+  const Camera camera = MakeCamera(r.settings.camera, scene);
+  const float aspect = float(r.w) / float(r.h);
+  r.view_proj = ProjectionMatrix(camera, aspect) * ViewMatrix(camera);
+
+  glBindFramebuffer(GL_FRAMEBUFFER, r.samples ? r.fbo : 0);
+  glViewport(0, 0, r.w, r.h);
+  glDisable(GL_CULL_FACE);
+  glClear(GL_DEPTH_BUFFER_BIT);
+
+  // the sky: a view ray per pixel, no depth
+  const V3 forward = Normalize(camera.target_m - camera.eye_m);
+  const V3 right = Normalize(Cross(forward, camera.up));
+  const V3 up = Cross(right, forward);
+  const float tan_half = std::tan(camera.fov_y_rad / 2);
+  glDisable(GL_DEPTH_TEST);
+  glDepthMask(GL_FALSE);
+  glUseProgram(r.sky_program);
+  glUniform3f(glGetUniformLocation(r.sky_program, "u_forward"), forward.x, forward.y, forward.z);
+  glUniform3f(glGetUniformLocation(r.sky_program, "u_right"), right.x, right.y, right.z);
+  glUniform3f(glGetUniformLocation(r.sky_program, "u_up"), up.x, up.y, up.z);
+  glUniform2f(glGetUniformLocation(r.sky_program, "u_tan_half"), tan_half * aspect, tan_half);
+  glBindVertexArray(r.sky_vao);
+  glDrawArrays(GL_TRIANGLES, 0, 3);
+  glBindVertexArray(0);
+
+  // the lit meshes, then the sea (drawn last: the hull hides part of it)
+  glEnable(GL_DEPTH_TEST);
+  glDepthMask(GL_TRUE);
+  r.SetLighting(r.mesh_program, camera);
+  for (const PartInstance& p : LayoutScene(scene, r.settings, r.dims, camera)) {
+    r.SetModel(p.model);
+    r.MeshOf(p.part).Draw();
+  }
+  r.sea->Update(sea, scene.hull_position_m.x, scene.hull_position_m.y);
+  r.SetLighting(r.sea_program, camera);
+  r.sea->Draw();
+
+  // resolve the samples into OSMesa's buffer; it is complete after glFinish
+  if (r.samples) {
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, r.fbo);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
+    glBlitFramebuffer(0, 0, r.w, r.h, 0, 0, r.w, r.h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  }
+  glFinish();
+
+  // RGBA to RGB, rows already top-down
+  const uint8_t* src = r.osmesa_rgba.data();
+  uint8_t* dst = r.rgb.data();
+  for (std::size_t k = 0, pixels = std::size_t(r.w) * r.h; k < pixels; ++k, src += 4, dst += 3)
+    dst[0] = src[0], dst[1] = src[1], dst[2] = src[2];
+  if (r.settings.overlay) DrawOverlay(r.rgb, r.w, r.h, scene);
+}
+
+const std::vector<uint8_t>& FrameRenderer::rgb() const { return impl_->rgb; }
+int FrameRenderer::width() const { return impl_->w; }
+int FrameRenderer::height() const { return impl_->h; }
+int FrameRenderer::triangle_count() const { return impl_->mesh_triangles + impl_->sea->triangle_count(); }
+
+bool FrameRenderer::WritePng(const std::string& path, std::string* error) const {
+  return WriteRgbPng(path, impl_->rgb.data(), impl_->w, impl_->h, error);
+}
+
+bool FrameRenderer::Project(const Vec3d& world_m, double* x_px, double* y_px) const {
+  float w = 0;
+  const V3 clip = TransformPoint(impl_->view_proj, ToV3(world_m), &w);
+  if (w <= 1e-6f) return false;
+  // normalised device coordinates to pixels, y flipped to count rows from the top
+  *x_px = (clip.x / w * 0.5 + 0.5) * impl_->w;
+  *y_px = (0.5 - clip.y / w * 0.5) * impl_->h;
+  return true;
+}
+
+}  // namespace heavesim::render

@@ -1,0 +1,124 @@
+// GLSL sources of the renderer: one lit program for meshes, one for the sea, one for the
+// sky. Lighting: a directional sun (Lambert + a little specular), a sky/ground hemisphere
+// ambient, and distance haze fading into the horizon colour (u_fog_density 0 = off).
+// llvmpipe shades on the CPU, so the per-pixel work is kept small: the sea is lit per
+// vertex (its grid is dense where the camera is close) and the sky interpolates its view
+// ray across a screen-covering triangle (a ray is linear in screen position).
+#pragma once
+
+namespace heavesim::render {
+
+// the sky's colours, shared by the three programs so the far sea meets the horizon
+#define HEAVESIM_SKY_GLSL                                                              \
+  "const vec3 kZenith = vec3(0.26, 0.47, 0.78);\n"                                   \
+  "const vec3 kHorizon = vec3(0.74, 0.83, 0.92);\n"                                  \
+  "const vec3 kFarSea = vec3(0.36, 0.50, 0.60);\n"                                   \
+  "vec3 Sky(vec3 d) {\n"                                                             \
+  "  if (d.z < 0.0) return mix(kHorizon, kFarSea, clamp(-d.z * 6.0, 0.0, 1.0));\n"   \
+  "  return mix(kHorizon, kZenith, sqrt(clamp(d.z, 0.0, 1.0)));\n"                   \
+  "}\n"                                                                              \
+  "vec3 Haze(vec3 c, float distance_m, float density) {\n"                           \
+  "  float d = distance_m * density;\n"                                              \
+  "  return mix(c, kHorizon, 1.0 - exp(-d * d));\n"                                  \
+  "}\n"
+
+inline constexpr const char* kMeshVertex = R"(#version 330 core
+layout(location = 0) in vec3 a_position;
+layout(location = 1) in vec3 a_normal;
+layout(location = 2) in vec3 a_colour;
+uniform mat4 u_model;
+uniform mat4 u_view_proj;
+uniform mat3 u_normal_matrix;
+out vec3 v_world;
+out vec3 v_normal;
+out vec3 v_colour;
+void main() {
+  vec4 w = u_model * vec4(a_position, 1.0);
+  v_world = w.xyz;
+  v_normal = u_normal_matrix * a_normal;
+  v_colour = a_colour;
+  gl_Position = u_view_proj * w;
+}
+)";
+
+inline constexpr const char* kMeshFragment = "#version 330 core\n" HEAVESIM_SKY_GLSL R"(
+in vec3 v_world;
+in vec3 v_normal;
+in vec3 v_colour;
+uniform vec3 u_sun;          // unit vector towards the sun
+uniform vec3 u_eye;
+uniform float u_fog_density; // 1 / haze distance, 1/m
+out vec4 frag;
+void main() {
+  vec3 n = normalize(v_normal);
+  vec3 to_eye = u_eye - v_world;
+  float distance_m = length(to_eye);
+  to_eye /= distance_m;
+  if (dot(n, to_eye) < 0.0) n = -n;  // two-sided: the inside of open meshes
+  float diffuse = max(dot(n, u_sun), 0.0);
+  vec3 c = v_colour * (0.40 + 0.18 * n.z + 0.72 * diffuse);
+  // a soft highlight: (r.s)^16 by squaring
+  float s = max(dot(reflect(-to_eye, n), u_sun), 0.0);
+  s *= s; s *= s; s *= s; s *= s;
+  c += vec3(0.12) * s;
+  frag = vec4(Haze(c, distance_m, u_fog_density), 1.0);
+}
+)";
+
+// the sea, lit per vertex: diffuse body colour, fresnel reflection of the sky, sun glint
+inline constexpr const char* kSeaVertex = "#version 330 core\n" HEAVESIM_SKY_GLSL R"(
+layout(location = 0) in vec3 a_position;
+layout(location = 1) in vec3 a_normal;
+layout(location = 2) in vec3 a_colour;
+uniform mat4 u_view_proj;
+uniform vec3 u_sun;
+uniform vec3 u_eye;
+uniform float u_fog_density;
+out vec3 v_colour;
+void main() {
+  // slopes of a real sea are a few percent: the shading (not the geometry) triples them
+  // so that waves read on screen; crests are a little lighter than troughs
+  vec3 n = normalize(vec3(3.0 * a_normal.xy, a_normal.z));
+  vec3 to_eye = u_eye - a_position;
+  float distance_m = length(to_eye);
+  to_eye /= distance_m;
+  float diffuse = max(dot(n, u_sun), 0.0);
+  vec3 body = a_colour * (0.25 + 0.75 * diffuse) * (1.0 + 0.15 * clamp(a_position.z, -1.5, 1.5));
+  vec3 r = reflect(-to_eye, n);
+  float fresnel = 0.04 + 0.96 * pow(1.0 - max(dot(n, to_eye), 0.0), 5.0);
+  vec3 c = mix(body, Sky(vec3(r.xy, abs(r.z))), clamp(fresnel, 0.0, 0.6));
+  c += vec3(1.0, 0.95, 0.85) * 0.7 * pow(max(dot(r, u_sun), 0.0), 120.0);
+  v_colour = Haze(c, distance_m, u_fog_density);
+  gl_Position = u_view_proj * vec4(a_position, 1.0);
+}
+)";
+
+inline constexpr const char* kColourFragment = R"(#version 330 core
+in vec3 v_colour;
+out vec4 frag;
+void main() { frag = vec4(v_colour, 1.0); }
+)";
+
+// a triangle covering the screen, carrying the (unnormalised) view ray of each corner
+inline constexpr const char* kSkyVertex = R"(#version 330 core
+uniform vec3 u_forward;
+uniform vec3 u_right;
+uniform vec3 u_up;
+uniform vec2 u_tan_half;  // tan(fov / 2) * aspect, tan(fov / 2)
+out vec3 v_ray;
+void main() {
+  vec2 p = vec2(float((gl_VertexID << 1) & 2), float(gl_VertexID & 2)) * 2.0 - 1.0;
+  v_ray = u_forward + p.x * u_tan_half.x * u_right + p.y * u_tan_half.y * u_up;
+  gl_Position = vec4(p, 0.0, 1.0);
+}
+)";
+
+inline constexpr const char* kSkyFragment = "#version 330 core\n" HEAVESIM_SKY_GLSL R"(
+in vec3 v_ray;
+out vec4 frag;
+void main() { frag = vec4(Sky(normalize(v_ray)), 1.0); }
+)";
+
+#undef HEAVESIM_SKY_GLSL
+
+}  // namespace heavesim::render
