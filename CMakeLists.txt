@@ -75,7 +75,7 @@ set_target_properties(heavesim_winch ideal_winch PROPERTIES
 
 # render/ (OSMesa + FFmpeg, their headers private to it) and the gnuplot figures
 add_subdirectory(render)
-heavesim_block(plot)
+heavesim_block(plot PRIVATE_DEPS nlohmann_json::nlohmann_json)
 
 file(GLOB HEAVESIM_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/app/*.cc)
 add_executable(heavesim ${HEAVESIM_APP_SOURCES})

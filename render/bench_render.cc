@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -86,7 +87,9 @@ SceneSnapshot MakeScene(double t) {
 int main(int argc, char** argv) {
   RenderSettings settings;
   int frames = 1800;  // the target clip: 60 s at 30 fps
-  std::string out = "bench_render.mp4", png;
+  // the clip goes to the temporary directory unless asked: a benchmark run from the source
+  // tree must not leave a video in it
+  std::string out = (std::filesystem::temp_directory_path() / "heavesim_bench_render.mp4").string(), png;
   double at_s = 6.0;
   bool encode = true;
   std::string preset = "veryfast";
