@@ -58,19 +58,19 @@ heavesim_block(engine PRIVATE_DEPS PkgConfig::BULLET)
 heavesim_block(pendulum)
 heavesim_block(plugin PRIVATE_DEPS ${CMAKE_DL_LIBS})
 target_include_directories(heavesim_plugin PUBLIC ${CMAKE_SOURCE_DIR}/src/plugin/include)
-target_compile_definitions(heavesim_plugin PRIVATE HEAVESIM_BUILD_DIR="${CMAKE_BINARY_DIR}")
-heavesim_block(sim DEPS heavesim_hydro heavesim_engine heavesim_pendulum heavesim_plugin heavesim_sensors
-               heavesim_predict nlohmann_json::nlohmann_json Threads::Threads)
+# HeaveSim's own winch (drive + controllers): the plugin ABI's table, compiled in and
+# configured with typed parameters (it links no scenario loader)
+add_library(heavesim_builtin_winch STATIC src/plugin/builtin/builtin_winch.cc)
+target_link_libraries(heavesim_builtin_winch PUBLIC heavesim_plugin heavesim_drive heavesim_control)
+heavesim_block(sim DEPS heavesim_hydro heavesim_engine heavesim_pendulum heavesim_plugin heavesim_builtin_winch
+               heavesim_sensors heavesim_predict heavesim_scenario nlohmann_json::nlohmann_json Threads::Threads)
 
-# the winch plugins: HeaveSim's own (drive + controllers) and the example user plugin,
-# both loaded at run time through the C ABI of src/plugin/include/heavesim/winch_plugin.h
-add_library(heavesim_winch MODULE src/plugin/builtin/builtin_winch.cc)
-target_link_libraries(heavesim_winch PRIVATE heavesim_scenario heavesim_drive heavesim_control)
-target_include_directories(heavesim_winch PRIVATE ${CMAKE_SOURCE_DIR}/src/plugin/include)
+# the example user plugin, loaded at run time through the C ABI of
+# src/plugin/include/heavesim/winch_plugin.h
 add_library(ideal_winch MODULE src/plugin/example/ideal_winch.c)
 target_include_directories(ideal_winch PRIVATE ${CMAKE_SOURCE_DIR}/src/plugin/include)
 target_link_libraries(ideal_winch PRIVATE m)
-set_target_properties(heavesim_winch ideal_winch PROPERTIES
+set_target_properties(ideal_winch PROPERTIES
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR} C_VISIBILITY_PRESET hidden CXX_VISIBILITY_PRESET hidden)
 
 # render/ (OSMesa + FFmpeg, their headers private to it) and the gnuplot figures
@@ -80,7 +80,7 @@ heavesim_block(plot PRIVATE_DEPS nlohmann_json::nlohmann_json)
 file(GLOB HEAVESIM_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/app/*.cc)
 add_executable(heavesim ${HEAVESIM_APP_SOURCES})
 target_link_libraries(heavesim PRIVATE heavesim_sim heavesim_render heavesim_plot)
-add_dependencies(heavesim heavesim_winch ideal_winch)
+add_dependencies(heavesim ideal_winch)
 if(TARGET CLI11::CLI11)
   target_link_libraries(heavesim PRIVATE CLI11::CLI11)
 endif()

@@ -14,7 +14,7 @@ target_compile_definitions(bench_realtime PRIVATE HEAVESIM_SOURCE_DIR="${CMAKE_S
 add_executable(bench_closed_loop bench_closed_loop.cc)
 target_link_libraries(bench_closed_loop PRIVATE heavesim_sim)
 target_compile_definitions(bench_closed_loop PRIVATE HEAVESIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-add_dependencies(bench_closed_loop heavesim_winch)
+
 
 # compute time per control step: exact MPTP against PSO-MPTP (and the baselines)
 add_executable(bench_control bench_control.cc)

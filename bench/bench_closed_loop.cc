@@ -25,15 +25,11 @@ Scenario Case2(const std::string& controller, double duration) {
   return *load.scenario;
 }
 
-double TimeRun(const Scenario& s, const SimulationOptions& options, PassiveRecord* record) {
-  Simulation sim(s, options);
-  const long steps = std::lround(s.duration_s * s.physics.rate_hz);
-  const long control_every = std::lround(s.control.period_s * s.physics.rate_hz);
+double TimeRun(const Scenario& s, const CompileOptions& options) {
   const auto t0 = std::chrono::steady_clock::now();
-  for (long k = 0; k < steps; ++k) {
-    if (record && k % control_every == 0) record->reference_m.push_back(sim.Sample().reference_m);
-    sim.Step();
-  }
+  Simulation sim(s, options);  // compiles the model (the driven one shares the pre-run)
+  const long steps = sim.model().rates.total_steps;
+  for (long k = 0; k < steps; ++k) sim.Step();
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
@@ -41,21 +37,20 @@ double TimeRun(const Scenario& s, const SimulationOptions& options, PassiveRecor
 
 int main(int argc, char** argv) {
   const double duration = argc > 1 ? std::atof(argv[1]) : 60.0;
-  PassiveRecord record;
-  SimulationOptions passive;
-  passive.force_passive = true;
   const Scenario base = Case2("mptp", duration);
-  const double engine_only = TimeRun(base, passive, &record);
+  CompileOptions passive_only;
+  passive_only.force_passive = true;
+  const double engine_only = TimeRun(base, passive_only);
+  // the pre-run is made once, outside the timings: they compare the loops alone
+  CompileOptions closed;
+  closed.passive = RecordPassiveRun(base);
 
   std::printf("Case 2, %.0f s at %.0f Hz physics, control period %.0f ms\n", duration, base.physics.rate_hz,
               1e3 * base.control.period_s);
   std::printf("engine only (kinematic winch): %.3f s wall, %.0fx real time\n", engine_only, duration / engine_only);
   for (const char* controller : {"mptp", "pso-mptp", "pi", "adrc"}) {
     const Scenario s = Case2(controller, duration);
-    SimulationOptions closed;
-    closed.passive = &record;
-    closed.plugin_config = s.resolved_yaml;
-    const double wall = TimeRun(s, closed, nullptr);
+    const double wall = TimeRun(s, closed);
     std::printf("closed loop %-8s: %.3f s wall, %.0fx real time, %.2f x engine only (adds %+.0f %%)\n", controller, wall,
                 duration / wall, wall / engine_only, 100.0 * (wall / engine_only - 1.0));
   }

@@ -29,7 +29,7 @@ inline Scenario LoadCase1(double duration_s) {
 struct BareWorld {
   explicit BareWorld(const Scenario& s)
       : hull(BuildHullModel(s.hull, s.sea.water_density_kgpm3, s.sea.gravity_mps2)),
-        engine(Simulation::MakeEngineDef(s, hull, EquilibriumPose(hull))) {
+        engine(MakeEngineDef(s, hull, EquilibriumPose(hull))) {
     support.force_N = Vec3(0, 0, (hull.mass_kg + s.payload.mass_kg) * s.sea.gravity_mps2);
     length_m = s.rope.length_m;
   }

@@ -19,7 +19,9 @@ int main(int argc, char** argv) {
   // the full run, exactly as `heavesim run` does it (CSV and summary written)
   const auto dir = std::filesystem::temp_directory_path() / "heavesim_bench_realtime";
   const auto t0 = clock::now();
-  RunScenario(s, RunOptions{dir.string(), {}, {}});
+  RunOptions options;
+  options.out_dir = dir.string();
+  RunScenario(s, options);
   const double full_s = std::chrono::duration<double>(clock::now() - t0).count();
   std::filesystem::remove_all(dir);
 

@@ -6,6 +6,7 @@
 #include <exception>
 #include <fstream>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <sstream>
 #include <thread>
@@ -21,6 +22,7 @@
 #include "sim/captive.h"
 #include "sim/compare.h"
 #include "sim/pendulum_check.h"
+#include "sim/checkpoint.h"
 #include "sim/run.h"
 
 namespace heavesim {
@@ -34,6 +36,14 @@ std::optional<Scenario> LoadOrReport(const std::string& path, const std::vector<
   if (load.ok()) return std::move(load.scenario);
   for (const Diagnostic& d : load.errors) std::cerr << d.Format() << "\n";
   if (load.errors.empty()) std::cerr << path << ": could not be loaded\n";
+  return std::nullopt;
+}
+
+std::optional<Scenario> LoadTextOrReport(const std::string& text, const std::string& source,
+                                         const std::vector<std::string>& sets) {
+  ScenarioLoad load = LoadScenarioFromString(text, source, sets);
+  if (load.ok()) return std::move(load.scenario);
+  for (const Diagnostic& d : load.errors) std::cerr << d.Format() << "\n";
   return std::nullopt;
 }
 
@@ -106,7 +116,17 @@ int main(int argc, char** argv) {
   };
 
   CLI::App* run = app.add_subcommand("run", "simulate a scenario: DIR/timeseries.csv and DIR/summary.json");
-  add_common(run, true);
+  // with --resume the scenario is optional: the checkpoint carries its own
+  run->add_option("scenario", scenario_path, "scenario YAML file (optional with --resume)");
+  run->add_option("--set", sets, "override a key: a.b=value (repeatable)");
+  run->add_option("--out", out_dir, "output directory (default runs/<scenario name>)");
+  run->add_flag("--force", force, "overwrite an existing output directory");
+  double checkpoint_at_s = -1.0;
+  std::string checkpoint_path, resume_path;
+  run->add_option("--checkpoint-at", checkpoint_at_s, "simulated time at which to write the checkpoint, s")
+      ->check(CLI::NonNegativeNumber);
+  run->add_option("--checkpoint", checkpoint_path, "the checkpoint file to write (with --checkpoint-at)");
+  run->add_option("--resume", resume_path, "continue the run saved in this checkpoint file");
   RenderRequest render_request;
   std::string size = "1280x720", live_render;
   run->add_option("--render", live_render, "also render the run while it simulates, to this MP4");
@@ -177,7 +197,22 @@ int main(int argc, char** argv) {
       if (RefuseExisting(out_dir, force)) return kExitBadInput;
       return RunCompareCommand(compare_paths, controllers, sets, jobs, out_dir);
     }
-    const auto scenario = LoadOrReport(scenario_path, sets);
+    std::optional<Checkpoint> checkpoint;
+    if (run->parsed()) {
+      if ((checkpoint_at_s >= 0.0) != !checkpoint_path.empty()) {
+        std::cerr << "run: give --checkpoint-at T and --checkpoint FILE together\n";
+        return kExitBadInput;
+      }
+      if (!resume_path.empty()) checkpoint = ReadCheckpoint(resume_path);
+      if (!checkpoint && scenario_path.empty()) {
+        std::cerr << "run: a scenario file is required (or --resume FILE)\n";
+        return kExitBadInput;
+      }
+    }
+    // a resumed run without a scenario file runs the checkpoint's own scenario
+    const auto scenario = checkpoint && scenario_path.empty()
+                              ? LoadTextOrReport(checkpoint->scenario_yaml, checkpoint->scenario_source, sets)
+                              : LoadOrReport(scenario_path, sets);
     if (!scenario) return kExitBadInput;
     if (validate->parsed()) {
       std::cout << scenario_path << ": ok (" << scenario->name << ", hash " << scenario->content_hash << ")\n";
@@ -187,14 +222,20 @@ int main(int argc, char** argv) {
     if (RefuseExisting(dir, force)) return kExitBadInput;
     if (run->parsed()) {
       ProgressBar bar("run " + scenario->name);
-      RunOptions options{dir, [&](double t, double d) { bar.Update(t, d); }, {}};
+      RunOptions options;
+      options.out_dir = dir;
+      options.progress = [&](double t, double d) { bar.Update(t, d); };
+      options.checkpoint_at_s = checkpoint_at_s;
+      options.checkpoint_path = checkpoint_path;
+      options.resume = checkpoint ? &*checkpoint : nullptr;
       std::unique_ptr<LiveRender> live;
       if (!live_render.empty()) {
         render_request.out_path = live_render;
         live = std::make_unique<LiveRender>(*scenario, render_request);
-        options.on_step = [&](const Simulation& sim) { live->OnStep(sim); };
+        options.observer = live.get();
       }
-      const int code = RunScenario(*scenario, options);
+      const int code = RunScenario(*scenario, options).exit_code;
+      if (!checkpoint_path.empty() && code == 0) std::cerr << "wrote checkpoint " << checkpoint_path << "\n";
       if (live) {
         live->Finish();
         std::cerr << "wrote " << live_render << "\n";
@@ -218,6 +259,9 @@ int main(int argc, char** argv) {
     std::cerr << "heavesim: " << e.what() << "\n";
     return kExitBadInput;
   } catch (const PluginError& e) {
+    std::cerr << "heavesim: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const CheckpointError& e) {
     std::cerr << "heavesim: " << e.what() << "\n";
     return kExitBadInput;
   } catch (const std::exception& e) {

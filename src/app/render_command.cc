@@ -188,17 +188,17 @@ struct LiveRender::Impl {
 LiveRender::LiveRender(const Scenario& s, const RenderRequest& r) : impl_(std::make_unique<Impl>(s, r)) {}
 LiveRender::~LiveRender() = default;
 
-void LiveRender::OnStep(const Simulation& sim) {
+void LiveRender::OnStep(const Model& model, const Data& data) {
   Impl& m = *impl_;
-  const double t = sim.time_s();
+  const double t = data.time_s();
   if (t + 1e-9 < m.request.from_s + m.next_frame / m.request.fps) return;
   if (m.request.to_s >= 0 && t > m.request.to_s + 1e-9) return;
-  const SimSample s = sim.Sample();
+  const SimSample s = Sample(model, data);
   const EngineState& e = s.engine;
   const Vec3 rpy = RollPitchYaw(e.hull_cog.orientation);
   const auto snap = Snapshot(m.staging, t, e.hull_cog.position_m, rpy, e.boom_tip_m, e.load.position_m,
                              e.rope_length_m, s.load_error_m, true);
-  const WaveField& waves = sim.waves();
+  const WaveField& waves = model.waves;
   m.renderer.Draw(snap, [&](double x, double y) { return waves.Elevation(x, y, t); });
   m.sink.Add(m.renderer);
   ++m.next_frame;

@@ -8,10 +8,9 @@
 
 #include "render/scene.h"
 #include "scenario/scenario.h"
+#include "sim/step.h"
 
 namespace heavesim {
-
-class Simulation;
 
 struct RenderRequest {
   std::string out_path;    // FILE.mp4, or empty with frames_dir
@@ -29,12 +28,12 @@ bool ParseSize(const std::string& text, int* width, int* height);
 /// Renders a saved run; returns the exit code (0, 2 bad input, 1 failure).
 int RenderRunDirectory(const std::string& run_dir, const RenderRequest& request);
 
-/// Renders while a run simulates: call OnStep after every physics step.
-class LiveRender {
+/// Renders while a run simulates: a RunObserver of the run.
+class LiveRender final : public RunObserver {
  public:
   LiveRender(const Scenario& scenario, const RenderRequest& request);
-  ~LiveRender();
-  void OnStep(const Simulation& sim);
+  ~LiveRender() override;
+  void OnStep(const Model& model, const Data& data) override;
   void Finish();
 
  private:

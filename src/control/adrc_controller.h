@@ -26,6 +26,16 @@ class AdrcController final : public PositionController {
 
   /// The estimate of f after the last correction, rad/s.
   double disturbance_estimate_rad_s() const { return z2_; }
+  void SaveState(StateWriter& out) const override {
+    out.Put(z1_);
+    out.Put(z2_);
+    out.Put(memory_);
+  }
+  void LoadState(StateReader& in) override {
+    in.Get(z1_);
+    in.Get(z2_);
+    in.Get(memory_);
+  }
 
  private:
   AdrcGains gains_;

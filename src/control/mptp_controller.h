@@ -28,6 +28,9 @@ class MptpController final : public PositionController {
   /// The last step's QP and (Nc > 1) its solver state: data, solution, multipliers.
   const ActiveSetQp& solver() const { return qp_; }
   const MptpProblem& problem() const { return problem_; }
+  // the QP is solved from dW = 0 every period: W(k-1) and theta_r(k-1) are the state
+  void SaveState(StateWriter& out) const override { out.Put(memory_); }
+  void LoadState(StateReader& in) override { in.Get(memory_); }
 
  private:
   MptpParams params_;

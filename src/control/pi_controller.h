@@ -20,6 +20,14 @@ class PiController final : public PositionController {
   const char* name() const override { return "pi"; }
 
   double integral_rad_s() const { return integral_; }
+  void SaveState(StateWriter& out) const override {
+    out.Put(integral_);
+    out.Put(memory_);
+  }
+  void LoadState(StateReader& in) override {
+    in.Get(integral_);
+    in.Get(memory_);
+  }
 
  private:
   PiGains gains_;

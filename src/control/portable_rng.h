@@ -6,6 +6,9 @@
 
 #include <cstdint>
 #include <random>
+#include <sstream>
+#include <stdexcept>
+#include <string>
 
 namespace heavesim {
 
@@ -18,6 +21,17 @@ class PortableRng {
   double Unit() { return static_cast<double>(engine_() >> 11) * 0x1.0p-53; }
   /// Uniform on [lo, hi).
   double Uniform(double lo, double hi) { return lo + (hi - lo) * Unit(); }
+  /// The engine's state as the standard's own text form (exact, portable), and back.
+  std::string StateText() const {
+    std::ostringstream out;
+    out << engine_;
+    return out.str();
+  }
+  void SetStateText(const std::string& text) {
+    std::istringstream in(text);
+    in >> engine_;
+    if (!in) throw std::runtime_error("random stream: bad saved state");
+  }
 
  private:
   std::mt19937_64 engine_;

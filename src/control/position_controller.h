@@ -15,6 +15,7 @@
 
 #include "control/qp_data.h"
 #include "control/solve_info.h"
+#include "common/state_archive.h"
 
 namespace heavesim {
 
@@ -108,6 +109,10 @@ class PositionController {
   virtual void Reset() {}
   virtual PositionControlOutput Step(const PositionControlInput& in) = 0;
   virtual const char* name() const { return "position-controller"; }
+  /// Everything Step changes (integrators, observer, W(k-1), random streams), for a
+  /// checkpoint; LoadState restores it into a controller made from the same params.
+  virtual void SaveState(StateWriter& out) const = 0;
+  virtual void LoadState(StateReader& in) = 0;
 };
 
 /// Builds the controller of params.kind. Throws std::invalid_argument, naming the field

@@ -25,6 +25,15 @@ class PsoMptpController final : public PositionController {
 
   const PsoQp& solver() const { return pso_; }
   const MptpProblem& problem() const { return problem_; }
+  // the swarm starts afresh every period: the random stream and W(k-1) are the state
+  void SaveState(StateWriter& out) const override {
+    out.Put(memory_);
+    pso_.SaveState(out);
+  }
+  void LoadState(StateReader& in) override {
+    in.Get(memory_);
+    pso_.LoadState(in);
+  }
 
  private:
   MptpParams params_;

@@ -24,6 +24,7 @@
 #include "control/portable_rng.h"
 #include "control/qp_data.h"
 #include "control/solve_info.h"
+#include "common/state_archive.h"
 
 namespace heavesim {
 
@@ -33,6 +34,9 @@ class PsoQp {
   void Setup(int n, int m, const PsoSettings& settings, std::uint64_t seed);
   /// Restarts the random sequence (Reset of the controller).
   void Reseed(std::uint64_t seed) { rng_.Seed(seed); }
+  /// The random stream's position (the swarm itself is drawn afresh every Solve).
+  void SaveState(StateWriter& out) const { out.PutString(rng_.StateText()); }
+  void LoadState(StateReader& in) { rng_.SetStateText(in.GetString()); }
 
   QpData& data() { return data_; }
   const QpData& data() const { return data_; }

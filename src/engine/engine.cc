@@ -261,6 +261,73 @@ void Engine::ReadState() {
   state_.rope_slack = m.last_tension_N <= 0.0;
 }
 
+void Engine::SaveState(StateWriter& out) const {
+  const Impl& m = *impl_;
+  const btMultiBody& mb = *m.body;
+  out.Tag(0x454e4731);  // "ENG1"
+  // base: position, world-to-base rotation, linear and angular velocity
+  const btVector3 p = mb.getBasePos(), v = mb.getBaseVel(), w = mb.getBaseOmega();
+  const btQuaternion q = mb.getWorldToBaseRot();
+  for (double x : {p.x(), p.y(), p.z(), q.x(), q.y(), q.z(), q.w(), v.x(), v.y(), v.z(), w.x(), w.y(), w.z()}) out.Put(x);
+  // joints: the spherical joint's quaternion and rates, the prismatic coordinate and rate
+  for (int link = 0; link < mb.getNumLinks(); ++link) {
+    const btScalar* jq = mb.getJointPosMultiDof(link);
+    const btScalar* jv = mb.getJointVelMultiDof(link);
+    for (int i = 0; i < mb.getLink(link).m_posVarCount; ++i) out.Put<double>(jq[i]);
+    for (int i = 0; i < mb.getLink(link).m_dofCount; ++i) out.Put<double>(jv[i]);
+  }
+  out.Put(m.hull_wrench);
+  out.Put(m.winch_length_m);
+  out.Put(m.winch_rate_mps);
+  out.Put(m.previous_hull_velocity);
+  out.Put(m.last_tension_N);
+  out.Put(state_.time_s);
+  out.Put(state_.steps);
+  out.Put(state_.hull_acceleration_mps2);
+}
+
+void Engine::LoadState(StateReader& in) {
+  Impl& m = *impl_;
+  btMultiBody& mb = *m.body;
+  in.ExpectTag(0x454e4731, "the engine");
+  double b[13];
+  for (double& x : b) in.Get(x);
+  mb.setBasePos(btVector3(b[0], b[1], b[2]));
+  mb.setWorldToBaseRot(btQuaternion(b[3], b[4], b[5], b[6]));
+  mb.setBaseVel(btVector3(b[7], b[8], b[9]));
+  mb.setBaseOmega(btVector3(b[10], b[11], b[12]));
+  for (int link = 0; link < mb.getNumLinks(); ++link) {
+    btScalar jq[4] = {0, 0, 0, 0}, jv[3] = {0, 0, 0};
+    for (int i = 0; i < mb.getLink(link).m_posVarCount; ++i) jq[i] = in.Get<double>();
+    for (int i = 0; i < mb.getLink(link).m_dofCount; ++i) jv[i] = in.Get<double>();
+    mb.setJointPosMultiDof(link, jq);
+    mb.setJointVelMultiDof(link, jv);
+  }
+  in.Get(m.hull_wrench);
+  in.Get(m.winch_length_m);
+  in.Get(m.winch_rate_mps);
+  // the cached link transforms follow the restored coordinates
+  btAlignedObjectArray<btQuaternion> scratch_q;
+  btAlignedObjectArray<btVector3> scratch_m;
+  mb.forwardKinematics(scratch_q, scratch_m);
+  btAlignedObjectArray<btQuaternion> w2l;
+  btAlignedObjectArray<btVector3> lo;
+  mb.updateCollisionObjectWorldTransforms(w2l, lo);
+  Vec3 previous_velocity;
+  in.Get(previous_velocity);
+  in.Get(m.last_tension_N);
+  in.Get(state_.time_s);
+  in.Get(state_.steps);
+  Vec3 acceleration;
+  in.Get(acceleration);
+  // ReadState derives the acceleration from the previous velocity: give it the saved one
+  // that ReadState of the saved step used, then put the saved values back exactly
+  m.previous_hull_velocity = previous_velocity;
+  ReadState();
+  m.previous_hull_velocity = previous_velocity;
+  state_.hull_acceleration_mps2 = acceleration;
+}
+
 double Engine::LoadEnergy() const {
   const Impl& m = *impl_;
   const double g = m.def.gravity_mps2;

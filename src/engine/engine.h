@@ -14,6 +14,7 @@
 
 #include <memory>
 
+#include "common/state_archive.h"
 #include "common/types.h"
 
 namespace heavesim {
@@ -84,6 +85,12 @@ class Engine {
   void Step();
 
   const EngineState& state() const { return state_; }
+  /// The bodies' coordinates and velocities, bit for bit, and what the next step reads
+  /// of the last one (winch target, hull wrench, hull velocity for the added-mass
+  /// correction, rope tension). LoadState restores into an engine made from the same
+  /// EngineDef; the next Step then computes exactly what the saved engine's would.
+  void SaveState(StateWriter& out) const;
+  void LoadState(StateReader& in);
   /// Kinetic + potential energy of the load and rope link (gravity), J; for tests.
   double LoadEnergy() const;
   /// sizeof(btScalar) as compiled into the engine, and whether the Bullet library

@@ -66,6 +66,27 @@ class ArPredictor final : public ReferencePredictor {
     AddDecimated(measured_reference_m);
   }
 
+  void SaveState(StateWriter& out) const override {
+    out.PutMatrix(theta_);
+    out.PutMatrix(P_);
+    out.PutMatrix(recent_);
+    out.Put(mean_);
+    out.Put(y_now_);
+    out.Put(k_now_);
+    out.Put(last_decimated_k_);
+    out.Put(count_);
+  }
+  void LoadState(StateReader& in) override {
+    in.GetMatrix(theta_);
+    in.GetMatrix(P_);
+    in.GetMatrix(recent_);
+    in.Get(mean_);
+    in.Get(y_now_);
+    in.Get(k_now_);
+    in.Get(last_decimated_k_);
+    in.Get(count_);
+  }
+
   void Predict(int horizon, double* out) const override {
     // hold the latest measurement until the model has seen p + 1 samples
     if (count_ < p_ + 1) {

@@ -55,6 +55,18 @@ class OraclePredictor final : public ReferencePredictor {
   }
 
   const char* name() const override { return "oracle"; }
+  void SaveState(StateWriter& out) const override {
+    out.Put(index_);
+    out.Put(offset_);
+    out.Put(last_t_s_);
+    out.Put(observed_);
+  }
+  void LoadState(StateReader& in) override {
+    in.Get(index_);
+    in.Get(offset_);
+    in.Get(last_t_s_);
+    in.Get(observed_);
+  }
 
  private:
   std::vector<double> recorded_;

@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include "common/state_archive.h"
+
 namespace heavesim {
 
 enum class PredictorKind { kOracle, kAutoregressive };
@@ -30,6 +32,10 @@ class ReferencePredictor {
   /// Writes horizon + 1 values: the reference at k, k+1, ..., k+horizon (period T).
   virtual void Predict(int horizon, double* out) const = 0;
   virtual const char* name() const = 0;
+  /// What Observe changes, for a checkpoint; LoadState restores it into a predictor
+  /// made with the same parameters (and, for the oracle, the same record).
+  virtual void SaveState(StateWriter& out) const = 0;
+  virtual void LoadState(StateReader& in) = 0;
 };
 
 /// `recorded` holds the passive run's reference at t = i * period_s.

@@ -13,6 +13,8 @@
 #include <utility>
 #include <vector>
 
+#include "common/state_archive.h"
+
 namespace heavesim {
 
 /// A step change of a channel's delay at a given time (fault injection).
@@ -51,6 +53,25 @@ class SensorChannel {
   std::size_t history_size() const { return history_.size(); }
   /// Changes the noise level (the MRU's "5 cm or 5 %" needs the signal's size first).
   void set_noise_sigma(double sigma) { params_.noise_sigma = sigma; }
+  /// What Measure changes (sample clock, delay history, held value, random stream).
+  void SaveState(StateWriter& out) const {
+    out.Put(params_.noise_sigma);
+    out.Put(rng_state_);
+    out.Put(next_sample_s_);
+    out.PutDeque(history_);
+    out.Put(held_);
+    out.Put(has_value_);
+    out.Put(dropped_);
+  }
+  void LoadState(StateReader& in) {
+    in.Get(params_.noise_sigma);
+    in.Get(rng_state_);
+    in.Get(next_sample_s_);
+    in.GetDeque(history_);
+    in.Get(held_);
+    in.Get(has_value_);
+    in.Get(dropped_);
+  }
 
  private:
   double Gaussian();

@@ -2,12 +2,15 @@
 
 #include <cmath>
 #include <filesystem>
+#include <functional>
 #include <vector>
 
 #include "hydro/hull_forces.h"
 #include "sea/wave_field.h"
 #include "sim/recorder.h"
+#include "sim/data.h"
 #include "sim/run.h"
+#include "sim/step.h"
 
 namespace heavesim {
 
@@ -18,16 +21,21 @@ constexpr const char* kNames[6] = {"Fx_N", "Fy_N", "Fz_N", "Mx_Nm", "My_Nm", "Mz
 CaptiveResult RunCaptiveTest(const Scenario& scenario, const std::string& out_dir) {
   EnsureDirectory(out_dir);
   const double rho = scenario.sea.water_density_kgpm3, g = scenario.sea.gravity_mps2;
-  const WaveField waves = WaveField::FromParams(scenario.sea, scenario.seed);
+  // the same Step as every run, with the hull held at its still-water equilibrium and
+  // the winch on its pay-out profile; the hull forces are read at each hydro update
+  Scenario held = scenario;
+  held.physics.fixed_hull = true;
+  CompileOptions options;
+  options.force_passive = true;
+  options.hull_at_still_water_equilibrium = true;
+  const auto model = CompileModel(held, options);
+  const WaveField& waves = model->waves;
+  const HullModel& hull = model->hull;
   const WaveField still = WaveField::FromComponents({}, rho, g);
-  const HullModel hull = BuildHullModel(scenario.hull, rho, g);
-  const auto forces = MakeHullForces(scenario.hull, hull, waves);
   const auto still_forces = MakeHullForces(scenario.hull, hull, still);
-  const Pose pose = EquilibriumPose(hull);
+  const Pose pose = model->initial_pose;
   const Wrench rest = still_forces->Compute(pose, 0.0);
 
-  const double dt = 1.0 / scenario.physics.output_rate_hz;
-  const long rows = std::lround(scenario.duration_s / dt);
   const std::filesystem::path dir(out_dir);
   CsvWriter csv((dir / "forces.csv").string(),
                 {"time_s", "Fx_N", "Fy_N", "Fz_N", "Mx_Nm", "My_Nm", "Mz_Nm", "wave_elevation_m"});
@@ -42,12 +50,21 @@ CaptiveResult RunCaptiveTest(const Scenario& scenario, const std::string& out_di
     const double period = 2 * kPi / omega;
     fit_end = fit_start + std::floor((scenario.duration_s - fit_start) / period) * period;
   }
+  const double dt = model->rates.hydro_every * model->rates.physics_dt_s;
   double c[6] = {}, s[6] = {}, sum[6] = {}, sum_sq[6] = {};
   long fit_n = 0;
   CsvLine line;
-  for (long k = 0; k <= rows; ++k) {
-    const double t = k * dt;
-    const Wrench w = forces->Compute(pose, t);
+  // one row per hydro update: the wave part of the wrench the step applied
+  struct Rows final : RunObserver {
+    std::function<void(double, const Wrench&)> take;
+    long updates = 0;
+    void OnStep(const Model& m, const Data& d) override {
+      if (d.hydro.updates == updates) return;
+      updates = d.hydro.updates;
+      take(d.time_s() - m.rates.physics_dt_s, d.hydro.last);
+    }
+  } rows;
+  rows.take = [&](double t, const Wrench& w) {
     double v[6];
     for (int i = 0; i < 3; ++i) {
       v[i] = w.force_N[i] - rest.force_N[i];
@@ -67,7 +84,10 @@ CaptiveResult RunCaptiveTest(const Scenario& scenario, const std::string& out_di
       }
       ++fit_n;
     }
-  }
+  };
+  Data data(*model);
+  // the last update at t = duration is one step past the run: take the run one step on
+  Run(*model, data, &rows, model->rates.total_steps + 1);
   csv.Close();
 
   CaptiveResult result;

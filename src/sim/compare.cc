@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
+#include <memory>
 #include <fstream>
 #include <map>
 #include <mutex>
@@ -32,8 +34,39 @@ namespace {
 
 struct JobResult {
   int exit_code = 0;
-  nlohmann::json summary;
+  nlohmann::ordered_json summary;
 };
+
+// Runs task(i) for i in [0, n) on `workers` threads, each index once, in any order.
+void ParallelFor(std::size_t n, int workers, const std::function<void(std::size_t)>& task) {
+  std::atomic<std::size_t> next{0};
+  auto worker = [&] {
+    for (std::size_t i = next++; i < n; i = next++) task(i);
+  };
+  workers = std::max(1, std::min<int>(workers, static_cast<int>(n)));
+  std::vector<std::thread> pool;
+  for (int w = 1; w < workers; ++w) pool.emplace_back(worker);
+  worker();
+  for (auto& t : pool) t.join();
+}
+
+// What the passive pre-run depends on: the scenario with its controller aside. The
+// jobs of one file differ only in control.controller, which the pre-run ignores; its
+// record's length follows the control period and the horizon.
+std::string PassiveKey(const CompareJob& job) {
+  const Scenario& s = job.scenario;
+  // the resolved text (sorted keys, two-space indent) without control.controller
+  std::istringstream in(s.resolved_yaml);
+  std::string key = s.source_path + "|" + std::to_string(s.control.period_s) + "|" +
+                    std::to_string(s.control.controller.mptp.prediction_horizon) + "|";
+  bool in_control = false;
+  for (std::string line; std::getline(in, line);) {
+    if (!line.empty() && line[0] != ' ') in_control = line.rfind("control:", 0) == 0;
+    if (in_control && line.rfind("  controller:", 0) == 0) continue;
+    key += line + "\n";
+  }
+  return key;
+}
 
 std::string Fixed(double v, int digits) {
   char b[32];
@@ -48,37 +81,53 @@ int RunCompare(const std::vector<CompareJob>& jobs, const CompareOptions& option
   const std::filesystem::path dir(options.out_dir);
   std::vector<JobResult> results(jobs.size());
 
-  // a fixed list of jobs taken in turn by the workers: each run is independent and
-  // deterministic, so the bytes do not depend on the number of workers
-  std::atomic<std::size_t> next{0};
+  // one passive pre-run per scenario, shared by its controllers (the pre-run is the same
+  // for all of them), then the driven runs; each is deterministic, so the bytes do not
+  // depend on the number of workers
+  std::vector<std::string> keys;
+  std::vector<std::size_t> key_of(jobs.size());
+  std::vector<std::size_t> first_job;
+  for (std::size_t i = 0; i < jobs.size(); ++i) {
+    const std::string key = PassiveKey(jobs[i]);
+    const auto it = std::find(keys.begin(), keys.end(), key);
+    key_of[i] = static_cast<std::size_t>(it - keys.begin());
+    if (it == keys.end()) {
+      keys.push_back(key);
+      first_job.push_back(i);
+    }
+  }
+  std::vector<std::shared_ptr<const PassiveRun>> passive(keys.size());
+  ParallelFor(keys.size(), options.jobs, [&](std::size_t k) {
+    const Scenario& s = jobs[first_job[k]].scenario;
+    if (s.control.mode == WinchMode::kPassive) return;
+    try {
+      passive[k] = RecordPassiveRun(s);
+    } catch (const std::exception&) {
+      // left null: the job's own run reports the error
+    }
+  });
   std::atomic<std::size_t> done{0};
   std::mutex progress_mutex;
-  auto worker = [&] {
-    for (std::size_t i = next++; i < jobs.size(); i = next++) {
-      const CompareJob& job = jobs[i];
-      const auto run_dir = dir / SafeName(job.scenario.name) / SafeName(job.controller);
-      RunOptions run;
-      run.out_dir = run_dir.string();
-      try {
-        results[i].exit_code = RunScenario(job.scenario, run);
-        std::ifstream in(run_dir / "summary.json");
-        results[i].summary = nlohmann::json::parse(in);
-      } catch (const std::exception& e) {
-        results[i].exit_code = 1;
-        results[i].summary = {{"status", "failed"}, {"reason", e.what()}};
-      }
-      const std::size_t n = ++done;
-      if (options.progress) {
-        std::lock_guard<std::mutex> lock(progress_mutex);
-        options.progress(double(n), double(jobs.size()));
-      }
+  ParallelFor(jobs.size(), options.jobs, [&](std::size_t i) {
+    const CompareJob& job = jobs[i];
+    const auto run_dir = dir / SafeName(job.scenario.name) / SafeName(job.controller);
+    RunOptions run;
+    run.out_dir = run_dir.string();
+    run.passive = passive[key_of[i]];
+    try {
+      RunResult r = RunScenario(job.scenario, run);
+      results[i].exit_code = r.exit_code;
+      results[i].summary = std::move(r.summary);
+    } catch (const std::exception& e) {
+      results[i].exit_code = 1;
+      results[i].summary = {{"status", "failed"}, {"reason", e.what()}};
     }
-  };
-  const int workers = std::max(1, std::min<int>(options.jobs, static_cast<int>(jobs.size())));
-  std::vector<std::thread> pool;
-  for (int w = 1; w < workers; ++w) pool.emplace_back(worker);
-  worker();
-  for (auto& t : pool) t.join();
+    const std::size_t n = ++done;
+    if (options.progress) {
+      std::lock_guard<std::mutex> lock(progress_mutex);
+      options.progress(double(n), double(jobs.size()));
+    }
+  });
 
   // the tables, in the order the jobs were given
   nlohmann::ordered_json table = nlohmann::ordered_json::array();
@@ -91,7 +140,7 @@ int RunCompare(const std::vector<CompareJob>& jobs, const CompareOptions& option
     if (std::find(scenario_order.begin(), scenario_order.end(), s) == scenario_order.end()) scenario_order.push_back(s);
     if (std::find(controller_order.begin(), controller_order.end(), c) == controller_order.end()) controller_order.push_back(c);
     index[{s, c}] = i;
-    const nlohmann::json& sum = results[i].summary;
+    const nlohmann::ordered_json& sum = results[i].summary;
     nlohmann::ordered_json row;
     row["scenario"] = s;
     row["controller"] = c;
@@ -102,8 +151,8 @@ int RunCompare(const std::vector<CompareJob>& jobs, const CompareOptions& option
       row["ce_percent"] = comp["ce_percent"];
       row["ce_paper_literal_percent"] = comp["ce_paper_literal_percent"];
       row["max_abs_d_m"] = comp["max_abs_d_m"];
-      row["W_violations"] = comp["drive"]["W_violations"];
-      row["dW_violations"] = comp["drive"]["dW_violations"];
+      row["W_violations"] = comp["limits"]["W_violations"];
+      row["dW_violations"] = comp["limits"]["dW_violations"];
       row["peak_current_A"] = comp["drive"]["peak_current_A"];
     }
     const double paper = PaperCe(s, c);

@@ -5,8 +5,44 @@
 
 namespace heavesim {
 
+namespace {
+// a hair of slack: a limit met exactly stays met through the rounding of r / G and of
+// the length differences
+bool Over(double value, double limit) { return std::abs(value) > limit * (1.0 + 1e-9) + 1e-12; }
+}  // namespace
+
 double CompensationEfficiency(double std_d, double std_h) {
   return std_h > 0.0 ? (1.0 - std_d / std_h) * 100.0 : 0.0;
+}
+
+void WinchLimitCounter::AddTick(double length_m, double period_s, double speed_max_mps, double increment_max_mps) {
+  if (has_length) {
+    const double w = (length_m - last_length_m) / period_s;
+    ++periods;
+    if (Over(w, speed_max_mps)) ++w_violations;
+    peak_w_mps = std::max(peak_w_mps, std::abs(w));
+    if (has_w) {
+      const double dw = w - last_w_mps;
+      if (Over(dw, increment_max_mps)) ++dw_violations;
+      peak_dw_mps = std::max(peak_dw_mps, std::abs(dw));
+    }
+    last_w_mps = w;
+    has_w = true;
+  }
+  last_length_m = length_m;
+  has_length = true;
+}
+
+nlohmann::ordered_json WinchLimitCounter::Json(double speed_max_mps, double increment_max_mps) const {
+  nlohmann::ordered_json j;
+  j["control_periods"] = periods;
+  j["W_limit_mps"] = speed_max_mps;
+  j["dW_limit_mps"] = increment_max_mps;
+  j["W_violations"] = w_violations;
+  j["dW_violations"] = dw_violations;
+  j["W_peak_mps"] = peak_w_mps;
+  j["dW_peak_mps"] = peak_dw_mps;
+  return j;
 }
 
 DriveMetrics::DriveMetrics(const std::vector<std::string>& names, double speed_max_mps, double increment_max_mps)
@@ -28,48 +64,44 @@ int DriveMetrics::Index(const char* name) const {
   return -1;
 }
 
-void DriveMetrics::Add(const std::vector<double>& v, bool control_due, double dt_s) {
+void DriveMetrics::Add(const std::vector<double>& v, bool control_due, double dt_s, Sums& s) const {
   auto at = [&](int i) { return i >= 0 ? v[i] : 0.0; };
   if (control_due) {
-    ++control_steps_;
-    // a hair of slack: the limits are met exactly, rounding of r / G aside
-    if (i_w_ >= 0 && std::abs(at(i_w_)) > speed_max_ * (1.0 + 1e-9)) ++w_violations_;
-    if (i_dw_ >= 0 && std::abs(at(i_dw_)) > increment_max_ * (1.0 + 1e-9)) ++dw_violations_;
+    ++s.control_steps;
+    if (i_w_ >= 0 && Over(at(i_w_), speed_max_)) ++s.w_reported_violations;
+    if (i_dw_ >= 0 && Over(at(i_dw_), increment_max_)) ++s.dw_reported_violations;
     if (i_solve_ >= 0) {
-      solve_sum_ += at(i_solve_);
-      solve_worst_ = std::max(solve_worst_, at(i_solve_));
+      s.solve_sum += at(i_solve_);
+      s.solve_worst = std::max(s.solve_worst, at(i_solve_));
     }
   }
-  peak_current_ = std::max(peak_current_, std::hypot(at(i_id_), at(i_iq_)));
-  peak_voltage_ = std::max(peak_voltage_, std::hypot(at(i_ud_), at(i_uq_)));
-  peak_torque_ = std::max(peak_torque_, std::abs(at(i_torque_)));
+  s.peak_current = std::max(s.peak_current, std::hypot(at(i_id_), at(i_iq_)));
+  s.peak_voltage = std::max(s.peak_voltage, std::hypot(at(i_ud_), at(i_uq_)));
+  s.peak_torque = std::max(s.peak_torque, std::abs(at(i_torque_)));
   const double p = at(i_power_);
-  energy_ += p * dt_s;
-  if (p < 0) regenerated_ -= p * dt_s;
+  s.energy += p * dt_s;
+  if (p < 0) s.regenerated -= p * dt_s;
 }
 
-nlohmann::ordered_json DriveMetrics::Json() const {
+nlohmann::ordered_json DriveMetrics::Json(const Sums& s) const {
   nlohmann::ordered_json j;
-  j["control_steps"] = control_steps_;
-  j["W_limit_mps"] = speed_max_;
-  j["dW_limit_mps"] = increment_max_;
-  j["W_violations"] = w_violations_;
-  j["dW_violations"] = dw_violations_;
-  j["peak_current_A"] = peak_current_;
-  j["peak_voltage_V"] = peak_voltage_;
-  j["peak_torque_Nm"] = peak_torque_;
-  j["electrical_energy_J"] = energy_;
-  j["regenerated_energy_J"] = regenerated_;
+  j["control_steps"] = s.control_steps;
+  // what the plugin says it commanded (its telemetry; absent channels count nothing)
+  if (i_w_ >= 0) j["W_reported_violations"] = s.w_reported_violations;
+  if (i_dw_ >= 0) j["dW_reported_violations"] = s.dw_reported_violations;
+  j["peak_current_A"] = s.peak_current;
+  j["peak_voltage_V"] = s.peak_voltage;
+  j["peak_torque_Nm"] = s.peak_torque;
+  j["electrical_energy_J"] = s.energy;
+  j["regenerated_energy_J"] = s.regenerated;
   return j;
 }
 
-}  // namespace heavesim
-
-namespace heavesim {
-nlohmann::ordered_json DriveMetrics::TimingJson() const {
+nlohmann::ordered_json DriveMetrics::TimingJson(const Sums& s) const {
   nlohmann::ordered_json j;
-  j["controller_mean_solve_s"] = control_steps_ ? solve_sum_ / double(control_steps_) : 0.0;
-  j["controller_worst_solve_s"] = solve_worst_;
+  j["controller_mean_solve_s"] = s.control_steps ? s.solve_sum / double(s.control_steps) : 0.0;
+  j["controller_worst_solve_s"] = s.solve_worst;
   return j;
 }
+
 }  // namespace heavesim

@@ -20,25 +20,43 @@ struct PassiveStats {
   RunningStats boom_tip_heave_m; // h of the paper's literal reading
 };
 
+/// Formula (37) as the host measures it, whatever the winch plugin reports: the rope
+/// speed over each control period, W(k) = (l(k+1) - l(k)) / T from the paid-out length
+/// the winch commanded, and its change between periods, dW(k) = W(k) - W(k-1).
+struct WinchLimitCounter {
+  long periods = 0;            // control periods measured
+  long w_violations = 0;       // |W| above control.speed_max_mps
+  long dw_violations = 0;      // |dW| above control.increment_max_mps
+  double peak_w_mps = 0.0, peak_dw_mps = 0.0;
+  double last_length_m = 0.0, last_w_mps = 0.0;
+  bool has_length = false, has_w = false;
+  /// At every control tick: the paid-out length now.
+  void AddTick(double winch_length_m, double period_s, double speed_max_mps, double increment_max_mps);
+  nlohmann::ordered_json Json(double speed_max_mps, double increment_max_mps) const;
+};
+
 /// The drive and controller figures, read from the plugin's telemetry by name (a user
 /// plugin that lacks a channel simply leaves that figure out).
 class DriveMetrics {
  public:
+  /// What accumulates (plain values: a checkpoint copies them).
+  struct Sums {
+    long control_steps = 0, w_reported_violations = 0, dw_reported_violations = 0;
+    double peak_current = 0, peak_voltage = 0, peak_torque = 0, energy = 0, regenerated = 0;
+    double solve_sum = 0, solve_worst = 0;
+  };
   DriveMetrics(const std::vector<std::string>& telemetry_names, double speed_max_mps, double increment_max_mps);
   /// Every physics step; `control_due` marks a control period's first step.
-  void Add(const std::vector<double>& telemetry, bool control_due, double dt_s);
-  nlohmann::ordered_json Json() const;
+  void Add(const std::vector<double>& telemetry, bool control_due, double dt_s, Sums& sums) const;
+  nlohmann::ordered_json Json(const Sums& sums) const;
   /// Controller solve time per control period (wall clock: kept out of the byte-stable part).
-  nlohmann::ordered_json TimingJson() const;
+  nlohmann::ordered_json TimingJson(const Sums& sums) const;
 
  private:
   int Index(const char* name) const;
   std::vector<std::string> names_;
   double speed_max_, increment_max_;
   int i_w_, i_dw_, i_id_, i_iq_, i_ud_, i_uq_, i_torque_, i_power_, i_solve_;
-  long control_steps_ = 0, w_violations_ = 0, dw_violations_ = 0;
-  double peak_current_ = 0, peak_voltage_ = 0, peak_torque_ = 0, energy_ = 0, regenerated_ = 0;
-  double solve_sum_ = 0, solve_worst_ = 0;
 };
 
 /// CE of Formula (41) in % from the two standard deviations (0 when h is 0).

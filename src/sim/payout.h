@@ -18,6 +18,7 @@ class PayoutProfile {
   /// Advances by dt to time t_s + dt_s and returns the new length and rate.
   PayoutState Advance(double t_s, double dt_s);
   const PayoutState& state() const { return state_; }
+  void set_state(const PayoutState& s) { state_ = s; }
 
  private:
   RopeParams rope_;

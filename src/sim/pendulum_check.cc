@@ -7,7 +7,8 @@
 #include "pendulum/spherical_pendulum.h"
 #include "sim/recorder.h"
 #include "sim/run.h"
-#include "sim/simulation.h"
+#include "sim/data.h"
+#include "sim/step.h"
 
 namespace heavesim {
 
@@ -49,41 +50,45 @@ PendulumCheckResult RunPendulumCheck(const Scenario& scenario, const std::string
                                      const ProgressFn& progress) {
   EnsureDirectory(out_dir);
   // the pendulum is checked on the engine alone: the winch follows the pay-out profile
-  SimulationOptions passive;
+  CompileOptions passive;
   passive.force_passive = true;
-  Simulation sim(scenario, passive);
-  const long total_steps = std::lround(scenario.duration_s * scenario.physics.rate_hz);
-  const long output_every = std::max(1L, std::lround(scenario.physics.rate_hz / scenario.physics.output_rate_hz));
+  const auto model = CompileModel(scenario, passive);
+  Data data(*model);
+  const long total_steps = model->rates.total_steps;
+  const long output_every = model->rates.output_every;
 
   // record the suspension at every step (the analytic model's input) and the engine's
   // swing at the output rate
-  std::vector<Vec3> tips;
-  std::vector<double> lengths;
-  std::vector<SimSample> engine_rows;
-  tips.reserve(total_steps + 1);
-  lengths.reserve(total_steps + 1);
-  const PendulumState initial = StateFromEngine(sim.engine_state());
-  auto keep = [&] {
-    tips.push_back(sim.engine_state().boom_tip_m);
-    lengths.push_back(sim.engine_state().rope_length_m);
-  };
-  keep();
-  engine_rows.push_back(sim.Sample());
+  struct Recorder final : RunObserver {
+    std::vector<Vec3> tips;
+    std::vector<double> lengths;
+    std::vector<SimSample> engine_rows;
+    const ProgressFn* progress = nullptr;
+    void Keep(const Data& d) {
+      tips.push_back(d.engine_state().boom_tip_m);
+      lengths.push_back(d.engine_state().rope_length_m);
+    }
+    void OnStep(const Model&, const Data& d) override { Keep(d); }
+    void OnOutput(const Model& m, const Data& d, const SimSample& s) override {
+      engine_rows.push_back(s);
+      if (*progress) (*progress)(d.time_s(), m.scenario.duration_s);
+    }
+  } recorder;
+  recorder.progress = &progress;
+  recorder.tips.reserve(total_steps + 1);
+  recorder.lengths.reserve(total_steps + 1);
+  const PendulumState initial = StateFromEngine(data.engine_state());
+  recorder.Keep(data);
   PendulumCheckResult result;
-  for (long k = 1; k <= total_steps; ++k) {
-    sim.Step();
-    if (!NonFiniteQuantity(sim.engine_state()).empty()) {
-      result.exit_code = 3;
-      break;
-    }
-    keep();
-    if (k % output_every == 0) {
-      engine_rows.push_back(sim.Sample());
-      if (progress) progress(sim.time_s(), scenario.duration_s);
-    }
-  }
+  const RunOutcome outcome = Run(*model, data, &recorder);
+  if (outcome.faulted) result.exit_code = 3;
+  // the row of a faulted state has no recorded suspension, so no analytic counterpart
+  while (recorder.engine_rows.size() > (recorder.tips.size() - 1) / output_every + 1) recorder.engine_rows.pop_back();
+  const std::vector<Vec3>& tips = recorder.tips;
+  const std::vector<double>& lengths = recorder.lengths;
+  const std::vector<SimSample>& engine_rows = recorder.engine_rows;
 
-  const SuspensionTrack track(sim.dt_s(), tips, lengths);
+  const SuspensionTrack track(model->rates.physics_dt_s, tips, lengths);
   const std::vector<PendulumState> analytic = IntegrateAlong(track, initial, scenario.sea.gravity_mps2);
 
   const std::filesystem::path dir(out_dir);
@@ -122,6 +127,7 @@ PendulumCheckResult RunPendulumCheck(const Scenario& scenario, const std::string
   nlohmann::ordered_json summary;
   summary["scenario"] = ScenarioIdentity(scenario);
   summary["status"] = result.exit_code == 0 ? "ok" : "failed";
+  if (outcome.faulted) summary["reason"] = outcome.reason;
   summary["model"] = "Formula (9) re-derived, RK4 at the physics step, driven by the engine's boom tip";
   auto block = [](const DiffStats& d, const char* unit) {
     nlohmann::ordered_json j;

@@ -7,7 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "sim/simulation.h"
+#include "common/types.h"
+#include "sim/sample.h"
 
 namespace heavesim {
 

@@ -1,31 +1,47 @@
-// `heavesim run`: a scenario to DIR/timeseries.csv and DIR/summary.json, streamed.
+// `heavesim run`: a scenario to DIR/timeseries.csv and DIR/summary.json, streamed, with
+// optional checkpoint and resume.
 #pragma once
 
 #include <functional>
+#include <memory>
 #include <string>
 
+#include <nlohmann/json.hpp>
+
 #include "scenario/scenario.h"
+#include "sim/checkpoint.h"
+#include "sim/model.h"
 #include "sim/output.h"
+#include "sim/step.h"
 
 namespace heavesim {
 
-class Simulation;
-
 struct RunOptions {
   std::string out_dir;
-  ProgressFn progress;  // may be empty
-  std::function<void(const Simulation&)> on_step;  // after every physics step (live render)
+  ProgressFn progress;               // may be empty
+  RunObserver* observer = nullptr;   // e.g. the live renderer; may be null
+  std::shared_ptr<const PassiveRun> passive;  // a pre-run shared between runs (compare)
+  // write a checkpoint when the run reaches this time (rounded to a physics step)
+  double checkpoint_at_s = -1.0;
+  std::string checkpoint_path;
+  const Checkpoint* resume = nullptr;  // continue this checkpoint instead of starting
 };
 
-/// Exit status of a run: 0 complete, 3 stopped by a numerical fault (the files written
-/// so far stay complete and summary.json says "failed" and why).
-int RunScenario(const Scenario& scenario, const RunOptions& options);
+struct RunResult {
+  int exit_code = 0;  // 0 complete, 3 stopped by a numerical fault
+  RunFault fault;
+  nlohmann::ordered_json summary;  // what summary.json holds
+};
+
+/// Runs and writes the files; the files written so far stay complete after a fault,
+/// and summary.json then says "failed" and why. Throws CheckpointError / PluginError
+/// for a checkpoint that cannot be written or resumed (the command exits 2).
+RunResult RunScenario(const Scenario& scenario, const RunOptions& options);
 
 /// Scenario identity block shared by every summary.json.
 nlohmann::ordered_json ScenarioIdentity(const Scenario& scenario);
 
 /// Checks the state for NaN / inf; returns the name of the first bad quantity or "".
-struct EngineState;
 std::string NonFiniteQuantity(const EngineState& state);
 
 }  // namespace heavesim

@@ -2,6 +2,9 @@
 
 #include <cmath>
 
+#include "plugin/builtin/builtin_winch.h"
+#include "scenario/scenario_loader.h"
+#include "sim/model.h"
 #include "sim/recorder.h"
 
 namespace heavesim {
@@ -20,8 +23,26 @@ SensorChannelParams Channel(const SensorsParams& s, double sigma) {
 
 double Projection(double alpha, double beta) { return std::max(0.1, std::cos(alpha) * std::cos(beta)); }
 
-// every random source from the scenario seed, one stream per channel (STYLE habit 12)
+// every random source from the scenario seed, one stream per channel (docs/design.md)
 constexpr std::uint64_t kHeaveStream = 0x4d52550001ULL, kAlphaStream = 0x4d52550002ULL, kBetaStream = 0x4d52550003ULL;
+
+double HeaveNoiseSigma(const Scenario& s, const PassiveRecord* passive) {
+  return std::max(s.sensors.noise_sigma_m, s.sensors.noise_fraction * (passive ? passive->reference_std_m : 0.0));
+}
+
+std::unique_ptr<WinchPlugin> MakePlugin(const Scenario& s, const EngineState& initial) {
+  if (s.control.mode == WinchMode::kPlugin) {
+    auto plugin = WinchPlugin::Load(s.control.plugin_path);
+    plugin->Init(WinchConfigYaml(s), s.seed, initial.winch_length_m, initial.rope_tension_N);
+    return plugin;
+  }
+  auto plugin = WinchPlugin::FromTable(BuiltinWinchTable());
+  const BuiltinWinchConfig config{s.drive, s.control.controller, s.seed};
+  plugin->InitWith([&](void* state, char* error, std::size_t error_bytes) {
+    return InitBuiltinWinch(state, config, initial.winch_length_m, initial.rope_tension_N, error, error_bytes);
+  });
+  return plugin;
+}
 
 }  // namespace
 
@@ -35,25 +56,21 @@ double StaticStretchFactor(const Scenario& s) {
   return ea > 0.0 ? 1.0 + s.payload.mass_kg * s.sea.gravity_mps2 / ea : 1.0;
 }
 
-WinchLoop::WinchLoop(const Scenario& s, const std::string& plugin_config, const PassiveRecord* passive,
-                     const EngineState& initial, double dt_s)
+WinchLoop::WinchLoop(const Scenario& s, const PassiveRecord* passive, const EngineState& initial,
+                     const RateTable& rates)
     : scenario_(s),
-      heave_(Channel(s.sensors, std::max(s.sensors.noise_sigma_m,
-                                         s.sensors.noise_fraction * (passive ? passive->reference_std_m : 0.0))),
-             s.seed ^ kHeaveStream),
+      plugin_(MakePlugin(s, initial)),
+      heave_(Channel(s.sensors, HeaveNoiseSigma(s, passive)), s.seed ^ kHeaveStream),
       alpha_(Channel(s.sensors, DegToRad(s.sensors.angle_noise_sigma_deg)), s.seed ^ kAlphaStream),
       beta_(Channel(s.sensors, DegToRad(s.sensors.angle_noise_sigma_deg)), s.seed ^ kBetaStream),
-      dt_(dt_s),
+      metrics_(plugin_->telemetry_names(), s.control.speed_max_mps, s.control.increment_max_mps),
+      control_every_(rates.control_every),
+      dt_(rates.physics_dt_s),
       stretch_factor_(StaticStretchFactor(s)) {
-  heave_noise_sigma_m_ = std::max(s.sensors.noise_sigma_m,
-                                  s.sensors.noise_fraction * (passive ? passive->reference_std_m : 0.0));
+  heave_noise_sigma_m_ = HeaveNoiseSigma(s, passive);
   delay_at_end_s_ = s.sensors.delay_s;
   for (const auto& c : s.sensors.delay_changes)
     if (c.at_s <= s.duration_s) delay_at_end_s_ = c.delay_s;
-  const std::string path = s.control.mode == WinchMode::kPlugin ? s.control.plugin_path : BuiltinPluginPath();
-  plugin_ = WinchPlugin::Load(path);
-  plugin_->Init(plugin_config, s.seed, initial.winch_length_m, initial.rope_tension_N);
-  control_every_ = std::max(1, static_cast<int>(std::lround(s.control.period_s / dt_s)));
   if (s.predict.kind == PredictorKind::kOracle) {
     predictor_ = MakeOraclePredictor(passive ? passive->reference_m : std::vector<double>{}, s.control.period_s);
   } else {
@@ -73,7 +90,7 @@ hs_winch_command WinchLoop::Command(const EngineState& e, const PayoutState& pay
   const double beta = beta_.Measure(t, swing.beta_rad);
 
   hs_winch_measurements m{};
-  m.control_due = step_ % control_every_ == 0 ? 1 : 0;
+  m.control_due = RateTable::Due(e.steps, control_every_) ? 1 : 0;
   if (m.control_due) {
     measured_reference_m_ = (tip_z - setpoint_z_m) / Projection(alpha, beta) / stretch_factor_;
     predictor_->Observe(t, measured_reference_m_);
@@ -82,7 +99,6 @@ hs_winch_command WinchLoop::Command(const EngineState& e, const PayoutState& pay
     preview_sq_sum_ += err * err;
     ++preview_n_;
   }
-  ++step_;
   m.time_s = t;
   m.dt_s = dt_;
   m.rope_tension_N = e.rope_tension_N;
@@ -110,6 +126,10 @@ hs_winch_command WinchLoop::Command(const EngineState& e, const PayoutState& pay
   return cmd;
 }
 
+void WinchLoop::AccumulateTelemetry(bool control_due, double dt_s, DriveMetrics::Sums& sums) {
+  metrics_.Add(plugin_->Telemetry(), control_due, dt_s, sums);
+}
+
 nlohmann::ordered_json WinchLoop::SensorReport() const {
   return {{"heave_noise_sigma_m", heave_noise_sigma_m_},
           {"dropped_samples", heave_.dropped_samples()},
@@ -119,5 +139,41 @@ nlohmann::ordered_json WinchLoop::SensorReport() const {
 }
 
 double WinchLoop::preview_rms_error_m() const { return preview_n_ ? std::sqrt(preview_sq_sum_ / double(preview_n_)) : 0.0; }
+
+void WinchLoop::SaveState(StateWriter& out) const {
+  out.Tag(0x57494e31);  // "WIN1"
+  heave_.SaveState(out);
+  alpha_.SaveState(out);
+  beta_.SaveState(out);
+  predictor_->SaveState(out);
+  out.PutVector(preview_);
+  out.Put(measured_reference_m_);
+  out.Put(preview_sq_sum_);
+  out.Put(preview_n_);
+  out.PutString(plugin_->name());
+  out.Put(plugin_->state_format_version());
+  out.PutBytes(plugin_->SaveState());
+}
+
+void WinchLoop::LoadState(StateReader& in) {
+  in.ExpectTag(0x57494e31, "the winch loop");
+  heave_.LoadState(in);
+  alpha_.LoadState(in);
+  beta_.LoadState(in);
+  predictor_->LoadState(in);
+  const std::size_t horizon = preview_.size();
+  in.GetVector(preview_);
+  if (preview_.size() != horizon) throw StateError("checkpoint preview horizon differs from the scenario's");
+  in.Get(measured_reference_m_);
+  in.Get(preview_sq_sum_);
+  in.Get(preview_n_);
+  const std::string name = in.GetString();
+  const auto format = in.Get<std::uint32_t>();
+  if (name != plugin_->name() || format != plugin_->state_format_version())
+    throw StateError("checkpoint was written by winch plugin " + name + " (state format " + std::to_string(format) +
+                     "), this run uses " + plugin_->name() + " (state format " +
+                     std::to_string(plugin_->state_format_version()) + ")");
+  plugin_->RestoreState(in.GetBytes());
+}
 
 }  // namespace heavesim

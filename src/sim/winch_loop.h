@@ -1,6 +1,6 @@
 // The winch in the loop: sensors -> predictor -> winch plugin (drive + controller).
 // Every physics step it measures the engine's state through the sensor models, at each
-// control period forms the reference
+// control tick (RateTable::control_every) forms the reference
 //     l_ref(t) = (z_A(t) - z*(t)) / (cos(alpha) cos(beta))
 // (the rope length that puts the load on its set-point z*(t) = z_G(0) - (payout(t) -
 // l_0), boom tip A measured by the MRU, swing angles by the load tracker) and its
@@ -13,14 +13,18 @@
 
 #include <nlohmann/json.hpp>
 
+#include "common/state_archive.h"
 #include "engine/engine.h"
 #include "plugin/plugin_host.h"
 #include "predict/predictor.h"
 #include "scenario/scenario.h"
 #include "sensors/sensors.h"
+#include "sim/metrics.h"
 #include "sim/payout.h"
 
 namespace heavesim {
+
+struct RateTable;
 
 /// What the passive pre-run of the same scenario knows: the reference it would have
 /// needed at every control period (the oracle's record) and its std (noise scale).
@@ -38,35 +42,46 @@ double StaticStretchFactor(const Scenario& s);
 
 class WinchLoop {
  public:
-  /// `plugin_config` is the YAML text handed to the plugin's init (drive and control).
-  WinchLoop(const Scenario& scenario, const std::string& plugin_config, const PassiveRecord* passive,
-            const EngineState& initial, double dt_s);
+  /// Loads and initialises the winch plugin: the built-in one with the scenario's typed
+  /// drive and control parameters, a user's with the `drive` and `control` sections.
+  WinchLoop(const Scenario& scenario, const PassiveRecord* passive, const EngineState& initial,
+            const RateTable& rates);
   ~WinchLoop();
 
   /// The winch command for the step that starts at state `e` and time e.time_s.
   /// `payout` is the pay-out profile advanced to the end of this step.
   hs_winch_command Command(const EngineState& e, const PayoutState& payout, double setpoint_z_m);
 
+  /// The plugin's telemetry into the drive figures (every physics step).
+  void AccumulateTelemetry(bool control_due, double dt_s, DriveMetrics::Sums& sums);
+  const DriveMetrics& drive_metrics() const { return metrics_; }
+
   const std::vector<std::string>& telemetry_names() const { return plugin_->telemetry_names(); }
   const std::vector<double>& Telemetry() { return plugin_->Telemetry(); }
   const char* predictor_name() const { return predictor_->name(); }
   const std::string& plugin_name() const { return plugin_->name(); }
+  const WinchPlugin& plugin() const { return *plugin_; }
   /// The last reference handed over: measured l_ref(k) and the prediction l_ref(k+Np).
   double measured_reference_m() const { return measured_reference_m_; }
   double predicted_reference_m() const { return preview_.empty() ? 0.0 : preview_.back(); }
-  /// RMS of the oracle's l_ref(k) against the true reference of this run (how exact a
+  /// RMS of the preview's l_ref(k) against the true reference of this run (how exact a
   /// preview recorded from the passive run stays once the winch moves), m.
   double preview_rms_error_m() const;
   /// What the sensors did: noise level, dropped samples, delay changes.
   nlohmann::ordered_json SensorReport() const;
 
+  /// Sensors, predictor, plugin (through its ABI) and the loop's own counters. Throws
+  /// PluginError when the plugin cannot be checkpointed.
+  void SaveState(StateWriter& out) const;
+  void LoadState(StateReader& in);
+
  private:
-  Scenario scenario_;
+  const Scenario& scenario_;
   std::unique_ptr<WinchPlugin> plugin_;
   std::unique_ptr<ReferencePredictor> predictor_;
   SensorChannel heave_, alpha_, beta_;
+  DriveMetrics metrics_;
   int control_every_ = 1;
-  long step_ = 0;
   double dt_ = 1e-3;
   std::vector<double> preview_;
   double measured_reference_m_ = 0.0;

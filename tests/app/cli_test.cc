@@ -12,41 +12,17 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cli_util.h"
+
 namespace {
 
+using heavesim::testing::CommandResult;
+using heavesim::testing::Heavesim;
+using heavesim::testing::ReadFile;
+using heavesim::testing::Scenario;
 namespace fs = std::filesystem;
 
-struct CommandResult {
-  int exit_code = -1;
-  std::string output;  // stdout and stderr together
-};
-
-CommandResult Heavesim(const std::string& args) {
-  const std::string cmd = std::string(HEAVESIM_BINARY) + " " + args + " 2>&1";
-  CommandResult r;
-  std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(cmd.c_str(), "r"), pclose);
-  std::array<char, 4096> buffer;
-  while (fgets(buffer.data(), buffer.size(), pipe.get())) r.output += buffer.data();
-  const int status = pclose(pipe.release());
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
-
-std::string ReadFile(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-fs::path TempDir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("heavesim_cli_" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-
-std::string Scenario(const std::string& rel) { return std::string(HEAVESIM_SOURCE_DIR) + "/" + rel; }
+fs::path TempDir(const std::string& name) { return heavesim::testing::TempDir("cli_" + name); }
 
 TEST(CliTest, ValidateAcceptsEveryShippedCase) {
   for (int i = 1; i <= 8; ++i) {

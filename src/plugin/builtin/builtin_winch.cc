@@ -1,8 +1,8 @@
-// HeaveSim's own winch plugin: the PMSM drive (src/drive) under one of the position
-// controllers (src/control), behind the same C ABI a user's plugin uses.
-//   every control period: reference l_ref(k..k+Np) -> motor angles (Formula 15, radians)
-//                         -> position controller -> speed reference W
-//   every physics step:   speed loop + current loop + PMSM + drum -> paid-out rope length
+// Every control period: reference l_ref(k..k+Np) -> motor angles (Formula 15, radians)
+//                       -> position controller -> speed reference W
+// Every physics step:   speed loop + current loop + PMSM + drum -> paid-out rope length
+#include "plugin/builtin/builtin_winch.h"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -11,16 +11,14 @@
 #include <memory>
 #include <new>
 #include <optional>
+#include <string>
 #include <vector>
 
-#include "control/position_controller.h"
+#include "common/state_archive.h"
 #include "drive/drive.h"
-#include "heavesim/winch_plugin.h"
-#include "scenario/scenario_loader.h"
 
+namespace heavesim {
 namespace {
-
-using namespace heavesim;
 
 const char* const kTelemetry[] = {
     "speed_command_mps",    // W as rope speed
@@ -32,9 +30,9 @@ const char* const kTelemetry[] = {
     "solve_iterations",
 };
 constexpr int kTelemetryCount = sizeof(kTelemetry) / sizeof(kTelemetry[0]);
+constexpr std::uint32_t kStateFormat = 1;
 
 struct Builtin {
-  ControlParams control;
   std::optional<Drive> drive;
   std::unique_ptr<PositionController> controller;
   double initial_length_m = 0.0;
@@ -45,28 +43,13 @@ struct Builtin {
   double solve_s = 0.0;
 };
 
-int Init(void* state, const char* config_yaml, uint64_t seed, double initial_length_m, double initial_tension_N,
-         char* error, size_t error_bytes) {
-  auto fail = [&](const std::string& message) {
-    std::snprintf(error, error_bytes, "%s", message.c_str());
-    return 1;
-  };
-  try {
-    const ScenarioLoad load = LoadScenarioFromString(config_yaml, "<winch plugin config>");
-    if (!load.ok()) return fail(load.errors.empty() ? "bad configuration" : load.errors.front().Format());
-    auto* b = new (state) Builtin();
-    b->control = load.scenario->control;
-    b->control.controller.seed = seed;
-    b->drive.emplace(load.scenario->drive);
-    b->drive->HoldLoad(initial_tension_N);
-    b->controller = MakeController(b->control.controller);
-    b->initial_length_m = initial_length_m;
-    b->rope_per_motor_rad = RopePerMotorRadian(load.scenario->drive.winch);
-    b->reference_rad.assign(static_cast<std::size_t>(b->control.controller.mptp.prediction_horizon) + 1, 0.0);
-    return 0;
-  } catch (const std::exception& e) {
-    return fail(e.what());
-  }
+int Fail(char* error, std::size_t error_bytes, const std::string& message) {
+  std::snprintf(error, error_bytes, "%s", message.c_str());
+  return 1;
+}
+
+int InitFromText(void*, const char*, uint64_t, double, double, char* error, size_t error_bytes) {
+  return Fail(error, error_bytes, "the built-in winch is configured by heavesim itself (typed parameters)");
 }
 
 int Step(void* state, const hs_winch_measurements* in, hs_winch_command* out) {
@@ -111,11 +94,72 @@ void Telemetry(const void* state, double* v) {
   std::memcpy(v, values, sizeof values);
 }
 
+// the drive's state struct, the controller's own state, and what Step keeps between
+// control periods; the wall-clock solve time is not state
+std::vector<std::uint8_t> Save(const Builtin& b) {
+  StateWriter w;
+  w.Put(b.drive->state());
+  b.controller->SaveState(w);
+  w.PutVector(b.reference_rad);
+  w.Put(b.speed_command_rad_s);
+  w.Put(b.last);
+  return w.Take();
+}
+
+size_t SaveState(const void* state, void* buffer, size_t capacity) {
+  try {
+    const std::vector<std::uint8_t> bytes = Save(*static_cast<const Builtin*>(state));
+    if (buffer && capacity >= bytes.size()) std::memcpy(buffer, bytes.data(), bytes.size());
+    return bytes.size();
+  } catch (...) {
+    return 0;
+  }
+}
+
+int RestoreState(void* state, const void* buffer, size_t bytes, char* error, size_t error_bytes) {
+  auto* b = static_cast<Builtin*>(state);
+  try {
+    StateReader r(static_cast<const std::uint8_t*>(buffer), bytes);
+    b->drive->set_state(r.Get<DriveState>());
+    b->controller->LoadState(r);
+    const std::size_t horizon = b->reference_rad.size();
+    r.GetVector(b->reference_rad);
+    if (b->reference_rad.size() != horizon) return Fail(error, error_bytes, "saved horizon differs from the scenario's");
+    r.Get(b->speed_command_rad_s);
+    r.Get(b->last);
+    if (!r.AtEnd()) return Fail(error, error_bytes, "saved state is longer than this plugin writes");
+    return 0;
+  } catch (const std::exception& e) {
+    return Fail(error, error_bytes, e.what());
+  }
+}
+
 const hs_winch_plugin kPlugin = {
-    HEAVESIM_WINCH_ABI_VERSION, "heavesim-builtin", sizeof(Builtin), Init, Step, Destroy,
-    kTelemetryCount, kTelemetry, Telemetry,
+    HEAVESIM_WINCH_ABI_VERSION, "heavesim-builtin", sizeof(Builtin), InitFromText, Step, Destroy,
+    kTelemetryCount, kTelemetry, Telemetry, kStateFormat, SaveState, RestoreState,
 };
 
 }  // namespace
 
-extern "C" HEAVESIM_PLUGIN_EXPORT const hs_winch_plugin* heavesim_winch_plugin(void) { return &kPlugin; }
+const hs_winch_plugin* BuiltinWinchTable() { return &kPlugin; }
+
+int InitBuiltinWinch(void* state, const BuiltinWinchConfig& config, double initial_length_m,
+                     double initial_tension_N, char* error, std::size_t error_bytes) {
+  auto* b = new (state) Builtin();
+  try {
+    ControllerParams controller = config.controller;
+    controller.seed = config.seed;
+    b->drive.emplace(config.drive);
+    b->drive->HoldLoad(initial_tension_N);
+    b->controller = MakeController(controller);
+    b->initial_length_m = initial_length_m;
+    b->rope_per_motor_rad = RopePerMotorRadian(config.drive.winch);
+    b->reference_rad.assign(static_cast<std::size_t>(controller.mptp.prediction_horizon) + 1, 0.0);
+    return 0;
+  } catch (const std::exception& e) {
+    b->~Builtin();  // the host destroys only a state whose init succeeded
+    return Fail(error, error_bytes, e.what());
+  }
+}
+
+}  // namespace heavesim

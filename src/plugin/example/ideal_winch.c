@@ -1,11 +1,13 @@
 /* An example user plugin, in plain C: an ideal winch that holds the rope at the
  * reference length l_ref(k) the host hands it, with a first-order lag of time constant
  * `lag_s` (0.05 s here). It shows the whole ABI: state in the host's buffer, init with
- * the configuration text, step, telemetry. Build:
+ * the configuration text, step, telemetry, and checkpointing (save_state /
+ * restore_state: the state is plain data, so its bytes are the saved state). Build:
  *   cc -shared -fPIC -I src/plugin/include ideal_winch.c -o libideal_winch.so
  * and name it in a scenario: control: {plugin: path/to/libideal_winch.so}. */
 #include <math.h>
 #include <stdio.h>
+#include <string.h>
 
 #include "heavesim/winch_plugin.h"
 
@@ -55,9 +57,24 @@ static void ideal_telemetry(const void* state, double* values) {
   values[0] = ((const ideal_state*)state)->rate_mps;
 }
 
+static size_t ideal_save(const void* state, void* buffer, size_t capacity) {
+  if (buffer && capacity >= sizeof(ideal_state)) memcpy(buffer, state, sizeof(ideal_state));
+  return sizeof(ideal_state);
+}
+
+static int ideal_restore(void* state, const void* buffer, size_t bytes, char* error, size_t error_bytes) {
+  if (bytes != sizeof(ideal_state)) {
+    snprintf(error, error_bytes, "saved state has %zu bytes, expected %zu", bytes, sizeof(ideal_state));
+    return 1;
+  }
+  memcpy(state, buffer, bytes);
+  return 0;
+}
+
 static const hs_winch_plugin ideal_plugin = {
     HEAVESIM_WINCH_ABI_VERSION, "ideal-winch", sizeof(ideal_state), ideal_init, ideal_step,
     ideal_destroy, 1, ideal_names, ideal_telemetry,
+    1u, ideal_save, ideal_restore,
 };
 
 HEAVESIM_PLUGIN_EXPORT const hs_winch_plugin* heavesim_winch_plugin(void) { return &ideal_plugin; }

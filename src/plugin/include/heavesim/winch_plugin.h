@@ -1,4 +1,4 @@
-/* HeaveSim winch plugin ABI, version 1.
+/* HeaveSim winch plugin ABI, version 2 (version 1 plugins still load).
  *
  * A winch plugin is a shared library that exports one C function,
  *     const hs_winch_plugin* heavesim_winch_plugin(void);
@@ -8,11 +8,17 @@
  * (the host owns that buffer, 16-byte aligned and zeroed), and then, every physics
  * step, hands the plugin what the hardware measures and takes back the winch command.
  * HeaveSim's own drive and controllers (PI, ADRC, MPTP, PSO-MPTP) are a plugin of
- * exactly this kind (libheavesim_winch.so).
+ * exactly this kind (a table compiled into heavesim, src/plugin/builtin).
  *
  * Units are SI; the world frame has x east, y north, z up. Plain C99, so a plugin can
  * be written in C, C++ or anything with a C FFI. Change the ABI only by adding a new
  * version number.
+ *
+ * Version 2 appends optional checkpointing to the table: a plugin that fills
+ * save_state and restore_state can be checkpointed and resumed (heavesim run
+ * --checkpoint / --resume); one that leaves them NULL, or a version 1 plugin, still
+ * runs, and asking to checkpoint a run that uses it is refused with a clear message.
+ * The host reads the version 2 fields only from a table that says abi_version >= 2.
  */
 #ifndef HEAVESIM_WINCH_PLUGIN_H_
 #define HEAVESIM_WINCH_PLUGIN_H_
@@ -24,7 +30,7 @@
 extern "C" {
 #endif
 
-#define HEAVESIM_WINCH_ABI_VERSION 1u
+#define HEAVESIM_WINCH_ABI_VERSION 2u
 #define HEAVESIM_WINCH_ENTRY_POINT "heavesim_winch_plugin"
 
 #if defined(__GNUC__)
@@ -72,9 +78,10 @@ typedef struct hs_winch_plugin {
   uint32_t abi_version;        /* HEAVESIM_WINCH_ABI_VERSION */
   const char* name;
   size_t state_bytes;          /* size of the state buffer the host allocates */
-  /* config_yaml: the scenario's `drive` and `control` sections (YAML text), seed: the
-   * scenario's seed, initial_length_m / initial_tension_N: the rope at t = 0. Returns 0
-   * on success, else writes a message (at most error_bytes, NUL-terminated). */
+  /* config_yaml: the plugin's own configuration, the scenario's `drive` and `control`
+   * sections as YAML text (with the seed, duration and rates they are checked against);
+   * seed: the scenario's seed, initial_length_m / initial_tension_N: the rope at t = 0.
+   * Returns 0 on success, else writes a message (at most error_bytes, NUL-terminated). */
   int (*init)(void* state, const char* config_yaml, uint64_t seed, double initial_length_m,
               double initial_tension_N, char* error, size_t error_bytes);
   /* Returns 0, or non-zero to stop the run (the host reports it as a fault). */
@@ -84,7 +91,20 @@ typedef struct hs_winch_plugin {
   int telemetry_count;
   const char* const* telemetry_names;
   void (*telemetry)(const void* state, double* values); /* writes telemetry_count values */
+
+  /* ---- version 2: optional checkpointing (both NULL: cannot be checkpointed) ---- */
+  uint32_t state_format_version;  /* the plugin's own version of what save_state writes */
+  /* Writes the state into buffer when capacity is enough, and returns the bytes it
+   * needs (so a first call with capacity 0 asks the size); returns 0 on failure. */
+  size_t (*save_state)(const void* state, void* buffer, size_t capacity);
+  /* Restores a state written by save_state of the same state_format_version into a
+   * state that init has set up with the same configuration. Returns 0 on success,
+   * else writes a message; the host then refuses the checkpoint. */
+  int (*restore_state)(void* state, const void* buffer, size_t bytes, char* error, size_t error_bytes);
 } hs_winch_plugin;
+
+/* The size of a version 1 table: the fields up to and including telemetry. */
+#define HEAVESIM_WINCH_V1_TABLE_BYTES (offsetof(hs_winch_plugin, state_format_version))
 
 typedef const hs_winch_plugin* (*hs_winch_plugin_entry)(void);
 

@@ -1,0 +1,77 @@
+#include "sim/data.h"
+
+namespace heavesim {
+
+void RopeEvents::Add(const EngineState& e) {
+  const bool now_slack = e.rope_tension_N <= 0.0;
+  if (now_slack && !slack) ++slack_events;
+  if (now_slack && last_t_s >= 0.0) slack_time_s += e.time_s - last_t_s;
+  if (!now_slack && slack) snap_until_s = e.time_s + 1.0;
+  if (e.time_s <= snap_until_s) snap_peak_N = std::max(snap_peak_N, e.rope_tension_N);
+  slack = now_slack;
+  last_t_s = e.time_s;
+}
+
+Data::Data(const Model& model)
+    : engine(std::make_unique<Engine>(model.engine)),
+      forces(MakeHullForces(model.scenario.hull, model.hull, model.waves)),
+      payout(model.scenario.rope) {
+  load_z0_m = engine->state().load.position_m.z();
+  tip_z0_m = engine->state().boom_tip_m.z();
+  hull_start_m = engine->state().hull_cog.position_m;
+  if (model.driven)
+    winch = std::make_unique<WinchLoop>(model.scenario, model.passive ? &model.passive->record : nullptr,
+                                        engine->state(), model.rates);
+}
+
+Data::~Data() = default;
+Data::Data(Data&&) noexcept = default;
+Data& Data::operator=(Data&&) noexcept = default;
+
+namespace {
+constexpr std::uint32_t kDataTag = 0x44415441;  // "DATA"
+constexpr std::uint32_t kEndTag = 0x454e4421;   // "END!"
+}  // namespace
+
+std::vector<std::uint8_t> SaveData(const Model& model, const Data& data) {
+  StateWriter w;
+  w.Tag(kDataTag);
+  data.engine->SaveState(w);
+  w.Put(data.hydro.last);
+  w.Put(data.hydro.previous);
+  w.Put(data.hydro.has_previous);
+  w.Put(data.hydro.updates);
+  w.Put(data.hydro.applied);
+  w.Put(data.payout.state());
+  w.Put(data.load_z0_m);
+  w.Put(data.tip_z0_m);
+  w.Put(data.hull_start_m);
+  w.Put(data.stats);
+  w.Put<std::uint8_t>(data.winch ? 1 : 0);
+  if (data.winch) data.winch->SaveState(w);
+  w.Tag(kEndTag);
+  return w.Take();
+}
+
+void RestoreData(const Model& model, Data& data, const std::vector<std::uint8_t>& bytes) {
+  StateReader r(bytes);
+  r.ExpectTag(kDataTag, "the start");
+  data.engine->LoadState(r);
+  r.Get(data.hydro.last);
+  r.Get(data.hydro.previous);
+  r.Get(data.hydro.has_previous);
+  r.Get(data.hydro.updates);
+  r.Get(data.hydro.applied);
+  data.payout.set_state(r.Get<PayoutState>());
+  r.Get(data.load_z0_m);
+  r.Get(data.tip_z0_m);
+  r.Get(data.hull_start_m);
+  r.Get(data.stats);
+  const bool winch = r.Get<std::uint8_t>() != 0;
+  if (winch != bool(data.winch)) throw StateError("checkpoint and scenario disagree on whether the winch is driven");
+  if (data.winch) data.winch->LoadState(r);
+  r.ExpectTag(kEndTag, "the end");
+  if (!r.AtEnd()) throw StateError("checkpoint state has " + std::to_string(r.remaining()) + " bytes too many");
+}
+
+}  // namespace heavesim

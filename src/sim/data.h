@@ -1,0 +1,76 @@
+// Data: everything of a run that changes while it runs (MuJoCo's mjData): the engine's
+// bodies, the hydro extrapolation, the pay-out profile, the winch loop (sensors,
+// predictor, plugin), and the run's statistics so far. Made from a Model, advanced by
+// Step (sim/step.h), saved and restored exactly by SaveData / RestoreData (a checkpoint
+// is a Data's bytes plus the scenario it belongs to, sim/checkpoint.h).
+#pragma once
+
+#include <memory>
+
+#include "common/state_archive.h"
+#include "engine/engine.h"
+#include "hydro/hull_forces.h"
+#include "sim/metrics.h"
+#include "sim/model.h"
+#include "sim/payout.h"
+#include "sim/recorder.h"
+#include "sim/winch_loop.h"
+
+namespace heavesim {
+
+/// Hull forces between pressure integrations (hull.hydro_rate_hz): the last two are
+/// kept and extrapolated linearly.
+struct HydroState {
+  Wrench last, previous;
+  bool has_previous = false;
+  long updates = 0;
+  Wrench applied;  // hydro + damping + mooring applied in the last step
+};
+
+/// Slack and snap: a rope that goes slack when a crest lifts the load and then snaps
+/// taut again; the snap load is the peak tension in the second after re-tautening.
+struct RopeEvents {
+  bool slack = false;
+  long slack_events = 0;
+  double slack_time_s = 0.0, snap_until_s = -1.0, snap_peak_N = 0.0, last_t_s = -1.0;
+  void Add(const EngineState& e);
+};
+
+/// The run's figures so far, accumulated in O(1) memory (the summary is made of them).
+struct RunStatistics {
+  RunningStats load_heave_m, tip_heave_m, hull_heave_m, tension_N, alpha_rad, beta_rad, waves_m,
+      load_error_m, drift_m;
+  RopeEvents rope;
+  WinchLimitCounter winch;   // W and dW as the host measures them (driven runs)
+  DriveMetrics::Sums drive;  // the plugin's telemetry figures (driven runs)
+  long last_output_step = -1;
+};
+
+class Data {
+ public:
+  explicit Data(const Model& model);
+  ~Data();
+  Data(Data&&) noexcept;
+  Data& operator=(Data&&) noexcept;
+
+  const EngineState& engine_state() const { return engine->state(); }
+  long step() const { return engine->state().steps; }
+  double time_s() const { return engine->state().time_s; }
+
+  std::unique_ptr<Engine> engine;
+  std::unique_ptr<HullForceModelBase> forces;  // holds the pressure integration's scratch
+  HydroState hydro;
+  PayoutProfile payout;
+  std::unique_ptr<WinchLoop> winch;  // driven runs only
+  double load_z0_m = 0.0, tip_z0_m = 0.0;
+  Vec3 hull_start_m = Vec3::Zero();
+  RunStatistics stats;
+};
+
+/// The Data's state as bytes, and back into a Data made from the same Model. Throws
+/// StateError when the bytes do not fit the Model (other version, other scenario) and
+/// CheckpointUnsupported when a winch plugin cannot save its state.
+std::vector<std::uint8_t> SaveData(const Model& model, const Data& data);
+void RestoreData(const Model& model, Data& data, const std::vector<std::uint8_t>& bytes);
+
+}  // namespace heavesim

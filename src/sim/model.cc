@@ -1,0 +1,124 @@
+#include "sim/model.h"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "sim/static_balance.h"
+#include "sim/step.h"
+
+namespace heavesim {
+
+namespace {
+
+int Every(double rate_hz, double physics_rate_hz) {
+  return std::max(1, static_cast<int>(std::lround(physics_rate_hz / rate_hz)));
+}
+
+}  // namespace
+
+EngineDef MakeEngineDef(const Scenario& s, const HullModel& hull, const Pose& hull_pose) {
+  EngineDef def;
+  def.hull_mass_kg = hull.mass_kg;
+  def.hull_inertia_kgm2 = hull.inertia_kgm2;
+  def.hull_added_mass_kg = hull.added_mass_kg;
+  def.hull_added_inertia_kgm2 = hull.added_inertia_kgm2;
+  def.hull_initial_pose = hull_pose;
+  def.hull_fixed = s.physics.fixed_hull;
+  def.boom_tip_from_cog_m = s.crane.boom_tip_m - hull.cog_in_hull_m;
+  def.payload_mass_kg = s.payload.mass_kg;
+  def.payload_size_m = s.payload.size_m;
+  def.rope_length_m = s.rope.length_m;
+  def.rope_axial_stiffness_N = s.rope.axial_stiffness_N;
+  def.rope_axial_damping_ratio = s.rope.axial_damping_ratio;
+  def.initial_alpha_rad = DegToRad(s.rope.initial_alpha_deg);
+  def.initial_beta_rad = DegToRad(s.rope.initial_beta_deg);
+  def.gravity_mps2 = s.sea.gravity_mps2;
+  def.time_step_s = 1.0 / s.physics.rate_hz;
+  return def;
+}
+
+namespace {
+
+// The passive pre-run's observer: the reference at every control tick, h at every
+// output row of the run's duration.
+class PassiveRecorder final : public RunObserver {
+ public:
+  explicit PassiveRecorder(PassiveRun& out, long duration_steps) : out_(out), duration_steps_(duration_steps) {}
+  void OnStep(const Model& model, const Data& data) override { Take(model, data); }
+  void Take(const Model& model, const Data& data) {
+    const long k = data.step();
+    const bool control = RateTable::Due(k, model.rates.control_every);
+    const bool output = k <= duration_steps_ && RateTable::Due(k, model.rates.output_every);
+    if (!control && !output) return;
+    const SimSample s = Sample(model, data);
+    if (control) {
+      out_.record.reference_m.push_back(s.reference_m);
+      if (k <= duration_steps_) reference_.Add(s.reference_m);
+    }
+    if (output) {
+      out_.stats.load_error_m.Add(s.load_error_m);
+      out_.stats.boom_tip_heave_m.Add(s.boom_tip_heave_m);
+    }
+  }
+  void Finish() { out_.record.reference_std_m = reference_.stddev(); }
+
+ private:
+  PassiveRun& out_;
+  long duration_steps_;
+  RunningStats reference_;
+};
+
+}  // namespace
+
+RateTable MakeRateTable(const Scenario& s) {
+  RateTable r;
+  const double rate = s.physics.rate_hz;
+  r.physics_dt_s = 1.0 / rate;
+  r.total_steps = std::lround(s.duration_s * rate);
+  r.hydro_every = Every(s.hull.hydro_rate_hz, rate);
+  r.control_every = Every(1.0 / s.control.period_s, rate);
+  r.sensors_every = s.sensors.rate_hz > 0.0 ? Every(s.sensors.rate_hz, rate) : 1;
+  r.output_every = Every(s.physics.output_rate_hz, rate);
+  const double electrical_hz = s.drive.current_loop.rate_Hz * s.drive.current_loop.substeps_per_period;
+  r.drive_substeps = std::max(1, static_cast<int>(std::floor(electrical_hz / rate)));
+  return r;
+}
+
+std::shared_ptr<const Model> CompileModel(const Scenario& scenario, const CompileOptions& options) {
+  auto m = std::make_shared<Model>();
+  m->scenario = scenario;
+  m->rates = MakeRateTable(scenario);
+  m->waves = WaveField::FromParams(scenario.sea, scenario.seed);
+  m->hull = BuildHullModel(scenario.hull, scenario.sea.water_density_kgpm3, scenario.sea.gravity_mps2);
+  const Vec3 tip_from_cog = scenario.crane.boom_tip_m - m->hull.cog_in_hull_m;
+  m->rest_pose = SolveStaticBalance(scenario.hull, m->hull, tip_from_cog, scenario.payload.mass_kg,
+                                    scenario.sea.water_density_kgpm3, scenario.sea.gravity_mps2)
+                     .hull_cog;
+  m->initial_pose = options.hull_at_still_water_equilibrium ? EquilibriumPose(m->hull)
+                                                            : DisplacedPose(m->rest_pose, scenario.hull);
+  m->engine = MakeEngineDef(scenario, m->hull, m->initial_pose);
+  m->limits = FaultLimitsFor(scenario);
+  m->stretch_factor = StaticStretchFactor(scenario);
+  m->driven = scenario.control.mode != WinchMode::kPassive && !options.force_passive;
+  if (m->driven) m->passive = options.passive ? options.passive : RecordPassiveRun(scenario);
+  return m;
+}
+
+std::shared_ptr<const PassiveRun> RecordPassiveRun(const Scenario& scenario) {
+  auto out = std::make_shared<PassiveRun>();
+  CompileOptions passive;
+  passive.force_passive = true;
+  const auto model = CompileModel(scenario, passive);
+  // one prediction horizon past the end: the preview near the end is the real future,
+  // and a run cut short sees what the same run taken further sees
+  const long horizon_steps =
+      static_cast<long>(scenario.control.controller.mptp.prediction_horizon + 1) * model->rates.control_every;
+  Data data(*model);
+  PassiveRecorder recorder(*out, model->rates.total_steps);
+  recorder.Take(*model, data);
+  Run(*model, data, &recorder, model->rates.total_steps + horizon_steps);
+  recorder.Finish();
+  return out;
+}
+
+}  // namespace heavesim
