@@ -99,6 +99,15 @@ TEST(ClosedLoopTest, CompareGivesTheSameBytesOnOneOrTwoWorkers) {
   EXPECT_EQ(read(one / "table.md"), read(two / "table.md"));
   EXPECT_EQ(read(one / "case1" / "mptp" / "timeseries.csv"), read(two / "case1" / "mptp" / "timeseries.csv"));
   EXPECT_NE(read(one / "table.md").find("| case1 |"), std::string::npos);
+  // the shared passive pre-run is the one each run would make alone: a run on its own
+  // gives the compare's bytes (oracle: RunScenario without a shared pre-run)
+  for (const auto& job : jobs) {
+    const fs::path alone = fs::temp_directory_path() / ("heavesim_compare_alone_" + job.controller);
+    fs::remove_all(alone);
+    ASSERT_EQ(RunScenario(job.scenario, RunOptions{alone.string()}).exit_code, 0);
+    EXPECT_EQ(read(alone / "timeseries.csv"), read(one / "case1" / job.controller / "timeseries.csv")) << job.controller;
+    fs::remove_all(alone);
+  }
   fs::remove_all(one);
   fs::remove_all(two);
 }
