@@ -29,6 +29,17 @@ Vec3 BoxInertia(double mass_kg, const Vec3& size_m) {
   return mass_kg / 12.0 * Vec3(s2.y() + s2.z(), s2.x() + s2.z(), s2.x() + s2.y());
 }
 
+// Bullet caches each link's world transform; after setting coordinates by hand they
+// must be brought up to date before anything reads them
+void UpdateCachedTransforms(btMultiBody& mb) {
+  btAlignedObjectArray<btQuaternion> scratch_q;
+  btAlignedObjectArray<btVector3> scratch_m;
+  mb.forwardKinematics(scratch_q, scratch_m);
+  btAlignedObjectArray<btQuaternion> w2l;
+  btAlignedObjectArray<btVector3> lo;
+  mb.updateCollisionObjectWorldTransforms(w2l, lo);
+}
+
 // the rope points along -z of the rope link's frame
 const Vec3 kRopeAxisLocal(0.0, 0.0, -1.0);
 
@@ -143,12 +154,7 @@ Engine::Engine(const EngineDef& def) : impl_(std::make_unique<Impl>()) {
     m.colliders.push_back(std::move(col));
   }
   // forward kinematics so the cached transforms (and the first ReadState) are right
-  btAlignedObjectArray<btQuaternion> scratch_q;
-  btAlignedObjectArray<btVector3> scratch_m;
-  mb.forwardKinematics(scratch_q, scratch_m);
-  btAlignedObjectArray<btQuaternion> w2l;
-  btAlignedObjectArray<btVector3> lo;
-  mb.updateCollisionObjectWorldTransforms(w2l, lo);
+  UpdateCachedTransforms(mb);
 
   m.winch_length_m = def.rope_length_m;
   if (def.rope_axial_stiffness_N <= 0.0) {
@@ -307,12 +313,7 @@ void Engine::LoadState(StateReader& in) {
   in.Get(m.winch_length_m);
   in.Get(m.winch_rate_mps);
   // the cached link transforms follow the restored coordinates
-  btAlignedObjectArray<btQuaternion> scratch_q;
-  btAlignedObjectArray<btVector3> scratch_m;
-  mb.forwardKinematics(scratch_q, scratch_m);
-  btAlignedObjectArray<btQuaternion> w2l;
-  btAlignedObjectArray<btVector3> lo;
-  mb.updateCollisionObjectWorldTransforms(w2l, lo);
+  UpdateCachedTransforms(mb);
   Vec3 previous_velocity;
   in.Get(previous_velocity);
   in.Get(m.last_tension_N);

@@ -39,9 +39,9 @@ std::vector<std::uint8_t> SaveData(const Model& model, const Data& data) {
   data.engine->SaveState(w);
   w.Put(data.hydro.last);
   w.Put(data.hydro.previous);
+  w.Put(data.hydro.applied);
   w.Put(data.hydro.has_previous);
   w.Put(data.hydro.updates);
-  w.Put(data.hydro.applied);
   w.Put(data.payout.state());
   w.Put(data.load_z0_m);
   w.Put(data.tip_z0_m);
@@ -57,11 +57,9 @@ void RestoreData(const Model& model, Data& data, const std::vector<std::uint8_t>
   StateReader r(bytes);
   r.ExpectTag(kDataTag, "the start");
   data.engine->LoadState(r);
-  r.Get(data.hydro.last);
-  r.Get(data.hydro.previous);
+  for (Wrench* w : {&data.hydro.last, &data.hydro.previous, &data.hydro.applied}) r.Get(*w);
   r.Get(data.hydro.has_previous);
   r.Get(data.hydro.updates);
-  r.Get(data.hydro.applied);
   data.payout.set_state(r.Get<PayoutState>());
   r.Get(data.load_z0_m);
   r.Get(data.tip_z0_m);

@@ -91,14 +91,19 @@ TEST(CheckpointTest, UserPluginWithSaveStateResumes) {
   ExpectSecondHalfIdentical(p);
 }
 
+// Case 1 for 2 s with a checkpoint at 1 s: DIR/c.ckpt
+fs::path WriteCase1Checkpoint(const fs::path& dir) {
+  const fs::path ckpt = dir / "c.ckpt";
+  const auto r = Heavesim("run " + Scenario("scenarios/paper/case1.yaml") + " --set duration_s=2 --checkpoint-at 1 " +
+                          "--checkpoint " + ckpt.string() + " --out " + (dir / "a").string());
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  return ckpt;
+}
+
 TEST(CheckpointTest, ChangedScenarioIsRefused) {
   const fs::path dir = TempDir("checkpoint_changed");
-  const fs::path ckpt = dir / "c.ckpt";
+  const fs::path ckpt = WriteCase1Checkpoint(dir);
   const std::string s = Scenario("scenarios/paper/case1.yaml");
-  ASSERT_EQ(Heavesim("run " + s + " --set duration_s=2 --checkpoint-at 1 --checkpoint " + ckpt.string() + " --out " +
-                     (dir / "a").string())
-                .exit_code,
-            0);
   const auto r = Heavesim("run " + s + " --set duration_s=4 --set sea.heading_deg=50 --resume " + ckpt.string() +
                           " --out " + (dir / "b").string());
   EXPECT_EQ(r.exit_code, 2) << r.output;
@@ -111,12 +116,8 @@ TEST(CheckpointTest, ChangedScenarioIsRefused) {
 
 TEST(CheckpointTest, DamagedOrForeignFilesAreRefusedWithExitTwo) {
   const fs::path dir = TempDir("checkpoint_damaged");
-  const fs::path ckpt = dir / "c.ckpt";
+  const fs::path ckpt = WriteCase1Checkpoint(dir);
   const std::string s = Scenario("scenarios/paper/case1.yaml");
-  ASSERT_EQ(Heavesim("run " + s + " --set duration_s=2 --checkpoint-at 1 --checkpoint " + ckpt.string() + " --out " +
-                     (dir / "a").string())
-                .exit_code,
-            0);
   const std::string good = ReadFile(ckpt);
   auto write = [&](const std::string& name, const std::string& bytes) {
     const fs::path p = dir / name;
