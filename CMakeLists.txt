@@ -46,21 +46,29 @@ function(heavesim_block name)
   target_link_libraries(heavesim_${name} PUBLIC Eigen3::Eigen ${B_DEPS} PRIVATE ${B_PRIVATE_DEPS})
 endfunction()
 
-heavesim_block(drive)
-heavesim_block(control)
-heavesim_block(predict)
-heavesim_block(sensors)
-heavesim_block(scenario DEPS heavesim_drive heavesim_control heavesim_predict PRIVATE_DEPS yaml-cpp)
-heavesim_block(sea DEPS heavesim_scenario)
+# Each block owns its parameter structs (src/<block>/*_params.h, plain headers with the
+# defaults); tests/common/include_rules_test.cc checks every #include against the table
+# of allowed block dependencies, which these DEPS follow.
+heavesim_block(common)
+heavesim_block(sea DEPS heavesim_common)
 heavesim_block(hydro DEPS heavesim_sea PRIVATE_DEPS assimp::assimp)
 # the engine block is the only one that sees Bullet's headers (PRIVATE link)
-heavesim_block(engine PRIVATE_DEPS PkgConfig::BULLET)
-heavesim_block(pendulum)
+heavesim_block(engine DEPS heavesim_common PRIVATE_DEPS PkgConfig::BULLET)
+heavesim_block(pendulum DEPS heavesim_common)
+heavesim_block(drive DEPS heavesim_common)
+heavesim_block(control DEPS heavesim_common)
+heavesim_block(predict DEPS heavesim_common)
+heavesim_block(sensors DEPS heavesim_common)
+# the scenario gathers every block's parameters; it calls the drive and control blocks'
+# validation and defaults. Of sea, hydro, engine and sensors it reads only the plain
+# parameter headers, so it links none of them (nor assimp or Bullet).
+heavesim_block(scenario DEPS heavesim_drive heavesim_control heavesim_predict PRIVATE_DEPS yaml-cpp)
 heavesim_block(plugin PRIVATE_DEPS ${CMAKE_DL_LIBS})
 target_include_directories(heavesim_plugin PUBLIC ${CMAKE_SOURCE_DIR}/src/plugin/include)
 target_compile_definitions(heavesim_plugin PRIVATE HEAVESIM_BUILD_DIR="${CMAKE_BINARY_DIR}")
-heavesim_block(sim DEPS heavesim_hydro heavesim_engine heavesim_pendulum heavesim_plugin heavesim_sensors
-               heavesim_predict nlohmann_json::nlohmann_json Threads::Threads)
+heavesim_block(sim DEPS heavesim_scenario heavesim_sea heavesim_hydro heavesim_engine heavesim_pendulum
+               heavesim_plugin heavesim_sensors heavesim_predict nlohmann_json::nlohmann_json
+               Threads::Threads)
 
 # the winch plugins: HeaveSim's own (drive + controllers) and the example user plugin,
 # both loaded at run time through the C ABI of src/plugin/include/heavesim/winch_plugin.h

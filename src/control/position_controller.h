@@ -41,6 +41,8 @@ struct PositionControlOutput {
 struct ControlLimits {
   double speed_max_rad_s = 1.0;
   double increment_max_rad_s = 0.5;  // per control period
+
+  bool operator==(const ControlLimits&) const = default;
 };
 /// W = v G / r for both limits.
 ControlLimits LimitsFromRope(double rope_speed_max_mps, double rope_increment_max_mps,
@@ -56,6 +58,8 @@ bool ParseControllerKind(std::string_view name, ControllerKind* kind);
 struct PiGains {
   double kp_1_s = 20.0;     // rad/s of W per rad of error
   double ki_1_s2 = 100.0;   // rad/s of W per rad.s of integrated error
+
+  bool operator==(const PiGains&) const = default;
 };
 
 /// Linear ADRC (Gao 2003) of theta' = b0 W + f, discrete ESO (current form).
@@ -63,6 +67,8 @@ struct AdrcGains {
   double b0 = 1.0;                         // W is the plant's input speed: theta' = W + f
   double controller_bandwidth_rad_s = 20.0; // w_c: closed-loop pole at -w_c
   double observer_bandwidth_rad_s = 80.0;   // w_o: both ESO poles at -w_o
+
+  bool operator==(const AdrcGains&) const = default;
 };
 
 /// How the speed is predicted beyond the control horizon (Nc moves).
@@ -80,6 +86,8 @@ struct MptpParams {
   double q_weight = 1.0;        // Q, 1/rad^2
   double r_weight = 0.0287;     // R, s^2/rad^2: 0.1 Q T^2 sum_{i=1..Np} i^2 at T = 10 ms
   MptpForm form = MptpForm::kPaperDeviation;
+
+  bool operator==(const MptpParams&) const = default;
 };
 
 struct ControllerParams {
@@ -91,6 +99,8 @@ struct ControllerParams {
   QpSettings qp;
   PsoSettings pso;
   std::uint64_t seed = 1;  // PSO's random source (STYLE.md habit 12)
+
+  bool operator==(const ControllerParams&) const = default;
 };
 
 /// The tuning rule of README.md, from the control period T and an assumed speed-loop

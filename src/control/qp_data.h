@@ -51,6 +51,8 @@ struct QpData {
 struct QpSettings {
   int max_iterations = 0;       // 0: 10 (n + m) + 10, far above the finite-termination count
   double dual_tolerance = 1e-12; // multipliers above -tol * scale count as >= 0
+
+  bool operator==(const QpSettings&) const = default;
 };
 
 /// Settings of the particle swarm solver (pso_qp.h): global-best PSO (Kennedy &
@@ -63,6 +65,8 @@ struct PsoSettings {
   double social = 1.5;           // c2
   double velocity_clamp = 0.5;   // |v_d| <= this x (box width in dimension d)
   double penalty_factor = 10.0;  // Nc > 1: L1 penalty weight on the rows, x a bound of |grad J|
+
+  bool operator==(const PsoSettings&) const = default;
 };
 
 }  // namespace heavesim

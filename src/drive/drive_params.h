@@ -42,6 +42,8 @@ namespace heavesim {
 struct InverterParams {
   double dc_bus_V = 750.0;        // |u_dq| <= dc_bus_V / sqrt(3)
   double current_limit_A = 50.0;  // |i_q_ref| <= this (i_d_ref = 0)
+
+  bool operator==(const InverterParams&) const = default;
 };
 
 /// A change of the motor's electrical parameters at drive time at_s (Case 8: at 30 s,
@@ -52,6 +54,8 @@ struct PmsmChange {
   std::optional<double> R_s_ohm;
   std::optional<double> L_d_H;
   std::optional<double> L_q_H;
+
+  bool operator==(const PmsmChange&) const = default;
 };
 
 struct DriveParams {
@@ -61,6 +65,8 @@ struct DriveParams {
   CurrentLoopParams current_loop;
   SpeedLoopParams speed_loop;
   std::vector<PmsmChange> schedule;  // sorted by at_s; applied inside Drive::Step
+
+  bool operator==(const DriveParams&) const = default;
 };
 
 /// The paper's Case 8 change, for scenarios and tests.

@@ -38,6 +38,8 @@ struct PmsmElectrical {
   double R_s_ohm = 4.0;
   double L_d_H = 0.07e-3;
   double L_q_H = 0.07e-3;
+
+  bool operator==(const PmsmElectrical&) const = default;
 };
 
 /// The motor's own constants. Everything but `electrical` is our choice: the paper
@@ -47,6 +49,8 @@ struct PmsmParams {
   double psi_f_Wb = 0.39;               // permanent-magnet flux linkage
   int pole_pairs = 4;                   // p in Formula 13, w_e = p w_m
   double rotor_inertia_kg_m2 = 0.04;    // rotor + brake disc + coupling
+
+  bool operator==(const PmsmParams&) const = default;
 };
 
 struct PmsmState {

@@ -26,6 +26,8 @@ struct WinchParams {
   double drum_inertia_kg_m2 = 20.0;          // drum shell + flanges + rope on it
   double gear_efficiency = 1.0;              // eta in (0, 1]
   double viscous_friction_Nm_s_rad = 0.004;  // b at the motor shaft: ~100 W at 1 m/s
+
+  bool operator==(const WinchParams&) const = default;
 };
 
 inline double ShaftInertia(const WinchParams& w, double rotor_inertia_kg_m2) {

@@ -11,7 +11,7 @@
 
 #include "common/types.h"
 #include "hydro/hull_mesh.h"
-#include "scenario/scenario.h"
+#include "hydro/hull_params.h"
 #include "sea/wave_field.h"
 
 namespace heavesim {

@@ -20,6 +20,8 @@ struct PredictorParams {
   int ar_order = 8;              // AR model order (past samples used)
   double ar_forgetting = 0.999;  // RLS forgetting factor per sample
   int ar_decimation = 5;         // fit the AR model on every n-th control sample
+
+  bool operator==(const PredictorParams&) const = default;
 };
 
 class ReferencePredictor {

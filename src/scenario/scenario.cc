@@ -13,4 +13,10 @@ ControllerParams DefaultScenarioController(double period_s, double speed_max_mps
   return p;
 }
 
+ControlParams DefaultScenarioControl() {
+  ControlParams c;
+  c.controller = DefaultScenarioController(c.period_s, c.speed_max_mps, c.increment_max_mps);
+  return c;
+}
+
 }  // namespace heavesim

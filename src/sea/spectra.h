@@ -6,7 +6,7 @@
 #include <random>
 #include <vector>
 
-#include "scenario/scenario.h"
+#include "sea/sea_params.h"
 #include "sea/wave_field.h"
 
 namespace heavesim::sea_internal {

@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "common/types.h"
-#include "scenario/scenario.h"
+#include "sea/sea_params.h"
 
 namespace heavesim {
 

@@ -13,19 +13,9 @@
 #include <utility>
 #include <vector>
 
+#include "sensors/sensors_params.h"
+
 namespace heavesim {
-
-/// A step change of a channel's delay at a given time (fault injection).
-struct DelayChange {
-  double at_s = 0.0;
-  double delay_s = 0.0;
-};
-
-/// A time window in which the channel delivers nothing new (dropout).
-struct Dropout {
-  double from_s = 0.0;
-  double to_s = 0.0;
-};
 
 struct SensorChannelParams {
   double rate_hz = 100.0;     // sampling rate; <= 0 samples every call

@@ -1,0 +1,49 @@
+// The rig the engine builds in Bullet: crane, payload, rope and winch limits, and the
+// step rates, with their defaults (scenarios/README.md, `crane`, `payload`, `rope`,
+// `physics`). Plain structs, no Bullet: the scenario loader fills them, the engine and
+// the simulation loop (src/sim) read them.
+#pragma once
+
+#include "common/types.h"
+
+namespace heavesim {
+
+struct CraneParams {
+  Vec3 boom_tip_m = Vec3(0.0, 12.0, 34.0);  // hoisting point A in the hull frame
+
+  bool operator==(const CraneParams&) const = default;
+};
+
+struct PayloadParams {
+  double mass_kg = 10000.0;
+  Vec3 size_m = Vec3(2.0, 2.0, 2.0);  // box, for the inertia and for drawing
+
+  bool operator==(const PayloadParams&) const = default;
+};
+
+struct RopeParams {
+  double length_m = 25.0;       // initial length, boom tip to load centre
+  double speed_mps = 0.0;       // pay-out speed, positive lowers the load (the paper's V)
+  double min_length_m = 2.0;    // the winch stops paying in below this
+  double max_length_m = 100.0;  // and paying out above this
+  double axial_stiffness_N = 0.0;  // EA; 0 = inextensible
+  double axial_damping_ratio = 0.05;
+  double speed_ramp_s = 2.0;    // winch speed reaches rope.speed_mps over this time
+  double max_stretch_fraction = 0.05;  // an elastic rope stretched further: numerical fault
+  // initial swing of the load, world frame (inner angle alpha about y, outer beta about x)
+  double initial_alpha_deg = 0.0;
+  double initial_beta_deg = 0.0;
+
+  bool operator==(const RopeParams&) const = default;
+};
+
+struct PhysicsParams {
+  double rate_hz = 1000.0;
+  double output_rate_hz = 50.0;
+  bool fixed_hull = false;  // hold the hull still (tests; the pendulum on a fixed crane)
+  double max_tension_factor = 50.0;  // rope tension above this x payload weight: blow-up
+
+  bool operator==(const PhysicsParams&) const = default;
+};
+
+}  // namespace heavesim

@@ -1,0 +1,51 @@
+// The hull block's parameters, with their defaults (scenarios/README.md, `hull`). Plain
+// structs: the scenario loader fills them, BuildHullModel and MakeHullForces read them.
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "common/types.h"
+
+namespace heavesim {
+
+enum class HullForceModel { kPressure, kPaper };
+
+/// Which reading of the paper's Formulas (2) and (3) the `paper` force model uses.
+enum class PaperForceReading { kCorrected, kLiteral };
+
+struct HullParams {
+  // geometry: a generated box, or a mesh file (OBJ/glTF through assimp)
+  double length_m = 40.0;
+  double beam_m = 16.0;
+  double depth_m = 5.0;                // keel to deck
+  std::optional<double> draft_m;       // design draft; sets the mass when mass_kg is absent
+  std::string mesh_path;               // empty: box; resolved relative to the scenario file
+  double panel_size_m = 2.0;           // target edge length of the hydrodynamic panels
+  // mass properties (hull frame: origin at keel, midship, centreline; x bow, y port, z up)
+  std::optional<double> mass_kg;       // default: rho * L * B * draft (draft default 2 m)
+  std::optional<Vec3> cog_m;           // default: (0, 0, depth) — deck cargo and crane raise KG
+  std::optional<Vec3> radii_of_gyration_m;  // default (0.35 B, 0.25 L, 0.26 L)
+  // hydrodynamics
+  HullForceModel forces = HullForceModel::kPressure;
+  PaperForceReading paper_reading = PaperForceReading::kCorrected;
+  double hydro_rate_hz = 50.0;         // pressure integration rate; forces extrapolated between
+  // added mass: translations as a ratio of the hull mass, rotations of the hull inertia
+  Vec3 added_mass_ratio = Vec3(0.05, 0.3, 1.0);     // surge, sway, heave
+  Vec3 added_inertia_ratio = Vec3(0.2, 1.0, 0.3);   // roll, pitch, yaw
+  // linear radiation damping as a fraction of critical damping
+  double heave_damping_ratio = 0.10;
+  double roll_damping_ratio = 0.05;
+  double pitch_damping_ratio = 0.10;
+  // soft mooring (surge, sway, yaw) so second-order drift stays bounded
+  double mooring_period_s = 60.0;
+  double mooring_damping_ratio = 0.3;
+  // initial displacement from the static equilibrium (decay tests)
+  double initial_heave_m = 0.0;
+  double initial_roll_deg = 0.0;
+  double initial_pitch_deg = 0.0;
+
+  bool operator==(const HullParams&) const = default;
+};
+
+}  // namespace heavesim
