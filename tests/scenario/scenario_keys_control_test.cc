@@ -9,17 +9,11 @@
 
 #include "scenario/scenario_loader.h"
 #include "scenario_test_util.h"
-#include "winch_test_util.h"
 
 namespace heavesim {
 namespace {
 
 using testing_util::ErrorsOf;
-using testing_util::ExpectSameControl;
-using testing_util::ExpectSameController;
-using testing_util::ExpectSameDrive;
-using testing_util::ExpectSamePredict;
-using testing_util::ExpectSameSensors;
 using testing_util::Joined;
 using testing_util::Messages;
 using testing_util::MustLoad;
@@ -44,12 +38,12 @@ TEST(ScenarioKeysControlTest, DefaultIsThePassiveWinch) {
   EXPECT_EQ(s.control.period_s, 0.01);
   EXPECT_EQ(s.control.speed_max_mps, 1.0);
   EXPECT_EQ(s.control.increment_max_mps, 0.5);
-  ExpectSameController(s.control.controller, Expected(ControllerKind::kMptp, 0.01, kDriveSpeedLoopRadS));
+  EXPECT_TRUE(s.control.controller == Expected(ControllerKind::kMptp, 0.01, kDriveSpeedLoopRadS));
   // Formula (37) in motor units: 1 m/s x G / r = 160 rad/s
   EXPECT_EQ(s.control.controller.limits.speed_max_rad_s, 160.0);
   EXPECT_EQ(s.control.controller.limits.increment_max_rad_s, 80.0);
-  ExpectSamePredict(s.predict, PredictorParams{});
-  ExpectSameSensors(s.sensors, SensorsParams{});
+  EXPECT_TRUE(s.predict == PredictorParams{});
+  EXPECT_TRUE(s.sensors == SensorsParams{});
 }
 
 TEST(ScenarioKeysControlTest, ControllerNamesSelectTheBuiltinWinch) {
@@ -60,7 +54,7 @@ TEST(ScenarioKeysControlTest, ControllerNamesSelectTheBuiltinWinch) {
   for (const auto& [name, kind] : kinds) {
     const Scenario s = MustLoad(std::string("seed: 9\ncontrol: {controller: ") + name + "}\n");
     EXPECT_EQ(s.control.mode, WinchMode::kBuiltin) << name;
-    ExpectSameController(s.control.controller, Expected(kind, 0.01, kDriveSpeedLoopRadS, 9));
+    EXPECT_TRUE(s.control.controller == Expected(kind, 0.01, kDriveSpeedLoopRadS, 9));
   }
   EXPECT_EQ(MustLoad("control: {controller: none}\n").control.mode, WinchMode::kPassive);
 }
@@ -70,7 +64,7 @@ TEST(ScenarioKeysControlTest, DefaultsFollowThePeriodAndTheDrivesSpeedLoop) {
   const Scenario s = MustLoad(
       "drive: {speed_loop: {natural_frequency_rad_s: 50}}\n"
       "control: {controller: pi, period_s: 0.005}\n");
-  ExpectSameController(s.control.controller, Expected(ControllerKind::kPi, 0.005, 50.0));
+  EXPECT_TRUE(s.control.controller == Expected(ControllerKind::kPi, 0.005, 50.0));
   EXPECT_DOUBLE_EQ(s.control.controller.pi.kp_1_s, 10.0);
   EXPECT_DOUBLE_EQ(s.control.controller.pi.ki_1_s2, 25.0);
   // and the limits follow the drum and gearbox: 2 m/s x 20 / 0.5 m = 80 rad/s
@@ -121,15 +115,15 @@ sensors: {noise_sigma_m: 0.05, noise_fraction: 0.05, angle_noise_sigma_deg: 0.1,
   c.pso = PsoSettings{40, 80, 0.6, 1.4, 1.6, 0.4, 20};
   c.qp = QpSettings{500, 1e-10};
   c.seed = 42;
-  ExpectSameControl(s.control, want);
-  ExpectSamePredict(s.predict, PredictorParams{PredictorKind::kAutoregressive, 12, 0.99, 2});
+  EXPECT_TRUE(s.control == want);
+  EXPECT_TRUE((s.predict == PredictorParams{PredictorKind::kAutoregressive, 12, 0.99, 2}));
   SensorsParams sensors;
   sensors.noise_sigma_m = 0.05;
   sensors.noise_fraction = 0.05;
   sensors.angle_noise_sigma_deg = 0.1;
   sensors.delay_s = 0.02;
   sensors.rate_hz = 50;
-  ExpectSameSensors(s.sensors, sensors);
+  EXPECT_TRUE(s.sensors == sensors);
 }
 
 TEST(ScenarioKeysControlTest, PluginPathIsRelativeToTheFileThatWritesIt) {
@@ -261,8 +255,8 @@ control: {controller: adrc, period_s: 0.05, adrc: {b0: 2}}
   EXPECT_EQ(config.find("sea"), std::string::npos) << config;
   const ScenarioLoad winch = LoadScenarioFromString(config, "winch-config");
   ASSERT_TRUE(winch.ok()) << Joined(winch) << config;
-  ExpectSameDrive(winch.scenario->drive, load.scenario->drive);
-  ExpectSameControl(winch.scenario->control, load.scenario->control);
+  EXPECT_TRUE(winch.scenario->drive == load.scenario->drive);
+  EXPECT_TRUE(winch.scenario->control == load.scenario->control);
   EXPECT_EQ(winch.scenario->seed, 77u);
   EXPECT_EQ(winch.scenario->physics.rate_hz, 40);
   // the same text from the loaded Scenario alone

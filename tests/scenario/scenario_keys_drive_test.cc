@@ -7,18 +7,16 @@
 
 #include "scenario/scenario_loader.h"
 #include "scenario_test_util.h"
-#include "winch_test_util.h"
 
 namespace heavesim {
 namespace {
 
 using testing_util::ErrorsOf;
-using testing_util::ExpectSameDrive;
 using testing_util::MustLoad;
 using testing_util::OnlyError;
 
 TEST(ScenarioKeysDriveTest, AbsentSectionGivesTheDriveDefaults) {
-  ExpectSameDrive(MustLoad("seed: 1\n").drive, DriveParams{});
+  EXPECT_TRUE(MustLoad("seed: 1\n").drive == DriveParams{});
 }
 
 TEST(ScenarioKeysDriveTest, DefaultsWrittenOutAsTheReadmeListsThem) {
@@ -34,7 +32,7 @@ drive:
                design_payload_kg: 1000}
   changes: []
 )");
-  ExpectSameDrive(s.drive, DriveParams{});
+  EXPECT_TRUE(s.drive == DriveParams{});
 }
 
 TEST(ScenarioKeysDriveTest, EveryKeyReachesItsField) {
@@ -86,7 +84,7 @@ drive:
   second.L_d_H = 1.1e-3;
   second.L_q_H = 1.3e-3;
   want.schedule = {first, second};
-  ExpectSameDrive(s.drive, want);
+  EXPECT_TRUE(s.drive == want);
 }
 
 TEST(ScenarioKeysDriveTest, Case8ChangeIsTheDriveBlocksCase8) {
@@ -94,7 +92,7 @@ TEST(ScenarioKeysDriveTest, Case8ChangeIsTheDriveBlocksCase8) {
       MustLoad("drive:\n  changes:\n    - {at_s: 30, R_s_ohm: 5, L_d_H: 0.08e-3, L_q_H: 0.08e-3}\n");
   DriveParams want;
   want.schedule = {Case8MotorChange()};
-  ExpectSameDrive(s.drive, want);
+  EXPECT_TRUE(s.drive == want);
 }
 
 TEST(ScenarioKeysDriveTest, NullChangesClearInheritedOnes) {

@@ -8,7 +8,6 @@
 #include <filesystem>
 
 #include "scenario_test_util.h"
-#include "winch_test_util.h"
 
 namespace heavesim {
 namespace {
@@ -17,64 +16,21 @@ using testing_util::Joined;
 using testing_util::MustLoad;
 using testing_util::ScratchDir;
 
-// every parameter of two scenarios, field by field (name, path and hash excluded)
+// every parameter of two scenarios (name, path, hash and positions excluded), block by
+// block through the parameter structs' defaulted operator==
 void ExpectSameParameters(const Scenario& a, const Scenario& b) {
   EXPECT_EQ(a.duration_s, b.duration_s);
   EXPECT_EQ(a.seed, b.seed);
-  EXPECT_EQ(a.sea.model, b.sea.model);
-  EXPECT_EQ(a.sea.wind_speed_mps, b.sea.wind_speed_mps);
-  EXPECT_EQ(a.sea.amplitude_m, b.sea.amplitude_m);
-  EXPECT_EQ(a.sea.period_s, b.sea.period_s);
-  EXPECT_EQ(a.sea.frequency_reading, b.sea.frequency_reading);
-  EXPECT_EQ(a.sea.hs_m, b.sea.hs_m);
-  EXPECT_EQ(a.sea.tp_s, b.sea.tp_s);
-  EXPECT_EQ(a.sea.gamma, b.sea.gamma);
-  EXPECT_EQ(a.sea.components, b.sea.components);
-  EXPECT_EQ(a.sea.spreading_s, b.sea.spreading_s);
-  EXPECT_EQ(a.sea.directions, b.sea.directions);
-  EXPECT_EQ(a.sea.heading_deg, b.sea.heading_deg);
-  EXPECT_EQ(a.sea.ramp_s, b.sea.ramp_s);
-  EXPECT_EQ(a.sea.water_density_kgpm3, b.sea.water_density_kgpm3);
-  EXPECT_EQ(a.sea.gravity_mps2, b.sea.gravity_mps2);
-  EXPECT_EQ(a.sea.changes.size(), b.sea.changes.size());
-  EXPECT_EQ(a.hull.length_m, b.hull.length_m);
-  EXPECT_EQ(a.hull.beam_m, b.hull.beam_m);
-  EXPECT_EQ(a.hull.depth_m, b.hull.depth_m);
-  EXPECT_EQ(a.hull.draft_m, b.hull.draft_m);
-  EXPECT_EQ(a.hull.mesh_path, b.hull.mesh_path);
-  EXPECT_EQ(a.hull.panel_size_m, b.hull.panel_size_m);
-  EXPECT_EQ(a.hull.mass_kg, b.hull.mass_kg);
-  EXPECT_EQ(a.hull.cog_m.has_value(), b.hull.cog_m.has_value());
-  EXPECT_EQ(a.hull.radii_of_gyration_m.has_value(), b.hull.radii_of_gyration_m.has_value());
-  EXPECT_EQ(a.hull.forces, b.hull.forces);
-  EXPECT_EQ(a.hull.paper_reading, b.hull.paper_reading);
-  EXPECT_EQ(a.hull.hydro_rate_hz, b.hull.hydro_rate_hz);
-  EXPECT_EQ(a.hull.added_mass_ratio, b.hull.added_mass_ratio);
-  EXPECT_EQ(a.hull.added_inertia_ratio, b.hull.added_inertia_ratio);
-  EXPECT_EQ(a.hull.heave_damping_ratio, b.hull.heave_damping_ratio);
-  EXPECT_EQ(a.hull.roll_damping_ratio, b.hull.roll_damping_ratio);
-  EXPECT_EQ(a.hull.pitch_damping_ratio, b.hull.pitch_damping_ratio);
-  EXPECT_EQ(a.hull.mooring_period_s, b.hull.mooring_period_s);
-  EXPECT_EQ(a.hull.mooring_damping_ratio, b.hull.mooring_damping_ratio);
-  EXPECT_EQ(a.crane.boom_tip_m, b.crane.boom_tip_m);
-  EXPECT_EQ(a.payload.mass_kg, b.payload.mass_kg);
-  EXPECT_EQ(a.payload.size_m, b.payload.size_m);
-  EXPECT_EQ(a.rope.length_m, b.rope.length_m);
-  EXPECT_EQ(a.rope.speed_mps, b.rope.speed_mps);
-  EXPECT_EQ(a.rope.min_length_m, b.rope.min_length_m);
-  EXPECT_EQ(a.rope.max_length_m, b.rope.max_length_m);
-  EXPECT_EQ(a.rope.axial_stiffness_N, b.rope.axial_stiffness_N);
-  EXPECT_EQ(a.rope.axial_damping_ratio, b.rope.axial_damping_ratio);
-  EXPECT_EQ(a.rope.speed_ramp_s, b.rope.speed_ramp_s);
-  EXPECT_EQ(a.rope.initial_alpha_deg, b.rope.initial_alpha_deg);
-  EXPECT_EQ(a.rope.initial_beta_deg, b.rope.initial_beta_deg);
-  EXPECT_EQ(a.physics.rate_hz, b.physics.rate_hz);
-  EXPECT_EQ(a.physics.output_rate_hz, b.physics.output_rate_hz);
-  EXPECT_EQ(a.physics.fixed_hull, b.physics.fixed_hull);
-  testing_util::ExpectSameDrive(a.drive, b.drive);
-  testing_util::ExpectSameControl(a.control, b.control);
-  testing_util::ExpectSamePredict(a.predict, b.predict);
-  testing_util::ExpectSameSensors(a.sensors, b.sensors);
+  EXPECT_TRUE(a.sea == b.sea);
+  EXPECT_TRUE(a.hull == b.hull);
+  EXPECT_TRUE(a.crane == b.crane);
+  EXPECT_TRUE(a.payload == b.payload);
+  EXPECT_TRUE(a.rope == b.rope);
+  EXPECT_TRUE(a.physics == b.physics);
+  EXPECT_TRUE(a.drive == b.drive);
+  EXPECT_TRUE(a.control == b.control);
+  EXPECT_TRUE(a.predict == b.predict);
+  EXPECT_TRUE(a.sensors == b.sensors);
 }
 
 // the defaults of scenario.h, written out key by key as scenarios/README.md lists them
@@ -372,6 +328,64 @@ TEST(ScenarioLoaderTest, DiagnosticAtPointsLaterStagesAtTheValue) {
   // a defaulted key: the scenario file itself
   EXPECT_EQ(DiagnosticAt(s, "control.plugin", "cannot load").Format(),
             top + ":1:1: control.plugin: cannot load");
+}
+
+}  // namespace
+}  // namespace heavesim
+
+namespace heavesim {
+namespace {
+
+// Each block's operator== sees every field: one value changed in a block, written in a
+// file, makes that block (and only that block) compare unequal to the defaults. The
+// rows include the fields the old field-by-field comparison missed.
+TEST(ScenarioLoaderTest, OperatorEqualsSeesEveryBlockField) {
+  const Scenario defaults = MustLoad("seed: 1\n");
+  struct Row {
+    const char* yaml;
+    bool (*same)(const Scenario&, const Scenario&);
+  };
+  const auto sea = [](const Scenario& a, const Scenario& b) { return a.sea == b.sea; };
+  const auto hull = [](const Scenario& a, const Scenario& b) { return a.hull == b.hull; };
+  const auto crane = [](const Scenario& a, const Scenario& b) { return a.crane == b.crane; };
+  const auto payload = [](const Scenario& a, const Scenario& b) { return a.payload == b.payload; };
+  const auto rope = [](const Scenario& a, const Scenario& b) { return a.rope == b.rope; };
+  const auto physics = [](const Scenario& a, const Scenario& b) { return a.physics == b.physics; };
+  const auto drive = [](const Scenario& a, const Scenario& b) { return a.drive == b.drive; };
+  const auto control = [](const Scenario& a, const Scenario& b) { return a.control == b.control; };
+  const auto predict = [](const Scenario& a, const Scenario& b) { return a.predict == b.predict; };
+  const auto sensors = [](const Scenario& a, const Scenario& b) { return a.sensors == b.sensors; };
+  const Row rows[] = {
+      {"sea: {formula1_a: amplitude}\n", sea},
+      {"sea: {frequency: paper_reciprocal}\n", sea},
+      {"sea: {changes: [{at_s: 30, heading_deg: 60}]}\n", sea},
+      {"sea: {changes: [{at_s: 30, period_s: 7}]}\n", sea},
+      {"hull: {initial: {heave_m: 0.5}}\n", hull},
+      {"hull: {initial: {roll_deg: 2}}\n", hull},
+      {"hull: {initial: {pitch_deg: 1}}\n", hull},
+      {"hull: {cog_m: [0, 0, 4]}\n", hull},
+      {"hull: {added_mass: {yaw: 0.4}}\n", hull},
+      {"crane: {boom_tip_m: [0, 12, 33]}\n", crane},
+      {"payload: {size_m: [2, 2, 3]}\n", payload},
+      {"rope: {max_stretch_fraction: 0.1}\n", rope},
+      {"rope: {initial_beta_deg: 3}\n", rope},
+      {"physics: {max_tension_factor: 20}\n", physics},
+      {"physics: {fixed_hull: true}\n", physics},
+      {"drive: {motor: {L_q_H: 0.08e-3}}\n", drive},
+      {"drive: {speed_loop: {design_payload_kg: 500}}\n", drive},
+      {"drive: {changes: [{at_s: 30, L_q_H: 0.08e-3}]}\n", drive},
+      {"control: {pso: {penalty_factor: 20}}\n", control},
+      {"control: {qp: {dual_tolerance: 1.0e-9}}\n", control},
+      {"control: {increment_max_mps: 0.4}\n", control},
+      {"predict: {ar_decimation: 4}\n", predict},
+      {"sensors: {delay_changes: [{at_s: 10, delay_s: 0.1}]}\n", sensors},
+      {"sensors: {dropouts: [{from_s: 1, to_s: 2}]}\n", sensors},
+  };
+  for (const Row& row : rows) {
+    const Scenario changed = MustLoad(row.yaml);
+    EXPECT_FALSE(row.same(changed, defaults)) << row.yaml;
+    EXPECT_TRUE(row.same(changed, changed)) << row.yaml;
+  }
 }
 
 }  // namespace

@@ -13,7 +13,6 @@
 #include "scenario/scenario_keys.h"
 #include "scenario/scenario_loader.h"
 #include "scenario_test_util.h"
-#include "winch_test_util.h"
 
 namespace heavesim {
 namespace {
@@ -40,8 +39,8 @@ TEST(ShippedScenariosTest, EveryFileUnderScenariosValidates) {
     // what the winch plugin gets stands on its own and gives the same winch
     const ScenarioLoad winch = LoadScenarioFromString(WinchConfigYaml(load), "winch-config");
     ASSERT_TRUE(winch.ok()) << entry.path() << "\n" << Joined(winch);
-    testing_util::ExpectSameDrive(winch.scenario->drive, load.scenario->drive);
-    testing_util::ExpectSameControl(winch.scenario->control, load.scenario->control);
+    EXPECT_TRUE(winch.scenario->drive == load.scenario->drive);
+    EXPECT_TRUE(winch.scenario->control == load.scenario->control);
   }
   // common + 8 cases + default + JONSWAP at least
   EXPECT_GE(files, 11);
@@ -92,7 +91,7 @@ TEST(ShippedScenariosTest, PaperCasesDifferAsSection5Says) {
   // Case 8: R_s 4 -> 5 ohm, L_d = L_q 0.07 -> 0.08 mH at 30 s
   DriveParams case8_drive;
   case8_drive.schedule = {Case8MotorChange()};
-  testing_util::ExpectSameDrive(LoadShipped("paper/case8.yaml").drive, case8_drive);
+  EXPECT_TRUE(LoadShipped("paper/case8.yaml").drive == case8_drive);
 }
 
 TEST(ShippedScenariosTest, DefaultRunIsCase1) {
