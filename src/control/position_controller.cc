@@ -7,6 +7,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "common/field_error.h"
+
 #include "control/adrc_controller.h"
 #include "control/mptp_controller.h"
 #include "control/pi_controller.h"
@@ -20,8 +22,8 @@ void Require(bool ok, const char* field, const char* rule, double value) {
   if (ok) return;
   char number[32];
   std::snprintf(number, sizeof number, "%.17g", value);
-  throw std::invalid_argument(std::string("control.") + field + ": must be " + rule + ", got " +
-                              number);
+  throw FieldErrorException(
+      {std::string("control.") + field, std::string("must be ") + rule + ", got " + number});
 }
 
 bool Finite(double v) { return std::isfinite(v); }
@@ -138,7 +140,7 @@ std::unique_ptr<PositionController> MakeController(const ControllerParams& p) {
     case ControllerKind::kPsoMptp:
       return std::make_unique<PsoMptpController>(p.mptp, p.limits, p.pso, p.seed);
   }
-  throw std::invalid_argument("control.kind: unknown controller kind");
+  throw FieldErrorException({"control.kind", "unknown controller kind"});
 }
 
 }  // namespace heavesim

@@ -120,8 +120,10 @@ class PositionController {
   virtual const char* name() const { return "position-controller"; }
 };
 
-/// Builds the controller of params.kind. Throws std::invalid_argument, naming the field
-/// and its value, when a parameter is out of range.
+/// Builds the controller of params.kind. Throws FieldErrorException (src/common/
+/// field_error.h, a std::invalid_argument) naming the field ("control.pi.kp_1ps") and
+/// the rule with its value when a parameter is out of range; so do LimitsFromRope and
+/// DefaultControllerParams.
 std::unique_ptr<PositionController> MakeController(const ControllerParams& params);
 
 }  // namespace heavesim

@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "common/field_error.h"
+
 namespace heavesim {
 
 namespace {
@@ -12,8 +14,8 @@ namespace {
 [[noreturn]] void Fail(const std::string& field, const std::string& rule, double got) {
   std::ostringstream os;
   os.precision(10);
-  os << "drive." << field << ": must be " << rule << ", got " << got;
-  throw std::invalid_argument(os.str());
+  os << "must be " << rule << ", got " << got;
+  throw FieldErrorException({"drive." + field, os.str()});
 }
 
 void Positive(const std::string& field, double v) {

@@ -72,8 +72,9 @@ struct DriveParams {
 /// The paper's Case 8 change, for scenarios and tests.
 PmsmChange Case8MotorChange();
 
-/// Throws std::invalid_argument naming the field and the value, e.g.
-/// "drive.motor.electrical.R_s_ohm: must be > 0, got -1".
+/// Throws FieldErrorException (src/common/field_error.h, a std::invalid_argument) at the
+/// first bad field: its path and the rule with the value, e.g.
+/// {"drive.motor.electrical.R_s_ohm", "must be > 0 and finite, got -1"}.
 void ValidateDriveParams(const DriveParams& p);
 
 /// |u_dq| the inverter can apply: V_dc / sqrt(3), the linear range of space-vector PWM.

@@ -47,15 +47,11 @@ bool ReadExistingFile(ReadContext& ctx, const YNode& node, const std::string& pa
   return true;
 }
 
-void ReportBlockError(ReadContext& ctx, const std::string& what, const std::string& section,
+void ReportBlockError(ReadContext& ctx, const FieldError& error, const std::string& section,
                       const std::vector<std::pair<std::string, std::string>>& renames,
                       const Pos& fallback) {
-  // "drive.winch.gear_ratio: must be > 0, got -1" -> key and message
-  std::string key = section, message = what;
-  if (const size_t cut = what.find(": "); cut != std::string::npos) {
-    key = what.substr(0, cut);
-    message = what.substr(cut + 2);
-  }
+  // the block's field path, e.g. "drive.motor.electrical.R_s_ohm", to the key path
+  std::string key = error.field_path;
   for (const auto& [from, to] : renames)
     if (key.compare(0, from.size(), from) == 0) {
       key = to + key.substr(from.size());
@@ -63,7 +59,7 @@ void ReportBlockError(ReadContext& ctx, const std::string& what, const std::stri
     }
   const YNode* at = ctx.Given(key);
   if (!at) at = ctx.Given(section);
-  ctx.Error(at ? at->pos : fallback, key, message);
+  ctx.Error(at ? at->pos : fallback, key, error.message);
 }
 
 namespace {

@@ -5,7 +5,6 @@
 #include <cmath>
 #include <cstdio>
 #include <optional>
-#include <stdexcept>
 
 #include "scenario/scenario_keys_sections.h"
 
@@ -148,8 +147,8 @@ void ReadControl(ReadContext& ctx, MapView& control, const Scenario& s, const Po
                                             s.drive.speed_loop.natural_frequency_rad_s);
     p->controller.limits = LimitsFromRope(p->speed_max_mps, p->increment_max_mps,
                                           s.drive.winch.drum_radius_m, s.drive.winch.gear_ratio);
-  } catch (const std::invalid_argument& e) {
-    ReportBlockError(ctx, e.what(), "control", {}, fallback);
+  } catch (const FieldErrorException& e) {
+    ReportBlockError(ctx, e.error(), "control", {}, fallback);
   }
   p->controller.seed = s.seed;
   ReadGains(ctx, control, &p->controller);
@@ -159,8 +158,8 @@ void ReadControl(ReadContext& ctx, MapView& control, const Scenario& s, const Po
     return;
   try {
     MakeController(p->controller);
-  } catch (const std::invalid_argument& e) {
-    ReportBlockError(ctx, e.what(), "control", {}, fallback);
+  } catch (const FieldErrorException& e) {
+    ReportBlockError(ctx, e.error(), "control", {}, fallback);
   }
 }
 

@@ -1,7 +1,6 @@
 // The `drive` section of the schema: DriveParams (src/drive/drive_params.h) key by key,
 // with the field names as key names, then the drive block's own ValidateDriveParams.
 #include <optional>
-#include <stdexcept>
 
 #include "scenario/scenario_keys_sections.h"
 
@@ -126,8 +125,8 @@ void ReadDrive(ReadContext& ctx, MapView& drive, const Pos& fallback, DriveParam
   if (ctx.HadErrorIn("drive")) return;
   try {
     ValidateDriveParams(*p);
-  } catch (const std::invalid_argument& e) {
-    ReportBlockError(ctx, e.what(), "drive",
+  } catch (const FieldErrorException& e) {
+    ReportBlockError(ctx, e.error(), "drive",
                      {{"drive.motor.electrical.", "drive.motor."}, {"drive.schedule[", "drive.changes["}},
                      fallback);
   }

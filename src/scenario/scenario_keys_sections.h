@@ -7,6 +7,7 @@
 #include <utility>
 #include <vector>
 
+#include "common/field_error.h"
 #include "scenario/scenario.h"
 #include "scenario/yaml_read.h"
 
@@ -34,12 +35,12 @@ bool HasOtherKeys(const YNode& item, const char* const (&keys)[N]) {
 bool ReadExistingFile(ReadContext& ctx, const YNode& node, const std::string& path,
                       std::string* resolved);
 
-/// Turns a block's own validation message, "field: rule, got value" (the text of the
-/// std::invalid_argument thrown by ValidateDriveParams or MakeController), into a
-/// diagnostic. `renames` map the block's field prefixes to key paths, e.g.
-/// {"drive.motor.electrical.", "drive.motor."}. The diagnostic points at the value when
-/// that key was given, else at the section `section` (else at `fallback`).
-void ReportBlockError(ReadContext& ctx, const std::string& what, const std::string& section,
+/// Turns a block's own validation error (the FieldError that ValidateDriveParams or
+/// MakeController throws) into a diagnostic at its key. `renames` map the block's field
+/// path prefixes to key paths, e.g. {"drive.motor.electrical.", "drive.motor."}. The
+/// diagnostic points at the value when that key was given, else at the section
+/// `section` (else at `fallback`).
+void ReportBlockError(ReadContext& ctx, const FieldError& error, const std::string& section,
                       const std::vector<std::pair<std::string, std::string>>& renames,
                       const Pos& fallback);
 

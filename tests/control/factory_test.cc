@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "common/field_error.h"
 #include "control/closed_loop.h"
 #include "control/position_controller.h"
 
@@ -57,6 +58,25 @@ TEST(Factory, LimitsFromRope) {
   const ControlLimits l = LimitsFromRope(1.0, 0.5, 0.5, 10.0);
   EXPECT_DOUBLE_EQ(l.speed_max_rad_s, 20.0);
   EXPECT_DOUBLE_EQ(l.increment_max_rad_s, 10.0);
+}
+
+TEST(Factory, ValidationThrowsAStructuredFieldError) {
+  ControllerParams p;
+  p.kind = ControllerKind::kAdrc;
+  p.adrc.b0 = 0;
+  try {
+    MakeController(p);
+    ADD_FAILURE() << "no error";
+  } catch (const FieldErrorException& e) {
+    EXPECT_EQ(e.error().field_path, "control.adrc.b0");
+    EXPECT_EQ(e.error().message, "must be > 0, got 0");
+  }
+  try {
+    LimitsFromRope(1.0, 0.5, 0.25, -40.0);
+    ADD_FAILURE() << "no error";
+  } catch (const FieldErrorException& e) {
+    EXPECT_EQ(e.error().field_path, "control.gear_ratio");
+  }
 }
 
 TEST(Factory, ValidationNamesTheFieldAndValue) {

@@ -7,6 +7,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "common/field_error.h"
+
 namespace heavesim {
 namespace {
 
@@ -46,6 +48,20 @@ std::string ErrorOf(const DriveParams& p) {
     return e.what();
   }
   return "";
+}
+
+TEST(DriveParamsTest, ValidationThrowsAStructuredFieldError) {
+  // the loader maps field_path to a key: no text to split
+  DriveParams p;
+  p.speed_loop.rate_Hz = 3000.0;
+  try {
+    ValidateDriveParams(p);
+    ADD_FAILURE() << "no error";
+  } catch (const FieldErrorException& e) {
+    EXPECT_EQ(e.error().field_path, "drive.speed_loop.rate_Hz");
+    EXPECT_EQ(e.error().message, "must be current_loop.rate_Hz / an integer >= 1, got 3000");
+    EXPECT_EQ(std::string(e.what()), e.error().What());
+  }
 }
 
 TEST(DriveParamsTest, ValidationNamesTheFieldAndTheValue) {
