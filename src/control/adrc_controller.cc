@@ -25,7 +25,7 @@ PositionControlOutput AdrcController::Step(const PositionControlInput& in) {
   memory_.Start(in, limits_);
 
   // correct with theta_m(k): both error poles at beta (current-estimator ESO)
-  const double beta = std::exp(-gains_.observer_bandwidth_rad_s * t);
+  const double beta = std::exp(-gains_.observer_bandwidth_radps * t);
   const double l1 = 1.0 - beta * beta, l2 = (1.0 - beta) * (1.0 - beta) / t;
   const double innovation = y - z1_;
   const double z1 = z1_ + l1 * innovation;
@@ -33,7 +33,7 @@ PositionControlOutput AdrcController::Step(const PositionControlInput& in) {
 
   // the control law cancels f and places the pole at w_c
   const double unlimited =
-      (gains_.controller_bandwidth_rad_s * (in.reference_rad[0] - z1) - z2) / gains_.b0;
+      (gains_.controller_bandwidth_radps * (in.reference_rad[0] - z1) - z2) / gains_.b0;
   const double w = LimitCommand(unlimited, memory_.previous_command_rad_s, limits_);
 
   // predict with the W actually sent, so saturation does not corrupt the estimate

@@ -20,7 +20,7 @@ PositionControlOutput PiController::Step(const PositionControlInput& in) {
   // Formula (17) and the PI law with the integrator advanced tentatively
   const double e = in.reference_rad[0] - in.motor_angle_rad;
   const double advanced = integral_ + in.period_s * e;
-  const double unlimited = gains_.kp_1_s * e + gains_.ki_1_s2 * advanced;
+  const double unlimited = gains_.kp_1ps * e + gains_.ki_1ps2 * advanced;
   const double w = LimitCommand(unlimited, memory_.previous_command_rad_s, limits_);
 
   // conditional integration: keep I only if the limit is active and e pushes into it

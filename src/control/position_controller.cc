@@ -36,15 +36,15 @@ void Validate(const ControllerParams& p) {
           "limits.increment_max_rad_s", "> 0", l.increment_max_rad_s);
   switch (p.kind) {
     case ControllerKind::kPi:
-      Require(Finite(p.pi.kp_1_s) && p.pi.kp_1_s >= 0, "pi.kp_1_s", ">= 0", p.pi.kp_1_s);
-      Require(Finite(p.pi.ki_1_s2) && p.pi.ki_1_s2 >= 0, "pi.ki_1_s2", ">= 0", p.pi.ki_1_s2);
+      Require(Finite(p.pi.kp_1ps) && p.pi.kp_1ps >= 0, "pi.kp_1ps", ">= 0", p.pi.kp_1ps);
+      Require(Finite(p.pi.ki_1ps2) && p.pi.ki_1ps2 >= 0, "pi.ki_1ps2", ">= 0", p.pi.ki_1ps2);
       return;
     case ControllerKind::kAdrc:
       Require(Finite(p.adrc.b0) && p.adrc.b0 > 0, "adrc.b0", "> 0", p.adrc.b0);
-      Require(Finite(p.adrc.controller_bandwidth_rad_s) && p.adrc.controller_bandwidth_rad_s > 0,
-              "adrc.controller_bandwidth_rad_s", "> 0", p.adrc.controller_bandwidth_rad_s);
-      Require(Finite(p.adrc.observer_bandwidth_rad_s) && p.adrc.observer_bandwidth_rad_s > 0,
-              "adrc.observer_bandwidth_rad_s", "> 0", p.adrc.observer_bandwidth_rad_s);
+      Require(Finite(p.adrc.controller_bandwidth_radps) && p.adrc.controller_bandwidth_radps > 0,
+              "adrc.controller_bandwidth_radps", "> 0", p.adrc.controller_bandwidth_radps);
+      Require(Finite(p.adrc.observer_bandwidth_radps) && p.adrc.observer_bandwidth_radps > 0,
+              "adrc.observer_bandwidth_radps", "> 0", p.adrc.observer_bandwidth_radps);
       return;
     case ControllerKind::kMptp:
     case ControllerKind::kPsoMptp:
@@ -118,11 +118,11 @@ ControllerParams DefaultControllerParams(ControllerKind kind, double period_s,
   // one position-loop bandwidth for both baselines: 5x below the speed loop and 5x
   // below the sampling rate 1/T
   const double wc = std::min(speed_loop_bandwidth_rad_s / 5.0, 1.0 / (5.0 * period_s));
-  p.pi.kp_1_s = wc;
-  p.pi.ki_1_s2 = wc * wc / 4.0;  // closed-loop double pole at -wc/2, crossover ~ wc
+  p.pi.kp_1ps = wc;
+  p.pi.ki_1ps2 = wc * wc / 4.0;  // closed-loop double pole at -wc/2, crossover ~ wc
   p.adrc.b0 = 1.0;
-  p.adrc.controller_bandwidth_rad_s = wc;
-  p.adrc.observer_bandwidth_rad_s = 4.0 * wc;
+  p.adrc.controller_bandwidth_radps = wc;
+  p.adrc.observer_bandwidth_radps = 4.0 * wc;
   // R is a tenth of Q's curvature T^2 sum i^2 of the Nc = 1 cost (README.md)
   const double np = p.mptp.prediction_horizon;
   const double sum_i2 = np * (np + 1.0) * (2.0 * np + 1.0) / 6.0;

@@ -56,8 +56,8 @@ bool ParseControllerKind(std::string_view name, ControllerKind* kind);
 
 /// W = Kp e + Ki sum(e T), e = theta_r - theta_m; conditional-integration anti-windup.
 struct PiGains {
-  double kp_1_s = 20.0;     // rad/s of W per rad of error
-  double ki_1_s2 = 100.0;   // rad/s of W per rad.s of integrated error
+  double kp_1ps = 20.0;     // rad/s of W per rad of error
+  double ki_1ps2 = 100.0;   // rad/s of W per rad.s of integrated error
 
   bool operator==(const PiGains&) const = default;
 };
@@ -65,8 +65,8 @@ struct PiGains {
 /// Linear ADRC (Gao 2003) of theta' = b0 W + f, discrete ESO (current form).
 struct AdrcGains {
   double b0 = 1.0;                         // W is the plant's input speed: theta' = W + f
-  double controller_bandwidth_rad_s = 20.0; // w_c: closed-loop pole at -w_c
-  double observer_bandwidth_rad_s = 80.0;   // w_o: both ESO poles at -w_o
+  double controller_bandwidth_radps = 20.0; // w_c: closed-loop pole at -w_c
+  double observer_bandwidth_radps = 80.0;   // w_o: both ESO poles at -w_o
 
   bool operator==(const AdrcGains&) const = default;
 };

@@ -23,9 +23,9 @@ CurrentLoopGains DesignCurrentLoop(const PmsmParams& nominal, const CurrentLoopP
   g.period_s = 1.0 / p.rate_Hz;
   g.model = nominal.electrical;
   g.model_psi_f_Wb = nominal.psi_f_Wb;
-  DesignAxis(g.model.R_s_ohm, g.model.L_d_H, g.period_s, p.bandwidth_rad_s, &g.kp_d_V_A,
+  DesignAxis(g.model.R_s_ohm, g.model.L_d_H, g.period_s, p.bandwidth_radps, &g.kp_d_V_A,
              &g.kit_d_V_A);
-  DesignAxis(g.model.R_s_ohm, g.model.L_q_H, g.period_s, p.bandwidth_rad_s, &g.kp_q_V_A,
+  DesignAxis(g.model.R_s_ohm, g.model.L_q_H, g.period_s, p.bandwidth_radps, &g.kp_q_V_A,
              &g.kit_q_V_A);
   return g;
 }

@@ -27,7 +27,7 @@ namespace heavesim {
 struct CurrentLoopParams {
   double rate_Hz = 10e3;                        // = PWM frequency, one update per period
   int substeps_per_period = 2;                  // electrical sub-steps per PWM period
-  double bandwidth_rad_s = 2.0 * kPi * 1000.0;  // w_c: 1 kHz = rate / 10
+  double bandwidth_radps = 2.0 * kPi * 1000.0;  // w_c: 1 kHz = rate / 10
 
   bool operator==(const CurrentLoopParams&) const = default;
 };

@@ -16,8 +16,8 @@ Drive::Drive(DriveParams params) : params_(std::move(params)) {
   voltage_limit_V_ = VoltageLimit(params_);
 
   // the shaft and the loop designs, from the nominal (unscheduled) motor
-  load_.inertia_kg_m2 = ShaftInertia(params_.winch, params_.motor.rotor_inertia_kg_m2);
-  load_.viscous_Nm_s_rad = params_.winch.viscous_friction_Nm_s_rad;
+  load_.inertia_kg_m2 = ShaftInertia(params_.winch, params_.motor.rotor_inertia_kgm2);
+  load_.viscous_Nm_s_rad = params_.winch.viscous_friction_Nmsprad;
   current_gains_ = DesignCurrentLoop(params_.motor, params_.current_loop);
   const double rope_per_rad = RopePerMotorRadian(params_.winch);
   const double design_inertia =

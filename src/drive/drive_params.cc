@@ -46,17 +46,17 @@ void ValidateDriveParams(const DriveParams& p) {
   Positive("motor.electrical.L_q_H", p.motor.electrical.L_q_H);
   Positive("motor.psi_f_Wb", p.motor.psi_f_Wb);
   if (p.motor.pole_pairs < 1) Fail("motor.pole_pairs", ">= 1", p.motor.pole_pairs);
-  Positive("motor.rotor_inertia_kg_m2", p.motor.rotor_inertia_kg_m2);
+  Positive("motor.rotor_inertia_kgm2", p.motor.rotor_inertia_kgm2);
 
   // winch
   Positive("winch.gear_ratio", p.winch.gear_ratio);
   Positive("winch.drum_radius_m", p.winch.drum_radius_m);
-  if (!(p.winch.drum_inertia_kg_m2 >= 0.0))
-    Fail("winch.drum_inertia_kg_m2", ">= 0", p.winch.drum_inertia_kg_m2);
+  if (!(p.winch.drum_inertia_kgm2 >= 0.0))
+    Fail("winch.drum_inertia_kgm2", ">= 0", p.winch.drum_inertia_kgm2);
   if (!(p.winch.gear_efficiency > 0.0 && p.winch.gear_efficiency <= 1.0))
     Fail("winch.gear_efficiency", "in (0, 1]", p.winch.gear_efficiency);
-  if (!(p.winch.viscous_friction_Nm_s_rad >= 0.0))
-    Fail("winch.viscous_friction_Nm_s_rad", ">= 0", p.winch.viscous_friction_Nm_s_rad);
+  if (!(p.winch.viscous_friction_Nmsprad >= 0.0))
+    Fail("winch.viscous_friction_Nmsprad", ">= 0", p.winch.viscous_friction_Nmsprad);
 
   // inverter and loops; the loop periods must be whole numbers of sub-steps
   Positive("inverter.dc_bus_V", p.inverter.dc_bus_V);
@@ -64,11 +64,11 @@ void ValidateDriveParams(const DriveParams& p) {
   Positive("current_loop.rate_Hz", p.current_loop.rate_Hz);
   if (p.current_loop.substeps_per_period < 1)
     Fail("current_loop.substeps_per_period", ">= 1", p.current_loop.substeps_per_period);
-  Positive("current_loop.bandwidth_rad_s", p.current_loop.bandwidth_rad_s);
+  Positive("current_loop.bandwidth_radps", p.current_loop.bandwidth_radps);
   Positive("speed_loop.rate_Hz", p.speed_loop.rate_Hz);
   if (!IntegerRatio(p.current_loop.rate_Hz, p.speed_loop.rate_Hz))
     Fail("speed_loop.rate_Hz", "current_loop.rate_Hz / an integer >= 1", p.speed_loop.rate_Hz);
-  Positive("speed_loop.natural_frequency_rad_s", p.speed_loop.natural_frequency_rad_s);
+  Positive("speed_loop.natural_frequency_radps", p.speed_loop.natural_frequency_radps);
   Positive("speed_loop.damping_ratio", p.speed_loop.damping_ratio);
   if (!(p.speed_loop.design_payload_kg >= 0.0))
     Fail("speed_loop.design_payload_kg", ">= 0", p.speed_loop.design_payload_kg);
@@ -91,7 +91,7 @@ DriveSizing SizeDrive(const DriveParams& p, double payload_kg, double rope_speed
   DriveSizing s;
   const PmsmElectrical& e = p.motor.electrical;
   s.torque_constant_Nm_A = TorqueConstant(p.motor);
-  s.shaft_inertia_kg_m2 = ShaftInertia(p.winch, p.motor.rotor_inertia_kg_m2);
+  s.shaft_inertia_kg_m2 = ShaftInertia(p.winch, p.motor.rotor_inertia_kgm2);
   s.voltage_limit_V = VoltageLimit(p);
   s.motor_speed_rad_s = MotorSpeedForRopeSpeed(p.winch, rope_speed_mps);
   const double w_e = p.motor.pole_pairs * s.motor_speed_rad_s;

@@ -48,7 +48,7 @@ struct PmsmParams {
   PmsmElectrical electrical;            // nominal values, the controller's model
   double psi_f_Wb = 0.39;               // permanent-magnet flux linkage
   int pole_pairs = 4;                   // p in Formula 13, w_e = p w_m
-  double rotor_inertia_kg_m2 = 0.04;    // rotor + brake disc + coupling
+  double rotor_inertia_kgm2 = 0.04;    // rotor + brake disc + coupling
 
   bool operator==(const PmsmParams&) const = default;
 };

@@ -12,7 +12,7 @@ SpeedLoopGains DesignSpeedLoop(double design_inertia_kg_m2, double torque_consta
   g.design_inertia_kg_m2 = design_inertia_kg_m2;
   g.torque_constant_Nm_A = torque_constant_Nm_A;
   g.current_limit_A = current_limit_A;
-  const double w_n = p.natural_frequency_rad_s;
+  const double w_n = p.natural_frequency_radps;
   g.kp_A_s_rad = 2.0 * p.damping_ratio * w_n * design_inertia_kg_m2 / torque_constant_Nm_A;
   g.ki_A_rad = w_n * w_n * design_inertia_kg_m2 / torque_constant_Nm_A;
   return g;

@@ -26,7 +26,7 @@ namespace heavesim {
 
 struct SpeedLoopParams {
   double rate_Hz = 2e3;                               // 5 current-loop periods
-  double natural_frequency_rad_s = 2.0 * kPi * 20.0;  // w_n: 20 Hz
+  double natural_frequency_radps = 2.0 * kPi * 20.0;  // w_n: 20 Hz
   double damping_ratio = 1.0;                         // zeta
   double design_payload_kg = 1000.0;  // payload inertia the gains assume (0: shaft only)
 

@@ -23,15 +23,15 @@ namespace heavesim {
 struct WinchParams {
   double gear_ratio = 40.0;                  // G: 1528 rpm at the motor for 1 m/s of rope
   double drum_radius_m = 0.25;               // r, to the rope's centre (one layer)
-  double drum_inertia_kg_m2 = 20.0;          // drum shell + flanges + rope on it
+  double drum_inertia_kgm2 = 20.0;          // drum shell + flanges + rope on it
   double gear_efficiency = 1.0;              // eta in (0, 1]
-  double viscous_friction_Nm_s_rad = 0.004;  // b at the motor shaft: ~100 W at 1 m/s
+  double viscous_friction_Nmsprad = 0.004;  // b at the motor shaft: ~100 W at 1 m/s
 
   bool operator==(const WinchParams&) const = default;
 };
 
-inline double ShaftInertia(const WinchParams& w, double rotor_inertia_kg_m2) {
-  return rotor_inertia_kg_m2 + w.drum_inertia_kg_m2 / (w.gear_ratio * w.gear_ratio);
+inline double ShaftInertia(const WinchParams& w, double rotor_inertia_kgm2) {
+  return rotor_inertia_kgm2 + w.drum_inertia_kgm2 / (w.gear_ratio * w.gear_ratio);
 }
 
 /// T_L at the motor; a rope cannot push, so a negative tension is taken as slack.

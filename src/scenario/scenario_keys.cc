@@ -208,7 +208,7 @@ void ReadHull(ReadContext& ctx, MapView& hull, const SeaParams& sea, HullParams*
   hull.Enum("paper_reading", &p->paper_reading,
             {{"corrected", PaperForceReading::kCorrected},
              {"literal", PaperForceReading::kLiteral}});
-  hull.Number("hydro_rate_hz", &p->hydro_rate_hz, Range::Positive());
+  hull.Number("hydro_rate_Hz", &p->hydro_rate_hz, Range::Positive());
   {
     MapView added = hull.Section("added_mass");
     added.Number("surge", &p->added_mass_ratio[0], Range::NonNegative());
@@ -304,7 +304,28 @@ void ReadRope(MapView& rope, RopeParams* p) {
 
 }  // namespace
 
+const std::vector<std::pair<std::string, std::string>>& RenamedKeys() {
+  // the unit-suffix rule of scenarios/README.md: SI symbols in SI case, run together
+  static const std::vector<std::pair<std::string, std::string>> kRenamed = {
+      {"physics.rate_hz", "physics.rate_Hz"},
+      {"physics.output_rate_hz", "physics.output_rate_Hz"},
+      {"hull.hydro_rate_hz", "hull.hydro_rate_Hz"},
+      {"sensors.rate_hz", "sensors.rate_Hz"},
+      {"drive.motor.rotor_inertia_kg_m2", "drive.motor.rotor_inertia_kgm2"},
+      {"drive.winch.drum_inertia_kg_m2", "drive.winch.drum_inertia_kgm2"},
+      {"drive.winch.viscous_friction_Nm_s_rad", "drive.winch.viscous_friction_Nmsprad"},
+      {"drive.current_loop.bandwidth_rad_s", "drive.current_loop.bandwidth_radps"},
+      {"drive.speed_loop.natural_frequency_rad_s", "drive.speed_loop.natural_frequency_radps"},
+      {"control.pi.kp_1_s", "control.pi.kp_1ps"},
+      {"control.pi.ki_1_s2", "control.pi.ki_1ps2"},
+      {"control.adrc.controller_bandwidth_rad_s", "control.adrc.controller_bandwidth_radps"},
+      {"control.adrc.observer_bandwidth_rad_s", "control.adrc.observer_bandwidth_radps"},
+  };
+  return kRenamed;
+}
+
 void ReadScenario(ReadContext& ctx, const YNode& root, Scenario* s) {
+  for (const auto& [old_path, new_path] : RenamedKeys()) ctx.NoteRenamed(old_path, new_path);
   MapView top(&ctx, &root, "");
   top.String("name", &s->name);
   // consumed by the loader before this; listed so that typos of it get a suggestion
@@ -334,8 +355,8 @@ void ReadScenario(ReadContext& ctx, const YNode& root, Scenario* s) {
   }
   {
     MapView physics = top.Section("physics");
-    physics.Number("rate_hz", &s->physics.rate_hz, Range{0.0, kMaxPhysicsRateHz, true, false});
-    physics.Number("output_rate_hz", &s->physics.output_rate_hz, Range::Positive());
+    physics.Number("rate_Hz", &s->physics.rate_hz, Range{0.0, kMaxPhysicsRateHz, true, false});
+    physics.Number("output_rate_Hz", &s->physics.output_rate_hz, Range::Positive());
     physics.Bool("fixed_hull", &s->physics.fixed_hull);
     // the hanging load pulls with its weight: a factor <= 1 would fault at rest
     physics.Number("max_tension_factor", &s->physics.max_tension_factor,
@@ -364,9 +385,9 @@ void ReadScenario(ReadContext& ctx, const YNode& root, Scenario* s) {
   const RopeParams& r = s->rope;
   CheckOrder(ctx, "rope.min_length_m", r.min_length_m, "rope.length_m", r.length_m, false);
   CheckOrder(ctx, "rope.length_m", r.length_m, "rope.max_length_m", r.max_length_m, false);
-  CheckOrder(ctx, "physics.output_rate_hz", s->physics.output_rate_hz, "physics.rate_hz",
+  CheckOrder(ctx, "physics.output_rate_Hz", s->physics.output_rate_hz, "physics.rate_Hz",
              s->physics.rate_hz, true);
-  CheckOrder(ctx, "hull.hydro_rate_hz", s->hull.hydro_rate_hz, "physics.rate_hz",
+  CheckOrder(ctx, "hull.hydro_rate_Hz", s->hull.hydro_rate_hz, "physics.rate_Hz",
              s->physics.rate_hz, true);
 }
 

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "scenario/scenario.h"
@@ -19,5 +20,9 @@ void ReadScenario(ReadContext& ctx, const YNode& root, Scenario* s);
 /// Every dotted key path the schema knows, sorted; list items appear as
 /// `sea.changes[].at_s`. Sections (`hull.box`) are included.
 std::vector<std::string> ScenarioKeyPaths();
+
+/// Keys renamed by the unit-suffix rule (scenarios/README.md), old path -> new path.
+/// The old spelling is an unknown key whose message names the new one.
+const std::vector<std::pair<std::string, std::string>>& RenamedKeys();
 
 }  // namespace heavesim::scenario_detail

@@ -25,20 +25,20 @@ std::string Steps(double v) {
 
 // the loop in sim/ starts a control period on a physics step: T = n / rate, n >= 1
 void CheckWholeSteps(ReadContext& ctx, double period_s, double rate_hz) {
-  if (ctx.HadError("control.period_s") || ctx.HadError("physics.rate_hz")) return;
+  if (ctx.HadError("control.period_s") || ctx.HadError("physics.rate_Hz")) return;
   const double steps = period_s * rate_hz;
   const double whole = std::round(steps);
   if (whole >= 1.0 && std::abs(steps - whole) <= kWholeStepTolerance * steps) return;
-  const std::string step = "the physics step 1/physics.rate_hz = " + FormatNumber(1.0 / rate_hz) +
+  const std::string step = "the physics step 1/physics.rate_Hz = " + FormatNumber(1.0 / rate_hz) +
                            " s (within 1e-9 relative)";
   if (const YNode* n = ctx.Given("control.period_s")) {
     ctx.Error(n->pos, "control.period_s",
               "must be a whole multiple of " + step + ", got " + n->text + " (" + Steps(steps) +
                   " steps)");
-  } else if (const YNode* m = ctx.Given("physics.rate_hz")) {
-    ctx.Error(m->pos, "physics.rate_hz",
+  } else if (const YNode* m = ctx.Given("physics.rate_Hz")) {
+    ctx.Error(m->pos, "physics.rate_Hz",
               "must make control.period_s (" + FormatNumber(period_s) +
-                  ") a whole multiple of the physics step 1/physics.rate_hz (within 1e-9 "
+                  ") a whole multiple of the physics step 1/physics.rate_Hz (within 1e-9 "
                   "relative), got " +
                   m->text + " (" + Steps(steps) + " steps)");
   }
@@ -61,15 +61,15 @@ std::optional<ControllerKind> ReadControllerChoice(ReadContext& ctx, MapView& co
 void ReadGains(ReadContext& ctx, MapView& control, ControllerParams* c) {
   {
     MapView pi = control.Section("pi");
-    pi.Number("kp_1_s", &c->pi.kp_1_s, Range::NonNegative());
-    pi.Number("ki_1_s2", &c->pi.ki_1_s2, Range::NonNegative());
+    pi.Number("kp_1ps", &c->pi.kp_1ps, Range::NonNegative());
+    pi.Number("ki_1ps2", &c->pi.ki_1ps2, Range::NonNegative());
   }
   {
     MapView adrc = control.Section("adrc");
     adrc.Number("b0", &c->adrc.b0, Range::Positive());
-    adrc.Number("controller_bandwidth_rad_s", &c->adrc.controller_bandwidth_rad_s,
+    adrc.Number("controller_bandwidth_radps", &c->adrc.controller_bandwidth_radps,
                 Range::Positive());
-    adrc.Number("observer_bandwidth_rad_s", &c->adrc.observer_bandwidth_rad_s, Range::Positive());
+    adrc.Number("observer_bandwidth_radps", &c->adrc.observer_bandwidth_radps, Range::Positive());
   }
   {
     MapView mptp = control.Section("mptp");
@@ -144,7 +144,7 @@ void ReadControl(ReadContext& ctx, MapView& control, const Scenario& s, const Po
   // Formula (37)'s limits in motor units through the drum and gearbox
   try {
     p->controller = DefaultControllerParams(kind.value_or(ControllerKind::kMptp), p->period_s,
-                                            s.drive.speed_loop.natural_frequency_rad_s);
+                                            s.drive.speed_loop.natural_frequency_radps);
     p->controller.limits = LimitsFromRope(p->speed_max_mps, p->increment_max_mps,
                                           s.drive.winch.drum_radius_m, s.drive.winch.gear_ratio);
   } catch (const FieldErrorException& e) {

@@ -72,16 +72,16 @@ void ReadDrive(ReadContext& ctx, MapView& drive, const Pos& fallback, DriveParam
     motor.Number("L_q_H", &p->motor.electrical.L_q_H, Range::Positive());
     motor.Number("psi_f_Wb", &p->motor.psi_f_Wb, Range::Positive());
     motor.Integer("pole_pairs", &p->motor.pole_pairs, 1, 100);
-    motor.Number("rotor_inertia_kg_m2", &p->motor.rotor_inertia_kg_m2, Range::Positive());
+    motor.Number("rotor_inertia_kgm2", &p->motor.rotor_inertia_kgm2, Range::Positive());
   }
   {
     MapView winch = drive.Section("winch");
     winch.Number("gear_ratio", &p->winch.gear_ratio, Range::Positive());
     winch.Number("drum_radius_m", &p->winch.drum_radius_m, Range::Positive());
-    winch.Number("drum_inertia_kg_m2", &p->winch.drum_inertia_kg_m2, Range::NonNegative());
+    winch.Number("drum_inertia_kgm2", &p->winch.drum_inertia_kgm2, Range::NonNegative());
     winch.Number("gear_efficiency", &p->winch.gear_efficiency,
                  Range{0.0, 1.0, /*lo_open=*/true, /*hi_open=*/false});
-    winch.Number("viscous_friction_Nm_s_rad", &p->winch.viscous_friction_Nm_s_rad,
+    winch.Number("viscous_friction_Nmsprad", &p->winch.viscous_friction_Nmsprad,
                  Range::NonNegative());
   }
   {
@@ -97,7 +97,7 @@ void ReadDrive(ReadContext& ctx, MapView& drive, const Pos& fallback, DriveParam
                                        Range{0.0, kMaxCurrentLoopRateHz, true, false});
     const YNode* substeps =
         current.Integer("substeps_per_period", &p->current_loop.substeps_per_period, 1, 1000);
-    current.Number("bandwidth_rad_s", &p->current_loop.bandwidth_rad_s, Range::Positive());
+    current.Number("bandwidth_radps", &p->current_loop.bandwidth_radps, Range::Positive());
     const double per_second = p->current_loop.rate_Hz * p->current_loop.substeps_per_period;
     if (per_second > kMaxElectricalStepsPerS && !ctx.HadErrorIn("drive.current_loop")) {
       const std::string key = substeps ? "drive.current_loop.substeps_per_period"
@@ -113,7 +113,7 @@ void ReadDrive(ReadContext& ctx, MapView& drive, const Pos& fallback, DriveParam
   {
     MapView speed = drive.Section("speed_loop");
     speed.Number("rate_Hz", &p->speed_loop.rate_Hz, Range::Positive());
-    speed.Number("natural_frequency_rad_s", &p->speed_loop.natural_frequency_rad_s,
+    speed.Number("natural_frequency_radps", &p->speed_loop.natural_frequency_radps,
                  Range::Positive());
     speed.Number("damping_ratio", &p->speed_loop.damping_ratio, Range::Positive());
     speed.Number("design_payload_kg", &p->speed_loop.design_payload_kg, Range::NonNegative());

@@ -99,7 +99,7 @@ void ReadSensors(ReadContext& ctx, MapView& sensors, SensorsParams* p) {
   sensors.Number("noise_fraction", &p->noise_fraction, Range::Closed(0.0, 1.0));
   sensors.Number("angle_noise_sigma_deg", &p->angle_noise_sigma_deg, Range::NonNegative());
   sensors.Number("delay_s", &p->delay_s, Range::NonNegative());
-  sensors.Number("rate_hz", &p->rate_hz, Range::Positive());
+  sensors.Number("rate_Hz", &p->rate_hz, Range::Positive());
   ReadDropouts(ctx, sensors, &p->dropouts);
   ReadDelayChanges(ctx, sensors, &p->delay_changes);
 }

@@ -409,9 +409,9 @@ std::string WinchConfigYaml(const Scenario& s) {
   YNode doc = MapOf({
       {"seed", Scalar(std::to_string(s.seed))},
       {"duration_s", Scalar(FormatNumber(s.duration_s))},
-      {"physics", MapOf({{"rate_hz", Scalar(FormatNumber(s.physics.rate_hz))},
-                         {"output_rate_hz", Scalar(FormatNumber(s.physics.output_rate_hz))}})},
-      {"hull", MapOf({{"hydro_rate_hz", Scalar(FormatNumber(s.hull.hydro_rate_hz))}})},
+      {"physics", MapOf({{"rate_Hz", Scalar(FormatNumber(s.physics.rate_hz))},
+                         {"output_rate_Hz", Scalar(FormatNumber(s.physics.output_rate_hz))}})},
+      {"hull", MapOf({{"hydro_rate_Hz", Scalar(FormatNumber(s.hull.hydro_rate_hz))}})},
   });
   for (const char* section : {"drive", "control"})
     if (const YEntry* e = resolved.Find(section)) doc.entries.push_back(*e);

@@ -40,8 +40,8 @@ ScenarioLoad LoadScenarioFromString(const std::string& yaml_text, const std::str
 /// The part of a loaded scenario a winch plugin needs, as a scenario document of its
 /// own: the resolved `drive` and `control` sections as written (control.plugin made
 /// absolute), `seed`, `duration_s`, and the rates the control period and the physics
-/// step are checked against (physics.rate_hz, physics.output_rate_hz,
-/// hull.hydro_rate_hz), these written out even when defaulted. LoadScenarioFromString
+/// step are checked against (physics.rate_Hz, physics.output_rate_Hz,
+/// hull.hydro_rate_Hz), these written out even when defaulted. LoadScenarioFromString
 /// of this text gives the same drive and control as `load` (the built-in plugin parses
 /// its configuration so). Empty when `load` is not ok().
 std::string WinchConfigYaml(const ScenarioLoad& load);

@@ -167,6 +167,10 @@ void ReadContext::NoteUnknown(const YEntry& entry, const std::string& map_path,
 void ReadContext::ReportUnknowns() {
   for (const Unknown& u : unknowns_) {
     const std::string key = JoinKey(u.map_path, u.key);
+    if (const auto r = renamed_.find(key); r != renamed_.end()) {
+      Error(u.pos, key, "unknown key (renamed); did you mean \"" + r->second + "\"?");
+      continue;
+    }
     const std::string near = ClosestMatch(u.key, u.keys_here);
     if (!near.empty()) {
       Error(u.pos, key, "unknown key; did you mean \"" + JoinKey(u.map_path, near) + "\"?");

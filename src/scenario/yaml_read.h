@@ -73,6 +73,11 @@ class ReadContext {
   /// given at the wrong level can point to where it belongs.
   void NoteUnknown(const YEntry& entry, const std::string& map_path,
                    std::vector<std::string> keys_here);
+  /// A key path the schema used to spell differently: an unknown key at `old_path` is
+  /// reported as renamed, with `new_path` as the suggestion.
+  void NoteRenamed(const std::string& old_path, const std::string& new_path) {
+    renamed_[old_path] = new_path;
+  }
   void ReportUnknowns();
 
  private:
@@ -87,6 +92,7 @@ class ReadContext {
   std::map<std::string, const YNode*> given_;
   std::set<std::string> known_;
   std::vector<Unknown> unknowns_;
+  std::map<std::string, std::string> renamed_;
 };
 
 // Readers of a single node; each reports and returns false on a bad value.

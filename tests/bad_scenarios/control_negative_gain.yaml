@@ -2,4 +2,4 @@
 control:
   controller: pi
   pi:
-    kp_1_s: -20
+    kp_1ps: -20

@@ -1,3 +1,3 @@
 # a GHz physics step
 physics:
-  rate_hz: 1.0e9
+  rate_Hz: 1.0e9

@@ -1,4 +1,4 @@
 # outputs cannot come faster than the physics steps
 physics:
-  rate_hz: 1000
-  output_rate_hz: 2000
+  rate_Hz: 1000
+  output_rate_Hz: 2000

@@ -33,23 +33,23 @@ TEST(Factory, TuningRule) {
   // T = 10 ms, w_s = 100 rad/s: w_c = min(20, 20) = 20; the struct defaults are this
   const ControllerParams d = DefaultControllerParams(ControllerKind::kMptp, 0.01, 100.0);
   const ControllerParams s;
-  EXPECT_EQ(d.pi.kp_1_s, s.pi.kp_1_s);
-  EXPECT_EQ(d.pi.ki_1_s2, s.pi.ki_1_s2);
-  EXPECT_EQ(d.adrc.controller_bandwidth_rad_s, s.adrc.controller_bandwidth_rad_s);
-  EXPECT_EQ(d.adrc.observer_bandwidth_rad_s, s.adrc.observer_bandwidth_rad_s);
+  EXPECT_EQ(d.pi.kp_1ps, s.pi.kp_1ps);
+  EXPECT_EQ(d.pi.ki_1ps2, s.pi.ki_1ps2);
+  EXPECT_EQ(d.adrc.controller_bandwidth_radps, s.adrc.controller_bandwidth_radps);
+  EXPECT_EQ(d.adrc.observer_bandwidth_radps, s.adrc.observer_bandwidth_radps);
   EXPECT_EQ(d.adrc.b0, s.adrc.b0);
   EXPECT_NEAR(d.mptp.r_weight, s.mptp.r_weight, 1e-15);  // 0.1 * 1e-4 * 2870
   EXPECT_EQ(d.mptp.q_weight, s.mptp.q_weight);
   EXPECT_EQ(d.pso.iterations, s.pso.iterations);
   // a slow speed loop sets w_c: w_s = 50 -> 10 rad/s
   const ControllerParams slow = DefaultControllerParams(ControllerKind::kPi, 0.001, 50.0);
-  EXPECT_DOUBLE_EQ(slow.pi.kp_1_s, 10.0);
-  EXPECT_DOUBLE_EQ(slow.pi.ki_1_s2, 25.0);
-  EXPECT_DOUBLE_EQ(slow.adrc.observer_bandwidth_rad_s, 40.0);
+  EXPECT_DOUBLE_EQ(slow.pi.kp_1ps, 10.0);
+  EXPECT_DOUBLE_EQ(slow.pi.ki_1ps2, 25.0);
+  EXPECT_DOUBLE_EQ(slow.adrc.observer_bandwidth_radps, 40.0);
   EXPECT_NEAR(slow.mptp.r_weight, 0.1 * 1e-6 * 2870, 1e-18);
   // a slow sampling sets it: T = 50 ms -> 1 / (5 T) = 4 rad/s
   const ControllerParams coarse = DefaultControllerParams(ControllerKind::kAdrc, 0.05, 1000.0);
-  EXPECT_DOUBLE_EQ(coarse.adrc.controller_bandwidth_rad_s, 4.0);
+  EXPECT_DOUBLE_EQ(coarse.adrc.controller_bandwidth_radps, 4.0);
   EXPECT_THROW(DefaultControllerParams(ControllerKind::kPi, 0.0, 100.0), std::invalid_argument);
 }
 
@@ -90,8 +90,8 @@ TEST(Factory, ValidationNamesTheFieldAndValue) {
   };
   ControllerParams p;
   p.kind = ControllerKind::kPi;
-  p.pi.kp_1_s = -1;
-  EXPECT_EQ(message(p), "control.pi.kp_1_s: must be >= 0, got -1");
+  p.pi.kp_1ps = -1;
+  EXPECT_EQ(message(p), "control.pi.kp_1ps: must be >= 0, got -1");
   p = ControllerParams{};
   p.limits.increment_max_rad_s = 0;
   EXPECT_EQ(message(p), "control.limits.increment_max_rad_s: must be > 0, got 0");

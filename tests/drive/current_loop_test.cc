@@ -42,7 +42,7 @@ TEST(CurrentLoopTest, GainsTendToTheContinuousRuleForFastSampling) {
   CurrentLoopParams p;
   p.rate_Hz = 1e4 * m.electrical.R_s_ohm / m.electrical.L_q_H;
   const CurrentLoopGains g = DesignCurrentLoop(m, p);
-  const double w_c = p.bandwidth_rad_s;
+  const double w_c = p.bandwidth_radps;
   EXPECT_NEAR(g.kp_q_V_A / (w_c * m.electrical.L_q_H), 1.0, 1e-3);
   EXPECT_NEAR(g.kit_q_V_A / g.period_s / (w_c * m.electrical.R_s_ohm), 1.0, 1e-3);
 }
@@ -61,7 +61,7 @@ TEST(CurrentLoopTest, StepResponseHasTheDesignedDiscretePole) {
   // instants, i[k] = i_ref (1 - z_c^k), z_c = e^{-w_c T}. Exact up to round-off:
   // tolerance 1e-9 of the step.
   LockedRotorRig rig;
-  const double z_c = std::exp(-rig.params.bandwidth_rad_s * rig.gains.period_s);
+  const double z_c = std::exp(-rig.params.bandwidth_radps * rig.gains.period_s);
   for (int k = 1; k <= 30; ++k) {
     rig.Run(10.0, 1);
     EXPECT_NEAR(rig.plant.i_q_A, 10.0 * (1.0 - std::pow(z_c, k)), 1e-9 * 10.0) << "period " << k;

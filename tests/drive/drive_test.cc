@@ -65,9 +65,9 @@ TEST(DriveTest, HoversWithASubStepHundredTimesLOverR) {
   DriveParams p;
   p.current_loop.substeps_per_period = 1;
   p.current_loop.rate_Hz = p.motor.electrical.R_s_ohm / (100.0 * p.motor.electrical.L_q_H);
-  p.current_loop.bandwidth_rad_s = 0.1 * 2.0 * kPi * p.current_loop.rate_Hz;
+  p.current_loop.bandwidth_radps = 0.1 * 2.0 * kPi * p.current_loop.rate_Hz;
   p.speed_loop.rate_Hz = p.current_loop.rate_Hz;
-  p.speed_loop.natural_frequency_rad_s = 2.0 * kPi * 5.0;
+  p.speed_loop.natural_frequency_radps = 2.0 * kPi * 5.0;
   Drive d{p};
   EXPECT_NEAR(d.substep_s(), 1.75e-3, 1e-12);
   for (int k = 0; k < 3000; ++k) d.Step(0.0, kHoverTensionN, kDt);
@@ -101,7 +101,7 @@ TEST(DriveTest, SpeedStepMeetsItsBandwidthPrediction) {
   p.speed_loop.design_payload_kg = 0.0;
   Drive d{p};
   d.HoldLoad(kHoverTensionN);
-  const double step = 2.0, w_n = p.speed_loop.natural_frequency_rad_s;
+  const double step = 2.0, w_n = p.speed_loop.natural_frequency_radps;
   const double dt = 1e-4;
   double t90 = -1.0, peak = 0.0;
   for (int k = 1; k <= 2000; ++k) {
@@ -185,7 +185,7 @@ TEST(DriveTest, EnergyBalancesOverAHoistingRun) {
   Drive d{p};
   d.HoldLoad(kHoverTensionN);
   const double h = d.substep_s(), r = p.motor.electrical.R_s_ohm;
-  const double b = p.winch.viscous_friction_Nm_s_rad, j = d.shaft_inertia_kg_m2();
+  const double b = p.winch.viscous_friction_Nmsprad, j = d.shaft_inertia_kg_m2();
   auto magnetic = [&](const DriveOutput& o) {
     return 0.75 * (p.motor.electrical.L_d_H * o.i_d_A * o.i_d_A +
                    p.motor.electrical.L_q_H * o.i_q_A * o.i_q_A);

@@ -12,7 +12,7 @@ TEST(SpeedLoopTest, GainsPlaceTheClosedLoopPoles) {
   // oracle: the characteristic polynomial J s^2 + K_t Kp s + K_t Ki must equal
   // J (s^2 + 2 zeta w_n s + w_n^2); exact up to round-off
   SpeedLoopParams p;
-  p.natural_frequency_rad_s = 100.0;
+  p.natural_frequency_radps = 100.0;
   p.damping_ratio = 0.8;
   const double j = 0.09, kt = 2.34;
   const SpeedLoopGains g = DesignSpeedLoop(j, kt, 50.0, p);

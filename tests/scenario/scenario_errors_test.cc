@@ -41,8 +41,8 @@ TEST(ScenarioErrorsTest, UnknownKeyInTheWrongSectionPointsToWhereItBelongs) {
 
 TEST(ScenarioErrorsTest, UnknownKeyFarFromAnyListsTheValidKeys) {
   EXPECT_EQ(OnlyError("physics:\n  wobble: 1\n"),
-            "case.yaml:2:3: physics.wobble: unknown key; valid keys here: rate_hz, "
-            "output_rate_hz, fixed_hull, max_tension_factor");
+            "case.yaml:2:3: physics.wobble: unknown key; valid keys here: rate_Hz, "
+            "output_rate_Hz, fixed_hull, max_tension_factor");
   EXPECT_EQ(OnlyError("physics:\n  controller: pi\n"),
             "case.yaml:2:3: physics.controller: unknown key here; did you mean "
             "\"control.controller\"?");
@@ -78,8 +78,8 @@ TEST(ScenarioErrorsTest, NonPositiveSizesMassesPeriodsDurationsAndRates) {
             "case.yaml:2:12: hull.mass_kg: must be > 0, got -1.0e6");
   EXPECT_EQ(OnlyError("sea:\n  period_s: -7\n"), "case.yaml:2:13: sea.period_s: must be > 0, got -7");
   EXPECT_EQ(OnlyError("duration_s: 0\n"), "case.yaml:1:13: duration_s: must be in (0, 86400], got 0");
-  EXPECT_EQ(OnlyError("physics:\n  rate_hz: 0\n"),
-            "case.yaml:2:12: physics.rate_hz: must be in (0, 100000], got 0");
+  EXPECT_EQ(OnlyError("physics:\n  rate_Hz: 0\n"),
+            "case.yaml:2:12: physics.rate_Hz: must be in (0, 100000], got 0");
   EXPECT_EQ(OnlyError("rope:\n  axial_stiffness_N: -1\n"),
             "case.yaml:2:22: rope.axial_stiffness_N: must be >= 0, got -1");
   EXPECT_EQ(OnlyError("sea:\n  wind_speed_mps: 40\n"),
@@ -126,8 +126,8 @@ TEST(ScenarioErrorsTest, ChecksAcrossKeys) {
   EXPECT_EQ(OnlyError("hull:\n  box: {depth_m: 5, draft_m: 6}\n"),
             "case.yaml:2:30: hull.box.draft_m: must be < hull.box.depth_m (5), got 6");
   EXPECT_TRUE(Contains(OnlyError("hull:\n  mass_kg: 1.0e7\n"), "hull.mass_kg: floats the box at a draft of 15.24 m"));
-  EXPECT_EQ(OnlyError("physics:\n  output_rate_hz: 2000\n"),
-            "case.yaml:2:19: physics.output_rate_hz: must be <= physics.rate_hz (1000), got 2000");
+  EXPECT_EQ(OnlyError("physics:\n  output_rate_Hz: 2000\n"),
+            "case.yaml:2:19: physics.output_rate_Hz: must be <= physics.rate_Hz (1000), got 2000");
   EXPECT_EQ(OnlyError("sea:\n  model: jonswap\n  spreading_s: 10\n  directions: 1\n"),
             "case.yaml:4:15: sea.directions: must be >= 2 when sea.spreading_s > 0, got 1");
 }
@@ -160,13 +160,13 @@ TEST(ScenarioErrorsTest, DuplicateKeysAreReportedAtTheSecond) {
 
 TEST(ScenarioErrorsTest, EveryProblemIsReportedNotJustTheFirst) {
   const std::vector<std::string> errors = ErrorsOf(
-      "duration_s: -1\nseed: x\nrope:\n  length_m: 0\n  sped_mps: 1\nphysics:\n  rate_hz: .inf\n");
+      "duration_s: -1\nseed: x\nrope:\n  length_m: 0\n  sped_mps: 1\nphysics:\n  rate_Hz: .inf\n");
   ASSERT_EQ(errors.size(), 5u) << ::testing::PrintToString(errors);
   EXPECT_TRUE(Contains(errors[0], "case.yaml:1:13: duration_s:"));
   EXPECT_TRUE(Contains(errors[1], "case.yaml:2:7: seed:"));
   EXPECT_TRUE(Contains(errors[2], "case.yaml:4:13: rope.length_m:"));
   EXPECT_TRUE(Contains(errors[3], "case.yaml:5:3: rope.sped_mps:"));
-  EXPECT_TRUE(Contains(errors[4], "case.yaml:7:12: physics.rate_hz:"));
+  EXPECT_TRUE(Contains(errors[4], "case.yaml:7:12: physics.rate_Hz:"));
 }
 
 TEST(ScenarioErrorsTest, SyntaxErrorsCountFromOne) {

@@ -21,7 +21,7 @@ using testing_util::OnlyError;
 using testing_util::ScratchDir;
 
 // the rule's speed-loop bandwidth: the default drive's w_n = 2 pi 20 Hz
-const double kDriveSpeedLoopRadS = DriveParams{}.speed_loop.natural_frequency_rad_s;
+const double kDriveSpeedLoopRadS = DriveParams{}.speed_loop.natural_frequency_radps;
 
 ControllerParams Expected(ControllerKind kind, double period_s, double w_s_rad_s,
                           std::uint64_t seed = 1) {
@@ -62,11 +62,11 @@ TEST(ScenarioKeysControlTest, ControllerNamesSelectTheBuiltinWinch) {
 TEST(ScenarioKeysControlTest, DefaultsFollowThePeriodAndTheDrivesSpeedLoop) {
   // at T = 5 ms the speed loop binds: w_c = w_n / 5 = 50 / 5 = 10 rad/s, so Kp = 10
   const Scenario s = MustLoad(
-      "drive: {speed_loop: {natural_frequency_rad_s: 50}}\n"
+      "drive: {speed_loop: {natural_frequency_radps: 50}}\n"
       "control: {controller: pi, period_s: 0.005}\n");
   EXPECT_TRUE(s.control.controller == Expected(ControllerKind::kPi, 0.005, 50.0));
-  EXPECT_DOUBLE_EQ(s.control.controller.pi.kp_1_s, 10.0);
-  EXPECT_DOUBLE_EQ(s.control.controller.pi.ki_1_s2, 25.0);
+  EXPECT_DOUBLE_EQ(s.control.controller.pi.kp_1ps, 10.0);
+  EXPECT_DOUBLE_EQ(s.control.controller.pi.ki_1ps2, 25.0);
   // and the limits follow the drum and gearbox: 2 m/s x 20 / 0.5 m = 80 rad/s
   const Scenario t = MustLoad(
       "drive: {winch: {drum_radius_m: 0.5, gear_ratio: 20}}\n"
@@ -76,9 +76,9 @@ TEST(ScenarioKeysControlTest, DefaultsFollowThePeriodAndTheDrivesSpeedLoop) {
 }
 
 TEST(ScenarioKeysControlTest, GivenGainsAreLaidOverTheRule) {
-  const Scenario s = MustLoad("control: {controller: pi, pi: {kp_1_s: 30}}\n");
-  EXPECT_EQ(s.control.controller.pi.kp_1_s, 30.0);
-  EXPECT_EQ(s.control.controller.pi.ki_1_s2, 100.0);  // still the rule's w_c^2 / 4
+  const Scenario s = MustLoad("control: {controller: pi, pi: {kp_1ps: 30}}\n");
+  EXPECT_EQ(s.control.controller.pi.kp_1ps, 30.0);
+  EXPECT_EQ(s.control.controller.pi.ki_1ps2, 100.0);  // still the rule's w_c^2 / 4
 }
 
 TEST(ScenarioKeysControlTest, EveryKeyReachesItsField) {
@@ -90,8 +90,8 @@ control:
   period_s: 0.02
   speed_max_mps: 0.8
   increment_max_mps: 0.4
-  pi: {kp_1_s: 12, ki_1_s2: 40}
-  adrc: {b0: 1.1, controller_bandwidth_rad_s: 15, observer_bandwidth_rad_s: 70}
+  pi: {kp_1ps: 12, ki_1ps2: 40}
+  adrc: {b0: 1.1, controller_bandwidth_radps: 15, observer_bandwidth_radps: 70}
   mptp: {prediction_horizon: 30, control_horizon: 3, q_weight: 2, r_weight: 0.05,
          form: hold_speed}
   pso: {swarm_size: 40, iterations: 80, inertia: 0.6, cognitive: 1.4, social: 1.6,
@@ -99,7 +99,7 @@ control:
   qp: {max_iterations: 500, dual_tolerance: 1.0e-10}
 predict: {mode: ar, ar_order: 12, ar_forgetting: 0.99, ar_decimation: 2}
 sensors: {noise_sigma_m: 0.05, noise_fraction: 0.05, angle_noise_sigma_deg: 0.1,
-          delay_s: 0.02, rate_hz: 50}
+          delay_s: 0.02, rate_Hz: 50}
 )");
   ControlParams want;
   want.mode = WinchMode::kBuiltin;
@@ -160,16 +160,16 @@ TEST(ScenarioKeysControlTest, BadControllerNameSuggestsTheClosest) {
 TEST(ScenarioKeysControlTest, PeriodMustBeAWholeNumberOfPhysicsSteps) {
   EXPECT_EQ(OnlyError("control:\n  period_s: 0.0015\n"),
             "case.yaml:2:13: control.period_s: must be a whole multiple of the physics step "
-            "1/physics.rate_hz = 0.001 s (within 1e-9 relative), got 0.0015 (1.5 steps)");
+            "1/physics.rate_Hz = 0.001 s (within 1e-9 relative), got 0.0015 (1.5 steps)");
   EXPECT_EQ(OnlyError("control:\n  period_s: 0.0005\n"),
             "case.yaml:2:13: control.period_s: must be a whole multiple of the physics step "
-            "1/physics.rate_hz = 0.001 s (within 1e-9 relative), got 0.0005 (0.5 steps)");
+            "1/physics.rate_Hz = 0.001 s (within 1e-9 relative), got 0.0005 (0.5 steps)");
   // the default period against a given rate is reported at the rate
-  EXPECT_EQ(OnlyError("physics:\n  rate_hz: 333\n"),
-            "case.yaml:2:12: physics.rate_hz: must make control.period_s (0.01) a whole multiple "
-            "of the physics step 1/physics.rate_hz (within 1e-9 relative), got 333 (3.33 steps)");
+  EXPECT_EQ(OnlyError("physics:\n  rate_Hz: 333\n"),
+            "case.yaml:2:12: physics.rate_Hz: must make control.period_s (0.01) a whole multiple "
+            "of the physics step 1/physics.rate_Hz (within 1e-9 relative), got 333 (3.33 steps)");
   // round-off of a whole multiple is no error: 0.03 s at 300 Hz is 9 steps
-  EXPECT_EQ(MustLoad("physics: {rate_hz: 300}\ncontrol: {period_s: 0.03}\n").control.period_s, 0.03);
+  EXPECT_EQ(MustLoad("physics: {rate_Hz: 300}\ncontrol: {period_s: 0.03}\n").control.period_s, 0.03);
   EXPECT_EQ(OnlyError("duration_s: 0.005\n"),
             "case.yaml:1:13: duration_s: must be >= control.period_s (0.01), got 0.005");
   EXPECT_EQ(OnlyError("duration_s: 1\ncontrol: {period_s: 2}\n"),
@@ -201,8 +201,8 @@ TEST(ScenarioKeysControlTest, PluginProblems) {
 }
 
 TEST(ScenarioKeysControlTest, GainRangesAndHorizons) {
-  EXPECT_EQ(OnlyError("control:\n  pi: {kp_1_s: -1}\n"),
-            "case.yaml:2:16: control.pi.kp_1_s: must be >= 0, got -1");
+  EXPECT_EQ(OnlyError("control:\n  pi: {kp_1ps: -1}\n"),
+            "case.yaml:2:16: control.pi.kp_1ps: must be >= 0, got -1");
   EXPECT_EQ(OnlyError("control:\n  adrc: {b0: 0}\n"),
             "case.yaml:2:14: control.adrc.b0: must be > 0, got 0");
   EXPECT_EQ(OnlyError("control:\n  mptp: {prediction_horizon: 201}\n"),
@@ -240,8 +240,8 @@ TEST(ScenarioKeysControlTest, WinchConfigValidatesOnItsOwnAndGivesTheSameWinch) 
   const ScenarioLoad load = LoadScenarioFromString(R"(
 duration_s: 100
 seed: 77
-physics: {rate_hz: 40, output_rate_hz: 20}
-hull: {hydro_rate_hz: 20}
+physics: {rate_Hz: 40, output_rate_Hz: 20}
+hull: {hydro_rate_Hz: 20}
 rope: {length_m: 30}
 drive:
   winch: {gear_ratio: 50}

@@ -23,12 +23,12 @@ TEST(ScenarioKeysDriveTest, DefaultsWrittenOutAsTheReadmeListsThem) {
   const Scenario s = MustLoad(R"(
 drive:
   motor: {R_s_ohm: 4, L_d_H: 0.07e-3, L_q_H: 0.07e-3, psi_f_Wb: 0.39, pole_pairs: 4,
-          rotor_inertia_kg_m2: 0.04}
-  winch: {gear_ratio: 40, drum_radius_m: 0.25, drum_inertia_kg_m2: 20, gear_efficiency: 1,
-          viscous_friction_Nm_s_rad: 0.004}
+          rotor_inertia_kgm2: 0.04}
+  winch: {gear_ratio: 40, drum_radius_m: 0.25, drum_inertia_kgm2: 20, gear_efficiency: 1,
+          viscous_friction_Nmsprad: 0.004}
   inverter: {dc_bus_V: 750, current_limit_A: 50}
-  current_loop: {rate_Hz: 10000, substeps_per_period: 2, bandwidth_rad_s: 6283.185307179586}
-  speed_loop: {rate_Hz: 2000, natural_frequency_rad_s: 125.66370614359172, damping_ratio: 1,
+  current_loop: {rate_Hz: 10000, substeps_per_period: 2, bandwidth_radps: 6283.185307179586}
+  speed_loop: {rate_Hz: 2000, natural_frequency_radps: 125.66370614359172, damping_ratio: 1,
                design_payload_kg: 1000}
   changes: []
 )");
@@ -44,23 +44,23 @@ drive:
     L_q_H: 1.2e-3
     psi_f_Wb: 0.5
     pole_pairs: 5
-    rotor_inertia_kg_m2: 0.08
+    rotor_inertia_kgm2: 0.08
   winch:
     gear_ratio: 50
     drum_radius_m: 0.3
-    drum_inertia_kg_m2: 25
+    drum_inertia_kgm2: 25
     gear_efficiency: 0.95
-    viscous_friction_Nm_s_rad: 0.01
+    viscous_friction_Nmsprad: 0.01
   inverter:
     dc_bus_V: 600
     current_limit_A: 80
   current_loop:
     rate_Hz: 8000
     substeps_per_period: 4
-    bandwidth_rad_s: 5000
+    bandwidth_radps: 5000
   speed_loop:
     rate_Hz: 1000
-    natural_frequency_rad_s: 100
+    natural_frequency_radps: 100
     damping_ratio: 0.8
     design_payload_kg: 0
   changes:
@@ -71,7 +71,7 @@ drive:
   want.motor.electrical = PmsmElectrical{0.2, 1.0e-3, 1.2e-3};
   want.motor.psi_f_Wb = 0.5;
   want.motor.pole_pairs = 5;
-  want.motor.rotor_inertia_kg_m2 = 0.08;
+  want.motor.rotor_inertia_kgm2 = 0.08;
   want.winch = WinchParams{50, 0.3, 25, 0.95, 0.01};
   want.inverter = InverterParams{600, 80};
   want.current_loop = CurrentLoopParams{8000, 4, 5000};
@@ -108,8 +108,8 @@ TEST(ScenarioKeysDriveTest, KeyLevelRangesAndTypes) {
             "case.yaml:2:23: drive.motor.pole_pairs: must be an integer, got 4.5");
   EXPECT_EQ(OnlyError("drive:\n  winch: {gear_efficiency: 1.5}\n"),
             "case.yaml:2:28: drive.winch.gear_efficiency: must be in (0, 1], got 1.5");
-  EXPECT_EQ(OnlyError("drive:\n  winch: {drum_inertia_kg_m2: -1}\n"),
-            "case.yaml:2:31: drive.winch.drum_inertia_kg_m2: must be >= 0, got -1");
+  EXPECT_EQ(OnlyError("drive:\n  winch: {drum_inertia_kgm2: -1}\n"),
+            "case.yaml:2:30: drive.winch.drum_inertia_kgm2: must be >= 0, got -1");
   EXPECT_EQ(OnlyError("drive:\n  inverter: {dc_bus_V: \"750\"}\n"),
             "case.yaml:2:24: drive.inverter.dc_bus_V: expected a number, got the string \"750\"");
   EXPECT_EQ(OnlyError("drive:\n  current_loop: {substeps_per_period: 0}\n"),
@@ -122,7 +122,7 @@ TEST(ScenarioKeysDriveTest, UnknownKeysSuggestTheFieldName) {
   EXPECT_EQ(OnlyError("drive:\n  motor: {rs_ohm: 4}\n"),
             "case.yaml:2:11: drive.motor.rs_ohm: unknown key; did you mean "
             "\"drive.motor.R_s_ohm\"?");
-  // the drive's rates keep the field spelling, rate_Hz
+  // every rate is spelt rate_Hz (SI case)
   EXPECT_EQ(OnlyError("drive:\n  current_loop: {rate_hz: 10000}\n"),
             "case.yaml:2:18: drive.current_loop.rate_hz: unknown key; did you mean "
             "\"drive.current_loop.rate_Hz\"?");

@@ -124,9 +124,9 @@ TEST(ScenarioLimitsTest, FilesAreReadUpTo1MiBWhateverSizeTheyReport) {
 TEST(ScenarioLimitsTest, DurationAndPhysicsRateHaveUpperBounds) {
   EXPECT_EQ(MustLoad("duration_s: 86400\n").duration_s, 86400.0);
   EXPECT_EQ(OnlyError("duration_s: 86401\n"), "case.yaml:1:13: duration_s: must be in (0, 86400], got 86401");
-  EXPECT_EQ(MustLoad("physics: {rate_hz: 100000, output_rate_hz: 50}\n").physics.rate_hz, 1e5);
-  EXPECT_EQ(OnlyError("physics:\n  rate_hz: 100001\n"),
-            "case.yaml:2:12: physics.rate_hz: must be in (0, 100000], got 100001");
+  EXPECT_EQ(MustLoad("physics: {rate_Hz: 100000, output_rate_Hz: 50}\n").physics.rate_hz, 1e5);
+  EXPECT_EQ(OnlyError("physics:\n  rate_Hz: 100001\n"),
+            "case.yaml:2:12: physics.rate_Hz: must be in (0, 100000], got 100001");
 }
 
 TEST(ScenarioLimitsTest, BoxHullSizeAndPanelCountHaveUpperBounds) {

@@ -57,7 +57,7 @@ hull:
   panel_size_m: 2
   forces: pressure
   paper_reading: corrected
-  hydro_rate_hz: 50
+  hydro_rate_Hz: 50
   added_mass: {surge: 0.05, sway: 0.3, heave: 1.0, roll: 0.2, pitch: 1.0, yaw: 0.3}
   damping: {heave: 0.10, roll: 0.05, pitch: 0.10}
   mooring: {period_s: 60, damping_ratio: 0.3}
@@ -78,8 +78,8 @@ rope:
   initial_alpha_deg: 0
   initial_beta_deg: 0
 physics:
-  rate_hz: 1000
-  output_rate_hz: 50
+  rate_Hz: 1000
+  output_rate_Hz: 50
   fixed_hull: false
 )";
 
@@ -137,7 +137,7 @@ hull:
   radii_of_gyration_m: [7, 12, 13]
   forces: paper
   paper_reading: literal
-  hydro_rate_hz: 100
+  hydro_rate_Hz: 100
   added_mass: {surge: 0.1, sway: 0.4, heave: 1.2, roll: 0.25, pitch: 0.9, yaw: 0.35}
   damping: {heave: 0.2, roll: 0.06, pitch: 0.15}
   mooring: {period_s: 90, damping_ratio: 0.5}
@@ -157,8 +157,8 @@ rope:
   initial_alpha_deg: 5
   initial_beta_deg: -3
 physics:
-  rate_hz: 2000
-  output_rate_hz: 100
+  rate_Hz: 2000
+  output_rate_Hz: 100
   fixed_hull: true
 )");
   EXPECT_EQ(s.name, "everything");

@@ -51,7 +51,7 @@ Outcome RunCase(const Scenario& s, const std::string& name) {
 TEST(FaultsTest, BlowUpStopsWithExit3AndKeepsReadableFiles) {
   // a 1e9 N rope at a 100 Hz step: omega dt = 2, the explicit rope spring diverges
   const Outcome o = RunCase(Load("scenarios/paper/case1.yaml", {"control.controller=none", "rope.axial_stiffness_N=1e9",
-                                                           "physics.rate_hz=100", "duration_s=20"}),
+                                                           "physics.rate_Hz=100", "duration_s=20"}),
                         "blowup");
   EXPECT_EQ(o.exit_code, 3);
   EXPECT_EQ(o.summary["status"], "failed");
