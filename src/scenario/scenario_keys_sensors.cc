@@ -1,6 +1,6 @@
-// The `sensors` section of the schema: SensorsParams (src/scenario/scenario.h), with the
-// fault lists of src/sensors/sensors.h (Dropout, DelayChange) that the sensor channels
-// apply to every channel alike.
+// The `sensors` section of the schema: SensorsParams (src/sensors/sensors_params.h), with
+// its fault lists (Dropout, DelayChange) that the sensor channels apply to every channel
+// alike.
 #include <functional>
 #include <optional>
 

@@ -1,7 +1,7 @@
 // The `sensors` keys (src/scenario/scenario_keys_sensors.cc) and the fault limits of rope
 // and physics: defaults, values reaching SensorsParams / RopeParams / PhysicsParams, null
 // and extends, --set, and every error with its position.
-// Oracle: the defaults of src/scenario/scenario.h and src/sensors/sensors.h, values
+// Oracle: the defaults of src/sensors/sensors_params.h, values
 // written inline, positions counted by hand in the inline YAML.
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
 // Loading that succeeds: defaults, every key reaching its field, extends, --set and
-// the content hash. Oracle: the defaults declared in scenario.h and values written
-// inline here.
+// the content hash. Oracle: the defaults declared in the blocks' parameter headers and
+// values written inline here.
 #include "scenario/scenario_loader.h"
 
 #include <gtest/gtest.h>
@@ -33,7 +33,7 @@ void ExpectSameParameters(const Scenario& a, const Scenario& b) {
   EXPECT_TRUE(a.sensors == b.sensors);
 }
 
-// the defaults of scenario.h, written out key by key as scenarios/README.md lists them
+// the defaults of the parameter headers, written out key by key as scenarios/README.md lists them
 constexpr const char* kDefaultsWrittenOut = R"(
 duration_s: 60
 seed: 1
