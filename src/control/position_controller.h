@@ -42,6 +42,8 @@ struct PositionControlOutput {
 struct ControlLimits {
   double speed_max_rad_s = 1.0;
   double increment_max_rad_s = 0.5;  // per control period
+
+  bool operator==(const ControlLimits&) const = default;
 };
 /// W = v G / r for both limits.
 ControlLimits LimitsFromRope(double rope_speed_max_mps, double rope_increment_max_mps,
@@ -55,15 +57,19 @@ bool ParseControllerKind(std::string_view name, ControllerKind* kind);
 
 /// W = Kp e + Ki sum(e T), e = theta_r - theta_m; conditional-integration anti-windup.
 struct PiGains {
-  double kp_1_s = 20.0;     // rad/s of W per rad of error
-  double ki_1_s2 = 100.0;   // rad/s of W per rad.s of integrated error
+  double kp_1ps = 20.0;     // rad/s of W per rad of error
+  double ki_1ps2 = 100.0;   // rad/s of W per rad.s of integrated error
+
+  bool operator==(const PiGains&) const = default;
 };
 
 /// Linear ADRC (Gao 2003) of theta' = b0 W + f, discrete ESO (current form).
 struct AdrcGains {
   double b0 = 1.0;                         // W is the plant's input speed: theta' = W + f
-  double controller_bandwidth_rad_s = 20.0; // w_c: closed-loop pole at -w_c
-  double observer_bandwidth_rad_s = 80.0;   // w_o: both ESO poles at -w_o
+  double controller_bandwidth_radps = 20.0; // w_c: closed-loop pole at -w_c
+  double observer_bandwidth_radps = 80.0;   // w_o: both ESO poles at -w_o
+
+  bool operator==(const AdrcGains&) const = default;
 };
 
 /// How the speed is predicted beyond the control horizon (Nc moves).
@@ -81,6 +87,8 @@ struct MptpParams {
   double q_weight = 1.0;        // Q, 1/rad^2
   double r_weight = 0.0287;     // R, s^2/rad^2: 0.1 Q T^2 sum_{i=1..Np} i^2 at T = 10 ms
   MptpForm form = MptpForm::kPaperDeviation;
+
+  bool operator==(const MptpParams&) const = default;
 };
 
 struct ControllerParams {
@@ -92,6 +100,8 @@ struct ControllerParams {
   QpSettings qp;
   PsoSettings pso;
   std::uint64_t seed = 1;  // PSO's random source (STYLE.md habit 12)
+
+  bool operator==(const ControllerParams&) const = default;
 };
 
 /// The tuning rule of README.md, from the control period T and an assumed speed-loop
@@ -115,8 +125,10 @@ class PositionController {
   virtual void LoadState(StateReader& in) = 0;
 };
 
-/// Builds the controller of params.kind. Throws std::invalid_argument, naming the field
-/// and its value, when a parameter is out of range.
+/// Builds the controller of params.kind. Throws FieldErrorException (src/common/
+/// field_error.h, a std::invalid_argument) naming the field ("control.pi.kp_1ps") and
+/// the rule with its value when a parameter is out of range; so do LimitsFromRope and
+/// DefaultControllerParams.
 std::unique_ptr<PositionController> MakeController(const ControllerParams& params);
 
 }  // namespace heavesim
