@@ -32,6 +32,11 @@ find_package(nlohmann_json 3.10 REQUIRED)
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 
+# src/common: header-only types and the random streams every block may use
+add_library(heavesim_common INTERFACE)
+target_include_directories(heavesim_common INTERFACE ${CMAKE_SOURCE_DIR}/src)
+target_link_libraries(heavesim_common INTERFACE Eigen3::Eigen)
+
 # --- one static library per block of the data flow (src/<block>/), with the blocks
 # it reads from as its only dependencies; tests/<block>/ links just that library.
 function(heavesim_block name)
@@ -43,7 +48,7 @@ function(heavesim_block name)
   endif()
   add_library(heavesim_${name} STATIC ${sources})
   target_include_directories(heavesim_${name} PUBLIC ${CMAKE_SOURCE_DIR}/src)
-  target_link_libraries(heavesim_${name} PUBLIC Eigen3::Eigen ${B_DEPS} PRIVATE ${B_PRIVATE_DEPS})
+  target_link_libraries(heavesim_${name} PUBLIC heavesim_common ${B_DEPS} PRIVATE ${B_PRIVATE_DEPS})
 endfunction()
 
 heavesim_block(drive)

@@ -11,7 +11,7 @@ void PsoQp::Setup(int n, int m, const PsoSettings& settings, std::uint64_t seed)
   n_ = n;
   m_ = m;
   data_.Resize(n, m);
-  rng_.Seed(seed);
+  rng_.Reseed(seed, streams::kControlPso);
   const int s = settings.swarm_size;
   pos_.setZero(n, s);
   vel_.setZero(n, s);

@@ -1,12 +1,13 @@
 // Particle swarm solver of the same dense QP as active_set_qp.h (the "PSO" of PSO-MPTP,
-// Formula 39 and Figure 6), so the two compare like with like (STYLE.md habit 6):
+// Formula 39 and Figure 6), so the two compare like with like (docs/design.md, OSQP-shaped
+// solvers):
 // PsoSettings -> Setup (allocates the swarm) -> fill data() -> Solve (allocates
 // nothing) -> x(), info().
 // Standard global-best PSO with inertia weight, per particle i and dimension d:
 //   v = w v + c1 r1 (pbest_i - x) + c2 r2 (gbest - x),  |v_d| <= vclamp (hi_d - lo_d)
 //   x = x + v, then a component past a wall is put on the wall and its velocity
 //   reversed and scaled by a uniform factor (the "damping" boundary, Huang & Mohan 2005)
-// r1, r2 uniform on [0, 1) from the seeded PortableRng; gbest is updated after each
+// r1, r2 uniform on [0, 1) from the seed's random stream "control.pso" (common/random.h); gbest is updated after each
 // sweep of the swarm. Why damping and not an absorbing wall (v = 0): when the optimum
 // lies just inside a wall, absorbed particles collapse on the wall point, where
 // x = pbest = gbest makes the update zero for good; that left about 1 in 1000 random
@@ -21,7 +22,7 @@
 
 #include <Eigen/Core>
 
-#include "control/portable_rng.h"
+#include "common/random.h"
 #include "control/qp_data.h"
 #include "control/solve_info.h"
 
@@ -29,10 +30,11 @@ namespace heavesim {
 
 class PsoQp {
  public:
-  /// n variables, m penalised rows; allocates the swarm. The generator is seeded here.
+  /// n variables, m penalised rows; allocates the swarm. The generator is seeded here,
+  /// with the stream "control.pso" of `seed` (the scenario seed).
   void Setup(int n, int m, const PsoSettings& settings, std::uint64_t seed);
   /// Restarts the random sequence (Reset of the controller).
-  void Reseed(std::uint64_t seed) { rng_.Seed(seed); }
+  void Reseed(std::uint64_t seed) { rng_.Reseed(seed, streams::kControlPso); }
 
   QpData& data() { return data_; }
   const QpData& data() const { return data_; }
@@ -51,7 +53,7 @@ class PsoQp {
 
   PsoSettings settings_;
   QpData data_;
-  PortableRng rng_;
+  RandomStream rng_;
   int n_ = 0, m_ = 0;
   Eigen::MatrixXd pos_, vel_, pbest_;  // n x swarm: one column per particle
   Eigen::VectorXd pbest_f_;            // swarm

@@ -74,11 +74,11 @@ std::vector<WaveComponent> DiscretiseSpectrum(const SeaParams& params, std::uint
   // one frequency per equal bin, jittered inside it: equal spacing would make the sea
   // repeat every 2 pi / dw (a few minutes), jitter breaks that. Draws: n jitters first,
   // then one phase per (frequency, direction) in that order.
-  std::mt19937_64 rng = SeaGenerator(seed);
+  RandomStream rng = SeaGenerator(seed);
   std::vector<double> omega(n), amp(n);
   double m0 = 0.0;
   for (int i = 0; i < n; ++i) {
-    omega[i] = w_lo + (i + UniformFromBits(rng())) * dw;
+    omega[i] = w_lo + (i + rng.Unit()) * dw;
     const double s = jonswap ? JonswapDensity(omega[i], params.hs_m, params.tp_s, params.gamma)
                              : PiersonMoskowitzDensity(omega[i], params.hs_m, params.tp_s);
     amp[i] = std::sqrt(2.0 * s * dw);
@@ -99,7 +99,7 @@ std::vector<WaveComponent> DiscretiseSpectrum(const SeaParams& params, std::uint
       c.omega_rad_s = omega[i];
       c.wavenumber_rad_m = omega[i] * omega[i] / params.gravity_mps2;  // deep water
       c.direction_rad = heading_rad + b.offset_rad;
-      c.phase_rad = 2.0 * kPi * UniformFromBits(rng());
+      c.phase_rad = 2.0 * kPi * rng.Unit();
       out.push_back(c);
     }
   }

@@ -1,29 +1,20 @@
-// Internal to src/sea: discretising a spectrum into wave components, and the portable
-// random numbers that draw the frequencies and phases.
+// Internal to src/sea: discretising a spectrum into wave components. The frequencies and
+// phases are drawn from the scenario seed's random stream "sea.spectrum" (common/random.h).
 #pragma once
 
 #include <cstdint>
-#include <random>
 #include <vector>
+
+#include "common/random.h"
 
 #include "scenario/scenario.h"
 #include "sea/wave_field.h"
 
 namespace heavesim::sea_internal {
 
-/// Uniform double in [0, 1) from the top 53 bits of one mt19937_64 output. Written out
-/// by hand: std::uniform_real_distribution is not specified bit-for-bit across standard
-/// libraries, and the same seed must give the same sea everywhere.
-inline double UniformFromBits(std::uint64_t bits) {
-  return static_cast<double>(bits >> 11) * 0x1.0p-53;
-}
-
-/// The generator of the sea's random draws. The scenario seed is xor-ed with a fixed tag
-/// so that another block seeding std::mt19937_64 with the same scenario seed (sensor
-/// noise, say) does not draw the same numbers as the wave phases.
-inline std::mt19937_64 SeaGenerator(std::uint64_t scenario_seed) {
-  constexpr std::uint64_t kSeaStreamTag = 0x5EA0'5EA0'5EA0'5EA0ull;
-  return std::mt19937_64(scenario_seed ^ kSeaStreamTag);
+/// The sea's random draws: the stream "sea.spectrum" of the scenario seed (mt19937_64).
+inline RandomStream SeaGenerator(std::uint64_t scenario_seed) {
+  return RandomStream(scenario_seed, streams::kSeaSpectrum);
 }
 
 /// Frequency band of the discretisation, as multiples of the peak frequency.

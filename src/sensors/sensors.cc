@@ -7,8 +7,6 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "sensors/portable_random.h"
-
 namespace heavesim {
 namespace {
 
@@ -26,8 +24,8 @@ constexpr double kInstantTolerance = 1e-6;
 
 }  // namespace
 
-SensorChannel::SensorChannel(const SensorChannelParams& params, std::uint64_t seed)
-    : params_(params), rng_state_(seed) {
+SensorChannel::SensorChannel(const SensorChannelParams& params, std::uint64_t stream_key)
+    : params_(params), rng_(SplitMixStream::FromKey(stream_key)) {
   // validate at the edge; inside, the numbers are trusted
   if (!(params_.delay_s >= 0.0) || !std::isfinite(params_.delay_s))
     Fail("delay_s must be finite and >= 0", params_.delay_s);
@@ -52,7 +50,7 @@ SensorChannel::SensorChannel(const SensorChannelParams& params, std::uint64_t se
   }
 }
 
-double SensorChannel::Gaussian() { return StandardGaussian(&rng_state_); }
+double SensorChannel::Gaussian() { return rng_.Gaussian(); }
 
 double SensorChannel::DelayAt(double t_s) const {
   // the last change whose time has come wins (the list is sorted)

@@ -13,6 +13,8 @@
 #include <utility>
 #include <vector>
 
+#include "common/random.h"
+
 namespace heavesim {
 
 /// A step change of a channel's delay at a given time (fault injection).
@@ -39,7 +41,9 @@ class SensorChannel {
  public:
   /// Throws std::invalid_argument on a negative delay or sigma, unsorted delay changes
   /// or a dropout that ends before it starts (the message names the value).
-  SensorChannel(const SensorChannelParams& params, std::uint64_t seed);
+  /// `stream_key` seeds the channel's noise: StreamKey(scenario seed, channel's stream name)
+  /// of common/random.h.
+  SensorChannel(const SensorChannelParams& params, std::uint64_t stream_key);
   /// Feeds the true value at time t (called every physics or control step, t
   /// increasing) and returns the measurement available at t.
   double Measure(double t_s, double true_value);
@@ -57,7 +61,7 @@ class SensorChannel {
   double DelayAt(double t_s) const;
   SensorChannelParams params_;
   double max_delay_s_ = 0.0;  // the largest delay the channel will ever apply
-  std::uint64_t rng_state_;   // splitmix64 state (sensors/portable_random.h)
+  SplitMixStream rng_;        // the noise: splitmix64 + Box-Muller (common/random.h)
   double next_sample_s_ = -1e300;
   std::deque<std::pair<double, double>> history_;  // (time, true value), for the delay
   double held_ = 0.0;

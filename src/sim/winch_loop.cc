@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "common/random.h"
 #include "sim/recorder.h"
 
 namespace heavesim {
@@ -20,9 +21,6 @@ SensorChannelParams Channel(const SensorsParams& s, double sigma) {
 
 double Projection(double alpha, double beta) { return std::max(0.1, std::cos(alpha) * std::cos(beta)); }
 
-// every random source from the scenario seed, one stream per channel (STYLE habit 12)
-constexpr std::uint64_t kHeaveStream = 0x4d52550001ULL, kAlphaStream = 0x4d52550002ULL, kBetaStream = 0x4d52550003ULL;
-
 }  // namespace
 
 double TrueReference(const EngineState& e, double setpoint_z_m, double stretch_factor) {
@@ -37,12 +35,14 @@ double StaticStretchFactor(const Scenario& s) {
 
 WinchLoop::WinchLoop(const Scenario& s, const std::string& plugin_config, const PassiveRecord* passive,
                      const EngineState& initial, double dt_s)
+    // every random source from the scenario seed, one named stream per channel
+    // (docs/design.md, Seeded random streams)
     : scenario_(s),
       heave_(Channel(s.sensors, std::max(s.sensors.noise_sigma_m,
                                          s.sensors.noise_fraction * (passive ? passive->reference_std_m : 0.0))),
-             s.seed ^ kHeaveStream),
-      alpha_(Channel(s.sensors, DegToRad(s.sensors.angle_noise_sigma_deg)), s.seed ^ kAlphaStream),
-      beta_(Channel(s.sensors, DegToRad(s.sensors.angle_noise_sigma_deg)), s.seed ^ kBetaStream),
+             StreamKey(s.seed, streams::kSensorsHeave)),
+      alpha_(Channel(s.sensors, DegToRad(s.sensors.angle_noise_sigma_deg)), StreamKey(s.seed, streams::kSensorsAlpha)),
+      beta_(Channel(s.sensors, DegToRad(s.sensors.angle_noise_sigma_deg)), StreamKey(s.seed, streams::kSensorsBeta)),
       dt_(dt_s),
       stretch_factor_(StaticStretchFactor(s)) {
   heave_noise_sigma_m_ = std::max(s.sensors.noise_sigma_m,

@@ -45,7 +45,7 @@ int ExpectKkt(const ActiveSetQp& s) {
 
 // random MPTP problems with tight limits, so the box and the cumulative rows bind
 TEST(ActiveSetQp, KktOfMptpProblemsNc3To5) {
-  PortableRng rng(21);
+  RandomStream rng = RandomStream::FromKey(21);
   for (int nc = 3; nc <= 5; ++nc) {
     for (MptpForm form : {MptpForm::kPaperDeviation, MptpForm::kHoldSpeed}) {
       MptpParams m;
@@ -73,7 +73,7 @@ TEST(ActiveSetQp, KktOfMptpProblemsNc3To5) {
 
 // a generic dense QP: random SPD H, dense A with bounds around a feasible start 0
 TEST(ActiveSetQp, KktOfGenericDenseProblems) {
-  PortableRng rng(22);
+  RandomStream rng = RandomStream::FromKey(22);
   for (int trial = 0; trial < 300; ++trial) {
     const int n = 3 + trial % 4, m = 1 + trial % 6;
     ActiveSetQp solver;

@@ -73,7 +73,7 @@ TEST(Constraints, RampFiveTimesFasterThanWmax) {
 // (Wmax 0.3..2 rad/s, dWmax 0.03..0.15 rad/s per step: Wmax is reachable within a
 // quarter period): both bounds bind in both directions, over and over
 TEST(Constraints, FastWaveWithRandomLimits) {
-  PortableRng rng(11);
+  RandomStream rng = RandomStream::FromKey(11);
   for (const Case& c : kCases) {
     for (int trial = 0; trial < 3; ++trial) {
       ControllerParams p = DefaultControllerParams(c.kind, 0.01, 100.0);

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "control/mptp_problem.h"
-#include "control/portable_rng.h"
+#include "common/random.h"
 #include "control/position_controller.h"
 
 namespace heavesim::control_test {
@@ -64,7 +64,7 @@ struct RandomMptp {
   MptpStep step;
   ControlLimits limits;
 };
-inline RandomMptp MakeRandomMptp(PortableRng& rng, int np, bool tight) {
+inline RandomMptp MakeRandomMptp(RandomStream& rng, int np, bool tight) {
   RandomMptp p;
   p.reference.resize(np + 1);
   const double a = rng.Uniform(-1, 1), v = rng.Uniform(-1, 1), acc = rng.Uniform(-5, 5);

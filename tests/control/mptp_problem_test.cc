@@ -87,7 +87,7 @@ MptpParams Params(int nc, MptpForm form) {
 // 1/2 x'Hx + g'x + constant must equal them at random moves. tolerance 1e-10 relative: W_r = dtheta_r / (T c) amplifies the
 // rounding of theta_r ~ 1 by 1 / (T c) <= 500
 TEST(MptpProblem, QpEqualsFormula29AndTheRollout) {
-  PortableRng rng(3);
+  RandomStream rng = RandomStream::FromKey(3);
   for (MptpForm form : {MptpForm::kPaperDeviation, MptpForm::kHoldSpeed}) {
     for (int nc : {1, 2, 5, 20}) {
       const MptpParams m = Params(nc, form);
@@ -113,7 +113,7 @@ TEST(MptpProblem, QpEqualsFormula29AndTheRollout) {
 
 // a short preview is the same problem as the preview padded with its last value
 TEST(MptpProblem, ShortPreviewHoldsTheLastValue) {
-  PortableRng rng(4);
+  RandomStream rng = RandomStream::FromKey(4);
   RandomMptp p = MakeRandomMptp(rng, 20, false);
   const MptpParams m = Params(3, MptpForm::kPaperDeviation);
   MptpProblem prob;
@@ -136,7 +136,7 @@ TEST(MptpProblem, ShortPreviewHoldsTheLastValue) {
 // the best grid point (1e-12 relative) and lies within one grid spacing of it (the cost
 // is a strictly convex parabola); the active-set solver gives the same point (1e-12)
 TEST(MptpProblem, ScalarSolutionBeatsAFineGrid) {
-  PortableRng rng(5);
+  RandomStream rng = RandomStream::FromKey(5);
   for (MptpForm form : {MptpForm::kPaperDeviation, MptpForm::kHoldSpeed}) {
     const MptpParams m = Params(1, form);
     MptpProblem prob;
@@ -181,7 +181,7 @@ TEST(MptpProblem, ScalarSolutionBeatsAFineGrid) {
 // worse than any feasible grid point (1e-12 relative) and at most the cost change over
 // 3 grid spacings worse than the best: |grad J| 3h + lambda_max (3h)^2 / 2
 TEST(MptpProblem, TwoMoveSolutionBeatsAFineGrid) {
-  PortableRng rng(6);
+  RandomStream rng = RandomStream::FromKey(6);
   for (MptpForm form : {MptpForm::kPaperDeviation, MptpForm::kHoldSpeed}) {
     const MptpParams m = Params(2, form);
     MptpProblem prob;

@@ -26,7 +26,7 @@ using control_test::Trace;
 // 0.84 per iteration, ~3e-5 after 60, and the damping wall keeps it from stagnating on
 // a bound. Measured worst over 40000 problems: 8e-10 (40 iterations: 6e-7, no margin).
 TEST(PsoMptp, ReachesTheExactOptimumForNc1) {
-  PortableRng rng(31);
+  RandomStream rng = RandomStream::FromKey(31);
   MptpParams m;
   MptpProblem prob;
   prob.Setup(m);
@@ -58,7 +58,7 @@ TEST(PsoMptp, ReachesTheExactOptimumForNc1) {
 // stays inside its exact interval either way, so the applied W obeys (36)/(37).
 TEST(PsoMptp, NearTheExactOptimumForNc3) {
   for (bool rows_bind : {false, true}) {
-    PortableRng rng(32);
+    RandomStream rng = RandomStream::FromKey(32);
     MptpParams m;
     m.control_horizon = 3;
     MptpProblem prob;
@@ -119,7 +119,7 @@ TEST(PsoMptp, RandomSourceIsPortable) {
   std::mt19937_64 reference;
   reference.discard(9999);
   EXPECT_EQ(reference(), 9981545732273789042ull);
-  PortableRng rng(5489);
+  RandomStream rng = RandomStream::FromKey(5489);
   std::mt19937_64 raw(5489);
   for (int i = 0; i < 100; ++i) {
     const double u = rng.Unit();

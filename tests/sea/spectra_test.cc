@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 
 #include "sea/wave_field.h"
 
@@ -118,8 +119,8 @@ TEST(Spectrum, SeedDeterminesThePhases) {
   }
   EXPECT_EQ(differing, static_cast<int>(a.size()));
   // the first draw of seed 42, as a golden value of the portable transform
-  std::mt19937_64 rng = sea_internal::SeaGenerator(42);
-  const double u = sea_internal::UniformFromBits(rng());
+  std::mt19937_64 rng(42 ^ 0x5EA0'5EA0'5EA0'5EA0ull);  // the stream "sea.spectrum" of seed 42
+  const double u = static_cast<double>(rng() >> 11) * 0x1.0p-53;
   EXPECT_EQ(a[0].omega_rad_s, 0.5 * 2.0 * kPi / 8.0 + u * 2.5 * 2.0 * kPi / 8.0 / 64.0);
 }
 

@@ -8,7 +8,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "sensors/portable_random.h"
+#include "common/random.h"
 
 namespace heavesim {
 namespace {
