@@ -7,44 +7,13 @@
 
 namespace heavesim {
 
-bool CholeskyInPlace(Eigen::MatrixXd& a, int k) {
-  for (int j = 0; j < k; ++j) {
-    double d = a(j, j);
-    for (int p = 0; p < j; ++p) d -= a(j, p) * a(j, p);
-    if (!(d > 0.0)) return false;
-    const double ljj = std::sqrt(d);
-    a(j, j) = ljj;
-    for (int i = j + 1; i < k; ++i) {
-      double s = a(i, j);
-      for (int p = 0; p < j; ++p) s -= a(i, p) * a(j, p);
-      a(i, j) = s / ljj;
-    }
-  }
-  return true;
-}
-
-void CholeskyForward(const Eigen::MatrixXd& l, int k, Eigen::VectorXd& z) {
-  for (int i = 0; i < k; ++i) {
-    double s = z(i);
-    for (int p = 0; p < i; ++p) s -= l(i, p) * z(p);
-    z(i) = s / l(i, i);
-  }
-}
-
-void CholeskyBackward(const Eigen::MatrixXd& l, int k, Eigen::VectorXd& z) {
-  for (int i = k - 1; i >= 0; --i) {
-    double s = z(i);
-    for (int p = i + 1; p < k; ++p) s -= l(p, i) * z(p);
-    z(i) = s / l(i, i);
-  }
-}
-
 void ActiveSetQp::Setup(int n, int m, const QpSettings& settings) {
   settings_ = settings;
   n_ = n;
   m_ = m;
   data_.Resize(n, m);
-  L_.setZero(n, n);
+  // the factor's storage, once: compute() on a matrix of the same size reuses it
+  h_llt_.compute(Eigen::MatrixXd::Identity(n, n));
   V_.setZero(n, n);
   M_.setZero(n, n);
   x_.setZero(n);
@@ -52,6 +21,8 @@ void ActiveSetQp::Setup(int n, int m, const QpSettings& settings) {
   p_.setZero(n);
   h_.setZero(n);
   mu_.setZero(n);
+  dep_v_.setZero(n);
+  dep_t_.setZero(n);
   y_box_.setZero(n);
   y_rows_.setZero(m);
   active_.assign(n, 0);
@@ -82,27 +53,50 @@ bool ActiveSetQp::SolveEqualityStep() {
     } else {
       for (int j = 0; j < n_; ++j) h_(j) = side_[t] * data_.A(c - n_, j);
     }
-    CholeskyForward(L_, n_, h_);
+    h_llt_.matrixL().solveInPlace(h_);
     V_.col(t) = h_;
   }
   h_ = q_;
-  CholeskyForward(L_, n_, h_);
+  h_llt_.matrixL().solveInPlace(h_);
   for (int a = 0; a < w; ++a) {
     for (int b = 0; b <= a; ++b) M_(a, b) = V_.col(a).dot(V_.col(b));
     mu_(a) = V_.col(a).dot(h_);
   }
   // the working set stays linearly independent (a blocking constraint has a'p != 0
-  // while every working row has a'p = 0), so M is positive definite
-  if (!CholeskyInPlace(M_, w)) return false;
-  CholeskyForward(M_, w, mu_);
-  CholeskyBackward(M_, w, mu_);
+  // while every working row has a'p = 0, and one in the span of the working set is
+  // never added: DependsOnWorkingSet), so M is positive definite
+  if (w > 0) {
+    // factorised in place: an LLT over a Ref to the leading block allocates nothing
+    Eigen::Ref<Eigen::MatrixXd> m_w = M_.topLeftCorner(w, w);
+    Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>> m_llt(m_w);
+    if (m_llt.info() != Eigen::Success) return false;
+    auto mu_w = mu_.head(w);
+    m_llt.solveInPlace(mu_w);
+  }
   for (int j = 0; j < n_; ++j) {
     double s = -h_(j);
     for (int t = 0; t < w; ++t) s += V_(j, t) * mu_(t);
     p_(j) = s;
   }
-  CholeskyBackward(L_, n_, p_);
+  h_llt_.matrixU().solveInPlace(p_);
   return true;
+}
+
+bool ActiveSetQp::DependsOnWorkingSet(int c) {
+  const int w = working_;
+  if (w == 0) return false;
+  if (w >= n_) return true;
+  // v = L^-1 a_c; its part outside span(V_w) is v - V_w M^-1 V_w' v, M = V_w' V_w
+  for (int j = 0; j < n_; ++j) dep_v_(j) = c < n_ ? (j == c ? 1.0 : 0.0) : data_.A(c - n_, j);
+  h_llt_.matrixL().solveInPlace(dep_v_);
+  auto t = dep_t_.head(w);
+  t.noalias() = V_.leftCols(w).transpose() * dep_v_;
+  const auto m_factor = M_.topLeftCorner(w, w).triangularView<Eigen::Lower>();
+  m_factor.solveInPlace(t);
+  m_factor.transpose().solveInPlace(t);
+  const double size = dep_v_.norm();
+  dep_v_.noalias() -= V_.leftCols(w) * t;
+  return dep_v_.norm() <= 1e-9 * size;
 }
 
 const SolveInfo& ActiveSetQp::Solve(const Eigen::VectorXd& x_start) {
@@ -129,8 +123,8 @@ const SolveInfo& ActiveSetQp::Solve(const Eigen::VectorXd& x_start) {
       return finish(kSolveInfeasibleStart);
     }
   }
-  L_ = data_.H;
-  if (!CholeskyInPlace(L_, n_)) return finish(kSolveNonConvex);
+  h_llt_.compute(data_.H);
+  if (h_llt_.info() != Eigen::Success) return finish(kSolveNonConvex);
 
   const int max_it = settings_.max_iterations > 0 ? settings_.max_iterations : 10 * (n_ + m_) + 10;
   const double inf = std::numeric_limits<double>::infinity();
@@ -156,7 +150,7 @@ const SolveInfo& ActiveSetQp::Solve(const Eigen::VectorXd& x_start) {
       const double lo = c < n_ ? data_.x_lower(c) : data_.row_lower(c - n_);
       const double hi = c < n_ ? data_.x_upper(c) : data_.row_upper(c - n_);
       const double t = ap < 0.0 ? (lo > -inf ? (lo - ax) / ap : inf) : (hi < inf ? (hi - ax) / ap : inf);
-      if (t < alpha) {
+      if (t < alpha && !DependsOnWorkingSet(c)) {
         alpha = std::max(t, 0.0);
         block = c;
         block_side = ap < 0.0 ? +1 : -1;

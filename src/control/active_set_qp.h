@@ -1,16 +1,18 @@
 // Exact solver of the dense QP of qp_data.h by the primal active-set method
 // (Nocedal & Wright, Numerical Optimization, 2nd ed., Algorithm 16.3), for the MPTP's
 // Formula (39) with Nc > 1. The equality-constrained subproblems are solved in range
-// space with a Cholesky factor of H (H is positive definite: Formula 38 with R > 0, or
-// R = 0 and Phi of full column rank).
-// Shape (STYLE.md habit 6): QpSettings -> Setup (allocates) -> fill data() -> Solve
-// (allocates nothing) -> x(), multipliers, info().
+// space with Eigen's Cholesky (LLT) factor of H (H is positive definite: Formula 38 with
+// R > 0, or R = 0 and Phi of full column rank).
+// Shape (docs/design.md, OSQP-shaped solvers): QpSettings -> Setup (allocates) -> fill
+// data() -> Solve (allocates nothing: the factorisations reuse buffers sized in Setup)
+// -> x(), multipliers, info().
 // Multipliers follow OSQP's sign: H x + g + y_box + A' y_rows = 0, y_i > 0 where the
 // upper bound is active, y_i < 0 where the lower bound is active, 0 where inactive.
 #pragma once
 
 #include <vector>
 
+#include <Eigen/Cholesky>
 #include <Eigen/Core>
 
 #include "control/qp_data.h"
@@ -43,25 +45,22 @@ class ActiveSetQp {
   double Dot(int c, const Eigen::VectorXd& v) const;
   // solves the equality-constrained step at x_ for the current working set into p_, mu_
   bool SolveEqualityStep();
+  // true if constraint c's normal lies in the span of the working set's (then it cannot
+  // block the step: a'p is rounding); uses the factors of the last SolveEqualityStep
+  bool DependsOnWorkingSet(int c);
 
   QpSettings settings_;
   QpData data_;
   int n_ = 0, m_ = 0;
-  Eigen::MatrixXd L_;        // Cholesky factor of H (lower)
-  Eigen::MatrixXd V_, M_;    // L^-1 A_w', and A_w H^-1 A_w' (its factor in place)
+  Eigen::LLT<Eigen::MatrixXd> h_llt_;  // H = L L'; n x n, sized in Setup
+  Eigen::MatrixXd V_, M_;    // L^-1 A_w', and A_w H^-1 A_w' (factorised in place)
   Eigen::VectorXd x_, q_, p_, h_, mu_, y_box_, y_rows_;
+  Eigen::VectorXd dep_v_, dep_t_;  // DependsOnWorkingSet's buffers (n)
   std::vector<int> active_;  // working set: constraint index ...
   std::vector<int> side_;    // ... and its side: +1 lower bound, -1 upper bound
   std::vector<char> in_set_; // n + m flags
   int working_ = 0;
   SolveInfo info_;
 };
-
-/// In-place Cholesky of the leading k x k block of `a` (lower triangle used and
-/// overwritten); false if that block is not positive definite. Allocates nothing.
-bool CholeskyInPlace(Eigen::MatrixXd& a, int k);
-/// Solves L z = b (forward) or L' z = b (backward) in place on z, leading k x k of L.
-void CholeskyForward(const Eigen::MatrixXd& l, int k, Eigen::VectorXd& z);
-void CholeskyBackward(const Eigen::MatrixXd& l, int k, Eigen::VectorXd& z);
 
 }  // namespace heavesim
