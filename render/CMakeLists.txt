@@ -16,7 +16,7 @@ target_include_directories(heavesim_render PUBLIC ${CMAKE_SOURCE_DIR})
 target_compile_definitions(heavesim_render PRIVATE
   GL_GLEXT_PROTOTYPES
   HEAVESIM_ASSETS_DIR="${CMAKE_SOURCE_DIR}/assets")
-target_link_libraries(heavesim_render PRIVATE PkgConfig::OSMESA PkgConfig::FFMPEG assimp::assimp PNG::PNG)
+target_link_libraries(heavesim_render PUBLIC Eigen3::Eigen PRIVATE PkgConfig::OSMESA PkgConfig::FFMPEG assimp::assimp PNG::PNG)
 
 # render + encode speed at 1280x720 of a synthetic moving scene (docs/rendering.md)
 if(NOT DEFINED HEAVESIM_BUILD_BENCH OR HEAVESIM_BUILD_BENCH)

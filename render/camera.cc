@@ -45,30 +45,30 @@ float BoomAzimuth(const SceneSnapshot& s) {
 Camera MakeCamera(const std::string& name, const SceneSnapshot& scene) {
   CheckCameraPreset(name);
   // the hull's horizontal position only: its heave and roll show against a still camera
-  const V3 hull{float(scene.hull_position_m.x), float(scene.hull_position_m.y), 0.0f};
-  const V3 load = ToV3(scene.load_position_m);
+  const Eigen::Vector3f hull{float(scene.hull_position_m.x), float(scene.hull_position_m.y), 0.0f};
+  const Eigen::Vector3f load = ToVector3f(scene.load_position_m);
   // u: along the boom (outboard), v: across it, to the right of u seen from above
   const float az = BoomAzimuth(scene);
-  const V3 u{std::cos(az), std::sin(az), 0.0f}, v{std::sin(az), -std::cos(az), 0.0f};
+  const Eigen::Vector3f u{std::cos(az), std::sin(az), 0.0f}, v{std::sin(az), -std::cos(az), 0.0f};
   Camera c;
   if (name == "side") {
     // level, square to the plane of boom and rope: the outreach and the rope over the side
-    c.target_m = {0.5f * (hull.x + load.x), 0.5f * (hull.y + load.y), 14.0f};
-    c.eye_m = c.target_m + v * 72.0f + V3{0.0f, 0.0f, 2.0f};
+    c.target_m = {0.5f * (hull.x() + load.x()), 0.5f * (hull.y() + load.y()), 14.0f};
+    c.eye_m = c.target_m + v * 72.0f + Eigen::Vector3f{0.0f, 0.0f, 2.0f};
   } else if (name == "overview") {
-    c.target_m = {0.5f * (hull.x + load.x), 0.5f * (hull.y + load.y), 8.0f};
-    c.eye_m = c.target_m + v * 75.0f + u * 60.0f + V3{0.0f, 0.0f, 55.0f};
+    c.target_m = {0.5f * (hull.x() + load.x()), 0.5f * (hull.y() + load.y()), 8.0f};
+    c.eye_m = c.target_m + v * 75.0f + u * 60.0f + Eigen::Vector3f{0.0f, 0.0f, 55.0f};
   } else {  // follow-load
-    c.target_m = load + V3{0.0f, 0.0f, 2.0f};
-    c.eye_m = load + v * 16.0f + u * 20.0f + V3{0.0f, 0.0f, 6.0f};
+    c.target_m = load + Eigen::Vector3f{0.0f, 0.0f, 2.0f};
+    c.eye_m = load + v * 16.0f + u * 20.0f + Eigen::Vector3f{0.0f, 0.0f, 6.0f};
     c.fov_y_rad = 0.80f;
   }
   return c;
 }
 
-M4 ViewMatrix(const Camera& camera) { return LookAt(camera.eye_m, camera.target_m, camera.up); }
+Eigen::Matrix4f ViewMatrix(const Camera& camera) { return LookAt(camera.eye_m, camera.target_m, camera.up); }
 
-M4 ProjectionMatrix(const Camera& camera, float aspect) {
+Eigen::Matrix4f ProjectionMatrix(const Camera& camera, float aspect) {
   return Perspective(camera.fov_y_rad, aspect, camera.near_m, camera.far_m);
 }
 

@@ -5,13 +5,13 @@
 #include <string>
 #include <vector>
 
-#include "render/math3d.h"
 #include "render/scene.h"
+#include "render/transforms.h"
 
 namespace heavesim::render {
 
 struct Camera {
-  V3 eye_m, target_m, up{0, 0, 1};
+  Eigen::Vector3f eye_m = Eigen::Vector3f::Zero(), target_m = Eigen::Vector3f::Zero(), up = Eigen::Vector3f::UnitZ();
   float fov_y_rad = 0.70f;  // 40 degrees
   float near_m = 0.5f, far_m = 3000.0f;
 };
@@ -28,7 +28,7 @@ void CheckCameraPreset(const std::string& name);
 Camera MakeCamera(const std::string& name, const SceneSnapshot& scene);
 
 /// View and projection matrices of a camera for a frame of the given aspect (w / h).
-M4 ViewMatrix(const Camera& camera);
-M4 ProjectionMatrix(const Camera& camera, float aspect);
+Eigen::Matrix4f ViewMatrix(const Camera& camera);
+Eigen::Matrix4f ProjectionMatrix(const Camera& camera, float aspect);
 
 }  // namespace heavesim::render

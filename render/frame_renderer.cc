@@ -22,8 +22,8 @@ namespace heavesim::render {
 
 namespace {
 
-const V3 kSunDirection = Normalize(V3{0.55f, 0.45f, 0.60f});  // 40 degrees up, from the bow quarter
-const V3 kRopeColour{0.12f, 0.12f, 0.13f};
+const Eigen::Vector3f kSunDirection = UnitOr(Eigen::Vector3f{0.55f, 0.45f, 0.60f});  // 40 degrees up, from the bow quarter
+const Eigen::Vector3f kRopeColour{0.12f, 0.12f, 0.13f};
 
 // the OSMesa context; declared first in Impl so that it outlives every GL object
 struct Context {
@@ -54,7 +54,7 @@ struct FrameRenderer::Impl {
   GpuMesh hull, pedestal, boom, hook, payload, cylinder;
   PartDims dims;
   std::unique_ptr<SeaGrid> sea;
-  M4 view_proj;
+  Eigen::Matrix4f view_proj = Eigen::Matrix4f::Identity();
   int mesh_triangles = 0;
 
   void MakeCurrent() {
@@ -92,19 +92,19 @@ struct FrameRenderer::Impl {
   }
 
   // the per-part uniforms of the mesh program
-  void SetModel(const M4& model) {
+  void SetModel(const Eigen::Matrix4f& model) {
     float normal_matrix[9];
     NormalMatrix(model, normal_matrix);
-    glUniformMatrix4fv(glGetUniformLocation(mesh_program, "u_model"), 1, GL_FALSE, model.m);
+    glUniformMatrix4fv(glGetUniformLocation(mesh_program, "u_model"), 1, GL_FALSE, model.data());
     glUniformMatrix3fv(glGetUniformLocation(mesh_program, "u_normal_matrix"), 1, GL_FALSE, normal_matrix);
   }
 
   // the uniforms the mesh and sea programs share
   void SetLighting(GLuint program, const Camera& camera) {
     glUseProgram(program);
-    glUniformMatrix4fv(glGetUniformLocation(program, "u_view_proj"), 1, GL_FALSE, view_proj.m);
-    glUniform3f(glGetUniformLocation(program, "u_sun"), kSunDirection.x, kSunDirection.y, kSunDirection.z);
-    glUniform3f(glGetUniformLocation(program, "u_eye"), camera.eye_m.x, camera.eye_m.y, camera.eye_m.z);
+    glUniformMatrix4fv(glGetUniformLocation(program, "u_view_proj"), 1, GL_FALSE, view_proj.data());
+    glUniform3f(glGetUniformLocation(program, "u_sun"), kSunDirection.x(), kSunDirection.y(), kSunDirection.z());
+    glUniform3f(glGetUniformLocation(program, "u_eye"), camera.eye_m.x(), camera.eye_m.y(), camera.eye_m.z());
     const double haze = settings.haze_distance_m;
     glUniform1f(glGetUniformLocation(program, "u_fog_density"), haze > 0 ? float(1.0 / haze) : 0.0f);
   }
@@ -177,15 +177,15 @@ FrameRenderer::FrameRenderer(const RenderSettings& settings) : impl_(std::make_u
   const Vec3d& box = settings.hull_box_m;
   const CpuMesh hull = settings.hull_mesh_path.empty()
                            ? MakeBoxMesh({float(-box.x / 2), float(-box.y / 2), 0.0f},
-                                         {float(box.x / 2), float(box.y / 2), float(box.z)}, {}, true)
+                                         {float(box.x / 2), float(box.y / 2), float(box.z)}, Eigen::Vector3f::Zero(), true)
                            : LoadMesh(settings.hull_mesh_path, Palette::kHull);
   const CpuMesh pedestal = LoadMesh(assets + "/crane/pedestal.obj", Palette::kGrey);
   const CpuMesh boom = LoadMesh(assets + "/crane/boom.obj", Palette::kGrey);
   const CpuMesh hook = LoadMesh(assets + "/hook/hook.obj", Palette::kGrey);
   const CpuMesh payload = LoadMesh(assets + "/payload/payload.obj", Palette::kGrey);
   const CpuMesh cylinder = MakeUnitCylinderX(10, kRopeColour);
-  r.dims.boom_foot_z_m = pedestal.max_m.z;
-  r.dims.hook_depth_m = -hook.min_m.z;
+  r.dims.boom_foot_z_m = pedestal.max_m.z();
+  r.dims.hook_depth_m = -hook.min_m.z();
   r.hull = GpuMesh(hull), r.pedestal = GpuMesh(pedestal), r.boom = GpuMesh(boom);
   r.hook = GpuMesh(hook), r.payload = GpuMesh(payload), r.cylinder = GpuMesh(cylinder);
   const std::size_t vertices = hull.vertices.size() + pedestal.vertices.size() + boom.vertices.size() +
@@ -209,16 +209,16 @@ void FrameRenderer::Draw(const SceneSnapshot& scene, const SeaSurface& sea) {
   glClear(GL_DEPTH_BUFFER_BIT);
 
   // the sky: a view ray per pixel, no depth
-  const V3 forward = Normalize(camera.target_m - camera.eye_m);
-  const V3 right = Normalize(Cross(forward, camera.up));
-  const V3 up = Cross(right, forward);
+  const Eigen::Vector3f forward = UnitOr(camera.target_m - camera.eye_m);
+  const Eigen::Vector3f right = UnitOr(forward.cross(camera.up));
+  const Eigen::Vector3f up = right.cross(forward);
   const float tan_half = std::tan(camera.fov_y_rad / 2);
   glDisable(GL_DEPTH_TEST);
   glDepthMask(GL_FALSE);
   glUseProgram(r.sky_program);
-  glUniform3f(glGetUniformLocation(r.sky_program, "u_forward"), forward.x, forward.y, forward.z);
-  glUniform3f(glGetUniformLocation(r.sky_program, "u_right"), right.x, right.y, right.z);
-  glUniform3f(glGetUniformLocation(r.sky_program, "u_up"), up.x, up.y, up.z);
+  glUniform3f(glGetUniformLocation(r.sky_program, "u_forward"), forward.x(), forward.y(), forward.z());
+  glUniform3f(glGetUniformLocation(r.sky_program, "u_right"), right.x(), right.y(), right.z());
+  glUniform3f(glGetUniformLocation(r.sky_program, "u_up"), up.x(), up.y(), up.z());
   glUniform2f(glGetUniformLocation(r.sky_program, "u_tan_half"), tan_half * aspect, tan_half);
   glBindVertexArray(r.sky_vao);
   glDrawArrays(GL_TRIANGLES, 0, 3);
@@ -264,11 +264,11 @@ bool FrameRenderer::WritePng(const std::string& path, std::string* error) const 
 
 bool FrameRenderer::Project(const Vec3d& world_m, double* x_px, double* y_px) const {
   float w = 0;
-  const V3 clip = TransformPoint(impl_->view_proj, ToV3(world_m), &w);
+  const Eigen::Vector3f clip = TransformPoint(impl_->view_proj, ToVector3f(world_m), &w);
   if (w <= 1e-6f) return false;
   // normalised device coordinates to pixels, y flipped to count rows from the top
-  *x_px = (clip.x / w * 0.5 + 0.5) * impl_->w;
-  *y_px = (0.5 - clip.y / w * 0.5) * impl_->h;
+  *x_px = (clip.x() / w * 0.5 + 0.5) * impl_->w;
+  *y_px = (0.5 - clip.y() / w * 0.5) * impl_->h;
   return true;
 }
 

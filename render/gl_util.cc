@@ -111,14 +111,13 @@ void GpuMesh::Draw() const {
   glBindVertexArray(0);
 }
 
-void NormalMatrix(const M4& a, float out[9]) {
-  const V3 c0{a.m[0], a.m[1], a.m[2]}, c1{a.m[4], a.m[5], a.m[6]}, c2{a.m[8], a.m[9], a.m[10]};
-  const V3 cols[3] = {Cross(c1, c2), Cross(c2, c0), Cross(c0, c1)};
-  for (int c = 0; c < 3; ++c) {
-    out[c * 3 + 0] = cols[c].x;
-    out[c * 3 + 1] = cols[c].y;
-    out[c * 3 + 2] = cols[c].z;
-  }
+void NormalMatrix(const Eigen::Matrix4f& a, float out[9]) {
+  // the cofactor matrix of the linear part: det(L) L^-T, the normals' transform up to scale
+  const Eigen::Matrix3f l = a.topLeftCorner<3, 3>();
+  Eigen::Map<Eigen::Matrix3f> n(out);
+  n.col(0) = l.col(1).cross(l.col(2));
+  n.col(1) = l.col(2).cross(l.col(0));
+  n.col(2) = l.col(0).cross(l.col(1));
 }
 
 }  // namespace heavesim::render

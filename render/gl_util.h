@@ -11,7 +11,7 @@
 
 #include <string>
 
-#include "render/math3d.h"
+#include "render/transforms.h"
 #include "render/mesh.h"
 
 namespace heavesim::render {
@@ -46,6 +46,6 @@ class GpuMesh {
 
 /// Cofactor matrix of the upper 3x3 (the normal matrix up to a positive factor), as
 /// nine floats column-major.
-void NormalMatrix(const M4& model, float out[9]);
+void NormalMatrix(const Eigen::Matrix4f& model, float out[9]);
 
 }  // namespace heavesim::render

@@ -14,15 +14,15 @@ namespace heavesim::render {
 namespace {
 
 // the hull palette: a face looking up is deck, a face looking down is bottom
-V3 HullColour(V3 normal) {
-  if (normal.z > 0.7f) return {0.55f, 0.56f, 0.58f};
-  if (normal.z < -0.7f) return {0.35f, 0.08f, 0.06f};
+Eigen::Vector3f HullColour(Eigen::Vector3f normal) {
+  if (normal.z() > 0.7f) return {0.55f, 0.56f, 0.58f};
+  if (normal.z() < -0.7f) return {0.35f, 0.08f, 0.06f};
   return {0.50f, 0.10f, 0.08f};
 }
 
-void AddTriangle(CpuMesh& mesh, V3 a, V3 b, V3 c, V3 colour, bool hull) {
-  const V3 n = Normalize(Cross(b - a, c - a));
-  const V3 col = hull ? HullColour(n) : colour;
+void AddTriangle(CpuMesh& mesh, Eigen::Vector3f a, Eigen::Vector3f b, Eigen::Vector3f c, Eigen::Vector3f colour, bool hull) {
+  const Eigen::Vector3f n = UnitOr((b - a).cross(c - a));
+  const Eigen::Vector3f col = hull ? HullColour(n) : colour;
   mesh.vertices.push_back({a, n, col});
   mesh.vertices.push_back({b, n, col});
   mesh.vertices.push_back({c, n, col});
@@ -34,8 +34,8 @@ void CpuMesh::Finish() {
   if (vertices.empty()) return;
   min_m = max_m = vertices.front().position_m;
   for (const auto& v : vertices) {
-    min_m = {std::min(min_m.x, v.position_m.x), std::min(min_m.y, v.position_m.y), std::min(min_m.z, v.position_m.z)};
-    max_m = {std::max(max_m.x, v.position_m.x), std::max(max_m.y, v.position_m.y), std::max(max_m.z, v.position_m.z)};
+    min_m = min_m.cwiseMin(v.position_m);
+    max_m = max_m.cwiseMax(v.position_m);
   }
 }
 
@@ -52,7 +52,7 @@ CpuMesh LoadMesh(const std::string& path, Palette palette) {
     const aiMesh* in = scene->mMeshes[m];
     if (!(in->mPrimitiveTypes & aiPrimitiveType_TRIANGLE)) continue;
     // the MTL diffuse colour, unless the file has no material (assimp's default one)
-    V3 colour{0.6f, 0.6f, 0.6f};
+    Eigen::Vector3f colour{0.6f, 0.6f, 0.6f};
     bool by_normal = palette == Palette::kHull;
     const aiMaterial* mat = scene->mMaterials[in->mMaterialIndex];
     aiString name;
@@ -69,11 +69,11 @@ CpuMesh LoadMesh(const std::string& path, Palette palette) {
         const unsigned i = face.mIndices[k];
         const aiVector3D& p = in->mVertices[i];
         const aiVector3D& n = in->mNormals[i];
-        mesh.vertices.push_back({{p.x, p.y, p.z}, Normalize({n.x, n.y, n.z}), colour});
+        mesh.vertices.push_back({{p.x, p.y, p.z}, UnitOr({n.x, n.y, n.z}), colour});
       }
       if (by_normal) {
         auto* v = &mesh.vertices[mesh.vertices.size() - 3];
-        const V3 c = HullColour(Normalize(Cross(v[1].position_m - v[0].position_m, v[2].position_m - v[0].position_m)));
+        const Eigen::Vector3f c = HullColour(UnitOr((v[1].position_m - v[0].position_m).cross(v[2].position_m - v[0].position_m)));
         v[0].colour = v[1].colour = v[2].colour = c;
       }
     }
@@ -83,11 +83,11 @@ CpuMesh LoadMesh(const std::string& path, Palette palette) {
   return mesh;
 }
 
-CpuMesh MakeBoxMesh(V3 lo, V3 hi, V3 colour, bool hull) {
+CpuMesh MakeBoxMesh(Eigen::Vector3f lo, Eigen::Vector3f hi, Eigen::Vector3f colour, bool hull) {
   CpuMesh mesh;
   // the eight corners, bit 0 = x, bit 1 = y, bit 2 = z
-  V3 c[8];
-  for (int i = 0; i < 8; ++i) c[i] = {(i & 1) ? hi.x : lo.x, (i & 2) ? hi.y : lo.y, (i & 4) ? hi.z : lo.z};
+  Eigen::Vector3f c[8];
+  for (int i = 0; i < 8; ++i) c[i] = {(i & 1) ? hi.x() : lo.x(), (i & 2) ? hi.y() : lo.y(), (i & 4) ? hi.z() : lo.z()};
   // each face counter-clockwise seen from outside
   const int faces[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {1, 3, 7, 5}, {0, 4, 6, 2}};
   for (const auto& f : faces) {
@@ -98,13 +98,13 @@ CpuMesh MakeBoxMesh(V3 lo, V3 hi, V3 colour, bool hull) {
   return mesh;
 }
 
-CpuMesh MakeUnitCylinderX(int segments, V3 colour) {
+CpuMesh MakeUnitCylinderX(int segments, Eigen::Vector3f colour) {
   CpuMesh mesh;
   const float kTwoPi = 6.28318531f;
   for (int k = 0; k < segments; ++k) {
     const float a = kTwoPi * k / segments, b = kTwoPi * (k + 1) / segments;
-    const V3 na{0, std::cos(a), std::sin(a)}, nb{0, std::cos(b), std::sin(b)};
-    const V3 a0 = na, b0 = nb, a1 = na + V3{1, 0, 0}, b1 = nb + V3{1, 0, 0};
+    const Eigen::Vector3f na{0, std::cos(a), std::sin(a)}, nb{0, std::cos(b), std::sin(b)};
+    const Eigen::Vector3f a0 = na, b0 = nb, a1 = na + Eigen::Vector3f{1, 0, 0}, b1 = nb + Eigen::Vector3f{1, 0, 0};
     // smooth sides (no caps: a rope's ends are hidden in the hook and the sheave)
     mesh.vertices.push_back({a0, na, colour});
     mesh.vertices.push_back({b1, nb, colour});

@@ -6,19 +6,19 @@
 #include <string>
 #include <vector>
 
-#include "render/math3d.h"
+#include "render/transforms.h"
 
 namespace heavesim::render {
 
 struct MeshVertex {
-  V3 position_m;
-  V3 normal;
-  V3 colour;  // linear RGB, 0..1
+  Eigen::Vector3f position_m;
+  Eigen::Vector3f normal;
+  Eigen::Vector3f colour;  // linear RGB, 0..1
 };
 
 struct CpuMesh {
   std::vector<MeshVertex> vertices;  // three per triangle
-  V3 min_m, max_m;                   // bounds, set by Finish()
+  Eigen::Vector3f min_m = Eigen::Vector3f::Zero(), max_m = Eigen::Vector3f::Zero();  // bounds, set by Finish()
   void Finish();                     // computes the bounds
 };
 
@@ -33,9 +33,9 @@ enum class Palette {
 CpuMesh LoadMesh(const std::string& path, Palette palette);
 
 /// An axis-aligned box; colour_by_normal as for Palette::kHull when `hull` is set.
-CpuMesh MakeBoxMesh(V3 lo_m, V3 hi_m, V3 colour, bool hull);
+CpuMesh MakeBoxMesh(Eigen::Vector3f lo_m, Eigen::Vector3f hi_m, Eigen::Vector3f colour, bool hull);
 
 /// A cylinder of radius 1 along +x from x = 0 to x = 1 (ropes and slings, stretched).
-CpuMesh MakeUnitCylinderX(int segments, V3 colour);
+CpuMesh MakeUnitCylinderX(int segments, Eigen::Vector3f colour);
 
 }  // namespace heavesim::render

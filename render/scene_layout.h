@@ -13,8 +13,8 @@
 #include <vector>
 
 #include "render/camera.h"
-#include "render/math3d.h"
 #include "render/scene.h"
+#include "render/transforms.h"
 
 namespace heavesim::render {
 
@@ -22,7 +22,7 @@ enum class Part { kHull, kPedestal, kBoom, kHook, kPayload, kRope, kSling };
 
 struct PartInstance {
   Part part;
-  M4 model;
+  Eigen::Matrix4f model;
 };
 
 /// Sizes read from the meshes once.

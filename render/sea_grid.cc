@@ -11,7 +11,7 @@ namespace {
 constexpr double kCentreFraction = 0.25;  // a: the share of the linear term
 constexpr double kSnap_m = 20.0;          // the grid centre moves in steps of this
 constexpr double kFullDetail_m = 90.0;    // half-width of the square sampled at every vertex
-const V3 kSeaColour{0.05f, 0.22f, 0.32f};
+const Eigen::Vector3f kSeaColour{0.05f, 0.22f, 0.32f};
 }  // namespace
 
 SeaGrid::SeaGrid(int cells, double radius_m, int threads) : cells_(cells), radius_m_(radius_m), threads_(threads) {
@@ -25,7 +25,7 @@ SeaGrid::SeaGrid(int cells, double radius_m, int threads) : cells_(cells), radiu
     const double u = -1.0 + 2.0 * i / cells_;
     offsets_m_[i] = radius_m_ * (kCentreFraction * u + (1.0 - kCentreFraction) * u * u * u);
   }
-  vertices_.assign(static_cast<std::size_t>(n) * n, MeshVertex{{}, {0, 0, 1}, kSeaColour});
+  vertices_.assign(static_cast<std::size_t>(n) * n, MeshVertex{Eigen::Vector3f::Zero(), Eigen::Vector3f::UnitZ(), kSeaColour});
   CpuMesh init;
   init.vertices = vertices_;
   gpu_ = GpuMesh(init);
@@ -64,7 +64,7 @@ void SeaGrid::Update(const SeaSurface& sea, double centre_x_m, double centre_y_m
   rows(0, n / threads_);
   for (auto& h : helpers) h.join();
   // the others, linear between sampled neighbours (weights from the uneven spacing)
-  auto z_at = [&](int i, int j) { return vertices_[j * n + i].position_m.z; };
+  auto z_at = [&](int i, int j) { return vertices_[j * n + i].position_m.z(); };
   auto weight = [&](int k) {
     return float((offsets_m_[k] - offsets_m_[k - 1]) / (offsets_m_[k + 1] - offsets_m_[k - 1]));
   };
@@ -82,16 +82,16 @@ void SeaGrid::Update(const SeaSurface& sea, double centre_x_m, double centre_y_m
       } else {
         z = (1 - weight(j)) * z_at(i, j - 1) + weight(j) * z_at(i, j + 1);
       }
-      vertices_[j * n + i].position_m.z = z;
+      vertices_[j * n + i].position_m.z() = z;
     }
   // normals from central differences on the (non-uniform) grid, one-sided at the edges
   for (int j = 0; j < n; ++j)
     for (int i = 0; i < n; ++i) {
       const int i0 = i > 0 ? i - 1 : i, i1 = i < cells_ ? i + 1 : i;
       const int j0 = j > 0 ? j - 1 : j, j1 = j < cells_ ? j + 1 : j;
-      const V3 dx = vertices_[j * n + i1].position_m - vertices_[j * n + i0].position_m;
-      const V3 dy = vertices_[j1 * n + i].position_m - vertices_[j0 * n + i].position_m;
-      vertices_[j * n + i].normal = Normalize(Cross(dx, dy));
+      const Eigen::Vector3f dx = vertices_[j * n + i1].position_m - vertices_[j * n + i0].position_m;
+      const Eigen::Vector3f dy = vertices_[j1 * n + i].position_m - vertices_[j0 * n + i].position_m;
+      vertices_[j * n + i].normal = UnitOr(dx.cross(dy));
     }
   gpu_.Update(vertices_.data(), static_cast<int>(vertices_.size()));
 }

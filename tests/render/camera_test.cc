@@ -29,10 +29,10 @@ TEST(Camera, PresetNames) {
 TEST(Camera, SideLooksSquareToTheBoomPlane) {
   // boom to port (+y): the side camera sits ahead of the bow (+x), level, looking aft
   const Camera c = MakeCamera("side", BoomToPort());
-  const V3 d = Normalize(c.target_m - c.eye_m);
-  EXPECT_NEAR(d.x, -1.0f, 0.01f);
-  EXPECT_NEAR(d.y, 0.0f, 1e-4f);
-  EXPECT_GT(c.eye_m.x, 50.0f);
+  const Eigen::Vector3f d = UnitOr(c.target_m - c.eye_m);
+  EXPECT_NEAR(d.x(), -1.0f, 0.01f);
+  EXPECT_NEAR(d.y(), 0.0f, 1e-4f);
+  EXPECT_GT(c.eye_m.x(), 50.0f);
 }
 
 TEST(Camera, FollowsTheHullYawAndTheLoad) {
@@ -41,13 +41,13 @@ TEST(Camera, FollowsTheHullYawAndTheLoad) {
   s.hull_orientation = {std::cos(M_PI / 4), 0, 0, std::sin(M_PI / 4)};
   s.boom_tip_m = {-2, -5, 32};
   const Camera c = MakeCamera("side", s);
-  const V3 d = Normalize(c.target_m - c.eye_m);
-  EXPECT_NEAR(d.y, -1.0f, 0.01f);
+  const Eigen::Vector3f d = UnitOr(c.target_m - c.eye_m);
+  EXPECT_NEAR(d.y(), -1.0f, 0.01f);
   s.load_position_m = {-2, -5, 7};
   const Camera f = MakeCamera("follow-load", s);
-  EXPECT_NEAR(f.target_m.x, -2.0f, 1e-4f);
-  EXPECT_NEAR(f.target_m.y, -5.0f, 1e-4f);
-  EXPECT_LT(Length(f.eye_m - f.target_m), 40.0f);
+  EXPECT_NEAR(f.target_m.x(), -2.0f, 1e-4f);
+  EXPECT_NEAR(f.target_m.y(), -5.0f, 1e-4f);
+  EXPECT_LT((f.eye_m - f.target_m).norm(), 40.0f);
 }
 
 }  // namespace

@@ -81,15 +81,15 @@ TEST(FrameRenderer, SkyAboveTheHorizonSeaBelow) {
   renderer.Draw(KnownPose(), FlatSea);
   // a point high in the sky straight ahead, and one on the water in front of the camera
   const Camera cam = MakeCamera("side", KnownPose());
-  const V3 ahead = Normalize(cam.target_m - cam.eye_m);
-  const V3 sky = cam.eye_m + ahead * 500.0f + V3{0, 0, 150};
+  const Eigen::Vector3f ahead = UnitOr(cam.target_m - cam.eye_m);
+  const Eigen::Vector3f sky = cam.eye_m + ahead * 500.0f + Eigen::Vector3f{0, 0, 150};
   // 50 m ahead and 25 m to the left: open water off the bow, inside the field of view
-  const V3 level = Normalize(V3{ahead.x, ahead.y, 0});
-  const V3 left = Cross(V3{0, 0, 1}, level);
-  const V3 water = cam.eye_m + level * 50.0f + left * 25.0f - V3{0, 0, cam.eye_m.z};
+  const Eigen::Vector3f level = UnitOr(Eigen::Vector3f{ahead.x(), ahead.y(), 0});
+  const Eigen::Vector3f left = Eigen::Vector3f::UnitZ().cross(level);
+  const Eigen::Vector3f water = cam.eye_m + level * 50.0f + left * 25.0f - Eigen::Vector3f{0, 0, cam.eye_m.z()};
   double sx, sy, wx, wy;
-  ASSERT_TRUE(renderer.Project({sky.x, sky.y, sky.z}, &sx, &sy));
-  ASSERT_TRUE(renderer.Project({water.x, water.y, water.z}, &wx, &wy));
+  ASSERT_TRUE(renderer.Project({sky.x(), sky.y(), sky.z()}, &sx, &sy));
+  ASSERT_TRUE(renderer.Project({water.x(), water.y(), water.z()}, &wx, &wy));
   ASSERT_GT(sy, 0);
   ASSERT_LT(wy, renderer.height());
   ASSERT_GT(wx, 0);

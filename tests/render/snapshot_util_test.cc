@@ -6,15 +6,15 @@
 
 #include <cmath>
 
-#include "render/math3d.h"
+#include "render/transforms.h"
 
 namespace heavesim::render {
 namespace {
 
 TEST(SnapshotUtil, RollPitchYawRoundTripsThroughTheRecorderFormulas) {
   const double roll = 0.1, pitch = -0.2, yaw = 0.7;
-  const M4 r = Rotation(FromRollPitchYaw(roll, pitch, yaw));
-  auto at = [&](int row, int col) { return double(r.m[col * 4 + row]); };
+  const Eigen::Matrix4f r = Rotation(FromRollPitchYaw(roll, pitch, yaw));
+  auto at = [&](int row, int col) { return double(r(row, col)); };
   // sim/recorder.cc: pitch = asin(-r20), roll = atan2(r21, r22), yaw = atan2(r10, r00)
   EXPECT_NEAR(std::asin(-at(2, 0)), pitch, 1e-6);
   EXPECT_NEAR(std::atan2(at(2, 1), at(2, 2)), roll, 1e-6);
