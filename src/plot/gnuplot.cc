@@ -13,6 +13,8 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <string>
+#include <vector>
 
 extern char** environ;
 
@@ -100,22 +102,45 @@ std::string FigureScript(const Figure& f, const std::string& png_path, const Plo
   return s;
 }
 
+namespace {
+
+// starts `program` (a name is looked up on PATH by posix_spawnp itself, a path with a '/'
+// is used as it is) with stdout and stderr sent to `log_path`; 0 or the errno of the spawn
+int Spawn(const std::string& program, const std::vector<std::string>& args, const std::string& log_path,
+          int* exit_status) {
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 1, log_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_adddup2(&actions, 1, 2);
+  std::vector<char*> argv;
+  argv.push_back(const_cast<char*>(program.c_str()));
+  for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  pid_t pid = 0;
+  const int rc = posix_spawnp(&pid, program.c_str(), &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  int status = 0;
+  if (rc == 0) waitpid(pid, &status, 0);
+  *exit_status = status;
+  return rc;
+}
+
+}  // namespace
+
 std::string FindGnuplot(const PlotOptions& options, std::string* error) {
+  // ask gnuplot for its version: posix_spawnp searches PATH, and fails if nothing runs
   const std::string& name = options.gnuplot;
-  if (name.find('/') != std::string::npos) {
-    if (access(name.c_str(), X_OK) == 0) return name;
-    *error = "gnuplot not found at " + name + " (install gnuplot-nox: apt-get install gnuplot-nox)";
-    return "";
-  }
+  int status = 0;
+  const int rc = Spawn(name, {"--version"}, "/dev/null", &status);
+  if (rc == 0 && WIFEXITED(status) && WEXITSTATUS(status) == 0) return name;
   const char* path = std::getenv("PATH");
-  std::stringstream dirs(path ? path : "");
-  std::string dir;
-  while (std::getline(dirs, dir, ':')) {
-    const std::string candidate = (dir.empty() ? "." : dir) + "/" + name;
-    if (access(candidate.c_str(), X_OK) == 0 && !std::filesystem::is_directory(candidate)) return candidate;
+  const std::string why = rc != 0 ? std::strerror(rc) : "it did not run (exit status " + std::to_string(status) + ")";
+  if (name.find('/') != std::string::npos) {
+    *error = "gnuplot not found at " + name + ": " + why + " (install gnuplot-nox: apt-get install gnuplot-nox)";
+  } else {
+    *error = name + " not found on PATH (" + std::string(path ? path : "") + "): " + why +
+             "; plots need gnuplot: apt-get install gnuplot-nox";
   }
-  *error = name + " not found on PATH (" + std::string(path ? path : "") +
-           "); plots need gnuplot: apt-get install gnuplot-nox";
   return "";
 }
 
@@ -137,17 +162,8 @@ bool RunGnuplot(const std::string& gnuplot, const std::string& script, const std
   }
   std::error_code ec;
   std::filesystem::remove(png_path, ec);
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, 1, log_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_adddup2(&actions, 1, 2);
-  const std::string script_arg = script_path.string();
-  char* argv[] = {const_cast<char*>(gnuplot.c_str()), const_cast<char*>(script_arg.c_str()), nullptr};
-  pid_t pid = 0;
-  const int rc = posix_spawn(&pid, gnuplot.c_str(), &actions, nullptr, argv, environ);
-  posix_spawn_file_actions_destroy(&actions);
   int status = 0;
-  if (rc == 0) waitpid(pid, &status, 0);
+  const int rc = Spawn(gnuplot, {script_path.string()}, log_path.string(), &status);
   const std::string log = ReadAll(log_path);
   std::filesystem::remove(script_path, ec);
   std::filesystem::remove(log_path, ec);

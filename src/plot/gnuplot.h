@@ -36,8 +36,9 @@ std::string Preamble(const std::string& png_path, const PlotOptions& options);
 /// The whole script of a figure.
 std::string FigureScript(const Figure& figure, const std::string& png_path, const PlotOptions& options);
 
-/// The gnuplot executable: options.gnuplot if it holds a '/', else its first match on
-/// PATH. Empty, with a message naming PATH and the Debian package, if none.
+/// The gnuplot to run: options.gnuplot (a name, found on PATH by posix_spawnp, or a
+/// path), once `gnuplot --version` has run from it. Empty, with a message naming gnuplot,
+/// PATH and the Debian package, if it cannot be started.
 std::string FindGnuplot(const PlotOptions& options, std::string* error);
 
 /// Runs gnuplot on a script (written to a temporary file) and checks that png_path was
