@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <string>
 
+#include "common/parse_number.h"
 #include "scenario/scenario_loader.h"
 #include "sim/simulation.h"
 #include "sim/winch_loop.h"
@@ -40,7 +41,11 @@ double TimeRun(const Scenario& s, const SimulationOptions& options, PassiveRecor
 }  // namespace
 
 int main(int argc, char** argv) {
-  const double duration = argc > 1 ? std::atof(argv[1]) : 60.0;
+  double duration = 60.0;
+  if (argc > 1 && !heavesim::ParseDouble(argv[1], &duration)) {
+    std::fprintf(stderr, "usage: %s [DURATION_S]\n", argv[0]);
+    return 2;
+  }
   PassiveRecord record;
   SimulationOptions passive;
   passive.force_passive = true;

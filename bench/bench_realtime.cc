@@ -6,12 +6,17 @@
 #include <filesystem>
 
 #include "bench_common.h"
+#include "common/parse_number.h"
 #include "sim/run.h"
 
 using namespace heavesim;
 
 int main(int argc, char** argv) {
-  const double duration = argc > 1 ? std::atof(argv[1]) : 120.0;
+  double duration = 120.0;
+  if (argc > 1 && !heavesim::ParseDouble(argv[1], &duration)) {
+    std::fprintf(stderr, "usage: %s [DURATION_S]\n", argv[0]);
+    return 2;
+  }
   const Scenario s = bench::LoadCase1(duration);
   const long steps = std::lround(duration * s.physics.rate_hz);
   using clock = std::chrono::steady_clock;

@@ -6,8 +6,10 @@
 #include <fstream>
 #include <iostream>
 #include <sstream>
+#include <string_view>
 
 #include "app/progress.h"
+#include "common/parse_number.h"
 #include "engine/engine.h"
 #include "hydro/hull_forces.h"
 #include "plot/csv_table.h"
@@ -108,10 +110,12 @@ class FrameSink {
 }  // namespace
 
 bool ParseSize(const std::string& text, int* width, int* height) {
+  // WxH, both whole numbers (std::from_chars: no locale)
+  const std::string_view s(text);
+  const auto x = s.find('x');
   int w = 0, h = 0;
-  char x = 0, extra = 0;
-  if (std::sscanf(text.c_str(), "%d%c%d%c", &w, &x, &h, &extra) != 3 || x != 'x' || w < 16 || h < 16 || w > 7680 ||
-      h > 4320 || w % 2 || h % 2)
+  if (x == std::string_view::npos || !ParseInt(s.substr(0, x), &w) || !ParseInt(s.substr(x + 1), &h) || w < 16 ||
+      h < 16 || w > 7680 || h > 4320 || w % 2 || h % 2)
     return false;
   *width = w;
   *height = h;

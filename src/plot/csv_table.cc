@@ -1,10 +1,11 @@
 #include "plot/csv_table.h"
 
 #include <cmath>
-#include <cstdlib>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+
+#include "common/parse_number.h"
 
 namespace heavesim::plot {
 
@@ -62,9 +63,10 @@ bool ReadCsv(const std::string& path, CsvTable* table, std::string* error) {
       return false;
     }
     for (std::size_t i = 0; i < cells.size(); ++i) {
-      char* end = nullptr;
-      const double v = std::strtod(cells[i].c_str(), &end);
-      table->columns[i].push_back(end != cells[i].c_str() && *end == '\0' ? v : std::nan(""));
+      // locale-independent: a global locale with a decimal comma must not change the numbers
+      double v = std::nan("");
+      if (!ParseDouble(cells[i], &v)) v = std::nan("");
+      table->columns[i].push_back(v);
     }
   }
   return true;
