@@ -18,4 +18,8 @@ add_dependencies(bench_closed_loop heavesim_winch)
 
 # compute time per control step: exact MPTP against PSO-MPTP (and the baselines)
 add_executable(bench_control bench_control.cc)
-target_link_libraries(bench_control PRIVATE heavesim_control benchmark::benchmark)
+target_link_libraries(bench_control PRIVATE heavesim_closed_loop benchmark::benchmark)
+
+# render + encode speed at 1280x720 of a synthetic moving scene (docs/rendering.md)
+add_executable(bench_render bench_render.cc)
+target_link_libraries(bench_render PRIVATE heavesim_render heavesim_common)

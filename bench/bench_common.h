@@ -8,7 +8,7 @@
 #include "engine/engine.h"
 #include "scenario/scenario_loader.h"
 #include "sim/simulation.h"
-#include "sim/static_balance.h"
+#include "hydro/static_balance.h"
 
 namespace heavesim::bench {
 

@@ -1,8 +1,8 @@
 // Google Benchmark: compute time of one control step of each position controller on
-// the heave-like reference of control/closed_loop.h (exact MPTP against PSO-MPTP).
+// the heave-like reference of bench/support/closed_loop.h (exact MPTP against PSO-MPTP).
 #include <benchmark/benchmark.h>
 
-#include "control/closed_loop.h"
+#include "bench/support/closed_loop.h"
 #include "control/position_controller.h"
 
 namespace heavesim {

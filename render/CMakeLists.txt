@@ -10,16 +10,9 @@ if(NOT TARGET assimp::assimp)
 endif()
 
 file(GLOB HEAVESIM_RENDER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
-list(REMOVE_ITEM HEAVESIM_RENDER_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/bench_render.cc)
 add_library(heavesim_render STATIC ${HEAVESIM_RENDER_SOURCES})
 target_include_directories(heavesim_render PUBLIC ${CMAKE_SOURCE_DIR})
 target_compile_definitions(heavesim_render PRIVATE
   GL_GLEXT_PROTOTYPES
   HEAVESIM_ASSETS_DIR="${CMAKE_SOURCE_DIR}/assets")
 target_link_libraries(heavesim_render PUBLIC Eigen3::Eigen PRIVATE PkgConfig::OSMESA PkgConfig::FFMPEG assimp::assimp PNG::PNG)
-
-# render + encode speed at 1280x720 of a synthetic moving scene (docs/rendering.md)
-if(NOT DEFINED HEAVESIM_BUILD_BENCH OR HEAVESIM_BUILD_BENCH)
-  add_executable(bench_render bench_render.cc)
-  target_link_libraries(bench_render PRIVATE heavesim_render)
-endif()

@@ -3,7 +3,7 @@
 #include <cmath>
 
 #include "pendulum/spherical_pendulum.h"
-#include "sim/static_balance.h"
+#include "hydro/static_balance.h"
 
 namespace heavesim {
 

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "control/closed_loop.h"
+#include "bench/support/closed_loop.h"
 #include "control/position_controller.h"
 
 namespace heavesim {

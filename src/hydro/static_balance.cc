@@ -1,4 +1,4 @@
-#include "sim/static_balance.h"
+#include "hydro/static_balance.h"
 
 #include <Eigen/Dense>
 #include <cmath>

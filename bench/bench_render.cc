@@ -13,8 +13,10 @@
 #include <cstring>
 #include <filesystem>
 #include <string>
+#include <type_traits>
 #include <vector>
 
+#include "common/parse_number.h"
 #include "render/frame_renderer.h"
 #include "render/video_writer.h"
 
@@ -93,34 +95,49 @@ int main(int argc, char** argv) {
   double at_s = 6.0;
   bool encode = true;
   std::string preset = "veryfast";
+  // numbers through std::from_chars (no locale); a bad number is a usage error
+  bool ok = true;
+  auto number = [&](const std::string& v, auto* out) {
+    if constexpr (std::is_same_v<std::remove_pointer_t<decltype(out)>, int>)
+      ok = heavesim::ParseInt(v, out) && ok;
+    else
+      ok = heavesim::ParseDouble(v, out) && ok;
+  };
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string key = argv[i], value = argv[i + 1];
-    if (key == "--frames")
-      frames = std::atoi(value.c_str());
-    else if (key == "--size")
-      std::sscanf(value.c_str(), "%dx%d", &settings.width_px, &settings.height_px);
-    else if (key == "--fps")
-      settings.fps = std::atof(value.c_str());
-    else if (key == "--camera")
+    if (key == "--frames") {
+      number(value, &frames);
+    } else if (key == "--size") {
+      const auto x = value.find('x');
+      ok = x != std::string::npos && heavesim::ParseInt(value.substr(0, x), &settings.width_px) &&
+           heavesim::ParseInt(value.substr(x + 1), &settings.height_px) && ok;
+    } else if (key == "--fps") {
+      number(value, &settings.fps);
+    } else if (key == "--camera") {
       settings.camera = value;
-    else if (key == "--msaa")
-      settings.msaa_samples = std::atoi(value.c_str());
-    else if (key == "--sea-threads")
-      settings.sea_threads = std::atoi(value.c_str());
-    else if (key == "--out")
+    } else if (key == "--msaa") {
+      number(value, &settings.msaa_samples);
+    } else if (key == "--sea-threads") {
+      number(value, &settings.sea_threads);
+    } else if (key == "--out") {
       out = value;
-    else if (key == "--png")
+    } else if (key == "--png") {
       png = value;
-    else if (key == "--at")
-      at_s = std::atof(value.c_str());
-    else if (key == "--encode")
+    } else if (key == "--at") {
+      number(value, &at_s);
+    } else if (key == "--encode") {
       encode = value != "0";
-    else if (key == "--preset")
+    } else if (key == "--preset") {
       preset = value;
-    else if (key == "--components")
-      kComponentCount = std::max(1, std::atoi(value.c_str()));
-    else {
+    } else if (key == "--components") {
+      number(value, &kComponentCount);
+      kComponentCount = std::max(1, kComponentCount);
+    } else {
       std::fprintf(stderr, "bench_render: unknown option %s\n", key.c_str());
+      return 2;
+    }
+    if (!ok) {
+      std::fprintf(stderr, "bench_render: %s: not a number: %s\n", key.c_str(), value.c_str());
       return 2;
     }
   }

@@ -1,4 +1,4 @@
-#include "control/closed_loop.h"
+#include "bench/support/closed_loop.h"
 
 #include <algorithm>
 #include <cmath>
