@@ -1,4 +1,4 @@
-// A benchmark-ready workload for the position loop (bench/ is written by the lead):
+// A benchmark-ready workload for the position loop:
 // the controller drives the ideal speed-loop plant theta_m' = W + d, integrated exactly
 // for a zero-order-held W (theta_m(k+1) = theta_m(k) + T (W(k) + d)), along the
 // heave-like reference theta_r(t) = A sin(w t) with its exact preview theta_r(k..k+Np).
@@ -13,7 +13,7 @@ namespace heavesim {
 struct ClosedLoopCase {
   double period_s = 0.01;          // T
   double amplitude_rad = 0.5;      // A: 0.5 m of heave on the default r / G = 1 m drum
-  double omega_rad_s = 0.830;      // the paper's wave at U = 8 m/s (PAPER-NOTES.md)
+  double omega_rad_s = 0.830;      // the paper's wave at U = 8 m/s (docs/paper-notes.md)
   double projection = 1.0;         // c handed to the controller
   double disturbance_rad_s = 0.0;  // d, a constant speed error of the speed loop
   int preview_points = 21;         // Np + 1

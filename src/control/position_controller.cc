@@ -15,7 +15,7 @@
 namespace heavesim {
 namespace {
 
-// STYLE.md habit 4: the field, the rule and the value in the message
+// validation at the edge (docs/design.md): the field, the rule and the value in the message
 void Require(bool ok, const char* field, const char* rule, double value) {
   if (ok) return;
   char number[32];

@@ -90,7 +90,7 @@ struct ControllerParams {
   MptpParams mptp;
   QpSettings qp;
   PsoSettings pso;
-  std::uint64_t seed = 1;  // PSO's random source (STYLE.md habit 12)
+  std::uint64_t seed = 1;  // PSO's random stream control.pso (docs/design.md)
 };
 
 /// The tuning rule of README.md, from the control period T and an assumed speed-loop

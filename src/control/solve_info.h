@@ -1,5 +1,5 @@
 // What every position controller and every solver of src/control reports per call
-// (the "info" of the OSQP shape: settings -> setup -> solve -> info, STYLE.md habit 6).
+// (the "info" of the OSQP shape: settings -> setup -> solve -> info, docs/design.md).
 #pragma once
 
 namespace heavesim {

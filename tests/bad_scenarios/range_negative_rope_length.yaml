@@ -1,3 +1,3 @@
-# the STYLE.md example
+# the example of docs/design.md (Validation at the edge)
 rope:
   length_m: -5

@@ -1,4 +1,4 @@
-// STYLE.md habit 6: Setup allocates, Solve (here: Step) allocates nothing. Oracle: a
+// docs/design.md, OSQP-shaped solvers: Setup allocates, Solve (here: Step) allocates nothing. Oracle: a
 // counting replacement of the global operator new, armed only around the steps.
 #include <gtest/gtest.h>
 

@@ -49,7 +49,7 @@ std::string ErrorOf(const DriveParams& p) {
 }
 
 TEST(DriveParamsTest, ValidationNamesTheFieldAndTheValue) {
-  // oracle: the message format of STYLE.md item 4
+  // oracle: the message format of docs/design.md, Validation at the edge
   EXPECT_EQ(ErrorOf(DriveParams{}), "");
   DriveParams p;
   p.motor.electrical.R_s_ohm = -1.0;

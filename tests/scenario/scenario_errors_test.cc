@@ -20,7 +20,7 @@ using testing_util::OnlyError;
 using testing_util::ScratchDir;
 
 TEST(ScenarioErrorsTest, OutOfRangeValueNamesFileLineColumnKeyAndNumber) {
-  // the example of STYLE.md: line 14, the value at column 13
+  // the example of docs/design.md (Validation at the edge): line 14, the value at column 13
   const std::string yaml = "duration_s: 60\n" + std::string(11, '\n') + "rope:\n  length_m: -5\n";
   EXPECT_EQ(OnlyError(yaml), "case.yaml:14:13: rope.length_m: must be > 0, got -5");
 }

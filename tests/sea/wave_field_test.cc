@@ -15,7 +15,7 @@ constexpr double kRho = 1025.0;
 constexpr double kG = 9.81;
 
 // the paper's literal use of Formula (1)'s a as the amplitude keeps the numbers below
-// those printed in PAPER-NOTES; the default reading (a = height) is tested on its own
+// those in docs/paper-notes.md; the default reading (a = height) is tested on its own
 SeaParams RegularSea() {
   SeaParams p;
   p.model = SeaModel::kRegular;
@@ -42,7 +42,7 @@ TEST(PaperFormula1, EightMetresPerSecond) {
   EXPECT_NEAR(w.period_s, 7.5712, 1e-9);
 }
 
-// oracle: deep-water dispersion w^2 = g k and PAPER-NOTES' numbers (w = 0.830 rad/s,
+// oracle: deep-water dispersion w^2 = g k and docs/paper-notes.md's numbers (w = 0.830 rad/s,
 // k = 0.0702 1/m, wavelength 89.5 m, all printed to 3 digits: tolerance half a unit there)
 TEST(RegularSea, DispersionAndPaperNumbers) {
   const WaveField f = WaveField::FromParams(RegularSea(), 1);
@@ -58,7 +58,7 @@ TEST(RegularSea, DispersionAndPaperNumbers) {
   EXPECT_EQ(c.phase_rad, 0.0);
 }
 
-// oracle: the literal reading w = 1 / T; wavelength 2 pi g T^2 = 3.5 km (PAPER-NOTES)
+// oracle: the literal reading w = 1 / T; wavelength 2 pi g T^2 = 3.5 km (docs/paper-notes.md)
 TEST(RegularSea, PaperReciprocalReading) {
   SeaParams p = RegularSea();
   p.frequency_reading = FrequencyReading::kPaperReciprocal;
