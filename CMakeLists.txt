@@ -32,6 +32,11 @@ find_package(nlohmann_json 3.10 REQUIRED)
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 
+# src/common: header-only types and the random streams every block may use
+add_library(heavesim_common INTERFACE)
+target_include_directories(heavesim_common INTERFACE ${CMAKE_SOURCE_DIR}/src)
+target_link_libraries(heavesim_common INTERFACE Eigen3::Eigen)
+
 # --- one static library per block of the data flow (src/<block>/), with the blocks
 # it reads from as its only dependencies; tests/<block>/ links just that library.
 function(heavesim_block name)
@@ -43,22 +48,21 @@ function(heavesim_block name)
   endif()
   add_library(heavesim_${name} STATIC ${sources})
   target_include_directories(heavesim_${name} PUBLIC ${CMAKE_SOURCE_DIR}/src)
-  target_link_libraries(heavesim_${name} PUBLIC Eigen3::Eigen ${B_DEPS} PRIVATE ${B_PRIVATE_DEPS})
+  target_link_libraries(heavesim_${name} PUBLIC heavesim_common ${B_DEPS} PRIVATE ${B_PRIVATE_DEPS})
 endfunction()
 
 # Each block owns its parameter structs (src/<block>/*_params.h, plain headers with the
 # defaults); tests/common/include_rules_test.cc checks every #include against the table
 # of allowed block dependencies, which these DEPS follow.
-heavesim_block(common)
-heavesim_block(sea DEPS heavesim_common)
+heavesim_block(sea)
 heavesim_block(hydro DEPS heavesim_sea PRIVATE_DEPS assimp::assimp)
 # the engine block is the only one that sees Bullet's headers (PRIVATE link)
-heavesim_block(engine DEPS heavesim_common PRIVATE_DEPS PkgConfig::BULLET)
-heavesim_block(pendulum DEPS heavesim_common)
-heavesim_block(drive DEPS heavesim_common)
-heavesim_block(control DEPS heavesim_common)
-heavesim_block(predict DEPS heavesim_common)
-heavesim_block(sensors DEPS heavesim_common)
+heavesim_block(engine PRIVATE_DEPS PkgConfig::BULLET)
+heavesim_block(pendulum)
+heavesim_block(drive)
+heavesim_block(control)
+heavesim_block(predict)
+heavesim_block(sensors)
 # the scenario gathers every block's parameters; it calls the drive and control blocks'
 # validation and defaults. Of sea, hydro, engine and sensors it reads only the plain
 # parameter headers, so it links none of them (nor assimp or Bullet).
@@ -92,6 +96,9 @@ if(TARGET CLI11::CLI11)
   target_link_libraries(heavesim PRIVATE CLI11::CLI11)
 endif()
 
+if(HEAVESIM_BUILD_TESTS OR HEAVESIM_BUILD_BENCH)
+  add_subdirectory(bench/support)
+endif()
 if(HEAVESIM_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -99,7 +99,7 @@ struct ControllerParams {
   MptpParams mptp;
   QpSettings qp;
   PsoSettings pso;
-  std::uint64_t seed = 1;  // PSO's random source (STYLE.md habit 12)
+  std::uint64_t seed = 1;  // PSO's random stream control.pso (docs/design.md)
 
   bool operator==(const ControllerParams&) const = default;
 };

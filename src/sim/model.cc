@@ -3,7 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "sim/static_balance.h"
+#include "hydro/static_balance.h"
 #include "sim/step.h"
 
 namespace heavesim {

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "common/random.h"
 #include "plugin/builtin/builtin_winch.h"
 #include "scenario/scenario_loader.h"
 #include "sim/model.h"
@@ -22,9 +23,6 @@ SensorChannelParams Channel(const SensorsParams& s, double sigma) {
 }
 
 double Projection(double alpha, double beta) { return std::max(0.1, std::cos(alpha) * std::cos(beta)); }
-
-// every random source from the scenario seed, one stream per channel (docs/design.md)
-constexpr std::uint64_t kHeaveStream = 0x4d52550001ULL, kAlphaStream = 0x4d52550002ULL, kBetaStream = 0x4d52550003ULL;
 
 double HeaveNoiseSigma(const Scenario& s, const PassiveRecord* passive) {
   return std::max(s.sensors.noise_sigma_m, s.sensors.noise_fraction * (passive ? passive->reference_std_m : 0.0));
@@ -58,11 +56,13 @@ double StaticStretchFactor(const Scenario& s) {
 
 WinchLoop::WinchLoop(const Scenario& s, const PassiveRecord* passive, const EngineState& initial,
                      const RateTable& rates)
+    // every random source from the scenario seed, one named stream per channel
+    // (docs/design.md, Seeded random streams)
     : scenario_(s),
       plugin_(MakePlugin(s, initial)),
-      heave_(Channel(s.sensors, HeaveNoiseSigma(s, passive)), s.seed ^ kHeaveStream),
-      alpha_(Channel(s.sensors, DegToRad(s.sensors.angle_noise_sigma_deg)), s.seed ^ kAlphaStream),
-      beta_(Channel(s.sensors, DegToRad(s.sensors.angle_noise_sigma_deg)), s.seed ^ kBetaStream),
+      heave_(Channel(s.sensors, HeaveNoiseSigma(s, passive)), StreamKey(s.seed, streams::kSensorsHeave)),
+      alpha_(Channel(s.sensors, DegToRad(s.sensors.angle_noise_sigma_deg)), StreamKey(s.seed, streams::kSensorsAlpha)),
+      beta_(Channel(s.sensors, DegToRad(s.sensors.angle_noise_sigma_deg)), StreamKey(s.seed, streams::kSensorsBeta)),
       metrics_(plugin_->telemetry_names(), s.control.speed_max_mps, s.control.increment_max_mps),
       control_every_(rates.control_every),
       dt_(rates.physics_dt_s),

@@ -4,8 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "bench/support/closed_loop.h"
 #include "common/field_error.h"
-#include "control/closed_loop.h"
 #include "control/position_controller.h"
 
 namespace heavesim {

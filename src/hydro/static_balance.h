@@ -6,7 +6,7 @@
 
 #include "common/types.h"
 #include "hydro/hull_forces.h"
-#include "scenario/scenario.h"
+#include "hydro/hull_params.h"
 
 namespace heavesim {
 
