@@ -46,7 +46,7 @@ const Vec3 kRopeAxisLocal(0.0, 0.0, -1.0);
 }  // namespace
 
 SwingAngles SwingAnglesFromRope(const Vec3& r) {
-  // Formula (4), corrected (PAPER-NOTES): r = L (sin a cos b, -sin b, -cos a cos b), z up
+  // Formula (4), corrected (docs/paper-notes.md): r = L (sin a cos b, -sin b, -cos a cos b), z up
   const double length = r.norm();
   SwingAngles out;
   if (length <= 0.0) return out;
@@ -119,7 +119,7 @@ Engine::Engine(const EngineDef& def) : impl_(std::make_unique<Impl>()) {
                     btVector3(0, 0, 0), true);
   mb.finalizeMultiDof();
 
-  // Bullet's defaults are wrong for a crane (TOOLCHAIN.md): no artificial damping,
+  // Bullet's defaults are wrong for a crane (docs/toolchain.md): no artificial damping,
   // no velocity cap that a swinging 25 m rope could reach
   mb.setLinearDamping(0);
   mb.setAngularDamping(0);

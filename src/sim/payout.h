@@ -1,6 +1,6 @@
 // The winch's pay-out profile while no drive is attached (Cases 2 and 3): the rope
 // speed ramps smoothly to rope.speed_mps (a step change of winch speed spikes the rope
-// tension, TOOLCHAIN.md), and the length stays within [min_length_m, max_length_m].
+// tension, docs/toolchain.md), and the length stays within [min_length_m, max_length_m].
 #pragma once
 
 #include "scenario/scenario.h"
