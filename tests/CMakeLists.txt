@@ -1,4 +1,6 @@
 find_package(GTest REQUIRED)
+set(HEAVESIM_TEST_TMPDIR ${CMAKE_BINARY_DIR}/test-tmp)
+file(MAKE_DIRECTORY ${HEAVESIM_TEST_TMPDIR})
 include(GoogleTest)
 
 # one binary per block keeps rebuilds small; each mirrors a folder of src/
@@ -21,7 +23,10 @@ foreach(dir ${HEAVESIM_TEST_DIRS})
       if(dir STREQUAL "app" OR dir STREQUAL "sim")
         add_dependencies(${target} heavesim ideal_winch reckless_v1_plugin)
       endif()
-      gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+      # each build tree's tests keep their files in a temp folder of their own, so two
+      # suites (a sanitizer build beside a release build) never share a file name
+      gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60
+                           PROPERTIES TIMEOUT 900 ENVIRONMENT "TMPDIR=${HEAVESIM_TEST_TMPDIR}")
     endif()
   endif()
 endforeach()

@@ -46,6 +46,8 @@ struct RunStatistics {
   long last_output_step = -1;
 };
 
+/// A Data refers to the Model it was made from (the winch loop reads its scenario):
+/// keep that Model alive while the Data is used.
 class Data {
  public:
   explicit Data(const Model& model);

@@ -3,7 +3,6 @@
 #include <cmath>
 #include <cstdio>
 
-#include "sim/run.h"
 
 namespace heavesim {
 
@@ -18,11 +17,22 @@ FaultLimits FaultLimitsFor(const Scenario& s) {
   return f;
 }
 
-std::string CheckState(const EngineState& e, const FaultLimits& limits) {
+std::optional<std::string> NonFiniteQuantity(const EngineState& e) {
+  auto finite = [](const Vec3& v) { return v.allFinite(); };
+  if (!finite(e.hull_cog.position_m)) return "hull position";
+  if (!e.hull_cog.orientation.coeffs().allFinite()) return "hull orientation";
+  if (!finite(e.hull_twist.linear_mps) || !finite(e.hull_twist.angular_rad_s)) return "hull velocity";
+  if (!finite(e.load.position_m)) return "load position";
+  if (!finite(e.load_twist.linear_mps)) return "load velocity";
+  if (!std::isfinite(e.rope_length_m)) return "rope length";
+  if (!std::isfinite(e.rope_tension_N)) return "rope tension";
+  return std::nullopt;
+}
+
+std::optional<std::string> CheckState(const EngineState& e, const FaultLimits& limits) {
   char where[96];
   std::snprintf(where, sizeof where, " at t = %.6g s (step %ld)", e.time_s, e.steps);
-  const std::string bad = NonFiniteQuantity(e);
-  if (!bad.empty()) return bad + " became NaN or inf" + where;
+  if (const auto bad = NonFiniteQuantity(e)) return *bad + " became NaN or inf" + where;
   char message[256];
   if (e.rope_tension_N > limits.max_tension_N) {
     std::snprintf(message, sizeof message, "rope tension %.4g N exceeds %.4g N (physics.max_tension_factor x payload weight)",
@@ -43,7 +53,7 @@ std::string CheckState(const EngineState& e, const FaultLimits& limits) {
                   limits.max_load_speed_mps);
     return message + std::string(where);
   }
-  return "";
+  return std::nullopt;
 }
 
 }  // namespace heavesim

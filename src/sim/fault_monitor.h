@@ -3,6 +3,7 @@
 // with exit 3 and a message naming the quantity, the time and the step.
 #pragma once
 
+#include <optional>
 #include <string>
 
 #include "engine/engine.h"
@@ -19,8 +20,11 @@ struct FaultLimits {
 
 FaultLimits FaultLimitsFor(const Scenario& scenario);
 
-/// "" when the state is sound; else e.g. "rope tension 5.1e+06 N exceeds 50 x the
-/// payload weight (4.9e+05 N) at t = 3.214 s (step 3214)".
-std::string CheckState(const EngineState& e, const FaultLimits& limits);
+/// Nothing when the state is sound; else what is wrong, e.g. "rope tension 5.1e+06 N
+/// exceeds 50 x the payload weight (4.9e+05 N) at t = 3.214 s (step 3214)".
+std::optional<std::string> CheckState(const EngineState& e, const FaultLimits& limits);
+
+/// The first quantity of the state that is NaN or inf, if any.
+std::optional<std::string> NonFiniteQuantity(const EngineState& state);
 
 }  // namespace heavesim

@@ -30,7 +30,7 @@ struct RateTable {
   long total_steps = 0;     // the run ends after this many steps (duration / dt)
   int hydro_every = 1;      // hull pressure integration (hull.hydro_rate_hz)
   int control_every = 1;    // position loop and predictor (control.period_s)
-  int sensors_every = 1;    // sensor sampling (sensors.rate_hz)
+  int sensors_every = 1;    // sensor sampling (sensors.rate_Hz; the channels keep it on clocks of their own)
   int output_every = 1;     // time-series rows (physics.output_rate_hz)
   int drive_substeps = 1;   // the drive's electrical sub-steps per physics step (at least)
   static bool Due(long step, int every) { return step % every == 0; }

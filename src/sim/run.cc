@@ -24,18 +24,6 @@ nlohmann::ordered_json ScenarioIdentity(const Scenario& s) {
   return j;
 }
 
-std::string NonFiniteQuantity(const EngineState& e) {
-  auto finite = [](const Vec3& v) { return v.allFinite(); };
-  if (!finite(e.hull_cog.position_m)) return "hull position";
-  if (!e.hull_cog.orientation.coeffs().allFinite()) return "hull orientation";
-  if (!finite(e.hull_twist.linear_mps) || !finite(e.hull_twist.angular_rad_s)) return "hull velocity";
-  if (!finite(e.load.position_m)) return "load position";
-  if (!finite(e.load_twist.linear_mps)) return "load velocity";
-  if (!std::isfinite(e.rope_length_m)) return "rope length";
-  if (!std::isfinite(e.rope_tension_N)) return "rope tension";
-  return "";
-}
-
 namespace {
 
 nlohmann::ordered_json StatsJson(const RunningStats& s) {

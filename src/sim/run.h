@@ -41,7 +41,4 @@ RunResult RunScenario(const Scenario& scenario, const RunOptions& options);
 /// Scenario identity block shared by every summary.json.
 nlohmann::ordered_json ScenarioIdentity(const Scenario& scenario);
 
-/// Checks the state for NaN / inf; returns the name of the first bad quantity or "".
-std::string NonFiniteQuantity(const EngineState& state);
-
 }  // namespace heavesim

@@ -124,9 +124,8 @@ RunOutcome Run(const Model& model, Data& data, RunObserver* observer, long stop_
       break;
     }
     // one fault policy for every command: NaN / inf, tension, stretch, energy
-    const std::string bad = CheckState(data.engine_state(), model.limits);
-    if (!bad.empty()) {
-      outcome = {true, bad};
+    if (const auto bad = CheckState(data.engine_state(), model.limits)) {
+      outcome = {true, *bad};
       output();  // the state that tripped the check, for the post-mortem
       break;
     }
