@@ -16,3 +16,12 @@ sea:
 
 rope:
   length_m: 25
+  # the paper cases' 16 mm wire rope (scenarios/paper/common.yaml says why a drive needs it)
+  axial_stiffness_N: 1.2e7
+  axial_damping_ratio: 0.05
+
+# the payload the default drive is sized for (src/drive/drive_params.h): the 10 t default
+# needs a hover current of 262 A from a 50 A drive, so every built-in controller would fault
+payload:
+  mass_kg: 1000
+  size_m: [1, 1, 1]

@@ -1,0 +1,50 @@
+// Every shipped scenario with every built-in controller, as a user would try them: 20 s
+// each, and the run must complete (exit 0, status ok). A scenario added under scenarios/
+// is picked up by itself.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "cli_util.h"
+
+namespace {
+
+using heavesim::testing::Heavesim;
+using heavesim::testing::ReadFile;
+using heavesim::testing::TempDir;
+namespace fs = std::filesystem;
+
+std::vector<fs::path> ShippedScenarios() {
+  std::vector<fs::path> out;
+  for (const auto& e : fs::recursive_directory_iterator(fs::path(HEAVESIM_SOURCE_DIR) / "scenarios"))
+    if (e.is_regular_file() && e.path().extension() == ".yaml" && e.path().filename() != "common.yaml")
+      out.push_back(e.path());
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+TEST(ControllerMatrixTest, EveryShippedScenarioRunsWithEveryBuiltInController) {
+  const auto scenarios = ShippedScenarios();
+  ASSERT_GE(scenarios.size(), 11u);  // the 8 paper cases, default, mesh, irregular
+  const fs::path dir = TempDir("matrix");
+  for (const auto& scenario : scenarios) {
+    for (const char* controller : {"pi", "adrc", "mptp", "pso-mptp"}) {
+      const std::string name = scenario.stem().string() + "_" + controller;
+      const fs::path out = dir / name;
+      const auto r = Heavesim("run " + scenario.string() + " --set control.controller=" + controller +
+                              " --set duration_s=20 --out " + out.string());
+      EXPECT_EQ(r.exit_code, 0) << name << ": " << r.output;
+      if (r.exit_code != 0) continue;
+      const auto j = nlohmann::json::parse(ReadFile(out / "summary.json"));
+      EXPECT_EQ(j["status"], "ok") << name;
+      EXPECT_EQ(j["compensation"]["controller"], controller) << name;
+      fs::remove_all(out);
+    }
+  }
+}
+
+}  // namespace
