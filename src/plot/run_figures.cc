@@ -66,13 +66,13 @@ struct Maker {
   void Skip(const std::string& name, const std::string& why) { result->skipped.push_back(name + ": " + why); }
 };
 
-// W_limit_mps and dW_limit_mps of summary.json (compensation.drive), if there
+// W_limit_mps and dW_limit_mps of summary.json (compensation.limits), if there
 bool DriveLimits(const fs::path& summary_path, double* w_limit, double* dw_limit) {
   std::ifstream in(summary_path);
   if (!in) return false;
   const nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
-  if (j.is_discarded() || !j.contains("compensation") || !j["compensation"].contains("drive")) return false;
-  const auto& d = j["compensation"]["drive"];
+  if (j.is_discarded() || !j.contains("compensation") || !j["compensation"].contains("limits")) return false;
+  const auto& d = j["compensation"]["limits"];
   if (!d.contains("W_limit_mps") || !d.contains("dW_limit_mps")) return false;
   *w_limit = d["W_limit_mps"].get<double>();
   *dw_limit = d["dW_limit_mps"].get<double>();

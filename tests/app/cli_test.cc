@@ -107,3 +107,20 @@ TEST(CliTest, ForcesWritesCaptiveTest) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(CliTest, PlotOfARealRunDrawsEveryFigureItsSummaryAllows) {
+  // the plot reads the limits from the summary a real run writes (not a hand-made one)
+  const fs::path dir = TempDir("plot_real");
+  ASSERT_EQ(Heavesim("run " + Scenario("scenarios/paper/case1.yaml") + " --set duration_s=3 --out " +
+                     (dir / "run").string())
+                .exit_code,
+            0);
+  const auto r = Heavesim("plot " + (dir / "run").string() + " --out " + (dir / "plots").string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(fs::exists(dir / "plots" / "drive_limits.png")) << r.output;
+  EXPECT_EQ(r.output.find("skipped drive_limits"), std::string::npos) << r.output;
+}
+
+}  // namespace

@@ -92,7 +92,7 @@ TEST(Plots, RunDirectoryGivesEveryFigure) {
   const fs::path run = FreshDir("run");
   Write(run / "timeseries.csv", Timeseries(1.0, true));
   Write(run / "pendulum.csv", Pendulum());
-  Write(run / "summary.json", R"({"compensation": {"drive": {"W_limit_mps": 1.0, "dW_limit_mps": 0.5}}})");
+  Write(run / "summary.json", R"({"compensation": {"limits": {"W_limit_mps": 1.0, "dW_limit_mps": 0.5}}})");
   const fs::path out = run / "plots";
   const PlotResult r = MakePlots(run.string(), out.string());
   ASSERT_TRUE(r.ok) << r.error;
