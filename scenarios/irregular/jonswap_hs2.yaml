@@ -14,14 +14,8 @@ sea:
   directions: 8
   heading_deg: 45
 
+# the default payload (1 t in a 1 m cube) on the default inextensible rope: the winch
+# drum is a joint of the engine, so the rigid rope's tension, the drum and the load are
+# solved together in each step
 rope:
   length_m: 25
-  # the paper cases' 16 mm wire rope (scenarios/paper/common.yaml says why a drive needs it)
-  axial_stiffness_N: 1.2e7
-  axial_damping_ratio: 0.05
-
-# the payload the default drive is sized for (src/drive/drive_params.h): the 10 t default
-# needs a hover current of 262 A from a 50 A drive, so every built-in controller would fault
-payload:
-  mass_kg: 1000
-  size_m: [1, 1, 1]

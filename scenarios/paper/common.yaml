@@ -4,7 +4,7 @@
 # The paper's Section 5: "regular waves are in a level 4 sea state: U_T = 8 m/s, and
 # phi = 45 deg", a 25 m rope, the PMSM's R_s = 4 ohm and L_d = L_q = 0.07 mH. Everything
 # else the paper does not give (barge, crane, added mass, damping, rates, the rest of the
-# drive) keeps the defaults documented in scenarios/README.md; the payload is set below.
+# drive) keeps the defaults documented in scenarios/README.md; the payload too (below).
 
 # the paper's time plots run 60 s
 duration_s: 60
@@ -20,20 +20,12 @@ rope:
   length_m: 25
   # the paper's V: positive pays out (lowers the load)
   speed_mps: 0
-  # a 16 mm steel wire rope (metallic area ~1.2e-4 m^2, rope modulus ~1.0e11 Pa): the
-  # drive pays rope out through this spring. With a rigid rope the tension answers the
-  # drum's acceleration within the same step and the explicit drive/rope coupling
-  # chatters between slack and snap; the real rope's elasticity (3.5 Hz on 25 m with
-  # 1 t) is what a winch drive sees.
-  axial_stiffness_N: 1.2e7
-  axial_damping_ratio: 0.05
+  # inextensible, as the paper's pendulum (the default); a 16 mm steel wire rope is
+  # --set rope.axial_stiffness_N=1.2e7 (3.5 Hz on 25 m with 1 t, scenarios/README.md)
 
-# 1 t in a 1 m cube, not the 10 t default: the drive (sized in src/drive/README.md)
-# carries 1 t with the paper's R_s = 4 ohm (hover current 26 A of its 50 A). The paper
-# gives no payload.
-payload:
-  mass_kg: 1000
-  size_m: [1, 1, 1]
+# The paper gives no payload: the default 1 t in a 1 m cube, which the default drive
+# (src/drive/README.md) carries with the paper's R_s = 4 ohm (hover current 26 A of its
+# 50 A; `heavesim size` prints the margins against this sea).
 
 # the paper's proposed method; run the others with --set control.controller=pi (adrc,
 # pso-mptp). The drive keeps its defaults, which include the paper's R_s, L_d, L_q.

@@ -1,4 +1,4 @@
-// The heavesim command line: run, validate, forces, pendulum, compare, render, plot.
+// The heavesim command line: run, validate, size, forces, pendulum, compare, render, plot.
 // Exit codes: 0 ok, 1 internal error, 2 bad input (scenario or usage), 3 numerical fault.
 #include <CLI/CLI.hpp>
 
@@ -24,6 +24,7 @@
 #include "sim/pendulum_check.h"
 #include "sim/checkpoint.h"
 #include "sim/run.h"
+#include "sim/sizing.h"
 
 namespace heavesim {
 namespace {
@@ -46,6 +47,11 @@ std::optional<Scenario> LoadTextOrReport(const std::string& text, const std::str
   for (const Diagnostic& d : load.errors) std::cerr << d.Format() << "\n";
   return std::nullopt;
 }
+
+void Warn(const std::string& w) { std::cerr << "warning: " << w << "\n"; }
+
+// The sea's needs against the scenario's drive, from its passive run.
+SizingReport SizeOnPassiveRun(const Scenario& s) { return SizeDriveForSea(s, RecordPassiveRun(s)->record); }
 
 std::string DefaultOutDir(const Scenario& s, const std::string& out) {
   return out.empty() ? "runs/" + SafeName(s.name) : out;
@@ -150,6 +156,10 @@ int main(int argc, char** argv) {
   plot_cmd->add_option("--out", out_dir, "directory for the PNGs")->required();
   CLI::App* validate = app.add_subcommand("validate", "check a scenario file; exit 2 and FILE:LINE:COL messages if bad");
   add_common(validate, false);
+  CLI::App* size_cmd =
+      app.add_subcommand("size", "the drive the scenario's sea needs (speed, acceleration, current, torque, voltage, "
+                                 "power) beside the configured drive's margins");
+  add_common(size_cmd, false);
   CLI::App* forces = app.add_subcommand("forces", "captive test: hull held at rest in the waves: DIR/forces.csv");
   add_common(forces, true);
   CLI::App* pendulum = app.add_subcommand("pendulum", "engine swing against the analytic spherical pendulum");
@@ -215,7 +225,18 @@ int main(int argc, char** argv) {
                               : LoadOrReport(scenario_path, sets);
     if (!scenario) return kExitBadInput;
     if (validate->parsed()) {
+      // the built-in drive against the sea: warnings only (the loader has checked it holds the load)
+      if (scenario->control.mode == WinchMode::kBuiltin)
+        for (const std::string& w : SizeOnPassiveRun(*scenario).Warnings()) Warn(w);
       std::cout << scenario_path << ": ok (" << scenario->name << ", hash " << scenario->content_hash << ")\n";
+      return 0;
+    }
+    if (size_cmd->parsed()) {
+      const SizingReport report = SizeOnPassiveRun(*scenario);
+      std::cout << scenario->name << ": the passive run's reference against the drive (sizing rule: "
+                << "scenarios/README.md, Sizing the drive)\n"
+                << report.Table();
+      for (const std::string& w : report.Warnings()) Warn(w);
       return 0;
     }
     const std::string dir = DefaultOutDir(*scenario, out_dir);
@@ -228,6 +249,7 @@ int main(int argc, char** argv) {
       options.checkpoint_at_s = checkpoint_at_s;
       options.checkpoint_path = checkpoint_path;
       options.resume = checkpoint ? &*checkpoint : nullptr;
+      options.warn = Warn;
       std::unique_ptr<LiveRender> live;
       if (!live_render.empty()) {
         render_request.out_path = live_render;

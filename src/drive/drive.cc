@@ -24,6 +24,7 @@ Drive::Drive(DriveParams params) : params_(std::move(params)) {
       load_.inertia_kg_m2 + params_.speed_loop.design_payload_kg * rope_per_rad * rope_per_rad;
   speed_gains_ = DesignSpeedLoop(design_inertia, TorqueConstant(params_.motor),
                                  params_.inverter.current_limit_A, params_.speed_loop);
+  speed_gains_.max_acceleration_rad_s2 = params_.speed_loop.max_acceleration_mps2 / rope_per_rad;
 
   state_.electrical = params_.motor.electrical;
   ApplyDueChanges();
@@ -53,7 +54,7 @@ void Drive::SubStep(double speed_reference_rad_s) {
     const std::int64_t pwm_period = s.tick / substeps_per_current_;
     if (pwm_period % current_per_speed_ == 0) {
       const SpeedLoopCommand sc =
-          UpdateSpeedLoop(speed_gains_, speed_reference_rad_s, s.motor.speed_rad_s, &s.speed_loop);
+          UpdateSpeedLoop(speed_gains_, speed_reference_rad_s, s.motor.speed_rad_s, &s.speed_loop, load_.load_torque_Nm);
       s.i_q_ref_A = sc.i_q_ref_A;
       s.current_limited = sc.current_limited;
       s.current_limit_count += sc.current_limited ? 1 : 0;
@@ -69,8 +70,14 @@ void Drive::SubStep(double speed_reference_rad_s) {
   }
 
   // the plant, Formulas 11-14, over one sub-step with the held voltage
-  PmsmSubStep(params_.motor, s.electrical, load_, s.u_d_V, s.u_q_V, substep_s_, &s.motor);
+  torque_sum_Nm_ += PmsmSubStep(params_.motor, s.electrical, load_, s.u_d_V, s.u_q_V, substep_s_, &s.motor);
   ++s.tick;
+}
+
+void Drive::SyncShaft(double angle_rad, double speed_rad_s) {
+  state_.motor.angle_rad = angle_rad;
+  state_.motor.speed_rad_s = speed_rad_s;
+  UpdateOutput();
 }
 
 const DriveOutput& Drive::Step(double speed_reference_rad_s, double rope_tension_N, double dt_s) {
@@ -81,8 +88,13 @@ const DriveOutput& Drive::Step(double speed_reference_rad_s, double rope_tension
   // whole sub-steps only; the rest waits for the next call
   state_.unsimulated_s += dt_s;
   const auto n = static_cast<std::int64_t>(std::floor(state_.unsimulated_s / substep_s_ + 1e-6));
+  torque_sum_Nm_ = 0.0;
   for (std::int64_t k = 0; k < n; ++k) SubStep(speed_reference_rad_s);
   state_.unsimulated_s -= static_cast<double>(n) * substep_s_;
+  // no whole sub-step this time: the torque the last one ended with holds
+  state_.step_mean_torque_Nm =
+      n > 0 ? torque_sum_Nm_ / static_cast<double>(n)
+            : ElectromagneticTorque(params_.motor, state_.electrical, state_.motor.i_d_A, state_.motor.i_q_A);
 
   ApplyDueChanges();  // so the output at t shows the parameters in force from t on
   UpdateOutput();
@@ -98,13 +110,17 @@ void Drive::HoldLoad(double rope_tension_N) {
   s.motor.i_d_A = 0.0;
   s.motor.i_q_A = -load_.load_torque_Nm / TorqueConstant(params_.motor);
   s.i_q_ref_A = s.motor.i_q_A;
-  s.speed_loop.integral_A = s.motor.i_q_A;  // zero error: the integral is the whole output
+  // zero error: the integral is what the feed-forward leaves
+  s.speed_loop.integral_A = speed_gains_.tension_feedforward ? 0.0 : s.motor.i_q_A;
+  s.speed_loop.reference_lag_rad_s = 0.0;
+  s.speed_loop.ramped_reference_rad_s = 0.0;
   s.u_d_V = 0.0;
   s.u_q_V = s.electrical.R_s_ohm * s.motor.i_q_A;
   s.current_loop.integral_d_V = 0.0;
   s.current_loop.integral_q_V = s.u_q_V;  // no feed-forward at w_e = 0
   s.voltage_limited = false;
   s.current_limited = false;
+  s.step_mean_torque_Nm = ElectromagneticTorque(params_.motor, s.electrical, s.motor.i_d_A, s.motor.i_q_A);
   UpdateOutput();
 }
 
@@ -131,6 +147,7 @@ void Drive::UpdateOutput() {
   o.u_q_V = s.u_q_V;
   o.electromagnetic_torque_Nm =
       ElectromagneticTorque(params_.motor, s.electrical, s.motor.i_d_A, s.motor.i_q_A);
+  o.mean_torque_Nm = s.step_mean_torque_Nm;
   o.load_torque_Nm = s.load_torque_Nm;
   o.electrical_power_W = ElectricalPower(s.u_d_V, s.u_q_V, s.motor.i_d_A, s.motor.i_q_A);
   o.voltage_limited = s.voltage_limited;

@@ -4,7 +4,8 @@
 // this block its speed reference.
 //
 //   inputs : speed_reference_rad_s (motor shaft, positive pays out),
-//            rope_tension_N (from the engine, held over the step), dt_s
+//            rope_tension_N (from the engine, held over the step), dt_s; with the
+//            drum in the engine, the shaft's angle and speed it measured (SyncShaft)
 //   outputs: DriveOutput: rope paid out and its rate (to the engine's winch joint),
 //            motor and drum angles (to the position loop, Formula 15), currents,
 //            voltages, torques, electrical power, limit flags and counters
@@ -16,6 +17,10 @@
 //     parameter changes due by t, then the exact electrical step and the mechanical
 //     step (PmsmSubStep) with the held voltage and T_L = F r / (G eta).
 // dt need not be a multiple of h: the remainder is carried to the next Step.
+// Where the engine simulates the drum (its joint carries the reflected inertia and the
+// motor's force), the drive's own mechanical step only predicts the shaft speed within
+// one engine step for the loops and the back-EMF; SyncShaft replaces it with the
+// engine's at the start of the next, and mean_torque_Nm is the torque the engine applies.
 // Step allocates nothing and uses no globals; the same inputs give the same bits.
 // DriveState holds everything that evolves, so a predictor can copy it, run ahead on
 // another Drive built from the same DriveParams, and throw the copy away.
@@ -36,6 +41,7 @@ struct DriveState {
   double u_d_V = 0.0, u_q_V = 0.0;  // voltage held over the present PWM period
   double i_q_ref_A = 0.0;           // held until the next speed-loop update
   double load_torque_Nm = 0.0;      // T_L of the last step
+  double step_mean_torque_Nm = 0.0; // mean T_e over the last Step's sub-steps
   std::int64_t tick = 0;            // electrical sub-steps done; drive time = tick * h
   double unsimulated_s = 0.0;       // requested time short of a whole sub-step
   bool voltage_limited = false;     // at the last current-loop update
@@ -56,6 +62,7 @@ struct DriveOutput {
   double i_q_ref_A = 0.0;
   double u_d_V = 0.0, u_q_V = 0.0;
   double electromagnetic_torque_Nm = 0.0;  // Formula 13, present currents
+  double mean_torque_Nm = 0.0;             // mean T_e over the last Step (the engine's drum force)
   double load_torque_Nm = 0.0;             // F r / (G eta), pay-out sense
   double electrical_power_W = 0.0;         // 1.5 (u_d i_d + u_q i_q); < 0 regenerates
   bool voltage_limited = false;
@@ -73,6 +80,9 @@ class Drive {
 
   /// Advances the drive by dt_s >= 0 and returns the new output.
   const DriveOutput& Step(double speed_reference_rad_s, double rope_tension_N, double dt_s);
+
+  /// The shaft as the engine's drum joint left it (drum in the engine), before Step.
+  void SyncShaft(double angle_rad, double speed_rad_s);
 
   /// Puts the drive at standstill holding rope_tension_N in steady state: currents,
   /// held voltage and both integrators as the loops would settle them. Time, angle and
@@ -102,6 +112,7 @@ class Drive {
   double voltage_limit_V_ = 0.0;
   int substeps_per_current_ = 1;
   int current_per_speed_ = 1;
+  double torque_sum_Nm_ = 0.0;  // scratch of one Step
   DriveState state_;
   DriveOutput output_;
 };

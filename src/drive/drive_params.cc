@@ -72,6 +72,8 @@ void ValidateDriveParams(const DriveParams& p) {
   Positive("speed_loop.damping_ratio", p.speed_loop.damping_ratio);
   if (!(p.speed_loop.design_payload_kg >= 0.0))
     Fail("speed_loop.design_payload_kg", ">= 0", p.speed_loop.design_payload_kg);
+  if (!(p.speed_loop.setpoint_weight >= 0.0 && p.speed_loop.setpoint_weight <= 1.0))
+    Fail("speed_loop.setpoint_weight", "in [0, 1]", p.speed_loop.setpoint_weight);
 
   // the schedule: ordered in time, physical values
   for (size_t k = 0; k < p.schedule.size(); ++k) {

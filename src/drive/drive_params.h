@@ -4,7 +4,10 @@
 //
 // Sizing (the paper gives only R_s = 4 ohm, L_d = L_q = 0.07 mH; all else is ours).
 // Target: 1000 kg payload at the paper's rope-speed limit |W| <= 1 m/s (Formula 37),
-// peak rope acceleration ~2 m/s^2, on a 750 V DC bus (a common crane / traction bus).
+// peak rope acceleration ~2 m/s^2, on a 930 V DC bus: the rectified 690 V AC of an
+// offshore vessel's distribution (sqrt(2) x 690 V less the rectifier's drop). The bus is
+// what `heavesim size` (sim/sizing.h) asks of the default scenario: 382 V within the
+// paper's |W| <= 1 m/s, x 1.2 margin = 458 V, more than a 750 V bus's 433 V.
 //   rope power at 1 m/s        m g v = 1000 * 9.81 * 1 = 9.81 kW
 //   drum r = 0.25 m            4 rad/s at 1 m/s; D = 0.5 m is ~30 x a 16 mm rope
 //   gear G = 40                motor 160 rad/s = 1528 rpm at 1 m/s (a standard rating)
@@ -13,8 +16,8 @@
 //   hover torque               T_L = m g r / G = 61.3 N m
 //   hover current              i_q = T_L / K_t = m g r / (G 1.5 p psi_f) = 26.2 A
 //                              (52 % of the 50 A current limit)
-//   voltage limit              V_dc / sqrt(3) = 433 V (SVPWM, dq amplitude-invariant)
-//   hoisting at 1 m/s          u_q = e + R i_q = 249.6 + 104.8 = 354.4 V (82 %),
+//   voltage limit              V_dc / sqrt(3) = 537 V (SVPWM, dq amplitude-invariant)
+//   hoisting at 1 m/s          u_q = e + R i_q = 249.6 + 104.8 = 354.4 V (66 %),
 //                              u_d = -w_e L i_q = -1.2 V
 //                              P_el = 13.9 kW = 9.81 kW rope + 4.12 kW copper (1.5 R i^2)
 //   inertia                    J = 0.04 + 20 / 40^2 = 0.0525 kg m^2 (1344 kg at the rope;
@@ -22,7 +25,7 @@
 //   2 m/s^2 at the rope        w_m' = a G / r = 320 rad/s^2: tension 11.81 kN -> 73.8 N m,
 //                              plus J w_m' = 16.8 N m -> 90.6 N m, i_q = 38.7 A (77 %)
 //   worst corner               2 m/s^2 while hoisting at 1 m/s: u = 249.6 + 4 * 38.7 =
-//                              404 V (93 %); in a sinusoidal heave speed and acceleration
+//                              404 V (75 %); in a sinusoidal heave speed and acceleration
 //                              peak 90 deg apart, and that worst point is 360 V.
 // The copper loss is large because R_s = 4 ohm is fixed by the paper (a real 10 kW,
 // 1500 rpm motor has ~0.2 ohm): a 1000 kg payload is what such a motor can honestly carry.
@@ -40,7 +43,7 @@
 namespace heavesim {
 
 struct InverterParams {
-  double dc_bus_V = 750.0;        // |u_dq| <= dc_bus_V / sqrt(3)
+  double dc_bus_V = 930.0;        // |u_dq| <= dc_bus_V / sqrt(3)
   double current_limit_A = 50.0;  // |i_q_ref| <= this (i_d_ref = 0)
 
   bool operator==(const InverterParams&) const = default;

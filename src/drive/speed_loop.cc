@@ -1,6 +1,7 @@
 #include "drive/speed_loop.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace heavesim {
 
@@ -12,17 +13,40 @@ SpeedLoopGains DesignSpeedLoop(double design_inertia_kg_m2, double torque_consta
   g.design_inertia_kg_m2 = design_inertia_kg_m2;
   g.torque_constant_Nm_A = torque_constant_Nm_A;
   g.current_limit_A = current_limit_A;
+  g.setpoint_weight = p.setpoint_weight;
+  g.tension_feedforward = p.tension_feedforward;
   const double w_n = p.natural_frequency_radps;
   g.kp_A_s_rad = 2.0 * p.damping_ratio * w_n * design_inertia_kg_m2 / torque_constant_Nm_A;
   g.ki_A_rad = w_n * w_n * design_inertia_kg_m2 / torque_constant_Nm_A;
   return g;
 }
 
+namespace {
+
+// the acceleration ramp of the speed reference (speed_loop.h); returns the new reference
+double Ramp(const SpeedLoopGains& g, double target, SpeedLoopState* s) {
+  if (!(g.max_acceleration_rad_s2 > 0.0)) return s->ramped_reference_rad_s = target;
+  const double step = g.max_acceleration_rad_s2 * g.period_s;
+  return s->ramped_reference_rad_s = std::clamp(target, s->ramped_reference_rad_s - step, s->ramped_reference_rad_s + step);
+}
+
+}  // namespace
+
 SpeedLoopCommand UpdateSpeedLoop(const SpeedLoopGains& g, double speed_reference_rad_s,
-                                 double speed_rad_s, SpeedLoopState* s) {
+                                 double speed_rad_s, SpeedLoopState* s, double load_torque_Nm) {
+  // the set-point weight's prefilter (exact discretisation of the first-order lag), then
   // PI, then the current limit
-  const double e = speed_reference_rad_s - speed_rad_s;
-  const double free = g.kp_A_s_rad * e + s->integral_A;
+  const double ramped = Ramp(g, speed_reference_rad_s, s);
+  const double b = g.setpoint_weight;
+  double reference = ramped;
+  if (b < 1.0) {
+    const double tau = g.kp_A_s_rad / g.ki_A_rad;
+    s->reference_lag_rad_s += (1.0 - std::exp(-g.period_s / tau)) * (ramped - s->reference_lag_rad_s);
+    reference = b * ramped + (1.0 - b) * s->reference_lag_rad_s;
+  }
+  const double e = reference - speed_rad_s;
+  const double feedforward = g.tension_feedforward ? -load_torque_Nm / g.torque_constant_Nm_A : 0.0;
+  const double free = g.kp_A_s_rad * e + s->integral_A + feedforward;
   SpeedLoopCommand c;
   c.i_q_ref_A = std::clamp(free, -g.current_limit_A, g.current_limit_A);
   c.current_limited = c.i_q_ref_A != free;

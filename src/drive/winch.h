@@ -16,6 +16,11 @@
 // Keep eta = 1 (the default) when energy must balance. The payload's own inertia is
 // not in J: the engine simulates the load and its inertia reaches the drive through
 // the rope tension.
+//
+// Referred to the rope (the engine's drum joint, coordinate s): multiplying
+// J w' = T_e + T_L - b w by G eta / r with w = s' G / r gives
+//   eta J (G/r)^2 s'' = T_e G eta / r + F - eta b (G/r)^2 s'
+// i.e. a mass eta J G^2 / r^2, a damper eta b G^2 / r^2 and the motor's force T_e G eta / r.
 #pragma once
 
 namespace heavesim {
@@ -38,6 +43,18 @@ inline double ShaftInertia(const WinchParams& w, double rotor_inertia_kgm2) {
 inline double LoadTorqueAtMotor(const WinchParams& w, double rope_tension_N) {
   const double tension = rope_tension_N > 0.0 ? rope_tension_N : 0.0;
   return tension * w.drum_radius_m / (w.gear_ratio * w.gear_efficiency);
+}
+
+/// The drive's mechanics on the rope coordinate (see above).
+struct RopeReflection {
+  double mass_kg = 0.0;
+  double damping_Nspm = 0.0;
+  double force_per_torque_pm = 0.0;  // N of rope force per N m of motor torque
+};
+inline RopeReflection ReflectOntoRope(const WinchParams& w, double shaft_inertia_kgm2) {
+  const double k = w.gear_ratio / w.drum_radius_m;  // motor rad per rope metre
+  return {w.gear_efficiency * shaft_inertia_kgm2 * k * k, w.gear_efficiency * w.viscous_friction_Nmsprad * k * k,
+          w.gear_efficiency * k};
 }
 
 /// Rope metres per motor radian (r / G); rope speed = this * motor speed.

@@ -18,6 +18,7 @@ namespace {
 
 constexpr int kRopeLink = 0;  // spherical joint at the boom tip
 constexpr int kLoadLink = 1;  // prismatic joint along the rope
+constexpr int kDrumLink = 0;  // the drum body's one prismatic joint: rope paid out
 
 btVector3 ToBt(const Vec3& v) { return btVector3(v.x(), v.y(), v.z()); }
 Vec3 FromBt(const btVector3& v) { return Vec3(v.x(), v.y(), v.z()); }
@@ -70,11 +71,13 @@ struct Engine::Impl {
   btMultiBodyDynamicsWorld world{&dispatcher, &broadphase, &solver, &collision_config};
   btSphereShape marker_shape{0.1};  // colliders only exist so Bullet runs the link constraints
   std::unique_ptr<btMultiBody> body;
+  std::unique_ptr<btMultiBody> drum;  // null: kinematic winch
   std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders;
   std::unique_ptr<engine_detail::WinchConstraint> winch;
   Wrench hull_wrench;
-  double winch_length_m = 0.0;
+  double winch_length_m = 0.0;  // kinematic target
   double winch_rate_mps = 0.0;
+  double winch_force_N = 0.0;   // drum drive force
   double rope_link_mass_kg = 0.0;
   Vec3 load_inertia_kgm2 = Vec3::Zero();
   double bullet_translational_mass_kg = 0.0;
@@ -84,9 +87,61 @@ struct Engine::Impl {
   ~Impl() {
     if (winch) world.removeMultiBodyConstraint(winch.get());
     for (auto& c : colliders) world.removeCollisionObject(c.get());
+    if (drum) world.removeMultiBody(drum.get());
     if (body) world.removeMultiBody(body.get());
   }
+
+  // colliders only exist so that Bullet's islands hold the links (mask 0: nothing collides)
+  void AddColliders(btMultiBody& mb) {
+    for (int link = -1; link < mb.getNumLinks(); ++link) {
+      auto col = std::make_unique<btMultiBodyLinkCollider>(&mb, link);
+      col->setCollisionShape(&marker_shape);
+      world.addCollisionObject(col.get(), /*group=*/0, /*mask=*/0);
+      if (link < 0)
+        mb.setBaseCollider(col.get());
+      else
+        mb.getLink(link).m_collider = col.get();
+      colliders.push_back(std::move(col));
+    }
+  }
+
+  double drum_length_m() const { return drum->getJointPos(kDrumLink); }
+  double drum_rate_mps() const { return drum->getJointVel(kDrumLink); }
+  double paid_out_m() const { return drum ? drum_length_m() : winch_length_m; }
+  double paid_out_rate_mps() const { return drum ? drum_rate_mps() : winch_rate_mps; }
 };
+
+namespace {
+
+// Bullet's defaults are wrong for a crane (docs/toolchain.md): no artificial damping,
+// no velocity cap that a swinging 25 m rope could reach
+void ClearBulletDefaults(btMultiBody& mb) {
+  mb.setLinearDamping(0);
+  mb.setAngularDamping(0);
+  mb.setMaxCoordinateVelocity(1e4);
+  mb.setMaxAppliedImpulse(1e30);
+  mb.setHasSelfCollision(false);
+  mb.setUseGyroTerm(true);
+  mb.setCanSleep(false);
+}
+
+// The drum: a fixed base and one prismatic joint whose coordinate is the rope paid out.
+// It is not a link of the hull's tree on purpose: a link there would be carried by the
+// hull's heave and feel it as a pseudo-force on the rope coordinate, which a rotating,
+// balanced drum does not (its reaction on the hull, the gear torque, is an internal
+// moment of ~1e-4 of the wave moments and is left out).
+std::unique_ptr<btMultiBody> MakeDrum(const DrumDef& d, double length_m) {
+  auto drum = std::make_unique<btMultiBody>(1, 1.0, btVector3(1, 1, 1), /*fixedBase=*/true, /*canSleep=*/false);
+  const btScalar m = d.reflected_mass_kg;
+  drum->setupPrismatic(kDrumLink, m, btVector3(m, m, m), -1, btQuaternion::getIdentity(), btVector3(0, 0, 1),
+                       btVector3(0, 0, 0), btVector3(0, 0, 0), true);
+  drum->finalizeMultiDof();
+  ClearBulletDefaults(*drum);
+  drum->setJointPos(kDrumLink, length_m);
+  return drum;
+}
+
+}  // namespace
 
 Engine::Engine(const EngineDef& def) : impl_(std::make_unique<Impl>()) {
   Impl& m = *impl_;
@@ -119,15 +174,7 @@ Engine::Engine(const EngineDef& def) : impl_(std::make_unique<Impl>()) {
                     btVector3(0, 0, 0), true);
   mb.finalizeMultiDof();
 
-  // Bullet's defaults are wrong for a crane (docs/toolchain.md): no artificial damping,
-  // no velocity cap that a swinging 25 m rope could reach
-  mb.setLinearDamping(0);
-  mb.setAngularDamping(0);
-  mb.setMaxCoordinateVelocity(1e4);
-  mb.setMaxAppliedImpulse(1e30);
-  mb.setHasSelfCollision(false);
-  mb.setUseGyroTerm(true);
-  mb.setCanSleep(false);
+  ClearBulletDefaults(mb);
 
   // initial rope direction: the swing angles are world-frame, the joint is hull-relative
   const Vec3 dir_world = RopeVectorFromAngles(1.0, {def.initial_alpha_rad, def.initial_beta_rad});
@@ -143,22 +190,20 @@ Engine::Engine(const EngineDef& def) : impl_(std::make_unique<Impl>()) {
   mb.setJointPos(kLoadLink, def.rope_length_m + stretch);
 
   m.world.addMultiBody(&mb);
-  for (int link = -1; link < 2; ++link) {
-    auto col = std::make_unique<btMultiBodyLinkCollider>(&mb, link);
-    col->setCollisionShape(&m.marker_shape);
-    m.world.addCollisionObject(col.get(), /*group=*/0, /*mask=*/0);
-    if (link < 0)
-      mb.setBaseCollider(col.get());
-    else
-      mb.getLink(link).m_collider = col.get();
-    m.colliders.push_back(std::move(col));
-  }
+  m.AddColliders(mb);
   // forward kinematics so the cached transforms (and the first ReadState) are right
   UpdateCachedTransforms(mb);
+  if (def.drum.enabled()) {
+    m.drum = MakeDrum(def.drum, def.rope_length_m);
+    m.world.addMultiBody(m.drum.get());
+    m.AddColliders(*m.drum);
+    UpdateCachedTransforms(*m.drum);
+  }
 
   m.winch_length_m = def.rope_length_m;
   if (def.rope_axial_stiffness_N <= 0.0) {
-    m.winch = std::make_unique<engine_detail::WinchConstraint>(&mb, kLoadLink, 1e30);
+    m.winch = m.drum ? std::make_unique<engine_detail::WinchConstraint>(&mb, kLoadLink, m.drum.get(), kDrumLink, 1e30)
+                     : std::make_unique<engine_detail::WinchConstraint>(&mb, kLoadLink, 1e30);
     m.winch->SetTarget(def.rope_length_m, 0.0);
     m.world.addMultiBodyConstraint(m.winch.get());
   }
@@ -175,9 +220,17 @@ Engine::~Engine() = default;
 void Engine::SetHullWrench(const Wrench& wrench) { impl_->hull_wrench = wrench; }
 
 void Engine::SetWinch(double length_m, double rate_mps) {
+  if (impl_->drum) throw std::logic_error("engine: SetWinch on a drum winch (use SetWinchForce)");
   impl_->winch_length_m = length_m;
   impl_->winch_rate_mps = rate_mps;
 }
+
+void Engine::SetWinchForce(double force_N) {
+  if (!impl_->drum) throw std::logic_error("engine: SetWinchForce on a kinematic winch (use SetWinch)");
+  impl_->winch_force_N = force_N;
+}
+
+bool Engine::has_drum() const { return impl_->drum != nullptr; }
 
 void Engine::Step() {
   Impl& m = *impl_;
@@ -203,16 +256,21 @@ void Engine::Step() {
   // winch
   const double q = mb.getJointPos(kLoadLink);
   const double q_dot = mb.getJointVel(kLoadLink);
+  const double l = m.paid_out_m();
+  const double l_dot = m.paid_out_rate_mps();
   double elastic_tension = 0.0;
   if (m.winch) {
     m.winch->SetTarget(m.winch_length_m, m.winch_rate_mps);
   } else {
     // OrcaFlex-style winch law: tension = max(0, EA/l (q - l) + c (q_dot - l_dot))
-    const double stiffness = m.def.rope_axial_stiffness_N / m.winch_length_m;
+    const double stiffness = m.def.rope_axial_stiffness_N / l;
     const double damping = 2.0 * m.def.rope_axial_damping_ratio * std::sqrt(stiffness * m.def.payload_mass_kg);
-    elastic_tension = std::max(0.0, stiffness * (q - m.winch_length_m) + damping * (q_dot - m.winch_rate_mps));
+    elastic_tension = std::max(0.0, stiffness * (q - l) + damping * (q_dot - l_dot));
     mb.addJointTorque(kLoadLink, -elastic_tension);
+    if (m.drum) m.drum->addJointTorque(kDrumLink, elastic_tension);
   }
+  // the drive's force and the gearbox's viscous friction (explicit: b dt / M ~ 1e-4)
+  if (m.drum) m.drum->addJointTorque(kDrumLink, m.winch_force_N - m.def.drum.reflected_damping_Nspm * l_dot);
 
   m.world.stepSimulation(dt, 0, dt);
 
@@ -262,7 +320,8 @@ void Engine::ReadState() {
 
   state_.rope_length_m = q;
   state_.rope_rate_mps = mb.getJointVel(kLoadLink);
-  state_.winch_length_m = m.winch_length_m;
+  state_.winch_length_m = m.paid_out_m();
+  state_.winch_rate_mps = m.paid_out_rate_mps();
   state_.rope_tension_N = m.last_tension_N;
   state_.rope_slack = m.last_tension_N <= 0.0;
 }
@@ -270,7 +329,7 @@ void Engine::ReadState() {
 void Engine::SaveState(StateWriter& out) const {
   const Impl& m = *impl_;
   const btMultiBody& mb = *m.body;
-  out.Tag(0x454e4731);  // "ENG1"
+  out.Tag(0x454e4732);  // "ENG2"
   // base: position, world-to-base rotation, linear and angular velocity
   const btVector3 p = mb.getBasePos(), v = mb.getBaseVel(), w = mb.getBaseOmega();
   const btQuaternion q = mb.getWorldToBaseRot();
@@ -282,9 +341,14 @@ void Engine::SaveState(StateWriter& out) const {
     for (int i = 0; i < mb.getLink(link).m_posVarCount; ++i) out.Put<double>(jq[i]);
     for (int i = 0; i < mb.getLink(link).m_dofCount; ++i) out.Put<double>(jv[i]);
   }
+  if (m.drum) {
+    out.Put(m.drum_length_m());
+    out.Put(m.drum_rate_mps());
+  }
   out.Put(m.hull_wrench);
   out.Put(m.winch_length_m);
   out.Put(m.winch_rate_mps);
+  out.Put(m.winch_force_N);
   out.Put(m.previous_hull_velocity);
   out.Put(m.last_tension_N);
   out.Put(state_.time_s);
@@ -295,7 +359,7 @@ void Engine::SaveState(StateWriter& out) const {
 void Engine::LoadState(StateReader& in) {
   Impl& m = *impl_;
   btMultiBody& mb = *m.body;
-  in.ExpectTag(0x454e4731, "the engine");
+  in.ExpectTag(0x454e4732, "the engine");
   double b[13];
   for (double& x : b) in.Get(x);
   mb.setBasePos(btVector3(b[0], b[1], b[2]));
@@ -309,9 +373,15 @@ void Engine::LoadState(StateReader& in) {
     mb.setJointPosMultiDof(link, jq);
     mb.setJointVelMultiDof(link, jv);
   }
+  if (m.drum) {
+    m.drum->setJointPos(kDrumLink, in.Get<double>());
+    m.drum->setJointVel(kDrumLink, in.Get<double>());
+    UpdateCachedTransforms(*m.drum);
+  }
   in.Get(m.hull_wrench);
   in.Get(m.winch_length_m);
   in.Get(m.winch_rate_mps);
+  in.Get(m.winch_force_N);
   // the cached link transforms follow the restored coordinates
   UpdateCachedTransforms(mb);
   Vec3 previous_velocity;

@@ -3,13 +3,19 @@
 // One btMultiBody: the floating base is the hull (mass and inertia of HullModel, with
 // added mass); link 0 is a spherical joint at the boom tip A (the rope's direction);
 // link 1 is a prismatic joint along the rope carrying the load (its coordinate is the
-// distance A -> load centre). The winch is a one-sided joint constraint on link 1:
-//   inextensible rope (EA = 0): q_dot = l_dot + erp (l - q) / dt, impulse only pulls;
-//   elastic rope: tension = max(0, EA/l (q - l) + c (q_dot - l_dot)) as a joint force.
+// distance A -> load centre). The paid-out length l is either kinematic (the winch holds
+// a commanded length and rate: the passive pay-out profile, plugins that command
+// lengths) or the drum: a second, fixed-base multibody whose one prismatic joint is l,
+// with the drive's inertia reflected onto the rope (J G^2 / r^2, kg) and its friction
+// (b G^2 / r^2, N s/m), driven by the motor's torque as a joint force (T_e G eta / r).
+// The rope joins q and l:
+//   inextensible rope (EA = 0): a pull-only row on q_dot - l_dot (winch_constraint.h),
+//     so Bullet solves tension, drum acceleration and load motion in the same step;
+//   elastic rope: tension = max(0, EA/l (q - l) + c (q_dot - l_dot)), on q and on l.
 // Gravity is applied per body by hand so that added mass does not weigh anything.
 //
-// inputs:  hull wrench (hydro), winch length and speed command, time step
-// outputs: poses and twists of hull and load, boom-tip position, rope tension
+// inputs:  hull wrench (hydro); winch length and rate, or the drum's force; time step
+// outputs: poses and twists of hull and load, boom-tip position, drum, rope tension
 #pragma once
 
 #include <memory>
@@ -18,6 +24,15 @@
 #include "common/types.h"
 
 namespace heavesim {
+
+/// The winch drum as a joint of the engine: the drive's mechanics referred to the rope
+/// (positive pays out). Zero mass: no drum, the winch is kinematic.
+struct DrumDef {
+  double reflected_mass_kg = 0.0;      // (J_rotor + J_drum / G^2) G^2 / r^2
+  double reflected_damping_Nspm = 0.0; // b G^2 / r^2
+
+  bool enabled() const { return reflected_mass_kg > 0.0; }
+};
 
 /// What the engine is built from. Box2D-style definition: defaults, then field by field.
 struct EngineDef {
@@ -38,6 +53,7 @@ struct EngineDef {
   double rope_length_m = 25.0;
   double rope_axial_stiffness_N = 0.0;             // EA; 0 = inextensible
   double rope_axial_damping_ratio = 0.05;
+  DrumDef drum;
   double initial_alpha_rad = 0.0;                  // swing, world frame (see SwingAngles)
   double initial_beta_rad = 0.0;
   double gravity_mps2 = 9.81;
@@ -66,6 +82,7 @@ struct EngineState {
   double rope_length_m = 0.0;       // distance A -> load centre (the joint coordinate)
   double rope_rate_mps = 0.0;
   double winch_length_m = 0.0;      // what the winch has paid out (unstretched length)
+  double winch_rate_mps = 0.0;      // its rate (the drum joint's speed when there is a drum)
   double rope_tension_N = 0.0;
   bool rope_slack = false;
 };
@@ -79,8 +96,12 @@ class Engine {
 
   /// The hydro wrench about the hull CoG (world frame) for the next step(s).
   void SetHullWrench(const Wrench& wrench);
-  /// The winch's paid-out rope length and its rate for the next step.
+  /// Kinematic winch: the paid-out rope length and its rate for the next step.
   void SetWinch(double length_m, double rate_mps);
+  /// Drum winch: the drive's force on the drum joint over the next step, N, positive
+  /// pays out (the motor's mean torque over the step, times G eta / r).
+  void SetWinchForce(double force_N);
+  bool has_drum() const;
   /// Advances one fixed step of EngineDef::time_step_s.
   void Step();
 

@@ -14,9 +14,11 @@ struct CraneParams {
   bool operator==(const CraneParams&) const = default;
 };
 
+// 1 t in a 1 m cube: what the default drive (src/drive/drive_params.h) is sized to
+// carry and move at the paper's 1 m/s (`heavesim size` prints the margins)
 struct PayloadParams {
-  double mass_kg = 10000.0;
-  Vec3 size_m = Vec3(2.0, 2.0, 2.0);  // box, for the inertia and for drawing
+  double mass_kg = 1000.0;
+  Vec3 size_m = Vec3(1.0, 1.0, 1.0);  // box, for the inertia and for drawing
 
   bool operator==(const PayloadParams&) const = default;
 };

@@ -19,11 +19,18 @@ WinchConstraint::WinchConstraint(btMultiBody* body, int prismatic_link, btScalar
   m_maxAppliedImpulse = max_impulse;
 }
 
+WinchConstraint::WinchConstraint(btMultiBody* body, int prismatic_link, btMultiBody* drum, int drum_link,
+                                 btScalar max_impulse)
+    : btMultiBodyConstraint(body, drum, prismatic_link, drum_link, /*numRows=*/1, /*isUnilateral=*/true,
+                            MULTIBODY_CONSTRAINT_1DOF_JOINT_MOTOR) {
+  m_maxAppliedImpulse = max_impulse;
+}
+
 void WinchConstraint::finalizeMultiDof() {
   allocateJacobiansMultiDof();
-  // the row acts on the prismatic joint's own velocity coordinate
-  const int offset = 6 + m_bodyA->getLink(m_linkA).m_dofOffset;
-  jacobianA(0)[offset] = 1;
+  // the row acts on the prismatic joint's own velocity coordinate (and the drum's)
+  jacobianA(0)[6 + m_bodyA->getLink(m_linkA).m_dofOffset] = 1;
+  if (has_drum()) jacobianB(0)[6 + m_bodyB->getLink(m_linkB).m_dofOffset] = -1;
   m_numDofsFinalized = m_jacSizeBoth;
 }
 
@@ -37,13 +44,16 @@ void WinchConstraint::createConstraintRows(btMultiBodyConstraintArray& rows,
   if (m_numDofsFinalized != m_jacSizeBoth) return;
 
   const btScalar q = m_bodyA->getJointPosMultiDof(m_linkA)[0];
-  const btScalar gap = length_m_ - q;  // > 0: slack
+  // the drum's motion is in the row's relative velocity; a kinematic winch's is the target
+  const btScalar length = has_drum() ? m_bodyB->getJointPosMultiDof(m_linkB)[0] : length_m_;
+  const btScalar rate = has_drum() ? btScalar(0) : rate_mps_;
+  const btScalar gap = length - q;  // > 0: slack
   const btScalar correction = gap > 0 ? gap / info.m_timeStep : erp_ * gap / info.m_timeStep;
-  const btScalar target_rate = rate_mps_ + correction;
+  const btScalar target_rate = rate + correction;
 
   btMultiBodySolverConstraint& row = rows.expandNonInitializing();
   const btVector3 zero(0, 0, 0);
-  // a pull shortens q: only negative impulses along +q are allowed
+  // a pull shortens q (and pays the drum out): only negative impulses along +q are allowed
   fillMultiBodyConstraint(row, data, jacobianA(0), jacobianB(0), zero, zero, zero, zero,
                           /*posError=*/0, info, -m_maxAppliedImpulse, 0, false, 1, false, target_rate);
   row.m_orgConstraint = this;

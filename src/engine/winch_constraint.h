@@ -1,5 +1,5 @@
-// The winch as a one-sided Bullet joint constraint on the rope's prismatic joint.
-// Private to the engine block (includes Bullet).
+// The rope between the winch and the load as a one-sided Bullet joint constraint on the
+// load's prismatic joint. Private to the engine block (includes Bullet).
 #pragma once
 
 #include <BulletDynamics/Featherstone/btMultiBodyConstraint.h>
@@ -7,14 +7,23 @@
 namespace heavesim::engine_detail {
 
 /// Keeps the prismatic joint coordinate q (distance boom tip -> load) at or below the
-/// paid-out length l: a speculative, pull-only velocity row
-///   q_dot_target = l_dot + (l - q) / dt            while slack (q < l): catches exactly at l
-///   q_dot_target = l_dot + erp (l - q) / dt        while taut: Baumgarte drift correction
-/// with the impulse limited to [-max, 0] (a rope pulls, it never pushes). Bullet's
-/// btMultiBodyJointMotor has symmetric limits and no slack, so it cannot be reused.
+/// paid-out length l with a speculative, pull-only velocity row on q_dot - l_dot:
+///   target = (l - q) / dt          while slack (q < l): catches exactly at l
+///   target = erp (l - q) / dt      while taut: Baumgarte drift correction
+/// with the impulse limited to [-max, 0] (a rope pulls, it never pushes).
+///
+/// l is either kinematic (SetTarget: the winch holds a commanded length and rate) or the
+/// coordinate of a drum joint on a second multibody (the drive's reflected inertia):
+/// then the row's Jacobian is +1 on q and -1 on l, and Bullet solves the rope tension,
+/// the drum's acceleration and the load's motion together in one step. Bullet's
+/// btMultiBodyJointMotor has symmetric limits, no slack and one body, so it cannot be
+/// reused.
 class WinchConstraint final : public btMultiBodyConstraint {
  public:
+  /// Kinematic winch: l from SetTarget.
   WinchConstraint(btMultiBody* body, int prismatic_link, btScalar max_impulse);
+  /// Drum joint: l is `drum`'s link `drum_link` coordinate.
+  WinchConstraint(btMultiBody* body, int prismatic_link, btMultiBody* drum, int drum_link, btScalar max_impulse);
 
   void SetTarget(btScalar length_m, btScalar rate_mps) {
     length_m_ = length_m;
@@ -30,6 +39,7 @@ class WinchConstraint final : public btMultiBodyConstraint {
   void debugDraw(btIDebugDraw*) override {}
 
  private:
+  bool has_drum() const { return m_bodyB != m_bodyA; }
   btScalar length_m_ = 0;
   btScalar rate_mps_ = 0;
   btScalar erp_ = 0.2;

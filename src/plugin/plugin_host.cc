@@ -11,12 +11,14 @@ namespace heavesim {
 void WinchPlugin::Adopt(const hs_winch_plugin* table, const std::string& where) {
   if (!table) throw PluginError(where + ": " HEAVESIM_WINCH_ENTRY_POINT "() returned no plugin table");
   const std::uint32_t version = table->abi_version;
-  if (version != 1u && version != HEAVESIM_WINCH_ABI_VERSION) {
-    throw PluginError(where + ": plugin ABI version " + std::to_string(version) + ", this heavesim speaks versions 1 and " +
+  if (version < 1u || version > HEAVESIM_WINCH_ABI_VERSION) {
+    throw PluginError(where + ": plugin ABI version " + std::to_string(version) + ", this heavesim speaks versions 1 to " +
                       std::to_string(HEAVESIM_WINCH_ABI_VERSION));
   }
-  // a version 1 table ends before the version 2 fields: copy only what it has
-  std::memcpy(&table_, table, version == 1u ? HEAVESIM_WINCH_V1_TABLE_BYTES : sizeof(hs_winch_plugin));
+  // an older table ends before the newer fields: copy only what it has
+  const std::size_t bytes_of_version[] = {0, HEAVESIM_WINCH_V1_TABLE_BYTES, HEAVESIM_WINCH_V2_TABLE_BYTES,
+                                          sizeof(hs_winch_plugin)};
+  std::memcpy(&table_, table, bytes_of_version[version]);
   if (!table_.init || !table_.step) throw PluginError(where + ": plugin table lacks init or step");
   name_ = table_.name ? table_.name : where;
   for (int i = 0; i < table_.telemetry_count; ++i) telemetry_names_.push_back(table_.telemetry_names[i]);
@@ -73,7 +75,16 @@ void WinchPlugin::InitWith(const std::function<int(void*, char*, std::size_t)>& 
   initialised_ = true;
 }
 
+std::optional<hs_winch_drum> WinchPlugin::Drum() const {
+  hs_winch_drum d{};
+  if (!table_.drum || table_.drum(state_, &d) != 1) return std::nullopt;
+  if (!(d.reflected_inertia_kg > 0.0) || !(d.reflected_damping_Nspm >= 0.0))
+    throw PluginError(name_ + ": drum needs a reflected inertia > 0 and a damping >= 0");
+  return d;
+}
+
 bool WinchPlugin::Step(const hs_winch_measurements& in, hs_winch_command& out) {
+  out.winch_force_N = 0.0;
   return table_.step(state_, &in, &out) == 0;
 }
 

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -25,7 +26,7 @@ class PluginError : public std::runtime_error {
 class WinchPlugin {
  public:
   /// dlopen(RTLD_NOW | RTLD_LOCAL) of exactly `path` (no search path), then the entry
-  /// point and the ABI version (1 or 2). Throws PluginError with dlerror()'s text.
+  /// point and the ABI version (1 to 3). Throws PluginError with dlerror()'s text.
   static std::unique_ptr<WinchPlugin> Load(const std::string& path);
   /// A plugin compiled into heavesim itself (the built-in drive and controllers).
   static std::unique_ptr<WinchPlugin> FromTable(const hs_winch_plugin* table);
@@ -39,6 +40,9 @@ class WinchPlugin {
   /// An in-process init that takes typed parameters instead of text: `init` gets the
   /// state buffer and an error buffer and returns 0 on success (the built-in plugin).
   void InitWith(const std::function<int(void* state, char* error, std::size_t error_bytes)>& init);
+  /// The drum the plugin asks for after init (ABI 3), or none: a kinematic winch.
+  /// Throws PluginError on a drum without positive inertia.
+  std::optional<hs_winch_drum> Drum() const;
   /// False when the plugin asked to stop.
   bool Step(const hs_winch_measurements& in, hs_winch_command& out);
 

@@ -302,6 +302,32 @@ void ReadRope(MapView& rope, RopeParams* p) {
   rope.Number("initial_beta_deg", &p->initial_beta_deg, Range::Open(-90.0, 90.0));
 }
 
+// A built-in drive must at least hold its payload still: the current that balances the
+// static weight, m g r / (G eta K_t), within the inverter's limit. `heavesim size` checks
+// the rest (speed, voltage, acceleration, power) against the scenario's sea.
+void CheckDriveHoldsPayload(ReadContext& ctx, const Scenario& s, const Pos& fallback) {
+  if (s.control.mode != WinchMode::kBuiltin || ctx.HadErrorIn("drive") || ctx.HadErrorIn("payload") ||
+      ctx.HadErrorIn("sea"))
+    return;
+  const double hover_A = SizeDrive(s.drive, s.payload.mass_kg, 0.0, 0.0, s.sea.gravity_mps2).hover_current_A;
+  const double limit_A = s.drive.inverter.current_limit_A;
+  if (hover_A <= limit_A) return;
+  char what[256];
+  std::snprintf(what, sizeof what,
+                "the drive cannot hold the payload: its weight needs a hover current m g r / (G eta K_t) of %.4g A, "
+                "above drive.inverter.current_limit_A = %.4g A (a lighter payload or a bigger drive; heavesim size)",
+                hover_A, limit_A);
+  // blame what the scenario set: the payload, else the drive's limit, else the controller
+  for (const char* key : {"payload.mass_kg", "drive.inverter.current_limit_A", "drive.winch.gear_ratio",
+                          "drive.winch.drum_radius_m", "drive.motor.psi_f_Wb", "control.controller"}) {
+    if (const YNode* n = ctx.Given(key)) {
+      ctx.Error(n->pos, key, what);
+      return;
+    }
+  }
+  ctx.Error(fallback, "payload.mass_kg", what);
+}
+
 }  // namespace
 
 const std::vector<std::pair<std::string, std::string>>& RenamedKeys() {
@@ -389,6 +415,7 @@ void ReadScenario(ReadContext& ctx, const YNode& root, Scenario* s) {
              s->physics.rate_hz, true);
   CheckOrder(ctx, "hull.hydro_rate_Hz", s->hull.hydro_rate_hz, "physics.rate_Hz",
              s->physics.rate_hz, true);
+  CheckDriveHoldsPayload(ctx, *s, root.pos);
 }
 
 std::vector<std::string> ScenarioKeyPaths() {

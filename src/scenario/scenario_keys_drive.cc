@@ -117,6 +117,9 @@ void ReadDrive(ReadContext& ctx, MapView& drive, const Pos& fallback, DriveParam
                  Range::Positive());
     speed.Number("damping_ratio", &p->speed_loop.damping_ratio, Range::Positive());
     speed.Number("design_payload_kg", &p->speed_loop.design_payload_kg, Range::NonNegative());
+    speed.Number("setpoint_weight", &p->speed_loop.setpoint_weight, Range::NonNegative());
+    speed.Number("max_acceleration_mps2", &p->speed_loop.max_acceleration_mps2, Range::NonNegative());
+    speed.Bool("tension_feedforward", &p->speed_loop.tension_feedforward);
   }
   ReadChanges(ctx, drive, &p->schedule);
 

@@ -13,15 +13,19 @@ void RopeEvents::Add(const EngineState& e) {
 }
 
 Data::Data(const Model& model)
-    : engine(std::make_unique<Engine>(model.engine)),
-      forces(MakeHullForces(model.scenario.hull, model.hull, model.waves)),
-      payout(model.scenario.rope) {
+    : forces(MakeHullForces(model.scenario.hull, model.hull, model.waves)), payout(model.scenario.rope) {
+  // the winch first: a plugin that drives a drum puts it into the engine
+  EngineDef def = model.engine;
+  if (model.driven) {
+    const InitialRope rope{def.rope_length_m, def.payload_mass_kg * def.gravity_mps2};
+    winch = std::make_unique<WinchLoop>(model.scenario, model.passive ? &model.passive->record : nullptr, rope,
+                                        model.rates);
+    if (winch->drum()) def.drum = *winch->drum();
+  }
+  engine = std::make_unique<Engine>(def);
   load_z0_m = engine->state().load.position_m.z();
   tip_z0_m = engine->state().boom_tip_m.z();
   hull_start_m = engine->state().hull_cog.position_m;
-  if (model.driven)
-    winch = std::make_unique<WinchLoop>(model.scenario, model.passive ? &model.passive->record : nullptr,
-                                        engine->state(), model.rates);
 }
 
 Data::~Data() = default;

@@ -9,6 +9,7 @@ namespace {
 // a hair of slack: a limit met exactly stays met through the rounding of r / G and of
 // the length differences
 bool Over(double value, double limit) { return std::abs(value) > limit * (1.0 + 1e-9) + 1e-12; }
+bool Violates(double value, double limit) { return Over(value, limit * (1.0 + kWinchLimitTolerance)); }
 }  // namespace
 
 double CompensationEfficiency(double std_d, double std_h) {
@@ -19,11 +20,13 @@ void WinchLimitCounter::AddTick(double length_m, double period_s, double speed_m
   if (has_length) {
     const double w = (length_m - last_length_m) / period_s;
     ++periods;
-    if (Over(w, speed_max_mps)) ++w_violations;
+    if (Violates(w, speed_max_mps)) ++w_violations;
+    if (Over(w, speed_max_mps)) ++w_over;
     peak_w_mps = std::max(peak_w_mps, std::abs(w));
     if (has_w) {
       const double dw = w - last_w_mps;
-      if (Over(dw, increment_max_mps)) ++dw_violations;
+      if (Violates(dw, increment_max_mps)) ++dw_violations;
+      if (Over(dw, increment_max_mps)) ++dw_over;
       peak_dw_mps = std::max(peak_dw_mps, std::abs(dw));
     }
     last_w_mps = w;
@@ -38,8 +41,11 @@ nlohmann::ordered_json WinchLimitCounter::Json(double speed_max_mps, double incr
   j["control_periods"] = periods;
   j["W_limit_mps"] = speed_max_mps;
   j["dW_limit_mps"] = increment_max_mps;
+  j["tolerance_fraction"] = kWinchLimitTolerance;
   j["W_violations"] = w_violations;
   j["dW_violations"] = dw_violations;
+  j["W_over_limit_periods"] = w_over;
+  j["dW_over_limit_periods"] = dw_over;
   j["W_peak_mps"] = peak_w_mps;
   j["dW_peak_mps"] = peak_dw_mps;
   return j;

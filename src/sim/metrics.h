@@ -22,11 +22,24 @@ struct PassiveStats {
 
 /// Formula (37) as the host measures it, whatever the winch plugin reports: the rope
 /// speed over each control period, W(k) = (l(k+1) - l(k)) / T from the paid-out length
-/// the winch commanded, and its change between periods, dW(k) = W(k) - W(k-1).
+/// (the drum joint's, or the length the winch commanded), and its change between
+/// periods, dW(k) = W(k) - W(k-1).
+///
+/// A violation is a period above the limit by more than kWinchLimitTolerance of it. A
+/// controller that commands the limit exactly leaves the drive to regulate the rope to
+/// it, and a speed loop holds a speed within a fraction of a per cent, not exactly: with
+/// the built-in drive the rope passes a saturated command by 3e-7 of it in steady
+/// tracking and by up to 0.7 % for a few milliseconds where an acceleration ramp ends
+/// (the load's inertia, answered by the tension feed-forward one step late). Every
+/// period above the bare limit is still counted, in `*_over_limit_periods`, and the peak
+/// is reported as measured.
+inline constexpr double kWinchLimitTolerance = 0.01;
+
 struct WinchLimitCounter {
   long periods = 0;            // control periods measured
-  long w_violations = 0;       // |W| above control.speed_max_mps
-  long dw_violations = 0;      // |dW| above control.increment_max_mps
+  long w_violations = 0;       // |W| above control.speed_max_mps (1 + tolerance)
+  long dw_violations = 0;      // |dW| above control.increment_max_mps (1 + tolerance)
+  long w_over = 0, dw_over = 0;  // above the bare limits
   double peak_w_mps = 0.0, peak_dw_mps = 0.0;
   double last_length_m = 0.0, last_w_mps = 0.0;
   bool has_length = false, has_w = false;

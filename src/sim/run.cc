@@ -10,6 +10,7 @@
 #include "sim/fault_monitor.h"
 #include "sim/metrics.h"
 #include "sim/recorder.h"
+#include "sim/sizing.h"
 
 namespace heavesim {
 
@@ -130,6 +131,19 @@ nlohmann::ordered_json Summary(const Model& model, const Data& data, const RunOu
     c["limits"] = st.winch.Json(control.speed_max_mps, control.increment_max_mps);
     c["drive"] = loop->drive_metrics().Json(st.drive);
     c["drive"]["motor_parameter_changes"] = scenario.drive.schedule.size();
+    if (control.mode == WinchMode::kBuiltin) {
+      // the sizing rule against this sea (sim/sizing.h), from the passive run's reference
+      nlohmann::ordered_json sizing;
+      const SizingReport report = SizeDriveForSea(scenario, model.passive->record);
+      for (const SizingLine& l : report.lines)
+        sizing[l.what] = {{"unit", l.unit},
+                          {"sea_need", l.sea_need},
+                          {"need_within_W_limit", l.need},
+                          {"drive", l.capability},
+                          {"margin", l.margin()}};
+      sizing["sized_by_rule"] = report.sized();
+      c["drive_sizing"] = sizing;
+    }
     c["rope_tension_peak_N"] = st.tension_N.max();
     c["rope_tension_min_N"] = st.tension_N.min();
     summary["compensation"] = c;
@@ -156,6 +170,8 @@ RunResult RunScenario(const Scenario& scenario, const RunOptions& options) {
   CompileOptions compile;
   compile.passive = options.passive;
   const std::shared_ptr<const Model> model = CompileModel(scenario, compile);
+  if (options.warn && model->driven && scenario.control.mode == WinchMode::kBuiltin)
+    for (const std::string& w : SizeDriveForSea(scenario, model->passive->record).Warnings()) options.warn(w);
   Data data(*model);
   if (options.resume) ResumeFrom(*options.resume, *model, data);
   long checkpoint_step = -1;

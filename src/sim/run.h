@@ -25,6 +25,8 @@ struct RunOptions {
   double checkpoint_at_s = -1.0;
   std::string checkpoint_path;
   const Checkpoint* resume = nullptr;  // continue this checkpoint instead of starting
+  // what the drive sizing (sim/sizing.h) finds the built-in drive cannot follow; may be empty
+  std::function<void(const std::string&)> warn;
 };
 
 struct RunResult {

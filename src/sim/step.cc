@@ -77,7 +77,10 @@ void Step(const Model& model, Data& data) {
   const PayoutState profile = data.payout.Advance(t, dt);
   if (data.winch) {
     const hs_winch_command cmd = data.winch->Command(engine.state(), profile, setpoint);
-    engine.SetWinch(cmd.winch_length_m, cmd.winch_rate_mps);
+    if (engine.has_drum())
+      engine.SetWinchForce(cmd.winch_force_N);
+    else
+      engine.SetWinch(cmd.winch_length_m, cmd.winch_rate_mps);
   } else {
     engine.SetWinch(profile.length_m, profile.rate_mps);
   }

@@ -28,18 +28,24 @@ double HeaveNoiseSigma(const Scenario& s, const PassiveRecord* passive) {
   return std::max(s.sensors.noise_sigma_m, s.sensors.noise_fraction * (passive ? passive->reference_std_m : 0.0));
 }
 
-std::unique_ptr<WinchPlugin> MakePlugin(const Scenario& s, const EngineState& initial) {
+std::unique_ptr<WinchPlugin> MakePlugin(const Scenario& s, const InitialRope& initial) {
   if (s.control.mode == WinchMode::kPlugin) {
     auto plugin = WinchPlugin::Load(s.control.plugin_path);
-    plugin->Init(WinchConfigYaml(s), s.seed, initial.winch_length_m, initial.rope_tension_N);
+    plugin->Init(WinchConfigYaml(s), s.seed, initial.length_m, initial.tension_N);
     return plugin;
   }
   auto plugin = WinchPlugin::FromTable(BuiltinWinchTable());
   const BuiltinWinchConfig config{s.drive, s.control.controller, s.seed};
   plugin->InitWith([&](void* state, char* error, std::size_t error_bytes) {
-    return InitBuiltinWinch(state, config, initial.winch_length_m, initial.rope_tension_N, error, error_bytes);
+    return InitBuiltinWinch(state, config, initial.length_m, initial.tension_N, error, error_bytes);
   });
   return plugin;
+}
+
+std::optional<DrumDef> DrumOf(const WinchPlugin& plugin) {
+  const auto d = plugin.Drum();
+  if (!d) return std::nullopt;
+  return DrumDef{d->reflected_inertia_kg, d->reflected_damping_Nspm};
 }
 
 }  // namespace
@@ -54,7 +60,7 @@ double StaticStretchFactor(const Scenario& s) {
   return ea > 0.0 ? 1.0 + s.payload.mass_kg * s.sea.gravity_mps2 / ea : 1.0;
 }
 
-WinchLoop::WinchLoop(const Scenario& s, const PassiveRecord* passive, const EngineState& initial,
+WinchLoop::WinchLoop(const Scenario& s, const PassiveRecord* passive, const InitialRope& initial,
                      const RateTable& rates)
     // every random source from the scenario seed, one named stream per channel
     // (docs/design.md, Seeded random streams)
@@ -66,7 +72,8 @@ WinchLoop::WinchLoop(const Scenario& s, const PassiveRecord* passive, const Engi
       metrics_(plugin_->telemetry_names(), s.control.speed_max_mps, s.control.increment_max_mps),
       control_every_(rates.control_every),
       dt_(rates.physics_dt_s),
-      stretch_factor_(StaticStretchFactor(s)) {
+      stretch_factor_(StaticStretchFactor(s)),
+      drum_(DrumOf(*plugin_)) {
   heave_noise_sigma_m_ = HeaveNoiseSigma(s, passive);
   delay_at_end_s_ = s.sensors.delay_s;
   for (const auto& c : s.sensors.delay_changes)
@@ -76,7 +83,7 @@ WinchLoop::WinchLoop(const Scenario& s, const PassiveRecord* passive, const Engi
   } else {
     predictor_ = MakeArPredictor(s.predict, s.control.period_s);
   }
-  preview_.assign(static_cast<std::size_t>(s.control.controller.mptp.prediction_horizon) + 1, initial.winch_length_m);
+  preview_.assign(static_cast<std::size_t>(s.control.controller.mptp.prediction_horizon) + 1, initial.length_m);
 }
 
 WinchLoop::~WinchLoop() = default;
@@ -120,8 +127,10 @@ hs_winch_command WinchLoop::Command(const EngineState& e, const PayoutState& pay
   m.reference_count = static_cast<int>(preview_.size());
   m.payout_length_m = payout.length_m;
   m.payout_rate_mps = payout.rate_mps;
+  m.drum_paid_out_m = e.winch_length_m;
+  m.drum_rate_mps = e.winch_rate_mps;
 
-  hs_winch_command cmd{e.winch_length_m, 0.0};
+  hs_winch_command cmd{e.winch_length_m, 0.0, 0.0};
   if (!plugin_->Step(m, cmd)) throw std::runtime_error(plugin_->name() + ": plugin asked to stop at t = " + std::to_string(t) + " s");
   return cmd;
 }

@@ -8,6 +8,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -40,11 +41,17 @@ double TrueReference(const EngineState& e, double setpoint_z_m, double stretch_f
 /// 1 + m g / EA of a scenario's rope under its static load.
 double StaticStretchFactor(const Scenario& s);
 
+/// The rope at t = 0, before the engine exists (the plugin's drum shapes the engine).
+struct InitialRope {
+  double length_m = 0.0;   // paid out
+  double tension_N = 0.0;  // the payload's weight
+};
+
 class WinchLoop {
  public:
   /// Loads and initialises the winch plugin: the built-in one with the scenario's typed
   /// drive and control parameters, a user's with the `drive` and `control` sections.
-  WinchLoop(const Scenario& scenario, const PassiveRecord* passive, const EngineState& initial,
+  WinchLoop(const Scenario& scenario, const PassiveRecord* passive, const InitialRope& initial,
             const RateTable& rates);
   ~WinchLoop();
 
@@ -61,6 +68,8 @@ class WinchLoop {
   const char* predictor_name() const { return predictor_->name(); }
   const std::string& plugin_name() const { return plugin_->name(); }
   const WinchPlugin& plugin() const { return *plugin_; }
+  /// The drum joint the plugin asks the engine for (none: a kinematic winch).
+  const std::optional<DrumDef>& drum() const { return drum_; }
   /// The last reference handed over: measured l_ref(k) and the prediction l_ref(k+Np).
   double measured_reference_m() const { return measured_reference_m_; }
   double predicted_reference_m() const { return preview_.empty() ? 0.0 : preview_.back(); }
@@ -90,6 +99,7 @@ class WinchLoop {
   double heave_noise_sigma_m_ = 0.0;
   double delay_at_end_s_ = 0.0;
   double stretch_factor_ = 1.0;
+  std::optional<DrumDef> drum_;
 };
 
 }  // namespace heavesim

@@ -147,8 +147,11 @@ TEST(CheckpointTest, DamagedOrForeignFilesAreRefusedWithExitTwo) {
 TEST(CheckpointTest, PluginWithoutSaveStateCannotBeCheckpointed) {
   const fs::path dir = TempDir("checkpoint_v1");
   const std::string plugin = std::string(HEAVESIM_BUILD_DIR_FOR_TESTS) + "/tests/libreckless_v1_plugin.so";
+  // the plugin's speed jumps need an elastic rope: on a rigid one a jump of winch speed
+  // is an impulse, and the tension check stops the run
   const std::string run = "run " + Scenario("scenarios/paper/case1.yaml") +
-                          " --set duration_s=2 --set control.controller=none --set control.plugin=" + plugin;
+                          " --set duration_s=2 --set rope.axial_stiffness_N=1.2e7 --set control.controller=none "
+                          "--set control.plugin=" + plugin;
   // it runs ...
   EXPECT_EQ(Heavesim(run + " --out " + (dir / "plain").string()).exit_code, 0);
   // ... but asking for a checkpoint is a clear exit 2, before anything is written
@@ -166,7 +169,8 @@ TEST(HostMeasuresLimitsTest, PluginThatPublishesNothingStillHasItsViolationsCoun
   const fs::path dir = TempDir("host_limits");
   const std::string plugin = std::string(HEAVESIM_BUILD_DIR_FOR_TESTS) + "/tests/libreckless_v1_plugin.so";
   const auto r = Heavesim("run " + Scenario("scenarios/paper/case1.yaml") +
-                          " --set duration_s=3 --set control.controller=none --set control.plugin=" + plugin +
+                          " --set duration_s=3 --set rope.axial_stiffness_N=1.2e7 --set control.controller=none "
+                          "--set control.plugin=" + plugin +
                           " --out " + (dir / "run").string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto j = nlohmann::json::parse(ReadFile(dir / "run" / "summary.json"));

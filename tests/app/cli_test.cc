@@ -44,6 +44,43 @@ TEST(CliTest, ValidateReportsFileLineColumnKey) {
   fs::remove_all(dir);
 }
 
+TEST(CliTest, ValidateWarnsWhenTheDriveCannotFollowTheSea) {
+  // Case 1 needs 2 m/s of rope against Formula 37's 1 m/s (scenarios/README.md, Sizing
+  // the drive): a warning on stderr, still exit 0; a gentle sea gives none
+  const auto r = Heavesim("validate " + Scenario("scenarios/paper/case1.yaml"));
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("warning: the drive cannot follow the sea"), std::string::npos) << r.output;
+  const auto calm = Heavesim("validate " + Scenario("scenarios/paper/case1.yaml") + " --set sea.amplitude_m=0.3");
+  EXPECT_EQ(calm.exit_code, 0) << calm.output;
+  EXPECT_EQ(calm.output.find("warning"), std::string::npos) << calm.output;
+}
+
+TEST(CliTest, ValidateRejectsADriveThatCannotHoldThePayload) {
+  // 10 t on the default drive needs 262 A of its 50 A; passive, the same file is fine
+  const fs::path dir = TempDir("heavy");
+  const fs::path heavy = dir / "heavy.yaml";
+  std::ofstream(heavy) << "control:\n  controller: pi\npayload:\n  mass_kg: 10000\n";
+  const auto r = Heavesim("validate " + heavy.string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find(heavy.string() + ":4:12: payload.mass_kg: the drive cannot hold the payload"),
+            std::string::npos)
+      << r.output;
+  EXPECT_EQ(Heavesim("validate " + heavy.string() + " --set control.controller=none").exit_code, 0);
+  // a larger drive holds it: the error names the limit the scenario gives
+  const auto big = Heavesim("validate " + heavy.string() + " --set drive.inverter.current_limit_A=300");
+  EXPECT_EQ(big.exit_code, 0) << big.output;
+  fs::remove_all(dir);
+}
+
+TEST(CliTest, SizePrintsTheNeedsAndTheMargins) {
+  const auto r = Heavesim("size " + Scenario("scenarios/paper/case1.yaml"));
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  for (const char* line : {"rope speed", "rope acceleration", "motor current", "motor torque", "voltage |u_dq|",
+                           "electrical power", "sized by the rule (every margin >= 1.2): yes"})
+    EXPECT_NE(r.output.find(line), std::string::npos) << line << "\n" << r.output;
+  EXPECT_EQ(Heavesim("size /nonexistent.yaml").exit_code, 2);
+}
+
 TEST(CliTest, BadScenarioWritesNoOutput) {
   const fs::path dir = TempDir("noout");
   const fs::path bad = dir / "bad.yaml";

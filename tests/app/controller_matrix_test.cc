@@ -1,6 +1,7 @@
 // Every shipped scenario with every built-in controller, as a user would try them: 20 s
-// each, and the run must complete (exit 0, status ok). A scenario added under scenarios/
-// is picked up by itself.
+// each, and the run must complete (exit 0, status ok) without breaking Formula (37)'s
+// limits as the host measures them on the rope paid out. A scenario added under
+// scenarios/ is picked up by itself.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -42,6 +43,9 @@ TEST(ControllerMatrixTest, EveryShippedScenarioRunsWithEveryBuiltInController) {
       const auto j = nlohmann::json::parse(ReadFile(out / "summary.json"));
       EXPECT_EQ(j["status"], "ok") << name;
       EXPECT_EQ(j["compensation"]["controller"], controller) << name;
+      const auto& limits = j["compensation"]["limits"];
+      EXPECT_EQ(limits["W_violations"].get<long>(), 0) << name << ": peak " << limits["W_peak_mps"];
+      EXPECT_EQ(limits["dW_violations"].get<long>(), 0) << name << ": peak " << limits["dW_peak_mps"];
       fs::remove_all(out);
     }
   }

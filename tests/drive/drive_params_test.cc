@@ -20,7 +20,7 @@ TEST(DriveParamsTest, DefaultDesignCarriesTheTonneAtOneMetrePerSecond) {
   const DriveSizing s = SizeDrive(DriveParams{}, 1000.0, 1.0, 2.0, kG);
   EXPECT_NEAR(s.torque_constant_Nm_A, 2.34, 1e-12);
   EXPECT_NEAR(s.shaft_inertia_kg_m2, 0.0525, 1e-12);
-  EXPECT_NEAR(s.voltage_limit_V, 433.0, 0.2);
+  EXPECT_NEAR(s.voltage_limit_V, 537.0, 0.2);
   EXPECT_NEAR(s.motor_speed_rad_s, 160.0, 1e-9);
   EXPECT_NEAR(s.back_emf_V, 249.6, 1e-9);
   EXPECT_NEAR(s.hover_torque_Nm, 61.3125, 1e-9);

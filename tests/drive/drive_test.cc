@@ -99,6 +99,8 @@ TEST(DriveTest, SpeedStepMeetsItsBandwidthPrediction) {
   // The step is small (2 rad/s) so the current stays far from its limit: a linear test.
   DriveParams p;
   p.speed_loop.design_payload_kg = 0.0;
+  p.speed_loop.setpoint_weight = 1.0;       // the classic PI whose step response this is
+  p.speed_loop.max_acceleration_mps2 = 0.0;  // and no ramp in front of it
   Drive d{p};
   d.HoldLoad(kHoverTensionN);
   const double step = 2.0, w_n = p.speed_loop.natural_frequency_radps;
@@ -124,8 +126,10 @@ TEST(DriveTest, CurrentLimitIsEnforcedAndReported) {
   // oracle: the 50 A limit on i_q_ref; the measured current may exceed it only by the
   // current loop's tracking error while the back-EMF ramps (<1 %). Hoisting from hover
   // to -120 rad/s (0.75 m/s) saturates the speed PI; 120 rad/s keeps u inside the
-  // circle (187 V + 4 * 50 = 387 V < 433 V) so only the current limit acts.
-  const DriveParams p;
+  // circle (187 V + 4 * 50 = 387 V < 537 V) so only the current limit acts. No ramp:
+  // it would keep the acceleration, and so the current, below the limit.
+  DriveParams p;
+  p.speed_loop.max_acceleration_mps2 = 0.0;
   Drive d{p};
   d.HoldLoad(kHoverTensionN);
   double worst_i = 0.0;
@@ -149,8 +153,10 @@ TEST(DriveTest, VoltageLimitIsEnforcedAndReportedAndRecovers) {
   // Hoisting the tonne at -250 rad/s (1.56 m/s) would need 390 V of back-EMF plus 105 V
   // of R i: the drive saturates, tops out below 250 rad/s, reports it, and, with both
   // anti-windups, comes back to standstill within 1 s of the reference returning to 0
-  // (speed error under 0.5 rad/s).
-  const DriveParams p;
+  // (speed error under 0.5 rad/s). On a 750 V bus (433 V): the default 930 V bus reaches
+  // 250 rad/s.
+  DriveParams p;
+  p.inverter.dc_bus_V = 750.0;
   Drive d{p};
   d.HoldLoad(kHoverTensionN);
   const double v_max = VoltageLimit(p);

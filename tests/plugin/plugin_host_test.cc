@@ -120,7 +120,7 @@ TEST(PluginHostTest, MissingEntryPoint) {
 }
 
 TEST(PluginHostTest, AbiVersionMismatch) {
-  EXPECT_NE(ErrorOf(Built("tests/libbad_abi_plugin.so")).find("plugin ABI version 3, this heavesim speaks versions 1 and 2"),
+  EXPECT_NE(ErrorOf(Built("tests/libbad_abi_plugin.so")).find("plugin ABI version 4, this heavesim speaks versions 1 to 3"),
             std::string::npos);
 }
 

@@ -26,10 +26,11 @@ drive:
           rotor_inertia_kgm2: 0.04}
   winch: {gear_ratio: 40, drum_radius_m: 0.25, drum_inertia_kgm2: 20, gear_efficiency: 1,
           viscous_friction_Nmsprad: 0.004}
-  inverter: {dc_bus_V: 750, current_limit_A: 50}
+  inverter: {dc_bus_V: 930, current_limit_A: 50}
   current_loop: {rate_Hz: 10000, substeps_per_period: 2, bandwidth_radps: 6283.185307179586}
   speed_loop: {rate_Hz: 2000, natural_frequency_radps: 125.66370614359172, damping_ratio: 1,
-               design_payload_kg: 1000}
+               design_payload_kg: 1000, setpoint_weight: 0.5, max_acceleration_mps2: 5,
+               tension_feedforward: true}
   changes: []
 )");
   EXPECT_TRUE(s.drive == DriveParams{});
@@ -63,6 +64,9 @@ drive:
     natural_frequency_radps: 100
     damping_ratio: 0.8
     design_payload_kg: 0
+    setpoint_weight: 1
+    max_acceleration_mps2: 3
+    tension_feedforward: false
   changes:
     - {at_s: 10, R_s_ohm: 0.25}
     - {at_s: 20.5, L_d_H: 1.1e-3, L_q_H: 1.3e-3}
@@ -75,7 +79,7 @@ drive:
   want.winch = WinchParams{50, 0.3, 25, 0.95, 0.01};
   want.inverter = InverterParams{600, 80};
   want.current_loop = CurrentLoopParams{8000, 4, 5000};
-  want.speed_loop = SpeedLoopParams{1000, 100, 0.8, 0};
+  want.speed_loop = SpeedLoopParams{1000, 100, 0.8, 0, 1, 3, false};
   PmsmChange first;
   first.at_s = 10;
   first.R_s_ohm = 0.25;

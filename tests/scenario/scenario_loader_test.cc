@@ -65,8 +65,8 @@ hull:
 crane:
   boom_tip_m: [0, 12, 34]
 payload:
-  mass_kg: 10000
-  size_m: [2, 2, 2]
+  mass_kg: 1000
+  size_m: [1, 1, 1]
 rope:
   length_m: 25
   speed_mps: 0

@@ -56,10 +56,9 @@ TEST(ClosedLoopTest, Case1AsShippedKeepsTheConstraints) {
     // what the controller commands keeps Formula (37) exactly ...
     EXPECT_EQ(c["drive"]["W_reported_violations"].get<long>(), 0) << controller;
     EXPECT_EQ(c["drive"]["dW_reported_violations"].get<long>(), 0) << controller;
-    // ... and the rope, as the host measures it, passes it only by the speed loop's
-    // overshoot (the zero of its critically damped PI lets the drum run a few per cent
-    // past a saturated command: 2.6 % measured here); 5 % bounds that
-    EXPECT_LT(c["limits"]["W_peak_mps"].get<double>(), 1.05) << controller;
+    // ... and the rope, as the host measures it, stays within the drive's regulation
+    // of a saturated command (sim/metrics.h, kWinchLimitTolerance)
+    EXPECT_EQ(c["limits"]["W_violations"].get<long>(), 0) << controller;
     EXPECT_EQ(c["limits"]["dW_violations"].get<long>(), 0) << controller;
     EXPECT_GT(c["ce_percent"].get<double>(), 50.0) << controller;  // it still compensates
   }

@@ -99,8 +99,10 @@ TEST(FaultsTest, StepChangeOfSensorDelayStaysStable) {
 
 TEST(FaultsTest, SlackRopeAndSnapLoadAreReported) {
   // 2.5 m waves of 4 s, at the barge's heave resonance: the boom tip drops faster than
-  // the load falls, the rope goes slack and snaps taut again
+  // the load falls, the rope goes slack and snaps taut again. The 16 mm wire: the snap
+  // load is the rope's elasticity at work (a rigid rope would stop it in one step)
   const Outcome o = RunCase(Load("scenarios/paper/case1.yaml", {"control.controller=none", "sea.period_s=4",
+                                                           "rope.axial_stiffness_N=1.2e7",
                                                            "sea.amplitude_m=2.5", "duration_s=40"}),
                         "slack");
   EXPECT_EQ(o.exit_code, 0);

@@ -1,6 +1,8 @@
 // Every control period: reference l_ref(k..k+Np) -> motor angles (Formula 15, radians)
 //                       -> position controller -> speed reference W
-// Every physics step:   speed loop + current loop + PMSM + drum -> paid-out rope length
+// Every physics step:   the drum joint's position and speed (from the engine) -> the
+//                       shaft; speed loop + current loop + PMSM -> the motor's mean
+//                       torque, as the force on the engine's drum joint (ABI 3)
 #include "plugin/builtin/builtin_winch.h"
 
 #include <algorithm>
@@ -30,13 +32,14 @@ const char* const kTelemetry[] = {
     "solve_iterations",
 };
 constexpr int kTelemetryCount = sizeof(kTelemetry) / sizeof(kTelemetry[0]);
-constexpr std::uint32_t kStateFormat = 1;
+constexpr std::uint32_t kStateFormat = 2;  // 2: DriveState has the step's mean torque
 
 struct Builtin {
   std::optional<Drive> drive;
   std::unique_ptr<PositionController> controller;
   double initial_length_m = 0.0;
   double rope_per_motor_rad = 1.0;  // r / G
+  RopeReflection reflection;
   std::vector<double> reference_rad;
   double speed_command_rad_s = 0.0;
   PositionControlOutput last;
@@ -54,6 +57,10 @@ int InitFromText(void*, const char*, uint64_t, double, double, char* error, size
 
 int Step(void* state, const hs_winch_measurements* in, hs_winch_command* out) {
   auto* b = static_cast<Builtin*>(state);
+  // the encoder: the shaft is where the engine's drum joint is (with a kinematic host
+  // that is the length this plugin commanded, so the same)
+  b->drive->SyncShaft((in->drum_paid_out_m - b->initial_length_m) / b->rope_per_motor_rad,
+                      in->drum_rate_mps / b->rope_per_motor_rad);
   const DriveOutput& now = b->drive->output();
   if (in->control_due) {
     // Formula (15) in radians: motor angle = rope length change * G / r
@@ -76,7 +83,15 @@ int Step(void* state, const hs_winch_measurements* in, hs_winch_command* out) {
   const DriveOutput& o = b->drive->Step(b->speed_command_rad_s, in->rope_tension_N, in->dt_s);
   out->winch_length_m = b->initial_length_m + o.rope_paid_out_m;
   out->winch_rate_mps = o.rope_rate_mps;
-  return std::isfinite(out->winch_length_m) ? 0 : 1;
+  out->winch_force_N = o.mean_torque_Nm * b->reflection.force_per_torque_pm;
+  return std::isfinite(out->winch_length_m) && std::isfinite(out->winch_force_N) ? 0 : 1;
+}
+
+int Drum(const void* state, hs_winch_drum* out) {
+  const auto* b = static_cast<const Builtin*>(state);
+  out->reflected_inertia_kg = b->reflection.mass_kg;
+  out->reflected_damping_Nspm = b->reflection.damping_Nspm;
+  return 1;
 }
 
 void Destroy(void* state) { static_cast<Builtin*>(state)->~Builtin(); }
@@ -136,7 +151,7 @@ int RestoreState(void* state, const void* buffer, size_t bytes, char* error, siz
 
 const hs_winch_plugin kPlugin = {
     HEAVESIM_WINCH_ABI_VERSION, "heavesim-builtin", sizeof(Builtin), InitFromText, Step, Destroy,
-    kTelemetryCount, kTelemetry, Telemetry, kStateFormat, SaveState, RestoreState,
+    kTelemetryCount, kTelemetry, Telemetry, kStateFormat, SaveState, RestoreState, Drum,
 };
 
 }  // namespace
@@ -154,6 +169,7 @@ int InitBuiltinWinch(void* state, const BuiltinWinchConfig& config, double initi
     b->controller = MakeController(controller);
     b->initial_length_m = initial_length_m;
     b->rope_per_motor_rad = RopePerMotorRadian(config.drive.winch);
+    b->reflection = ReflectOntoRope(config.drive.winch, b->drive->shaft_inertia_kg_m2());
     b->reference_rad.assign(static_cast<std::size_t>(controller.mptp.prediction_horizon) + 1, 0.0);
     return 0;
   } catch (const std::exception& e) {

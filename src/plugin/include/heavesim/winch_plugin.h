@@ -1,4 +1,4 @@
-/* HeaveSim winch plugin ABI, version 2 (version 1 plugins still load).
+/* HeaveSim winch plugin ABI, version 3 (version 1 and 2 plugins still load).
  *
  * A winch plugin is a shared library that exports one C function,
  *     const hs_winch_plugin* heavesim_winch_plugin(void);
@@ -19,6 +19,17 @@
  * --checkpoint / --resume); one that leaves them NULL, or a version 1 plugin, still
  * runs, and asking to checkpoint a run that uses it is refused with a clear message.
  * The host reads the version 2 fields only from a table that says abi_version >= 2.
+ *
+ * Version 3 lets a plugin put its drive's mechanics into the engine. A plugin whose
+ * `drum` entry fills hs_winch_drum (and returns 1) gets a drum joint: the engine
+ * simulates the rope paid out as a coordinate with the drive's inertia and friction
+ * reflected onto the rope, and the plugin commands winch_force_N, the force its motor
+ * puts on that coordinate; rope tension, drum acceleration and load motion are then
+ * solved together in each step. It reads the drum's position and rate (its encoder)
+ * from drum_paid_out_m and drum_rate_mps. A plugin without `drum` (or a version 1 or 2
+ * plugin) commands winch_length_m and winch_rate_mps, and the winch follows them
+ * kinematically. The version 3 fields of the measurements and of the command come
+ * after the older ones, so an older plugin never sees them.
  */
 #ifndef HEAVESIM_WINCH_PLUGIN_H_
 #define HEAVESIM_WINCH_PLUGIN_H_
@@ -30,7 +41,7 @@
 extern "C" {
 #endif
 
-#define HEAVESIM_WINCH_ABI_VERSION 2u
+#define HEAVESIM_WINCH_ABI_VERSION 3u
 #define HEAVESIM_WINCH_ENTRY_POINT "heavesim_winch_plugin"
 
 #if defined(__GNUC__)
@@ -65,14 +76,29 @@ typedef struct hs_winch_measurements {
   int reference_count;
   double payout_length_m;      /* the pay-out profile (rope.speed_mps) at this time */
   double payout_rate_mps;
+  /* ---- version 3: the drum joint's rope paid out and its rate (positive pays out),
+   * at the start of this step; with no drum, the winch's commanded length and rate */
+  double drum_paid_out_m;
+  double drum_rate_mps;
 } hs_winch_measurements;
 
-/* What the plugin commands for this step: the paid-out (unstretched) rope length the
- * winch drum holds at the end of the step, and its rate. */
+/* What the plugin commands for this step. Without a drum: the paid-out (unstretched)
+ * rope length the winch holds at the end of the step, and its rate. With a drum: the
+ * host zeroes winch_force_N before each call and applies it over the step. */
 typedef struct hs_winch_command {
   double winch_length_m;
   double winch_rate_mps;
+  /* ---- version 3 */
+  double winch_force_N;        /* the motor's force on the drum joint, positive pays out */
 } hs_winch_command;
+
+/* The drive's mechanics referred to the rope (version 3): with gear ratio G, drum
+ * radius r, shaft inertia J at the motor and viscous friction b at the motor, the
+ * engine's drum joint gets mass J G^2 / r^2 and damping b G^2 / r^2. */
+typedef struct hs_winch_drum {
+  double reflected_inertia_kg;
+  double reflected_damping_Nspm;
+} hs_winch_drum;
 
 typedef struct hs_winch_plugin {
   uint32_t abi_version;        /* HEAVESIM_WINCH_ABI_VERSION */
@@ -101,10 +127,17 @@ typedef struct hs_winch_plugin {
    * state that init has set up with the same configuration. Returns 0 on success,
    * else writes a message; the host then refuses the checkpoint. */
   int (*restore_state)(void* state, const void* buffer, size_t bytes, char* error, size_t error_bytes);
+
+  /* ---- version 3: optional drum in the engine (NULL: kinematic winch) ---- */
+  /* Called once after init. Returns 1 and fills *out to get a drum joint, 0 for a
+   * kinematic winch. */
+  int (*drum)(const void* state, hs_winch_drum* out);
 } hs_winch_plugin;
 
 /* The size of a version 1 table: the fields up to and including telemetry. */
 #define HEAVESIM_WINCH_V1_TABLE_BYTES (offsetof(hs_winch_plugin, state_format_version))
+/* The size of a version 2 table: up to and including restore_state. */
+#define HEAVESIM_WINCH_V2_TABLE_BYTES (offsetof(hs_winch_plugin, drum))
 
 typedef const hs_winch_plugin* (*hs_winch_plugin_entry)(void);
 
