@@ -21,7 +21,7 @@ foreach(dir ${HEAVESIM_TEST_DIRS})
         HEAVESIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
         HEAVESIM_BINARY="${CMAKE_BINARY_DIR}/heavesim")
       if(dir STREQUAL "app" OR dir STREQUAL "sim")
-        add_dependencies(${target} heavesim ideal_winch reckless_v1_plugin)
+        add_dependencies(${target} heavesim ideal_winch reckless_v1_plugin drum_hold_plugin)
       endif()
       # each build tree's tests keep their files in a temp folder of their own, so two
       # suites (a sanitizer build beside a release build) never share a file name
@@ -32,9 +32,10 @@ foreach(dir ${HEAVESIM_TEST_DIRS})
 endforeach()
 
 # plugins that break the ABI in one way each, for tests/plugin
-foreach(p bad_abi_plugin no_entry_plugin failing_init_plugin reckless_v1_plugin)
+foreach(p bad_abi_plugin no_entry_plugin failing_init_plugin reckless_v1_plugin drum_hold_plugin)
   add_library(${p} MODULE plugin/${p}.c)
   target_include_directories(${p} PRIVATE ${CMAKE_SOURCE_DIR}/src/plugin/include)
+  target_link_libraries(${p} PRIVATE m)
 endforeach()
 if(TARGET plugin_tests)
   add_dependencies(plugin_tests bad_abi_plugin no_entry_plugin failing_init_plugin reckless_v1_plugin ideal_winch)

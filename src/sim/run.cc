@@ -181,7 +181,7 @@ RunResult RunScenario(const Scenario& scenario, const RunOptions& options) {
       throw CheckpointError("--checkpoint-at " + std::to_string(options.checkpoint_at_s) + " s is outside the run");
     if (data.winch && !data.winch->plugin().can_checkpoint())
       throw PluginError(data.winch->plugin_name() +
-                        ": this winch plugin has no save_state/restore_state (ABI version 2), so the run cannot be "
+                        ": this winch plugin has no save_state/restore_state, so the run cannot be "
                         "checkpointed; run it without --checkpoint");
   }
 

@@ -82,11 +82,25 @@ TEST(DrumCouplingTest, SpeedStepKeepsARigidRopeTaut) {
   }
 }
 
+TEST(DrumCouplingTest, UserPluginWithADrumHoldsTheLoad) {
+  // a version 3 C plugin (tests/plugin/drum_hold_plugin.c) asks for its own drum and
+  // holds the load with a force: the host builds the drum, and on a held crane the rope
+  // stays where it started (the PD's static error is 0: it cancels the measured tension)
+  const std::string plugin = std::string(HEAVESIM_BUILD_DIR_FOR_TESTS) + "/tests/libdrum_hold_plugin.so";
+  Simulation sim(Load(kHeldCrane, {"control.controller=none", "control.plugin=" + plugin}));
+  ASSERT_TRUE(sim.data().engine->has_drum());
+  for (int k = 0; k < 3000; ++k) sim.Step();
+  EXPECT_NEAR(sim.engine_state().winch_length_m, 25.0, 1e-3);
+  EXPECT_NEAR(sim.engine_state().rope_tension_N, 1000.0 * 9.81, 0.01 * 1000.0 * 9.81);
+}
+
 // A whole run, as `heavesim run` makes it; the summary.
 nlohmann::ordered_json RunSummary(const Scenario& s, const std::string& name) {
   const auto dir = std::filesystem::temp_directory_path() / ("heavesim_drum_" + name);
   std::filesystem::remove_all(dir);
-  const RunResult r = RunScenario(s, RunOptions{dir.string()});
+  RunOptions options;
+  options.out_dir = dir.string();
+  const RunResult r = RunScenario(s, options);
   std::filesystem::remove_all(dir);
   EXPECT_EQ(r.exit_code, 0) << name << ": " << r.fault.reason;
   return r.summary;
@@ -111,7 +125,9 @@ TEST(DrumCouplingTest, RigidAndElasticRopesRunWithEveryController) {
       ASSERT_TRUE(a.ok());
       const auto taut = RunSummary(*a.scenario, "sea_" + name);
       EXPECT_EQ(taut["status"], "ok") << name;
-      if (std::string(ea) == "0") EXPECT_EQ(taut["rope"]["slack_events"].get<long>(), 0) << name;
+      if (std::string(ea) == "0") {
+        EXPECT_EQ(taut["rope"]["slack_events"].get<long>(), 0) << name;
+      }
 
       std::vector<std::string> step = common;
       for (const char* k : {"duration_s=10", "physics.fixed_hull=true", "rope.speed_mps=0.8", "rope.speed_ramp_s=0",

@@ -2,7 +2,9 @@
  * reference length l_ref(k) the host hands it, with a first-order lag of time constant
  * `lag_s` (0.05 s here). It shows the whole ABI: state in the host's buffer, init with
  * the configuration text, step, telemetry, and checkpointing (save_state /
- * restore_state: the state is plain data, so its bytes are the saved state). Build:
+ * restore_state: the state is plain data, so its bytes are the saved state). It has no
+ * `drum`, so the winch follows its lengths kinematically (an ideal winch has no inertia);
+ * tests/plugin/drum_hold_plugin.c shows a plugin that drives a drum joint. Build:
  *   cc -shared -fPIC -I src/plugin/include ideal_winch.c -o libideal_winch.so
  * and name it in a scenario: control: {plugin: path/to/libideal_winch.so}. */
 #include <math.h>
