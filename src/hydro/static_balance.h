@@ -1,6 +1,6 @@
 // The whole system at rest: the hull floats so that buoyancy carries the hull and the
 // load hanging straight down from the boom tip. The load's weight at A sinks, heels
-// and trims the hull a little (10 t at 12 m off centreline: ~0.8 deg on the default
+// and trims the hull a little (1 t at 12 m off centreline: ~0.08 deg on the default
 // barge); starting from this pose a still-water run stays still.
 #pragma once
 

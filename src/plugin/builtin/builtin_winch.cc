@@ -72,7 +72,10 @@ int Step(void* state, const hs_winch_measurements* in, hs_winch_command* out) {
     pc.period_s = in->control_period_s;
     pc.motor_angle_rad = now.motor_angle_rad;
     pc.motor_speed_rad_s = now.motor_speed_rad_s;
-    pc.projection = std::clamp(std::cos(in->alpha_rad) * std::cos(in->beta_rad), 0.1, 1.0);
+    // the host's reference is already the rope length, l_ref = (z_A - z*) / (cos a cos b)
+    // (sim/winch_loop.h): the motor angle follows it one to one, so b = T in Formulas
+    // 24-25. Passing c here as well would project the swing twice.
+    pc.projection = 1.0;
     pc.reference_rad = b->reference_rad.data();
     pc.reference_count = n;
     const auto t0 = std::chrono::steady_clock::now();

@@ -77,6 +77,7 @@ static const hs_winch_plugin ideal_plugin = {
     HEAVESIM_WINCH_ABI_VERSION, "ideal-winch", sizeof(ideal_state), ideal_init, ideal_step,
     ideal_destroy, 1, ideal_names, ideal_telemetry,
     1u, ideal_save, ideal_restore,
+    NULL, /* no drum: the winch follows the commanded length (version 3) */
 };
 
 HEAVESIM_PLUGIN_EXPORT const hs_winch_plugin* heavesim_winch_plugin(void) { return &ideal_plugin; }
