@@ -1,8 +1,14 @@
 // Oracle predictor: the future of the reference read from a passive pre-run of the same
-// seeded sea (the paper assumes the future is known), shifted to meet the measurement.
+// seeded sea (the paper assumes the future is known), anchored on the measurement.
 //   k = round(t / T),   e(k) = y(k) - r(k)
-//   o(k) = o(k-1) + a (e(k) - o(k-1)),   a = dt / (tau + dt),   tau = 1 s
-//   prediction(k + i) = r(min(k + i, n - 1)) + o(k),   i = 0..Np
+//   o(k) = o(k-1) + a (e(k) - o(k-1)),   a = dt / (tau + dt),   tau = predict.oracle_offset_s
+//   prediction(k + i) = r(min(k + i, n - 1)) + o(k) + (e(k) - o(k)) lambda^i,
+//   lambda = e^{-T / tau},   i = 0..Np
+// so prediction(k) = y(k): the preview starts at what the sensors measure now (under
+// compensation the true reference departs from the passive record, and a preview that
+// starts on the record would have every controller track the record instead), and
+// further ahead the record's shape carries the prediction, shifted by the smoothed
+// offset o as the anchor's part decays with the same time constant.
 // Why smooth the offset: the one offset moves every point of the preview together, so
 // an unfiltered one would turn each sample of measurement noise into a jump of the
 // whole horizon, which the controller answers with a command of the same size. What
@@ -21,12 +27,13 @@
 namespace heavesim {
 namespace {
 
-constexpr double kOffsetTimeConstant_s = 1.0;
-
 class OraclePredictor final : public ReferencePredictor {
  public:
-  OraclePredictor(std::vector<double> recorded, double period_s)
-      : recorded_(std::move(recorded)), period_s_(period_s) {}
+  OraclePredictor(std::vector<double> recorded, double period_s, double offset_time_s)
+      : recorded_(std::move(recorded)),
+        period_s_(period_s),
+        offset_time_s_(offset_time_s),
+        anchor_decay_(std::exp(-period_s / offset_time_s)) {}
 
   void Observe(double t_s, double measured_reference_m) override {
     // the index of the current control step in the record, clamped to the record
@@ -36,12 +43,13 @@ class OraclePredictor final : public ReferencePredictor {
 
     // first-order smoothing of the offset between measurement and record
     const double error = measured_reference_m - recorded_[index_];
+    error_ = error;
     if (!observed_) {
       offset_ = error;
       observed_ = true;
     } else {
       const double dt = std::max(t_s - last_t_s_, 0.0);
-      const double a = dt / (kOffsetTimeConstant_s + dt);
+      const double a = dt / (offset_time_s_ + dt);
       offset_ += a * (error - offset_);
     }
     last_t_s_ = t_s;
@@ -50,20 +58,25 @@ class OraclePredictor final : public ReferencePredictor {
   void Predict(int horizon, double* out) const override {
     // the record from k on, its last value repeated past its end
     const long last = static_cast<long>(recorded_.size()) - 1;
-    for (int i = 0; i <= horizon; ++i)
-      out[i] = recorded_[std::min(index_ + i, last)] + offset_;
+    double anchor = error_ - offset_;
+    for (int i = 0; i <= horizon; ++i) {
+      out[i] = recorded_[std::min(index_ + i, last)] + offset_ + anchor;
+      anchor *= anchor_decay_;
+    }
   }
 
   const char* name() const override { return "oracle"; }
   void SaveState(StateWriter& out) const override {
     out.Put(index_);
     out.Put(offset_);
+    out.Put(error_);
     out.Put(last_t_s_);
     out.Put(observed_);
   }
   void LoadState(StateReader& in) override {
     in.Get(index_);
     in.Get(offset_);
+    in.Get(error_);
     in.Get(last_t_s_);
     in.Get(observed_);
   }
@@ -71,8 +84,11 @@ class OraclePredictor final : public ReferencePredictor {
  private:
   std::vector<double> recorded_;
   double period_s_;
+  double offset_time_s_;
+  double anchor_decay_;
   long index_ = 0;
   double offset_ = 0.0;
+  double error_ = 0.0;  // y(k) - r(k) of the last observation
   double last_t_s_ = 0.0;
   bool observed_ = false;
 };
@@ -80,7 +96,7 @@ class OraclePredictor final : public ReferencePredictor {
 }  // namespace
 
 std::unique_ptr<ReferencePredictor> MakeOraclePredictor(std::vector<double> recorded,
-                                                        double period_s) {
+                                                        double period_s, double offset_time_s) {
   if (recorded.empty())
     throw std::invalid_argument("oracle predictor: the recorded reference is empty");
   if (!(period_s > 0.0) || !std::isfinite(period_s)) {
@@ -88,7 +104,12 @@ std::unique_ptr<ReferencePredictor> MakeOraclePredictor(std::vector<double> reco
     os << "oracle predictor: period_s must be finite and > 0, got " << period_s;
     throw std::invalid_argument(os.str());
   }
-  return std::make_unique<OraclePredictor>(std::move(recorded), period_s);
+  if (!(offset_time_s > 0.0) || !std::isfinite(offset_time_s)) {
+    std::ostringstream os;
+    os << "oracle predictor: offset_time_s must be finite and > 0, got " << offset_time_s;
+    throw std::invalid_argument(os.str());
+  }
+  return std::make_unique<OraclePredictor>(std::move(recorded), period_s, offset_time_s);
 }
 
 }  // namespace heavesim

@@ -2,7 +2,9 @@
 // length that keeps the load at its set-point, l_ref(t) (metres). The controller
 // needs l_ref(k), l_ref(k+1), ..., l_ref(k+Np) at the control period T.
 //   oracle: the future known exactly, as the paper assumes: recorded from a passive
-//           pre-run of the same seeded sea, shifted so that it meets today's measurement
+//           pre-run of the same seeded sea; anchored on today's measurement (the
+//           preview starts at what the sensors measure) and shifted by a smoothed offset
+//           further ahead
 //   ar:     causal; an autoregressive model of the measured reference fitted online by
 //           recursive least squares with forgetting, iterated Np steps ahead
 #pragma once
@@ -22,6 +24,7 @@ struct PredictorParams {
   int ar_order = 8;              // AR model order (past samples used)
   double ar_forgetting = 0.999;  // RLS forgetting factor per sample
   int ar_decimation = 5;         // fit the AR model on every n-th control sample
+  double oracle_offset_s = 1.0;  // the oracle's offset filter and anchor decay, s
 
   bool operator==(const PredictorParams&) const = default;
 };
@@ -41,7 +44,9 @@ class ReferencePredictor {
 };
 
 /// `recorded` holds the passive run's reference at t = i * period_s.
-std::unique_ptr<ReferencePredictor> MakeOraclePredictor(std::vector<double> recorded, double period_s);
+/// `offset_time_s` > 0: the offset filter's time constant and the decay of the anchor.
+std::unique_ptr<ReferencePredictor> MakeOraclePredictor(std::vector<double> recorded, double period_s,
+                                                        double offset_time_s = 1.0);
 std::unique_ptr<ReferencePredictor> MakeArPredictor(const PredictorParams& params, double period_s);
 
 }  // namespace heavesim

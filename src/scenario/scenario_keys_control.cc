@@ -169,6 +169,7 @@ void ReadPredict(MapView& predict, PredictorParams* p) {
   predict.Integer("ar_order", &p->ar_order, 1, 64);
   predict.Number("ar_forgetting", &p->ar_forgetting, Range{0.0, 1.0, true, false});
   predict.Integer("ar_decimation", &p->ar_decimation, 1, 1000);
+  predict.Number("oracle_offset_s", &p->oracle_offset_s, Range::Positive());
 }
 
 }  // namespace heavesim::scenario_detail

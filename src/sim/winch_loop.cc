@@ -79,7 +79,8 @@ WinchLoop::WinchLoop(const Scenario& s, const PassiveRecord* passive, const Init
   for (const auto& c : s.sensors.delay_changes)
     if (c.at_s <= s.duration_s) delay_at_end_s_ = c.delay_s;
   if (s.predict.kind == PredictorKind::kOracle) {
-    predictor_ = MakeOraclePredictor(passive ? passive->reference_m : std::vector<double>{}, s.control.period_s);
+    predictor_ = MakeOraclePredictor(passive ? passive->reference_m : std::vector<double>{}, s.control.period_s,
+                                     s.predict.oracle_offset_s);
   } else {
     predictor_ = MakeArPredictor(s.predict, s.control.period_s);
   }

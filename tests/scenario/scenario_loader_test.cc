@@ -378,6 +378,7 @@ TEST(ScenarioLoaderTest, OperatorEqualsSeesEveryBlockField) {
       {"control: {qp: {dual_tolerance: 1.0e-9}}\n", control},
       {"control: {increment_max_mps: 0.4}\n", control},
       {"predict: {ar_decimation: 4}\n", predict},
+      {"predict: {oracle_offset_s: 2}\n", predict},
       {"sensors: {delay_changes: [{at_s: 10, delay_s: 0.1}]}\n", sensors},
       {"sensors: {dropouts: [{from_s: 1, to_s: 2}]}\n", sensors},
   };
