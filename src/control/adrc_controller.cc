@@ -10,6 +10,7 @@ AdrcController::AdrcController(const AdrcGains& gains, const ControlLimits& limi
 
 void AdrcController::Reset() {
   z1_ = z2_ = 0.0;
+  v1_ = v2_ = 0.0;
   memory_ = CommandMemory{};
 }
 
@@ -21,6 +22,8 @@ PositionControlOutput AdrcController::Step(const PositionControlInput& in) {
     // start the observer on the measurement with no disturbance yet
     z1_ = y;
     z2_ = 0.0;
+    v1_ = in.reference_rad[0];
+    v2_ = 0.0;
   }
   memory_.Start(in, limits_);
 
@@ -32,13 +35,21 @@ PositionControlOutput AdrcController::Step(const PositionControlInput& in) {
   const double z2 = z2_ + l2 * innovation;
 
   // the control law cancels f and places the pole at w_c
-  const double unlimited =
-      (gains_.controller_bandwidth_radps * (in.reference_rad[0] - z1) - z2) / gains_.b0;
+  const double r = in.reference_rad[0];
+  const double feed_forward = gains_.td_bandwidth_radps > 0.0 ? v2_ : 0.0;
+  const double unlimited = (gains_.controller_bandwidth_radps * (r - z1) + feed_forward - z2) / gains_.b0;
   const double w = LimitCommand(unlimited, memory_.previous_command_rad_s, limits_);
 
   // predict with the W actually sent, so saturation does not corrupt the estimate
   z1_ = z1 + t * z2 + t * gains_.b0 * w;
   z2_ = z2;
+  // the tracking differentiator's exact step toward the held theta_r(k)
+  if (gains_.td_bandwidth_radps > 0.0) {
+    const double wt = gains_.td_bandwidth_radps * t, decay = std::exp(-wt);
+    const double d1 = v1_ - r, d2 = v2_;
+    v1_ = r + decay * ((1.0 + wt) * d1 + t * d2);
+    v2_ = decay * (-gains_.td_bandwidth_radps * wt * d1 + (1.0 - wt) * d2);
+  }
 
   SolveInfo info;
   info.solve_time_s =

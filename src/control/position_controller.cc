@@ -45,6 +45,8 @@ void Validate(const ControllerParams& p) {
               "adrc.controller_bandwidth_radps", "> 0", p.adrc.controller_bandwidth_radps);
       Require(Finite(p.adrc.observer_bandwidth_radps) && p.adrc.observer_bandwidth_radps > 0,
               "adrc.observer_bandwidth_radps", "> 0", p.adrc.observer_bandwidth_radps);
+      Require(Finite(p.adrc.td_bandwidth_radps) && p.adrc.td_bandwidth_radps >= 0,
+              "adrc.td_bandwidth_radps", ">= 0", p.adrc.td_bandwidth_radps);
       return;
     case ControllerKind::kMptp:
     case ControllerKind::kPsoMptp:
@@ -123,6 +125,7 @@ ControllerParams DefaultControllerParams(ControllerKind kind, double period_s,
   p.adrc.b0 = 1.0;
   p.adrc.controller_bandwidth_radps = wc;
   p.adrc.observer_bandwidth_radps = 4.0 * wc;
+  p.adrc.td_bandwidth_radps = 4.0 * wc;  // as fast as the observer: it sees the same samples
   // R is a tenth of Q's curvature T^2 sum i^2 of the Nc = 1 cost (README.md)
   const double np = p.mptp.prediction_horizon;
   const double sum_i2 = np * (np + 1.0) * (2.0 * np + 1.0) / 6.0;

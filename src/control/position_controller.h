@@ -68,6 +68,7 @@ struct AdrcGains {
   double b0 = 1.0;                         // W is the plant's input speed: theta' = W + f
   double controller_bandwidth_radps = 20.0; // w_c: closed-loop pole at -w_c
   double observer_bandwidth_radps = 80.0;   // w_o: both ESO poles at -w_o
+  double td_bandwidth_radps = 80.0;         // w_td of the tracking differentiator; 0: none
 
   bool operator==(const AdrcGains&) const = default;
 };

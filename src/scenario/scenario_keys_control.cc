@@ -70,6 +70,7 @@ void ReadGains(ReadContext& ctx, MapView& control, ControllerParams* c) {
     adrc.Number("controller_bandwidth_radps", &c->adrc.controller_bandwidth_radps,
                 Range::Positive());
     adrc.Number("observer_bandwidth_radps", &c->adrc.observer_bandwidth_radps, Range::Positive());
+    adrc.Number("td_bandwidth_radps", &c->adrc.td_bandwidth_radps, Range::NonNegative());
   }
   {
     MapView mptp = control.Section("mptp");

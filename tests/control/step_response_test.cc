@@ -18,9 +18,10 @@ using control_test::Trace;
 constexpr double kT = 0.01, kStepAt = 0.5;
 
 Trace StepRun(ControllerKind kind, double step_rad, MptpForm form = MptpForm::kPaperDeviation,
-              double disturbance = 0.0, int steps = 500) {
+              double disturbance = 0.0, int steps = 500, double adrc_td_radps = -1.0) {
   ControllerParams p = DefaultControllerParams(kind, kT, 100.0);
   p.mptp.form = form;
+  if (adrc_td_radps >= 0.0) p.adrc.td_bandwidth_radps = adrc_td_radps;
   auto c = MakeController(p);
   return RunPlant(*c, [&](double t) { return t >= kStepAt - 1e-9 ? step_rad : 0.0; }, kT, steps,
                   disturbance);
@@ -39,10 +40,12 @@ TEST(StepResponse, PiMatchesTheContinuousLoop) {
   EXPECT_NEAR(tr.theta_rad.back(), 0.02, 1e-12);  // no steady-state error
 }
 
-// oracle: with the ESO's model exact (f = 0), z_1 = theta_m at every step and the loop is
-// theta(k0 + j) = r (1 - (1 - w_c T)^j) exactly; tolerance 1e-12 of the step (rounding)
+// oracle: with the ESO's model exact (f = 0), z_1 = theta_m at every step and the loop
+// without the tracking differentiator is theta(k0 + j) = r (1 - (1 - w_c T)^j) exactly;
+// tolerance 1e-12 of the step (rounding). (With it, the step's rate is fed forward too:
+// tests/control/adrc_test.cc.)
 TEST(StepResponse, AdrcIsTheDiscreteFirstOrderLoop) {
-  const Trace tr = StepRun(ControllerKind::kAdrc, 0.02);
+  const Trace tr = StepRun(ControllerKind::kAdrc, 0.02, MptpForm::kPaperDeviation, 0.0, 500, 0.0);
   const int k0 = static_cast<int>(std::lround(kStepAt / kT));
   for (int j = 0; j + k0 < static_cast<int>(tr.theta_rad.size()); ++j) {
     EXPECT_NEAR(tr.theta_rad[k0 + j], 0.02 * (1.0 - std::pow(1.0 - 20.0 * kT, j)), 1e-14) << j;

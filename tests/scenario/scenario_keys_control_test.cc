@@ -91,7 +91,7 @@ control:
   speed_max_mps: 0.8
   increment_max_mps: 0.4
   pi: {kp_1ps: 12, ki_1ps2: 40}
-  adrc: {b0: 1.1, controller_bandwidth_radps: 15, observer_bandwidth_radps: 70}
+  adrc: {b0: 1.1, controller_bandwidth_radps: 15, observer_bandwidth_radps: 70, td_bandwidth_radps: 50}
   mptp: {prediction_horizon: 30, control_horizon: 3, q_weight: 2, r_weight: 0.05,
          form: hold_speed}
   pso: {swarm_size: 40, iterations: 80, inertia: 0.6, cognitive: 1.4, social: 1.6,
@@ -110,7 +110,7 @@ sensors: {noise_sigma_m: 0.05, noise_fraction: 0.05, angle_noise_sigma_deg: 0.1,
   c.kind = ControllerKind::kPsoMptp;
   c.limits = LimitsFromRope(0.8, 0.4, 0.25, 40.0);
   c.pi = PiGains{12, 40};
-  c.adrc = AdrcGains{1.1, 15, 70};
+  c.adrc = AdrcGains{1.1, 15, 70, 50};
   c.mptp = MptpParams{30, 3, 2, 0.05, MptpForm::kHoldSpeed};
   c.pso = PsoSettings{40, 80, 0.6, 1.4, 1.6, 0.4, 20};
   c.qp = QpSettings{500, 1e-10};
