@@ -39,26 +39,30 @@ bool SizingReport::sized() const {
 }
 
 std::vector<std::string> SizingReport::Warnings() const {
-  std::vector<std::string> out;
-  char b[400];
+  // one line: what the sea needs, and each limit that stops the drive giving it
+  std::vector<std::string> shortfalls;
+  char b[240];
   for (const SizingLine& l : lines) {
     if (!l.follows_sea) continue;
+    std::vector<std::string> limits;
     if (l.what == "rope speed" && l.sea_need > speed_limit_mps * (1.0 + 1e-9)) {
-      std::snprintf(b, sizeof b,
-                    "the drive cannot follow the sea: it needs a rope speed of %.3g m/s, control.speed_max_mps "
-                    "allows %.3g m/s (heavesim size prints the table)",
-                    l.sea_need, speed_limit_mps);
-      out.emplace_back(b);
+      std::snprintf(b, sizeof b, "control.speed_max_mps allows %.3g", speed_limit_mps);
+      limits.emplace_back(b);
     }
     if (l.sea_need > l.capability) {
-      std::snprintf(b, sizeof b,
-                    "the drive cannot follow the sea: %s needs %.4g %s, the drive gives %.4g %s (%s; heavesim size "
-                    "prints the table)",
-                    l.what.c_str(), l.sea_need, l.unit.c_str(), l.capability, l.unit.c_str(), l.limited_by.c_str());
-      out.emplace_back(b);
+      std::snprintf(b, sizeof b, "the drive gives %.4g (%s)", l.capability, l.limited_by.c_str());
+      limits.emplace_back(b);
     }
+    if (limits.empty()) continue;
+    std::snprintf(b, sizeof b, "%s %.4g %s (", l.what.c_str(), l.sea_need, l.unit.c_str());
+    std::string text = b;
+    for (std::size_t i = 0; i < limits.size(); ++i) text += (i ? ", " : "") + limits[i];
+    shortfalls.push_back(text + ")");
   }
-  return out;
+  if (shortfalls.empty()) return {};
+  std::string line = "the drive cannot follow the sea: it needs ";
+  for (std::size_t i = 0; i < shortfalls.size(); ++i) line += (i ? "; " : "") + shortfalls[i];
+  return {line + "; heavesim size prints the table"};
 }
 
 std::string SizingReport::Table() const {

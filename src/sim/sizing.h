@@ -52,7 +52,8 @@ struct SizingReport {
   double hover_current_A = 0.0;
   bool sized() const;  // every margin >= kSizingMargin
   double speed_limit_mps = 0.0;  // control.speed_max_mps
-  /// One line each for a speed or voltage the sea needs beyond what the limits allow.
+  /// One line naming the speed and voltage the sea needs beyond what the limits allow
+  /// (empty when the drive can follow the sea).
   std::vector<std::string> Warnings() const;
   std::string Table() const;  // aligned text for the terminal
 };
