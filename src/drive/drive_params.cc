@@ -105,8 +105,8 @@ DriveSizing SizeDrive(const DriveParams& p, double payload_kg, double rope_speed
 
   // hoisting at constant speed: steady Formula 11 with i_d = 0
   const double i = s.hover_current_A;
-  const double u_d = w_e * e.L_q_H * i, u_q = e.R_s_ohm * i + s.back_emf_V;
-  s.hoist_voltage_V = std::hypot(u_d, u_q);
+  const double u_q = e.R_s_ohm * i + s.back_emf_V;
+  s.hoist_voltage_V = SteadyStateVoltage(p, s.motor_speed_rad_s, i);
   s.hoist_power_W = 1.5 * u_q * i;
   s.hoist_copper_loss_W = 1.5 * e.R_s_ohm * i * i;
   s.rope_power_W = payload_kg * g_mps2 * rope_speed_mps;
@@ -116,8 +116,7 @@ DriveSizing SizeDrive(const DriveParams& p, double payload_kg, double rope_speed
   const double torque = LoadTorqueAtMotor(p.winch, payload_kg * (g_mps2 + acceleration_mps2)) +
                         s.shaft_inertia_kg_m2 * accel_rad_s2;
   s.peak_current_A = torque / s.torque_constant_Nm_A;
-  s.peak_voltage_V =
-      std::hypot(w_e * e.L_q_H * s.peak_current_A, e.R_s_ohm * s.peak_current_A + s.back_emf_V);
+  s.peak_voltage_V = SteadyStateVoltage(p, s.motor_speed_rad_s, s.peak_current_A);
   return s;
 }
 

@@ -86,6 +86,13 @@ inline double VoltageLimit(const DriveParams& p) { return p.inverter.dc_bus_V / 
 /// K_t = 1.5 p psi_f, N m per A of i_q (Formula 13 with i_d = 0).
 inline double TorqueConstant(const PmsmParams& m) { return 1.5 * m.pole_pairs * m.psi_f_Wb; }
 
+/// |u_dq| in steady state (Formula 11, i_d = 0) at motor speed w with q-current i:
+/// u_q = R_s i + p w psi_f, u_d = -p w L_q i.
+inline double SteadyStateVoltage(const DriveParams& p, double w_rad_s, double i_q_A) {
+  const double w_e = p.motor.pole_pairs * w_rad_s;
+  return std::hypot(p.motor.electrical.R_s_ohm * i_q_A + w_e * p.motor.psi_f_Wb, w_e * p.motor.electrical.L_q_H * i_q_A);
+}
+
 /// The steady-state numbers of the comment above, computed from the parameters, so a
 /// changed design can be checked the same way (README.md, drive_params_test.cc).
 struct DriveSizing {

@@ -11,23 +11,16 @@ namespace heavesim {
 
 namespace {
 
-// |u_dq| in steady state at motor speed w with q-current i (i_d = 0)
-double Voltage(const DriveParams& d, double w_rad_s, double i_A) {
-  const PmsmElectrical& e = d.motor.electrical;
-  const double w_e = d.motor.pole_pairs * w_rad_s;
-  return std::hypot(e.R_s_ohm * i_A + w_e * d.motor.psi_f_Wb, -w_e * e.L_q_H * i_A);
-}
-
 // the rope speed at which hoisting the weight (i_q < 0, w < 0) meets the voltage limit:
 // |u| grows monotonically with |w| there, so bisection on [0, a speed far beyond]
 double VoltageLimitedRopeSpeed(const DriveParams& d, double hover_current_A) {
   const double limit = VoltageLimit(d);
   const double i = -hover_current_A;
-  if (Voltage(d, 0.0, i) >= limit) return 0.0;
+  if (SteadyStateVoltage(d, 0.0, i) >= limit) return 0.0;
   double lo = 0.0, hi = limit / (d.motor.pole_pairs * d.motor.psi_f_Wb) * 4.0;
   for (int k = 0; k < 100; ++k) {
     const double mid = 0.5 * (lo + hi);
-    (Voltage(d, -mid, i) < limit ? lo : hi) = mid;
+    (SteadyStateVoltage(d, -mid, i) < limit ? lo : hi) = mid;
   }
   return lo * RopePerMotorRadian(d.winch);
 }
@@ -111,7 +104,7 @@ Peaks PeaksAlong(const Scenario& s, const std::vector<double>& l, double speed_c
     pk.a = std::max(pk.a, std::abs(a));
     pk.i = std::max(pk.i, std::abs(i));
     pk.torque = std::max(pk.torque, std::abs(torque));
-    pk.u = std::max(pk.u, Voltage(d, w, i));
+    pk.u = std::max(pk.u, SteadyStateVoltage(d, w, i));
     pk.p = std::max(pk.p, std::abs(1.5 * u_q * i));
   }
   return pk;
