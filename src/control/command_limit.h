@@ -1,5 +1,6 @@
-// What every controller does last: hold W inside Formula (37)'s limits, exactly as a
-// caller checks them in floating point, and remember W(k-1) for the next call.
+// What every controller does last: hold W inside the bounds every command meets
+// (ControlLimits::speed_bound, increment_bound), exactly as a caller checks them in
+// floating point, and remember W(k-1) for the next call.
 #pragma once
 
 #include <algorithm>
@@ -10,12 +11,13 @@
 
 namespace heavesim {
 
-/// The command nearest `candidate` with |W| <= Wmax and |W - previous| <= dWmax, both
+/// The command nearest `candidate` with |W| <= Wmax and |W - previous| <= dWmax (the
+/// bounds of ControlLimits), both
 /// true as computed in double (previous + dWmax may round one ulp past the bound, so
 /// the result is stepped inward ulp by ulp). Needs |previous| <= Wmax, which holds
 /// because previous is this function's own last result.
 inline double LimitCommand(double candidate, double previous, const ControlLimits& lim) {
-  const double wmax = lim.speed_max_rad_s, dwmax = lim.increment_max_rad_s;
+  const double wmax = lim.speed_bound(), dwmax = lim.increment_bound();
   if (!std::isfinite(candidate)) candidate = previous;
   double w = std::clamp(candidate, previous - dwmax, previous + dwmax);
   w = std::clamp(w, -wmax, wmax);
@@ -33,18 +35,20 @@ inline bool InputIsValid(const PositionControlInput& in) {
 }
 
 /// W(k-1) and theta_r(k-1), shared by all four controllers. The first call after a
-/// reset starts from the measured motor speed (clipped to Wmax), so switching a
-/// controller in on a moving drum does not jump; theta_r(k-1) is unknown until then.
+/// reset starts from the measured motor speed (clipped to the speed bound), so switching
+/// a controller in on a moving drum does not jump; theta_r(k-1) is unknown until then.
+/// While the drive reports saturation W(k-1) is the measured speed again: the command
+/// the drive did not reach would wind the controller up (a QP that believes the drum
+/// runs at 6.5 m/s when it runs at 1.25 m/s).
 struct CommandMemory {
   bool started = false;
   double previous_command_rad_s = 0.0;
   double previous_reference_rad = std::numeric_limits<double>::quiet_NaN();
 
   void Start(const PositionControlInput& in, const ControlLimits& lim) {
-    if (started) return;
+    if (started && !in.drive_saturated) return;
     started = true;
-    previous_command_rad_s =
-        std::clamp(in.motor_speed_rad_s, -lim.speed_max_rad_s, lim.speed_max_rad_s);
+    previous_command_rad_s = std::clamp(in.motor_speed_rad_s, -lim.speed_bound(), lim.speed_bound());
   }
   /// Commits W(k) and returns the output fields.
   PositionControlOutput Commit(double command, const PositionControlInput& in, SolveInfo info) {

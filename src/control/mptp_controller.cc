@@ -11,6 +11,7 @@ MptpController::MptpController(const MptpParams& params, const ControlLimits& li
   problem_.Setup(params);
   qp_.Setup(nc, nc - 1, settings);
   start_.setZero(nc);
+  scratch_.setZero(nc);
 }
 
 void MptpController::Reset() { memory_ = CommandMemory{}; }
@@ -31,6 +32,7 @@ PositionControlOutput MptpController::Step(const PositionControlInput& in) {
     dw = SolveScalarQp(qp_.data());
     info.cost = qp_.data().Objective(&dw);
   } else {
+    FeasibleStart(qp_.data(), start_, scratch_);
     info = qp_.Solve(start_);
     // the iterate is feasible even at the iteration cap; on failure hold W(k-1)
     if (info.status > 0) dw = qp_.x()(0);

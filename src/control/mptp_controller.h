@@ -37,7 +37,7 @@ class MptpController final : public PositionController {
   ControlLimits limits_;
   MptpProblem problem_;
   ActiveSetQp qp_;
-  Eigen::VectorXd start_;  // dW = 0
+  Eigen::VectorXd start_, scratch_;  // FeasibleStart of each step
   CommandMemory memory_;
 };
 

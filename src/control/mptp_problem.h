@@ -20,11 +20,13 @@
 // As Formula (38): J = 1/2 dW' H dW + g' dW + constant, H = 2 (Q Phi'Phi + R I),
 // g = 2 (Q Phi'E - R s) (the paper's H_k, G_k up to the factor 2 of (38) vs (39)).
 //
-// Constraints (Formulas 34-37) on the physical W and dW, l = 0..Nc-1:
-//   box   -dWmax <= dW_l <= dWmax,  and for l = 0 also -Wmax <= W(k-1) + dW_0 <= Wmax
-//   rows  -Wmax - W(k-1) <= sum_{l'<=j} dW_l' <= Wmax - W(k-1),  j = 1..Nc-1 (M of 35)
-// The paper writes (36) on W~ but gives (37) on W; HeaveSim bounds W, the speed the
-// drum can do. Row j = 0 of (36) is a box bound, so it is folded into dW_0's interval.
+// Constraints (Formulas 34-37), l, j = 0..Nc-1, W(k+j) = W(k-1) + sum_{l'<=j} dW_l':
+//   absolute mode   |dW_l| <= dWmax,            |W(k+j)| <= Wmax
+//   deviation mode  |dW_l - dW_r,l| <= dWmax,   |W(k+j) - W_r(k+j)| <= Wmax   (W~ of 36)
+//   always          |dW_l| <= dW cap,           |W(k+j)| <= W cap  (the drive's reach)
+// Rows j >= 1 are the cumulative sums M dW of (35)-(36); row j = 0 is a box bound, so
+// it is folded into dW_0's interval. The paper writes (36) on W~ and gives (37) on W
+// ("can be adjusted according to the actual situation"): ControlLimits::mode picks.
 #pragma once
 
 #include <Eigen/Core>
@@ -83,6 +85,11 @@ class MptpProblem {
   Eigen::MatrixXd phi_;  // Np x Nc
   Eigen::VectorXd s_;    // Nc
 };
+
+/// A start inside the box and the rows of a Build (for the active-set solver): the
+/// moves nearest 0 from which every later row can still be met. x and scratch have Nc
+/// entries. Allocates nothing.
+void FeasibleStart(const QpData& qp, Eigen::VectorXd& x, Eigen::VectorXd& scratch);
 
 /// The Nc = 1 QP exactly: -g / H clipped to [x_lower, x_upper] (a convex parabola on an
 /// interval). Returns the minimiser.

@@ -34,6 +34,9 @@ void Validate(const ControllerParams& p) {
           l.speed_max_rad_s);
   Require(Finite(l.increment_max_rad_s) && l.increment_max_rad_s > 0,
           "limits.increment_max_rad_s", "> 0", l.increment_max_rad_s);
+  // a cap may be infinite (no drive to reach), never NaN or <= 0
+  Require(l.speed_cap_rad_s > 0, "limits.speed_cap_rad_s", "> 0", l.speed_cap_rad_s);
+  Require(l.increment_cap_rad_s > 0, "limits.increment_cap_rad_s", "> 0", l.increment_cap_rad_s);
   switch (p.kind) {
     case ControllerKind::kPi:
       Require(Finite(p.pi.kp_1ps) && p.pi.kp_1ps >= 0, "pi.kp_1ps", ">= 0", p.pi.kp_1ps);
@@ -86,7 +89,14 @@ ControlLimits LimitsFromRope(double rope_speed_max_mps, double rope_increment_ma
   Require(Finite(gear_ratio) && gear_ratio > 0, "gear_ratio", "> 0", gear_ratio);
   // Formula (15) in radians: motor angle = rope length * G / r, so speeds scale alike
   const double k = gear_ratio / drum_radius_m;
-  return ControlLimits{rope_speed_max_mps * k, rope_increment_max_mps * k};
+  ControlLimits limits;
+  limits.speed_max_rad_s = rope_speed_max_mps * k;
+  limits.increment_max_rad_s = rope_increment_max_mps * k;
+  return limits;
+}
+
+const char* LimitModeName(LimitMode mode) {
+  return mode == LimitMode::kDeviation ? "deviation" : "absolute";
 }
 
 const char* ControllerKindName(ControllerKind kind) {

@@ -9,7 +9,9 @@
 // motor. Four controllers behind one interface: pi, adrc, mptp (exact QP), pso-mptp.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <string_view>
 
@@ -24,7 +26,10 @@ struct PositionControlInput {
   double time_s = 0.0;
   double period_s = 0.01;            // T: the time until the next call (default 10 ms)
   double motor_angle_rad = 0.0;      // theta_m(k), measured
-  double motor_speed_rad_s = 0.0;    // measured; only read once, to start bumplessly
+  double motor_speed_rad_s = 0.0;    // measured: the start, and W(k-1) while saturated
+  // the drive met its voltage or current limit in the last period, so the speed it
+  // reached is not W(k-1): the controllers restart from motor_speed_rad_s (anti-windup)
+  bool drive_saturated = false;
   double projection = 1.0;           // c in (0, 1]; 1 when theta is the motor angle itself
   const double* reference_rad = nullptr;  // theta_r(k), theta_r(k+1), ..., theta_r(k+Np)
   int reference_count = 0;                // Np + 1 (fewer: the last value is held)
@@ -36,18 +41,42 @@ struct PositionControlOutput {
   SolveInfo info;
 };
 
-/// Formula (37), in motor units: |W| <= speed_max, |W(k) - W(k-1)| <= increment_max.
-/// The defaults are the paper's 1 m/s and 0.5 m/s on a drum with r / G = 1 m (so 1 m/s
-/// of rope is 1 rad/s of motor); convert the drive's real values with LimitsFromRope.
+/// Which speed Formula (37)'s limits bound.
+enum class LimitMode {
+  // |W| <= Wmax and |dW| <= dWmax on the commanded speed itself (Formula 37 as printed)
+  kAbsolute,
+  // |W - W_r| <= Wmax and |dW - dW_r| <= dWmax on the deviation W~ of Formulas 22 and 36,
+  // inside the MPTP's QP only: PI and ADRC do not have W_r (the paper's Figure 12 shows
+  // ADRC beyond the bounds), so they meet only the caps
+  kDeviation,
+};
+
+/// Formula (37), in motor units, and the drive's reach. The defaults are the paper's 1
+/// m/s and 0.5 m/s per control period on a drum with r / G = 1 m (so 1 m/s of rope is 1
+/// rad/s of motor); convert the drive's real values with LimitsFromRope. The caps hold
+/// in both modes and win where a deviation bound asks for more than the drive can do.
 struct ControlLimits {
   double speed_max_rad_s = 1.0;
   double increment_max_rad_s = 0.5;  // per control period
+  LimitMode mode = LimitMode::kAbsolute;
+  double speed_cap_rad_s = std::numeric_limits<double>::infinity();      // |W|
+  double increment_cap_rad_s = std::numeric_limits<double>::infinity();  // |dW| per period
 
+  /// The bounds every command meets: |W| <= speed_bound(), |dW| <= increment_bound().
+  double speed_bound() const {
+    return mode == LimitMode::kAbsolute ? std::min(speed_max_rad_s, speed_cap_rad_s) : speed_cap_rad_s;
+  }
+  double increment_bound() const {
+    return mode == LimitMode::kAbsolute ? std::min(increment_max_rad_s, increment_cap_rad_s)
+                                        : increment_cap_rad_s;
+  }
   bool operator==(const ControlLimits&) const = default;
 };
-/// W = v G / r for both limits.
+/// W = v G / r for both limits (absolute mode, no caps).
 ControlLimits LimitsFromRope(double rope_speed_max_mps, double rope_increment_max_mps,
                              double drum_radius_m, double gear_ratio);
+/// "absolute", "deviation".
+const char* LimitModeName(LimitMode mode);
 
 enum class ControllerKind { kPi, kAdrc, kMptp, kPsoMptp };
 /// "pi", "adrc", "mptp", "pso-mptp".

@@ -1,5 +1,6 @@
 #include "drive/drive_params.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -118,6 +119,35 @@ DriveSizing SizeDrive(const DriveParams& p, double payload_kg, double rope_speed
   s.peak_current_A = torque / s.torque_constant_Nm_A;
   s.peak_voltage_V = SteadyStateVoltage(p, s.motor_speed_rad_s, s.peak_current_A);
   return s;
+}
+
+DriveReach ReachOfDrive(const DriveParams& p, double tension_N) {
+  DriveReach r;
+  const double kt = TorqueConstant(p.motor);
+  const double load_torque = LoadTorqueAtMotor(p.winch, tension_N);
+  r.hover_current_A = load_torque / kt;
+
+  // hoisting (i_q < 0, w < 0) |u| grows monotonically with |w|: bisection on [0, a
+  // speed far beyond the back-EMF's reach]
+  const double limit = VoltageLimit(p), i = -r.hover_current_A;
+  if (SteadyStateVoltage(p, 0.0, i) < limit) {
+    double lo = 0.0, hi = limit / (p.motor.pole_pairs * p.motor.psi_f_Wb) * 4.0;
+    for (int k = 0; k < 100; ++k) {
+      const double mid = 0.5 * (lo + hi);
+      (SteadyStateVoltage(p, -mid, i) < limit ? lo : hi) = mid;
+    }
+    r.rope_speed_mps = lo * RopePerMotorRadian(p.winch);
+  }
+
+  // the torque left over the load accelerates the shaft's inertia (the load's own mass
+  // is in the tension's change, which the sizing rule counts separately)
+  const double spare = std::max(0.0, kt * p.inverter.current_limit_A - load_torque);
+  const double j = ShaftInertia(p.winch, p.motor.rotor_inertia_kgm2);
+  const double by_current = spare / j * RopePerMotorRadian(p.winch);
+  const double ramp = p.speed_loop.max_acceleration_mps2;
+  r.ramp_binds = ramp > 0.0 && ramp < by_current;
+  r.rope_acceleration_mps2 = r.ramp_binds ? ramp : by_current;
+  return r;
 }
 
 }  // namespace heavesim

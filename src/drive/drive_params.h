@@ -113,4 +113,15 @@ struct DriveSizing {
 DriveSizing SizeDrive(const DriveParams& p, double payload_kg, double rope_speed_mps,
                       double acceleration_mps2, double g_mps2);
 
+/// What the drive can do on a rope holding `tension_N` (the payload's weight): the
+/// position loop's caps (control.speed_cap_mps, control.acceleration_cap_mps2) and the
+/// "drive" column of `heavesim size` (scenarios/README.md, Sizing the drive).
+struct DriveReach {
+  double hover_current_A = 0.0;         // |i_q| holding the tension
+  double rope_speed_mps = 0.0;          // hoisting with that current at the voltage limit
+  double rope_acceleration_mps2 = 0.0;  // hoisting at the current limit, or the ramp if lower
+  bool ramp_binds = false;              // drive.speed_loop.max_acceleration_mps2 is the lower
+};
+DriveReach ReachOfDrive(const DriveParams& p, double tension_N);
+
 }  // namespace heavesim

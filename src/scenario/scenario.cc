@@ -16,6 +16,14 @@ ControllerParams DefaultScenarioController(double period_s, double speed_max_mps
 ControlParams DefaultScenarioControl() {
   ControlParams c;
   c.controller = DefaultScenarioController(c.period_s, c.speed_max_mps, c.increment_max_mps);
+  // the speed cap of the default drive holding the default payload, as the loader sets it
+  const DriveParams drive;
+  const DriveReach reach = ReachOfDrive(drive, PayloadParams{}.mass_kg * SeaParams{}.gravity_mps2);
+  c.speed_cap_mps = reach.rope_speed_mps;
+  const ControlLimits caps = LimitsFromRope(c.speed_cap_mps, c.acceleration_cap_mps2 * c.period_s,
+                                            drive.winch.drum_radius_m, drive.winch.gear_ratio);
+  c.controller.limits.speed_cap_rad_s = caps.speed_max_rad_s;
+  c.controller.limits.increment_cap_rad_s = caps.increment_max_rad_s;
   return c;
 }
 

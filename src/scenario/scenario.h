@@ -28,7 +28,8 @@ ControllerParams DefaultScenarioController(double period_s, double speed_max_mps
                                            double increment_max_mps);
 
 /// ControlParams{} with the controller of DefaultScenarioController at its period and
-/// limits: the `control` of a scenario that gives no control keys.
+/// limits, capped at what the default drive does with the default payload (ReachOfDrive):
+/// the `control` of a scenario that gives no control keys.
 ControlParams DefaultScenarioControl();
 
 /// Where a value was written: the file (or "--set") and its 1-based line and column.

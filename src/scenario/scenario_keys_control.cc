@@ -57,6 +57,31 @@ std::optional<ControllerKind> ReadControllerChoice(ReadContext& ctx, MapView& co
   return kKinds[i - 1];
 }
 
+// Formula (37)'s limits, on W or on W~, and the drive's reach that caps them
+void ReadLimits(ReadContext& ctx, MapView& control, const Scenario& s, ControlParams* p) {
+  control.Enum("limits", &p->limit_mode,
+               {{"absolute", LimitMode::kAbsolute}, {"deviation", LimitMode::kDeviation}});
+  control.Number("speed_max_mps", &p->speed_max_mps, Range::Positive());
+  const YNode* increment = control.Number("increment_max_mps", &p->increment_max_mps, Range::Positive());
+  double acceleration = 0.0;
+  if (const YNode* a = control.Number("acceleration_max_mps2", &acceleration, Range::Positive())) {
+    if (increment)
+      ctx.Error(a->pos, "control.acceleration_max_mps2",
+                "give control.increment_max_mps (per control period) or control.acceleration_max_mps2, "
+                "not both (control.increment_max_mps is at line " + std::to_string(increment->pos.line) + ")");
+    else
+      p->increment_max_mps = acceleration * p->period_s;
+  }
+  // the speed cap's default: what the drive does holding the payload (drive_params.h);
+  // the acceleration has none (scenarios/README.md: the speed loop's ramp limits it already)
+  if (!ctx.HadErrorIn("drive") && !ctx.HadErrorIn("payload") && !ctx.HadErrorIn("sea")) {
+    const DriveReach reach = ReachOfDrive(s.drive, s.payload.mass_kg * s.sea.gravity_mps2);
+    if (reach.rope_speed_mps > 0.0) p->speed_cap_mps = reach.rope_speed_mps;
+  }
+  control.Number("speed_cap_mps", &p->speed_cap_mps, Range::Positive());
+  control.Number("acceleration_cap_mps2", &p->acceleration_cap_mps2, Range::Positive());
+}
+
 // the gain keys, laid over the defaults already in *c
 void ReadGains(ReadContext& ctx, MapView& control, ControllerParams* c) {
   {
@@ -136,10 +161,9 @@ void ReadControl(ReadContext& ctx, MapView& control, const Scenario& s, const Po
   p->mode = has_plugin ? WinchMode::kPlugin : kind ? WinchMode::kBuiltin : WinchMode::kPassive;
 
   control.Number("period_s", &p->period_s, Range::Positive());
-  control.Number("speed_max_mps", &p->speed_max_mps, Range::Positive());
-  control.Number("increment_max_mps", &p->increment_max_mps, Range::Positive());
   CheckOrder(ctx, "control.period_s", p->period_s, "duration_s", s.duration_s, true);
   CheckWholeSteps(ctx, p->period_s, s.physics.rate_hz);
+  ReadLimits(ctx, control, s, p);
 
   // defaults from the tuning rule at this period and the drive's speed-loop bandwidth,
   // Formula (37)'s limits in motor units through the drum and gearbox
@@ -148,6 +172,12 @@ void ReadControl(ReadContext& ctx, MapView& control, const Scenario& s, const Po
                                             s.drive.speed_loop.natural_frequency_radps);
     p->controller.limits = LimitsFromRope(p->speed_max_mps, p->increment_max_mps,
                                           s.drive.winch.drum_radius_m, s.drive.winch.gear_ratio);
+    const ControlLimits caps =
+        LimitsFromRope(p->speed_cap_mps, p->acceleration_cap_mps2 * p->period_s,
+                       s.drive.winch.drum_radius_m, s.drive.winch.gear_ratio);
+    p->controller.limits.mode = p->limit_mode;
+    p->controller.limits.speed_cap_rad_s = caps.speed_max_rad_s;
+    p->controller.limits.increment_cap_rad_s = caps.increment_max_rad_s;
   } catch (const FieldErrorException& e) {
     ReportBlockError(ctx, e.error(), "control", {}, fallback);
   }

@@ -16,31 +16,49 @@ double CompensationEfficiency(double std_d, double std_h) {
   return std_h > 0.0 ? (1.0 - std_d / std_h) * 100.0 : 0.0;
 }
 
-void WinchLimitCounter::AddTick(double length_m, double period_s, double speed_max_mps, double increment_max_mps) {
+WinchLimits HostLimits(const ControlParams& c) {
+  WinchLimits l;
+  l.on_deviation = c.limit_mode == LimitMode::kDeviation;
+  l.speed_max_mps = c.speed_max_mps;
+  l.increment_max_mps = c.increment_max_mps;
+  l.speed_cap_mps = c.speed_cap_mps;
+  l.increment_cap_mps = c.acceleration_cap_mps2 * c.period_s;
+  return l;
+}
+
+void WinchLimitCounter::AddTick(double length_m, double reference_m, double period_s, const WinchLimits& lim) {
   if (has_length) {
     const double w = (length_m - last_length_m) / period_s;
+    const double bounded = lim.on_deviation ? w - (reference_m - last_reference_m) / period_s : w;
     ++periods;
-    if (Violates(w, speed_max_mps)) ++w_violations;
-    if (Over(w, speed_max_mps)) ++w_over;
-    peak_w_mps = std::max(peak_w_mps, std::abs(w));
+    if (Violates(bounded, lim.speed_max_mps)) ++w_violations;
+    if (Over(bounded, lim.speed_max_mps)) ++w_over;
+    if (Violates(w, lim.speed_cap_mps)) ++w_cap_violations;
+    peak_w_mps = std::max(peak_w_mps, std::abs(bounded));
+    peak_speed_mps = std::max(peak_speed_mps, std::abs(w));
     if (has_w) {
-      const double dw = w - last_w_mps;
-      if (Violates(dw, increment_max_mps)) ++dw_violations;
-      if (Over(dw, increment_max_mps)) ++dw_over;
+      const double dw = bounded - last_bounded_w_mps;
+      if (Violates(dw, lim.increment_max_mps)) ++dw_violations;
+      if (Over(dw, lim.increment_max_mps)) ++dw_over;
+      if (Violates(w - last_w_mps, lim.increment_cap_mps)) ++dw_cap_violations;
       peak_dw_mps = std::max(peak_dw_mps, std::abs(dw));
+      peak_increment_mps = std::max(peak_increment_mps, std::abs(w - last_w_mps));
     }
     last_w_mps = w;
+    last_bounded_w_mps = bounded;
     has_w = true;
   }
   last_length_m = length_m;
+  last_reference_m = reference_m;
   has_length = true;
 }
 
-nlohmann::ordered_json WinchLimitCounter::Json(double speed_max_mps, double increment_max_mps) const {
+nlohmann::ordered_json WinchLimitCounter::Json(const WinchLimits& lim) const {
   nlohmann::ordered_json j;
   j["control_periods"] = periods;
-  j["W_limit_mps"] = speed_max_mps;
-  j["dW_limit_mps"] = increment_max_mps;
+  j["on"] = lim.on_deviation ? "deviation" : "absolute";
+  j["W_limit_mps"] = lim.speed_max_mps;
+  j["dW_limit_mps"] = lim.increment_max_mps;
   j["tolerance_fraction"] = kWinchLimitTolerance;
   j["W_violations"] = w_violations;
   j["dW_violations"] = dw_violations;
@@ -48,11 +66,18 @@ nlohmann::ordered_json WinchLimitCounter::Json(double speed_max_mps, double incr
   j["dW_over_limit_periods"] = dw_over;
   j["W_peak_mps"] = peak_w_mps;
   j["dW_peak_mps"] = peak_dw_mps;
+  // the drive's reach, on W and dW themselves in both modes
+  j["W_cap_mps"] = lim.speed_cap_mps;
+  j["dW_cap_mps"] = lim.increment_cap_mps;
+  j["W_cap_violations"] = w_cap_violations;
+  j["dW_cap_violations"] = dw_cap_violations;
+  j["speed_peak_mps"] = peak_speed_mps;
+  j["increment_peak_mps"] = peak_increment_mps;
   return j;
 }
 
-DriveMetrics::DriveMetrics(const std::vector<std::string>& names, double speed_max_mps, double increment_max_mps)
-    : names_(names), speed_max_(speed_max_mps), increment_max_(increment_max_mps) {
+DriveMetrics::DriveMetrics(const std::vector<std::string>& names, const WinchLimits& limits)
+    : names_(names), speed_max_(limits.command_speed_bound()), increment_max_(limits.command_increment_bound()) {
   i_w_ = Index("speed_command_mps");
   i_dw_ = Index("speed_increment_mps");
   i_id_ = Index("i_d_A");

@@ -6,11 +6,13 @@
 //    the boom tip (docs/metrics.md says why the first is the one the table uses).
 #pragma once
 
+#include <algorithm>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
+#include "control/control_params.h"
 #include "sim/recorder.h"
 
 namespace heavesim {
@@ -23,7 +25,10 @@ struct PassiveStats {
 /// Formula (37) as the host measures it, whatever the winch plugin reports: the rope
 /// speed over each control period, W(k) = (l(k+1) - l(k)) / T from the paid-out length
 /// (the drum joint's, or the length the winch commanded), and its change between
-/// periods, dW(k) = W(k) - W(k-1).
+/// periods, dW(k) = W(k) - W(k-1). In deviation mode (control.limits) the limits bound
+/// W~ = W - W_r and dW~ with the true reference speed W_r(k) = (l_ref(k+1) - l_ref(k)) / T
+/// (the reference of sim/winch_loop.h from the engine's state, not the sensed one); the
+/// caps (control.speed_cap_mps, acceleration_cap_mps2) bound W and dW in both modes.
 ///
 /// A violation is a period above the limit by more than kWinchLimitTolerance of it. A
 /// controller that commands the limit exactly leaves the drive to regulate the rope to
@@ -35,17 +40,33 @@ struct PassiveStats {
 /// is reported as measured.
 inline constexpr double kWinchLimitTolerance = 0.01;
 
+/// The limits the host checks, in rope units (from ControlParams).
+struct WinchLimits {
+  bool on_deviation = false;
+  double speed_max_mps = 1.0, increment_max_mps = 0.5;  // per control period
+  double speed_cap_mps = 1e300, increment_cap_mps = 1e300;
+  /// What the commanded W and dW themselves must meet: Formula (37) in absolute mode
+  /// (and the caps), the caps alone in deviation mode.
+  double command_speed_bound() const { return on_deviation ? speed_cap_mps : std::min(speed_max_mps, speed_cap_mps); }
+  double command_increment_bound() const {
+    return on_deviation ? increment_cap_mps : std::min(increment_max_mps, increment_cap_mps);
+  }
+};
+WinchLimits HostLimits(const ControlParams& control);
+
 struct WinchLimitCounter {
   long periods = 0;            // control periods measured
-  long w_violations = 0;       // |W| above control.speed_max_mps (1 + tolerance)
-  long dw_violations = 0;      // |dW| above control.increment_max_mps (1 + tolerance)
+  long w_violations = 0;       // |W| (or |W~|) above speed_max_mps (1 + tolerance)
+  long dw_violations = 0;      // |dW| (or |dW~|) above increment_max_mps (1 + tolerance)
   long w_over = 0, dw_over = 0;  // above the bare limits
-  double peak_w_mps = 0.0, peak_dw_mps = 0.0;
-  double last_length_m = 0.0, last_w_mps = 0.0;
+  long w_cap_violations = 0, dw_cap_violations = 0;  // |W|, |dW| above the caps (1 + tolerance)
+  double peak_w_mps = 0.0, peak_dw_mps = 0.0;          // of the bounded quantity
+  double peak_speed_mps = 0.0, peak_increment_mps = 0.0;  // of W and dW themselves
+  double last_length_m = 0.0, last_reference_m = 0.0, last_w_mps = 0.0, last_bounded_w_mps = 0.0;
   bool has_length = false, has_w = false;
-  /// At every control tick: the paid-out length now.
-  void AddTick(double winch_length_m, double period_s, double speed_max_mps, double increment_max_mps);
-  nlohmann::ordered_json Json(double speed_max_mps, double increment_max_mps) const;
+  /// At every control tick: the paid-out length and the true reference now.
+  void AddTick(double winch_length_m, double reference_m, double period_s, const WinchLimits& limits);
+  nlohmann::ordered_json Json(const WinchLimits& limits) const;
 };
 
 /// The drive and controller figures, read from the plugin's telemetry by name (a user
@@ -58,7 +79,8 @@ class DriveMetrics {
     double peak_current = 0, peak_voltage = 0, peak_torque = 0, energy = 0, regenerated = 0;
     double solve_sum = 0, solve_worst = 0;
   };
-  DriveMetrics(const std::vector<std::string>& telemetry_names, double speed_max_mps, double increment_max_mps);
+  /// The reported W and dW are checked against limits.command_*_bound().
+  DriveMetrics(const std::vector<std::string>& telemetry_names, const WinchLimits& limits);
   /// Every physics step; `control_due` marks a control period's first step.
   void Add(const std::vector<double>& telemetry, bool control_due, double dt_s, Sums& sums) const;
   nlohmann::ordered_json Json(const Sums& sums) const;

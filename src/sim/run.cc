@@ -128,7 +128,7 @@ nlohmann::ordered_json Summary(const Model& model, const Data& data, const RunOu
     c["max_abs_d_m"] = st.load_error_m.max_abs();
     c["passive_max_abs_h_m"] = passive.load_error_m.max_abs();
     // Formula (37) measured by the host from the winch's paid-out length
-    c["limits"] = st.winch.Json(control.speed_max_mps, control.increment_max_mps);
+    c["limits"] = st.winch.Json(HostLimits(control));
     c["drive"] = loop->drive_metrics().Json(st.drive);
     c["drive"]["motor_parameter_changes"] = scenario.drive.schedule.size();
     if (control.mode == WinchMode::kBuiltin) {

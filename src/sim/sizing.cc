@@ -9,23 +9,6 @@
 
 namespace heavesim {
 
-namespace {
-
-// the rope speed at which hoisting the weight (i_q < 0, w < 0) meets the voltage limit:
-// |u| grows monotonically with |w| there, so bisection on [0, a speed far beyond]
-double VoltageLimitedRopeSpeed(const DriveParams& d, double hover_current_A) {
-  const double limit = VoltageLimit(d);
-  const double i = -hover_current_A;
-  if (SteadyStateVoltage(d, 0.0, i) >= limit) return 0.0;
-  double lo = 0.0, hi = limit / (d.motor.pole_pairs * d.motor.psi_f_Wb) * 4.0;
-  for (int k = 0; k < 100; ++k) {
-    const double mid = 0.5 * (lo + hi);
-    (SteadyStateVoltage(d, -mid, i) < limit ? lo : hi) = mid;
-  }
-  return lo * RopePerMotorRadian(d.winch);
-}
-
-}  // namespace
 
 bool SizingReport::sized() const {
   return std::all_of(lines.begin(), lines.end(), [](const SizingLine& l) { return l.margin() >= kSizingMargin; });
@@ -39,7 +22,7 @@ std::vector<std::string> SizingReport::Warnings() const {
     if (!l.follows_sea) continue;
     std::vector<std::string> limits;
     if (l.what == "rope speed" && l.sea_need > speed_limit_mps * (1.0 + 1e-9)) {
-      std::snprintf(b, sizeof b, "control.speed_max_mps allows %.3g", speed_limit_mps);
+      std::snprintf(b, sizeof b, "%s allows %.3g", speed_limit_key.c_str(), speed_limit_mps);
       limits.emplace_back(b);
     }
     if (l.sea_need > l.capability) {
@@ -71,9 +54,9 @@ std::string SizingReport::Table() const {
     out += b;
   }
   std::snprintf(b, sizeof b,
-                "within W: the sea's needs with the rope speed clipped at control.speed_max_mps = %.3g m/s\n"
+                "within W: the sea's needs with the rope speed clipped at %s = %.3g m/s\n"
                 "margin: drive / within W; hover current %.4g A; sized by the rule (every margin >= %.2g): %s\n",
-                speed_limit_mps, hover_current_A, kSizingMargin, sized() ? "yes" : "no");
+                speed_limit_key.c_str(), speed_limit_mps, hover_current_A, kSizingMargin, sized() ? "yes" : "no");
   out += b;
   return out;
 }
@@ -114,24 +97,23 @@ Peaks PeaksAlong(const Scenario& s, const std::vector<double>& l, double speed_c
 
 SizingReport SizeDriveForSea(const Scenario& s, const PassiveRecord& record) {
   const DriveParams& d = s.drive;
-  const double k = d.winch.gear_ratio / d.winch.drum_radius_m;
-  const double j = ShaftInertia(d.winch, d.motor.rotor_inertia_kgm2);
   const double kt = TorqueConstant(d.motor);
-  const double load_torque = LoadTorqueAtMotor(d.winch, s.payload.mass_kg * s.sea.gravity_mps2);
   const Peaks sea = PeaksAlong(s, record.reference_m, std::numeric_limits<double>::infinity());
-  const Peaks within = PeaksAlong(s, record.reference_m, s.control.speed_max_mps);
+  // the speed the position loop may command: Formula (37)'s on W, or only the cap on W~
+  const ControlParams& c = s.control;
+  const double bound = c.limit_mode == LimitMode::kDeviation ? c.speed_cap_mps : std::min(c.speed_max_mps, c.speed_cap_mps);
+  const Peaks within = PeaksAlong(s, record.reference_m, bound);
 
+  const DriveReach reach = ReachOfDrive(d, s.payload.mass_kg * s.sea.gravity_mps2);
   SizingReport r;
-  r.hover_current_A = load_torque / kt;
-  r.speed_limit_mps = s.control.speed_max_mps;
+  r.hover_current_A = reach.hover_current_A;
+  r.speed_limit_mps = bound;
+  r.speed_limit_key = bound < c.speed_max_mps || c.limit_mode == LimitMode::kDeviation ? "control.speed_cap_mps"
+                                                                                      : "control.speed_max_mps";
   const double i_lim = d.inverter.current_limit_A;
-  const double accel_current = std::max(0.0, kt * i_lim - load_torque) / j / k;
-  const double ramp = d.speed_loop.max_acceleration_mps2;
-  const bool ramp_binds = ramp > 0.0 && ramp < accel_current;
-  r.lines.push_back({"rope speed", "m/s", sea.v, within.v, VoltageLimitedRopeSpeed(d, r.hover_current_A),
-                     "voltage while hoisting", true});
-  r.lines.push_back({"rope acceleration", "m/s^2", sea.a, within.a, ramp_binds ? ramp : accel_current,
-                     ramp_binds ? "drive.speed_loop.max_acceleration_mps2" : "current limit, hoisting"});
+  r.lines.push_back({"rope speed", "m/s", sea.v, within.v, reach.rope_speed_mps, "voltage while hoisting", true});
+  r.lines.push_back({"rope acceleration", "m/s^2", sea.a, within.a, reach.rope_acceleration_mps2,
+                     reach.ramp_binds ? "drive.speed_loop.max_acceleration_mps2" : "current limit, hoisting"});
   r.lines.push_back({"motor current", "A", sea.i, within.i, i_lim, "drive.inverter.current_limit_A"});
   r.lines.push_back({"motor torque", "N m", sea.torque, within.torque, kt * i_lim, "K_t x current limit"});
   r.lines.push_back({"voltage |u_dq|", "V", sea.u, within.u, VoltageLimit(d), "drive.inverter.dc_bus_V / sqrt(3)",

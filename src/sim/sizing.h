@@ -11,7 +11,8 @@
 //   u_q = R_s i_q + p w psi_f,  u_d = -p w L_q i_q,  P = 1.5 u_q i_q,
 // and each need is its peak over the run. Two readings of it:
 //   the sea's needs       v as it is: what holding the load still takes;
-//   within the W limit    v clipped at control.speed_max_mps: what the position loop
+//   within the W limit    v clipped at the speed the position loop may command
+//                         (control.speed_max_mps, or the cap control.speed_cap_mps): what it
 //                         can ask of the drive (Formula 37).
 // A drive is sized by the rule when each capability is at least kSizingMargin times the
 // need within the W limit:
@@ -51,7 +52,8 @@ struct SizingReport {
   std::vector<SizingLine> lines;  // speed, acceleration, current, torque, voltage, power
   double hover_current_A = 0.0;
   bool sized() const;  // every margin >= kSizingMargin
-  double speed_limit_mps = 0.0;  // control.speed_max_mps
+  double speed_limit_mps = 0.0;  // the speed the position loop may command
+  std::string speed_limit_key = "control.speed_max_mps";  // the key that sets it
   /// One line naming the speed and voltage the sea needs beyond what the limits allow
   /// (empty when the drive can follow the sea).
   std::vector<std::string> Warnings() const;

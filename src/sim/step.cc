@@ -46,8 +46,11 @@ void AccumulateStep(const Model& model, Data& data) {
   // the step that just ended started a control period when k - 1 is a control tick
   data.winch->AccumulateTelemetry(RateTable::Due(k - 1, model.rates.control_every), model.rates.physics_dt_s,
                                   st.drive);
-  if (RateTable::Due(k, model.rates.control_every))
-    st.winch.AddTick(e.winch_length_m, c.period_s, c.speed_max_mps, c.increment_max_mps);
+  if (RateTable::Due(k, model.rates.control_every)) {
+    const double setpoint = SetpointZ(model, data, data.payout.state().length_m);
+    st.winch.AddTick(e.winch_length_m, TrueReference(e, setpoint, model.stretch_factor), c.period_s,
+                     HostLimits(c));
+  }
 }
 
 void AccumulateOutput(Data& data, const SimSample& s) {

@@ -69,7 +69,7 @@ WinchLoop::WinchLoop(const Scenario& s, const PassiveRecord* passive, const Init
       heave_(Channel(s.sensors, HeaveNoiseSigma(s, passive)), StreamKey(s.seed, streams::kSensorsHeave)),
       alpha_(Channel(s.sensors, DegToRad(s.sensors.angle_noise_sigma_deg)), StreamKey(s.seed, streams::kSensorsAlpha)),
       beta_(Channel(s.sensors, DegToRad(s.sensors.angle_noise_sigma_deg)), StreamKey(s.seed, streams::kSensorsBeta)),
-      metrics_(plugin_->telemetry_names(), s.control.speed_max_mps, s.control.increment_max_mps),
+      metrics_(plugin_->telemetry_names(), HostLimits(s.control)),
       control_every_(rates.control_every),
       dt_(rates.physics_dt_s),
       stretch_factor_(StaticStretchFactor(s)),

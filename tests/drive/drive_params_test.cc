@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -39,6 +40,34 @@ TEST(DriveParamsTest, DefaultDesignCarriesTheTonneAtOneMetrePerSecond) {
   EXPECT_LT(s.peak_current_A, 0.8 * p.inverter.current_limit_A);
   EXPECT_LT(s.hoist_voltage_V, 0.85 * s.voltage_limit_V);
   EXPECT_LT(s.peak_voltage_V, 0.95 * s.voltage_limit_V);
+}
+
+TEST(DriveParamsTest, ReachIsTheVoltageLimitedHoistAndTheCurrentLimitedAcceleration) {
+  // oracle: the steady Formula 11 with i_d = 0 solved for the electrical speed in closed
+  // form, (psi^2 + L^2 i^2) w_e^2 + 2 R i psi w_e + R^2 i^2 - U^2 = 0 (hoisting root, w_e
+  // and i both < 0), against the drive's bisection; 1e-9 relative (100 halvings)
+  const DriveParams p;
+  const DriveReach reach = ReachOfDrive(p, 1000.0 * kG);
+  const double i = -reach.hover_current_A, psi = p.motor.psi_f_Wb, r = p.motor.electrical.R_s_ohm;
+  const double l = p.motor.electrical.L_q_H, u = VoltageLimit(p);
+  const double a = psi * psi + l * l * i * i, b = 2.0 * r * i * psi, c = r * r * i * i - u * u;
+  const double w_e = (-b - std::sqrt(b * b - 4.0 * a * c)) / (2.0 * a);
+  const double rope_speed = std::abs(w_e) / p.motor.pole_pairs * p.winch.drum_radius_m / p.winch.gear_ratio;
+  EXPECT_NEAR(reach.rope_speed_mps, rope_speed, 1e-9 * rope_speed);
+  EXPECT_NEAR(reach.hover_current_A, 26.20, 0.01);  // as SizeDrive above
+
+  // (K_t I_max - T_L) / J as rope acceleration: (2.34 x 50 - 61.31) / 0.0525 / 160 =
+  // 6.63 m/s^2, above the 5 m/s^2 ramp, which therefore is the reach
+  EXPECT_TRUE(reach.ramp_binds);
+  EXPECT_DOUBLE_EQ(reach.rope_acceleration_mps2, p.speed_loop.max_acceleration_mps2);
+  DriveParams no_ramp = p;
+  no_ramp.speed_loop.max_acceleration_mps2 = 0.0;
+  const DriveReach by_current = ReachOfDrive(no_ramp, 1000.0 * kG);
+  EXPECT_FALSE(by_current.ramp_binds);
+  EXPECT_NEAR(by_current.rope_acceleration_mps2, (2.34 * 50.0 - 61.3125) / 0.0525 / 160.0, 1e-9);
+
+  // a load the drive cannot lift at any speed: no reach
+  EXPECT_EQ(ReachOfDrive(p, 1e6 * kG).rope_speed_mps, 0.0);
 }
 
 std::string ErrorOf(const DriveParams& p) {

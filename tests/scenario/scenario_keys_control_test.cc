@@ -5,6 +5,7 @@
 // called directly, values written inline, positions counted by hand in the inline YAML.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 
 #include "scenario/scenario_loader.h"
@@ -23,10 +24,21 @@ using testing_util::ScratchDir;
 // the rule's speed-loop bandwidth: the default drive's w_n = 2 pi 20 Hz
 const double kDriveSpeedLoopRadS = DriveParams{}.speed_loop.natural_frequency_radps;
 
+// the speed cap: what the default drive does holding the default 1 t (ReachOfDrive,
+// tested in tests/drive/drive_params_test.cc), in motor units through G / r = 160 / m;
+// no acceleration cap by default
+ControlLimits CappedLimits(double speed_max_mps, double increment_max_mps, LimitMode mode = LimitMode::kAbsolute) {
+  const DriveReach reach = ReachOfDrive(DriveParams{}, 1000.0 * 9.81);
+  ControlLimits l = LimitsFromRope(speed_max_mps, increment_max_mps, 0.25, 40.0);
+  l.mode = mode;
+  l.speed_cap_rad_s = reach.rope_speed_mps * 160.0;
+  return l;
+}
+
 ControllerParams Expected(ControllerKind kind, double period_s, double w_s_rad_s,
                           std::uint64_t seed = 1) {
   ControllerParams p = DefaultControllerParams(kind, period_s, w_s_rad_s);
-  p.limits = LimitsFromRope(1.0, 0.5, 0.25, 40.0);
+  p.limits = CappedLimits(1.0, 0.5);
   p.seed = seed;
   return p;
 }
@@ -64,7 +76,8 @@ TEST(ScenarioKeysControlTest, DefaultsFollowThePeriodAndTheDrivesSpeedLoop) {
   const Scenario s = MustLoad(
       "drive: {speed_loop: {natural_frequency_radps: 50}}\n"
       "control: {controller: pi, period_s: 0.005}\n");
-  EXPECT_TRUE(s.control.controller == Expected(ControllerKind::kPi, 0.005, 50.0));
+  ControllerParams want = Expected(ControllerKind::kPi, 0.005, 50.0);
+  EXPECT_TRUE(s.control.controller == want);
   EXPECT_DOUBLE_EQ(s.control.controller.pi.kp_1ps, 10.0);
   EXPECT_DOUBLE_EQ(s.control.controller.pi.ki_1ps2, 25.0);
   // and the limits follow the drum and gearbox: 2 m/s x 20 / 0.5 m = 80 rad/s
@@ -73,6 +86,29 @@ TEST(ScenarioKeysControlTest, DefaultsFollowThePeriodAndTheDrivesSpeedLoop) {
       "control: {speed_max_mps: 2, increment_max_mps: 0.25}\n");
   EXPECT_EQ(t.control.controller.limits.speed_max_rad_s, 80.0);
   EXPECT_EQ(t.control.controller.limits.increment_max_rad_s, 10.0);
+}
+
+TEST(ScenarioKeysControlTest, IncrementLimitAsAnAcceleration) {
+  // 20 m/s^2 over T = 20 ms is 0.4 m/s per period, 64 rad/s at G / r = 160 / m
+  const Scenario s = MustLoad("control: {controller: mptp, period_s: 0.02, acceleration_max_mps2: 20}\n");
+  EXPECT_DOUBLE_EQ(s.control.increment_max_mps, 0.4);
+  EXPECT_DOUBLE_EQ(s.control.controller.limits.increment_max_rad_s, 64.0);
+  // one of the two, not both: the error names the second and where the first is
+  const std::string error = OnlyError("control:\n  increment_max_mps: 0.5\n  acceleration_max_mps2: 50\n");
+  EXPECT_TRUE(testing_util::Contains(error, "case.yaml:3:")) << error;
+  EXPECT_TRUE(testing_util::Contains(error, "control.acceleration_max_mps2")) << error;
+  EXPECT_TRUE(testing_util::Contains(error, "is at line 2")) << error;
+}
+
+TEST(ScenarioKeysControlTest, CapsFollowTheDrive) {
+  // a 1500 V bus lifts the voltage-limited speed; no acceleration cap unless given
+  const Scenario s = MustLoad("drive: {inverter: {dc_bus_V: 1500}}\ncontrol: {controller: pi}\n");
+  DriveParams drive;
+  drive.inverter.dc_bus_V = 1500;
+  EXPECT_DOUBLE_EQ(s.control.speed_cap_mps, ReachOfDrive(drive, 1000.0 * 9.81).rope_speed_mps);
+  EXPECT_GT(s.control.speed_cap_mps, MustLoad("seed: 1\n").control.speed_cap_mps);
+  EXPECT_TRUE(std::isinf(s.control.acceleration_cap_mps2));
+  EXPECT_DOUBLE_EQ(s.control.controller.limits.speed_cap_rad_s, s.control.speed_cap_mps * 160.0);
 }
 
 TEST(ScenarioKeysControlTest, GivenGainsAreLaidOverTheRule) {
@@ -88,8 +124,11 @@ seed: 42
 control:
   controller: pso-mptp
   period_s: 0.02
+  limits: deviation
   speed_max_mps: 0.8
   increment_max_mps: 0.4
+  speed_cap_mps: 3
+  acceleration_cap_mps2: 4
   pi: {kp_1ps: 12, ki_1ps2: 40}
   adrc: {b0: 1.1, controller_bandwidth_radps: 15, observer_bandwidth_radps: 70, td_bandwidth_radps: 50}
   mptp: {prediction_horizon: 30, control_horizon: 3, q_weight: 2, r_weight: 0.05,
@@ -104,11 +143,17 @@ sensors: {noise_sigma_m: 0.05, noise_fraction: 0.05, angle_noise_sigma_deg: 0.1,
   ControlParams want;
   want.mode = WinchMode::kBuiltin;
   want.period_s = 0.02;
+  want.limit_mode = LimitMode::kDeviation;
   want.speed_max_mps = 0.8;
   want.increment_max_mps = 0.4;
+  want.speed_cap_mps = 3.0;
+  want.acceleration_cap_mps2 = 4.0;
   ControllerParams& c = want.controller;
   c.kind = ControllerKind::kPsoMptp;
   c.limits = LimitsFromRope(0.8, 0.4, 0.25, 40.0);
+  c.limits.mode = LimitMode::kDeviation;
+  c.limits.speed_cap_rad_s = 3.0 * 160.0;
+  c.limits.increment_cap_rad_s = 4.0 * 0.02 * 160.0;
   c.pi = PiGains{12, 40};
   c.adrc = AdrcGains{1.1, 15, 70, 50};
   c.mptp = MptpParams{30, 3, 2, 0.05, MptpForm::kHoldSpeed};

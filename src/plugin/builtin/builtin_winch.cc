@@ -32,7 +32,7 @@ const char* const kTelemetry[] = {
     "solve_iterations",
 };
 constexpr int kTelemetryCount = sizeof(kTelemetry) / sizeof(kTelemetry[0]);
-constexpr std::uint32_t kStateFormat = 2;  // 2: DriveState has the step's mean torque
+constexpr std::uint32_t kStateFormat = 3;  // 2: DriveState has the step's mean torque; 3: saturated flag
 
 struct Builtin {
   std::optional<Drive> drive;
@@ -42,6 +42,7 @@ struct Builtin {
   RopeReflection reflection;
   std::vector<double> reference_rad;
   double speed_command_rad_s = 0.0;
+  bool saturated = false;  // voltage or current limit met since the last control period
   PositionControlOutput last;
   double solve_s = 0.0;
 };
@@ -72,6 +73,8 @@ int Step(void* state, const hs_winch_measurements* in, hs_winch_command* out) {
     pc.period_s = in->control_period_s;
     pc.motor_angle_rad = now.motor_angle_rad;
     pc.motor_speed_rad_s = now.motor_speed_rad_s;
+    pc.drive_saturated = b->saturated;
+    b->saturated = false;
     // the host's reference is already the rope length, l_ref = (z_A - z*) / (cos a cos b)
     // (sim/winch_loop.h): the motor angle follows it one to one, so b = T in Formulas
     // 24-25. Passing c here as well would project the swing twice.
@@ -84,6 +87,7 @@ int Step(void* state, const hs_winch_measurements* in, hs_winch_command* out) {
     b->speed_command_rad_s = b->last.speed_command_rad_s;
   }
   const DriveOutput& o = b->drive->Step(b->speed_command_rad_s, in->rope_tension_N, in->dt_s);
+  b->saturated = b->saturated || o.voltage_limited || o.current_limited;
   out->winch_length_m = b->initial_length_m + o.rope_paid_out_m;
   out->winch_rate_mps = o.rope_rate_mps;
   out->winch_force_N = o.mean_torque_Nm * b->reflection.force_per_torque_pm;
@@ -120,6 +124,7 @@ std::vector<std::uint8_t> Save(const Builtin& b) {
   b.controller->SaveState(w);
   w.PutVector(b.reference_rad);
   w.Put(b.speed_command_rad_s);
+  w.Put(b.saturated);
   w.Put(b.last);
   return w.Take();
 }
@@ -144,6 +149,7 @@ int RestoreState(void* state, const void* buffer, size_t bytes, char* error, siz
     r.GetVector(b->reference_rad);
     if (b->reference_rad.size() != horizon) return Fail(error, error_bytes, "saved horizon differs from the scenario's");
     r.Get(b->speed_command_rad_s);
+    r.Get(b->saturated);
     r.Get(b->last);
     if (!r.AtEnd()) return Fail(error, error_bytes, "saved state is longer than this plugin writes");
     return 0;
