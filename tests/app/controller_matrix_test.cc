@@ -30,11 +30,12 @@ std::vector<fs::path> ShippedScenarios() {
 
 TEST(ControllerMatrixTest, EveryShippedScenarioRunsWithEveryBuiltInController) {
   const auto scenarios = ShippedScenarios();
-  ASSERT_GE(scenarios.size(), 11u);  // the 8 paper cases, default, mesh, irregular
+  ASSERT_GE(scenarios.size(), 19u);  // the 8 paper cases, read strictly and faithfully, default, mesh, irregular
   const fs::path dir = TempDir("matrix");
   for (const auto& scenario : scenarios) {
     for (const char* controller : {"pi", "adrc", "mptp", "pso-mptp"}) {
-      const std::string name = scenario.stem().string() + "_" + controller;
+      const std::string name =
+          scenario.parent_path().filename().string() + "_" + scenario.stem().string() + "_" + controller;
       const fs::path out = dir / name;
       const auto r = Heavesim("run " + scenario.string() + " --set control.controller=" + controller +
                               " --set duration_s=20 --out " + out.string());
@@ -43,9 +44,16 @@ TEST(ControllerMatrixTest, EveryShippedScenarioRunsWithEveryBuiltInController) {
       const auto j = nlohmann::json::parse(ReadFile(out / "summary.json"));
       EXPECT_EQ(j["status"], "ok") << name;
       EXPECT_EQ(j["compensation"]["controller"], controller) << name;
+      // what each controller promises: the drive's caps always; Formula (37)'s limits on W,
+      // or on W~ where only the MPTP's QP bounds it (PI and ADRC have no W_r)
       const auto& limits = j["compensation"]["limits"];
-      EXPECT_EQ(limits["W_violations"].get<long>(), 0) << name << ": peak " << limits["W_peak_mps"];
-      EXPECT_EQ(limits["dW_violations"].get<long>(), 0) << name << ": peak " << limits["dW_peak_mps"];
+      EXPECT_EQ(limits["W_cap_violations"].get<long>(), 0) << name << ": peak " << limits["speed_peak_mps"];
+      EXPECT_EQ(limits["dW_cap_violations"].get<long>(), 0) << name << ": peak " << limits["increment_peak_mps"];
+      const bool bounds_deviation = std::string(controller) == "mptp" || std::string(controller) == "pso-mptp";
+      if (limits["on"] == "absolute" || bounds_deviation) {
+        EXPECT_EQ(limits["W_violations"].get<long>(), 0) << name << ": peak " << limits["W_peak_mps"];
+        EXPECT_EQ(limits["dW_violations"].get<long>(), 0) << name << ": peak " << limits["dW_peak_mps"];
+      }
       fs::remove_all(out);
     }
   }

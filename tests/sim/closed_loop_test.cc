@@ -19,8 +19,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-Scenario Case1(std::vector<std::string> sets) {
-  ScenarioLoad load = LoadScenario(std::string(HEAVESIM_SOURCE_DIR) + "/scenarios/paper/case1.yaml", sets);
+Scenario Case1(std::vector<std::string> sets, const char* folder = "paper") {
+  ScenarioLoad load =
+      LoadScenario(std::string(HEAVESIM_SOURCE_DIR) + "/scenarios/" + folder + "/case1.yaml", sets);
   if (!load.ok()) throw std::runtime_error(load.errors.empty() ? "load failed" : load.errors.front().Format());
   return *load.scenario;
 }
@@ -45,6 +46,25 @@ TEST(ClosedLoopTest, MptpWithOracleCompensatesAFeasibleCase1) {
   EXPECT_GT(c["ce_percent"].get<double>(), 95.0);
   EXPECT_EQ(c["limits"]["W_violations"].get<long>(), 0);
   EXPECT_EQ(c["limits"]["dW_violations"].get<long>(), 0);
+}
+
+TEST(ClosedLoopTest, FaithfulCase1CompensatesWithEveryController) {
+  // the faithful reading (scenarios/README.md): limits on W~, a drive sized by the rule.
+  // The reference then never asks for more than the drive gives, and every controller
+  // must remove nearly all of the load's heave; the host measures |W~| <= 1 m/s for the
+  // MPTPs and the speed cap for all. Floors, not the measured values (README.md's
+  // faithful table: 98.9-99.7 %): 98 % is std(d) <= 2 cm of std(h) = 1.09 m.
+  for (const char* controller : {"pi", "adrc", "mptp", "pso-mptp"}) {
+    const auto j = RunAndRead(Case1({std::string("control.controller=") + controller}, "paper-faithful"),
+                              std::string("faithful_") + controller);
+    const auto& c = j["compensation"];
+    EXPECT_EQ(c["predictor"], "oracle");
+    EXPECT_EQ(c["limits"]["on"], "deviation");
+    EXPECT_GT(c["ce_percent"].get<double>(), 98.0) << controller;
+    EXPECT_EQ(c["limits"]["W_cap_violations"].get<long>(), 0) << controller;
+    EXPECT_EQ(c["limits"]["W_violations"].get<long>(), 0) << controller;
+    EXPECT_EQ(c["limits"]["dW_violations"].get<long>(), 0) << controller;
+  }
 }
 
 TEST(ClosedLoopTest, Case1AsShippedKeepsTheConstraints) {

@@ -1,0 +1,16 @@
+# Faithful reading of Case 3: L = 25 m, V = -0.2 m/s; the load is hoisted at constant speed.
+# Paper, CE %: PI 95.4, ADRC 98.1, MPTP 99.2, PSO-MPTP 99.9; load heave up to ~1.8 m.
+# It extends the strict case and changes only what scenarios/README.md ("The paper's
+# comparison read faithfully") lists: Formula (37)'s limits bound the deviation
+# W~ = W - W_r (Formulas 22, 36), and the drive is sized by the rule of "Sizing the
+# drive" for the largest need of the eight cases (Cases 1 and 4: 2.02 m/s, 613 V).
+extends: ../paper/case3.yaml
+
+control:
+  limits: deviation
+
+# 1.2 x 613 V = 736 V of |u_dq| needs V_dc >= 736 x sqrt(3) = 1274 V; 1300 V gives
+# margins of 1.22 on voltage and 1.28 on speed (heavesim size)
+drive:
+  inverter:
+    dc_bus_V: 1300
