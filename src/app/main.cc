@@ -72,7 +72,7 @@ int RunCompareCommand(const std::vector<std::string>& paths, const std::string& 
   for (std::string c; std::getline(list, c, ',');) {
     ControllerKind kind;
     if (!ParseControllerKind(c, &kind)) {
-      std::cerr << "--controllers: unknown controller '" << c << "' (pi, adrc, mptp, pso-mptp)\n";
+      std::cerr << "--controllers: unknown controller '" << c << "' (pi, adrc, mptp, pso-mptp, mpc)\n";
       return kExitBadInput;
     }
     controllers.push_back(c);
@@ -166,10 +166,10 @@ int main(int argc, char** argv) {
   add_common(pendulum, true);
   CLI::App* compare = app.add_subcommand("compare", "every scenario with every controller: DIR/table.md, DIR/table.json");
   std::vector<std::string> compare_paths;
-  std::string controllers = "pi,adrc,mptp,pso-mptp";
+  std::string controllers = "pi,adrc,mptp,pso-mptp,mpc";
   int jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   compare->add_option("scenarios", compare_paths, "scenario YAML files")->required();
-  compare->add_option("--controllers", controllers, "comma-separated: pi,adrc,mptp,pso-mptp");
+  compare->add_option("--controllers", controllers, "comma-separated: pi,adrc,mptp,pso-mptp,mpc");
   compare->add_option("--jobs", jobs, "parallel runs (default: cores)")->check(CLI::PositiveNumber);
   compare->add_option("--set", sets, "override a key in every scenario: a.b=value (repeatable)");
   compare->add_option("--out", out_dir, "output directory")->required();

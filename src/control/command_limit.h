@@ -34,16 +34,19 @@ inline bool InputIsValid(const PositionControlInput& in) {
          std::isfinite(in.reference_rad[0]);
 }
 
-/// W(k-1) and theta_r(k-1), shared by all four controllers. The first call after a
+/// W(k-1) and W_r(k-1), shared by all the controllers. The first call after a
 /// reset starts from the measured motor speed (clipped to the speed bound), so switching
-/// a controller in on a moving drum does not jump; theta_r(k-1) is unknown until then.
+/// a controller in on a moving drum does not jump; W_r(k-1) is unknown until then.
 /// While the drive reports saturation W(k-1) is the measured speed again: the command
 /// the drive did not reach would wind the controller up (a QP that believes the drum
 /// runs at 6.5 m/s when it runs at 1.25 m/s).
 struct CommandMemory {
   bool started = false;
   double previous_command_rad_s = 0.0;
-  double previous_reference_rad = std::numeric_limits<double>::quiet_NaN();
+  // theta_r(k) - theta_r(k-1) as the last preview predicted it, reference_rad[1] -
+  // reference_rad[0] (NaN until then): W_r(k-1) of the last step's own model, not the
+  // difference of two measurements, which would carry the noise of both divided by T
+  double previous_reference_step_rad = std::numeric_limits<double>::quiet_NaN();
 
   void Start(const PositionControlInput& in, const ControlLimits& lim) {
     if (started && !in.drive_saturated) return;
@@ -57,7 +60,7 @@ struct CommandMemory {
     out.increment_rad_s = command - previous_command_rad_s;
     out.info = info;
     previous_command_rad_s = command;
-    previous_reference_rad = in.reference_rad[0];
+    previous_reference_step_rad = in.reference_count >= 2 ? in.reference_rad[1] - in.reference_rad[0] : 0.0;
     return out;
   }
   /// The answer to an invalid input: hold W(k-1), report the status.

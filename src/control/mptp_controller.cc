@@ -23,7 +23,7 @@ PositionControlOutput MptpController::Step(const PositionControlInput& in) {
   const double w_prev = memory_.previous_command_rad_s;
 
   // Formulas (29)-(39) for this step
-  problem_.Build(MakeMptpStep(in, w_prev, memory_.previous_reference_rad), limits_, qp_.data());
+  problem_.Build(MakeMptpStep(in, w_prev, memory_.previous_reference_step_rad), limits_, qp_.data());
 
   // exact solution: closed form for Nc = 1, active set otherwise
   SolveInfo info;

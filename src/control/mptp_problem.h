@@ -20,19 +20,16 @@
 // As Formula (38): J = 1/2 dW' H dW + g' dW + constant, H = 2 (Q Phi'Phi + R I),
 // g = 2 (Q Phi'E - R s) (the paper's H_k, G_k up to the factor 2 of (38) vs (39)).
 //
-// Constraints (Formulas 34-37), l, j = 0..Nc-1, W(k+j) = W(k-1) + sum_{l'<=j} dW_l':
-//   absolute mode   |dW_l| <= dWmax,            |W(k+j)| <= Wmax
-//   deviation mode  |dW_l - dW_r,l| <= dWmax,   |W(k+j) - W_r(k+j)| <= Wmax   (W~ of 36)
-//   always          |dW_l| <= dW cap,           |W(k+j)| <= W cap  (the drive's reach)
-// Rows j >= 1 are the cumulative sums M dW of (35)-(36); row j = 0 is a box bound, so
-// it is folded into dW_0's interval. The paper writes (36) on W~ and gives (37) on W
-// ("can be adjusted according to the actual situation"): ControlLimits::mode picks.
+// Constraints (Formulas 34-37): speed_bounds.h. The paper writes (36) on W~ and gives
+// (37) on W ("can be adjusted according to the actual situation"): ControlLimits::mode
+// picks.
 #pragma once
 
 #include <Eigen/Core>
 
 #include "control/position_controller.h"
 #include "control/qp_data.h"
+#include "control/speed_bounds.h"
 
 namespace heavesim {
 
@@ -42,7 +39,7 @@ struct MptpStep {
   double projection = 1.0;
   double motor_angle_rad = 0.0;
   double previous_command_rad_s = 0.0;  // W(k-1), |W(k-1)| <= Wmax
-  double previous_reference_rad = 0.0;  // theta_r(k-1); NaN: unknown, W_r(k-1) = W_r(k)
+  double previous_reference_step_rad = 0.0;  // T c W_r(k-1) (CommandMemory); NaN: unknown, W_r(k-1) = W_r(k)
   const double* reference_rad = nullptr;
   int reference_count = 0;  // < Np + 1: the last value is held
 };
@@ -50,13 +47,13 @@ struct MptpStep {
 /// The step of Formulas (29)-(39) from the loop's input and the controller's memory of
 /// W(k-1) and theta_r(k-1); shared by the exact and the swarm solvers.
 inline MptpStep MakeMptpStep(const PositionControlInput& in, double previous_command_rad_s,
-                             double previous_reference_rad) {
+                             double previous_reference_step_rad) {
   MptpStep step;
   step.period_s = in.period_s;
   step.projection = in.projection;
   step.motor_angle_rad = in.motor_angle_rad;
   step.previous_command_rad_s = previous_command_rad_s;
-  step.previous_reference_rad = previous_reference_rad;
+  step.previous_reference_step_rad = previous_reference_step_rad;
   step.reference_rad = in.reference_rad;
   step.reference_count = in.reference_count;
   return step;
@@ -84,12 +81,8 @@ class MptpProblem {
   Eigen::VectorXd free_; // E_i, i = 1..Np
   Eigen::MatrixXd phi_;  // Np x Nc
   Eigen::VectorXd s_;    // Nc
+  Eigen::VectorXd wr_;   // W_r(k-1), W_r(k), ..., W_r(k+Nc-1)
 };
-
-/// A start inside the box and the rows of a Build (for the active-set solver): the
-/// moves nearest 0 from which every later row can still be met. x and scratch have Nc
-/// entries. Allocates nothing.
-void FeasibleStart(const QpData& qp, Eigen::VectorXd& x, Eigen::VectorXd& scratch);
 
 /// The Nc = 1 QP exactly: -g / H clipped to [x_lower, x_upper] (a convex parabola on an
 /// interval). Returns the minimiser.

@@ -10,6 +10,7 @@
 #include "common/field_error.h"
 
 #include "control/adrc_controller.h"
+#include "control/mpc_controller.h"
 #include "control/mptp_controller.h"
 #include "control/pi_controller.h"
 #include "control/pso_mptp_controller.h"
@@ -51,6 +52,20 @@ void Validate(const ControllerParams& p) {
       Require(Finite(p.adrc.td_bandwidth_radps) && p.adrc.td_bandwidth_radps >= 0,
               "adrc.td_bandwidth_radps", ">= 0", p.adrc.td_bandwidth_radps);
       return;
+    case ControllerKind::kMpc: {
+      const MpcParams& m = p.mpc;
+      Require(m.prediction_horizon >= 1 && m.prediction_horizon <= 10000, "mpc.prediction_horizon",
+              "in [1, 10000]", m.prediction_horizon);
+      Require(m.control_horizon >= 1 && m.control_horizon <= std::min(m.prediction_horizon, 100),
+              "mpc.control_horizon", "in [1, min(prediction_horizon, 100)]", m.control_horizon);
+      Require(Finite(m.q_weight) && m.q_weight > 0, "mpc.q_weight", "> 0", m.q_weight);
+      Require(Finite(m.r_weight) && m.r_weight >= 0, "mpc.r_weight", ">= 0", m.r_weight);
+      Require(Finite(m.speed_loop_lag_s) && m.speed_loop_lag_s >= 0, "mpc.speed_loop_lag_s", ">= 0",
+              m.speed_loop_lag_s);
+      Require(Finite(m.ramp_rad_s2) && m.ramp_rad_s2 >= 0, "mpc.ramp_rad_s2", ">= 0", m.ramp_rad_s2);
+      Require(p.qp.max_iterations >= 0, "qp.max_iterations", ">= 0", p.qp.max_iterations);
+      return;
+    }
     case ControllerKind::kMptp:
     case ControllerKind::kPsoMptp:
       break;
@@ -105,13 +120,14 @@ const char* ControllerKindName(ControllerKind kind) {
     case ControllerKind::kAdrc: return "adrc";
     case ControllerKind::kMptp: return "mptp";
     case ControllerKind::kPsoMptp: return "pso-mptp";
+    case ControllerKind::kMpc: return "mpc";
   }
   return "?";
 }
 
 bool ParseControllerKind(std::string_view name, ControllerKind* kind) {
   for (ControllerKind k : {ControllerKind::kPi, ControllerKind::kAdrc, ControllerKind::kMptp,
-                           ControllerKind::kPsoMptp}) {
+                           ControllerKind::kPsoMptp, ControllerKind::kMpc}) {
     if (name == ControllerKindName(k)) {
       *kind = k;
       return true;
@@ -141,6 +157,11 @@ ControllerParams DefaultControllerParams(ControllerKind kind, double period_s,
   const double sum_i2 = np * (np + 1.0) * (2.0 * np + 1.0) / 6.0;
   p.mptp.q_weight = 1.0;
   p.mptp.r_weight = 0.1 * p.mptp.q_weight * period_s * period_s * sum_i2;
+  // the mpc by the same rule at its own horizon; its lag is the speed loop's 1 / w_s
+  const double nm = p.mpc.prediction_horizon;
+  p.mpc.q_weight = 1.0;
+  p.mpc.r_weight = 0.1 * p.mpc.q_weight * period_s * period_s * (nm * (nm + 1.0) * (2.0 * nm + 1.0) / 6.0);
+  p.mpc.speed_loop_lag_s = 1.0 / speed_loop_bandwidth_rad_s;
   return p;
 }
 
@@ -152,6 +173,7 @@ std::unique_ptr<PositionController> MakeController(const ControllerParams& p) {
     case ControllerKind::kMptp: return std::make_unique<MptpController>(p.mptp, p.limits, p.qp);
     case ControllerKind::kPsoMptp:
       return std::make_unique<PsoMptpController>(p.mptp, p.limits, p.pso, p.seed);
+    case ControllerKind::kMpc: return std::make_unique<MpcController>(p.mpc, p.limits, p.qp);
   }
   throw FieldErrorException({"control.kind", "unknown controller kind"});
 }

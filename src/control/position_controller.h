@@ -78,8 +78,8 @@ ControlLimits LimitsFromRope(double rope_speed_max_mps, double rope_increment_ma
 /// "absolute", "deviation".
 const char* LimitModeName(LimitMode mode);
 
-enum class ControllerKind { kPi, kAdrc, kMptp, kPsoMptp };
-/// "pi", "adrc", "mptp", "pso-mptp".
+enum class ControllerKind { kPi, kAdrc, kMptp, kPsoMptp, kMpc };
+/// "pi", "adrc", "mptp", "pso-mptp", "mpc".
 const char* ControllerKindName(ControllerKind kind);
 /// Parses the names above; false (and *kind untouched) for anything else.
 bool ParseControllerKind(std::string_view name, ControllerKind* kind);
@@ -121,18 +121,44 @@ struct MptpParams {
   bool operator==(const MptpParams&) const = default;
 };
 
+/// HeaveSim's own predictive position loop (mpc_controller.h): the MPTP's quadratic
+/// tracking cost with Nc moves, the speed loop's lag in its model, and the drive's limits.
+struct MpcParams {
+  int prediction_horizon = 30;   // Np: 0.3 s at T = 10 ms
+  int control_horizon = 30;      // Nc = Np: a move every period (measured in mpc_test.cc)
+  double q_weight = 1.0;         // Q, 1/rad^2
+  // R, s^2/rad^2: 0.1 Q T^2 sum_{i=1..Np} i^2 at T = 10 ms, as MPTP's rule (0.09455)
+  double r_weight = 0.1 * 1.0 * 0.01 * 0.01 * (30.0 * 31.0 * 61.0 / 6.0);
+  // tau of omega' = (W - omega) / tau, the speed loop's reference response: 1 / w_s by the
+  // tuning rule (10 ms at w_s = 100 rad/s); the loader gives the drive's own 2 zeta (1 - b)
+  // / w_n (src/drive/speed_loop.h: 7.96 ms at the default 20 Hz). 0: W reached at once
+  double speed_loop_lag_s = 0.01;
+  // the drive's ramp on its speed reference, rad/s^2 at the motor: the mpc never commands
+  // a step the ramp would smear out (0: none)
+  double ramp_rad_s2 = 0.0;
+
+  bool operator==(const MpcParams&) const = default;
+};
+
 struct ControllerParams {
   ControllerKind kind = ControllerKind::kMptp;
   ControlLimits limits;
   PiGains pi;
   AdrcGains adrc;
   MptpParams mptp;
+  MpcParams mpc;
   QpSettings qp;
   PsoSettings pso;
   std::uint64_t seed = 1;  // PSO's random stream control.pso (docs/design.md)
 
   bool operator==(const ControllerParams&) const = default;
 };
+
+/// The preview every controller of `params` can read: the longer of the MPTP's and the
+/// mpc's horizons (so the passive record and the preview do not depend on which runs).
+inline int PreviewHorizon(const ControllerParams& params) {
+  return std::max(params.mptp.prediction_horizon, params.mpc.prediction_horizon);
+}
 
 /// The tuning rule of README.md, from the control period T and an assumed speed-loop
 /// bandwidth w_s: w_c = min(w_s / 5, 1 / (5 T)); PI Kp = w_c, Ki = w_c^2 / 4; ADRC

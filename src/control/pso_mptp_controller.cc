@@ -24,7 +24,7 @@ PositionControlOutput PsoMptpController::Step(const PositionControlInput& in) {
   const double w_prev = memory_.previous_command_rad_s;
 
   // the same Formulas (29)-(39) as the exact MPTP
-  problem_.Build(MakeMptpStep(in, w_prev, memory_.previous_reference_rad), limits_, pso_.data());
+  problem_.Build(MakeMptpStep(in, w_prev, memory_.previous_reference_step_rad), limits_, pso_.data());
 
   // the swarm's best first move; its box is dW_0's exact interval
   SolveInfo info = pso_.Solve();

@@ -23,6 +23,10 @@ ControlParams DefaultScenarioControl() {
   const ControlLimits caps = LimitsFromRope(c.speed_cap_mps, c.acceleration_cap_mps2 * c.period_s,
                                             drive.winch.drum_radius_m, drive.winch.gear_ratio);
   c.controller.limits.speed_cap_rad_s = caps.speed_max_rad_s;
+  // the mpc's model of the default drive, as the loader derives it (scenario_keys_control.cc)
+  const SpeedLoopParams& sl = drive.speed_loop;
+  c.controller.mpc.speed_loop_lag_s = 2.0 * sl.damping_ratio * (1.0 - sl.setpoint_weight) / sl.natural_frequency_radps;
+  c.controller.mpc.ramp_rad_s2 = sl.max_acceleration_mps2 * drive.winch.gear_ratio / drive.winch.drum_radius_m;
   c.controller.limits.increment_cap_rad_s = caps.increment_max_rad_s;
   return c;
 }

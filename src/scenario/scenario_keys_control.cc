@@ -2,6 +2,7 @@
 // controller's defaults follow from the control period and the drive
 // (DefaultControllerParams, LimitsFromRope in src/control/position_controller.h); the
 // keys a scenario gives are laid over them, and MakeController's own validation runs last.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <optional>
@@ -46,8 +47,8 @@ void CheckWholeSteps(ReadContext& ctx, double period_s, double rate_hz) {
 
 // control.controller: none or one of the built-in kinds; nullopt is none (or a bad name)
 std::optional<ControllerKind> ReadControllerChoice(ReadContext& ctx, MapView& control) {
-  static const ControllerKind kKinds[] = {ControllerKind::kPi, ControllerKind::kAdrc,
-                                          ControllerKind::kMptp, ControllerKind::kPsoMptp};
+  static const ControllerKind kKinds[] = {ControllerKind::kPi, ControllerKind::kAdrc, ControllerKind::kMptp,
+                                          ControllerKind::kPsoMptp, ControllerKind::kMpc};
   std::vector<std::string> names = {"none"};
   for (ControllerKind k : kKinds) names.emplace_back(ControllerKindName(k));
   const YNode* given = control.Find("controller");
@@ -107,6 +108,16 @@ void ReadGains(ReadContext& ctx, MapView& control, ControllerParams* c) {
     mptp.Number("r_weight", &c->mptp.r_weight, Range::NonNegative());
     mptp.Enum("form", &c->mptp.form,
               {{"paper_deviation", MptpForm::kPaperDeviation}, {"hold_speed", MptpForm::kHoldSpeed}});
+  }
+  {
+    MapView mpc = control.Section("mpc");
+    mpc.Integer("prediction_horizon", &c->mpc.prediction_horizon, 1, 200);
+    mpc.Integer("control_horizon", &c->mpc.control_horizon, 1, 100);
+    CheckOrder(ctx, "control.mpc.control_horizon", c->mpc.control_horizon, "control.mpc.prediction_horizon",
+               c->mpc.prediction_horizon, true);
+    mpc.Number("q_weight", &c->mpc.q_weight, Range::Positive());
+    mpc.Number("r_weight", &c->mpc.r_weight, Range::NonNegative());
+    mpc.Number("speed_loop_lag_s", &c->mpc.speed_loop_lag_s, Range::NonNegative());
   }
   {
     // a swarm is allocated when the controller is built (here too, to validate it)
@@ -176,6 +187,14 @@ void ReadControl(ReadContext& ctx, MapView& control, const Scenario& s, const Po
         LimitsFromRope(p->speed_cap_mps, p->acceleration_cap_mps2 * p->period_s,
                        s.drive.winch.drum_radius_m, s.drive.winch.gear_ratio);
     p->controller.limits.mode = p->limit_mode;
+    // the mpc's model of the drive: its speed loop's reference response, a first-order
+    // lag 2 zeta (1 - b) / w_n (the mean delay of (2 zeta b w_n s + w_n^2) / (s^2 + 2 zeta
+    // w_n s + w_n^2), exact for b = 1 / (2 zeta)), and its ramp in motor units
+    const SpeedLoopParams& sl = s.drive.speed_loop;
+    p->controller.mpc.speed_loop_lag_s =
+        std::max(0.0, 2.0 * sl.damping_ratio * (1.0 - sl.setpoint_weight) / sl.natural_frequency_radps);
+    p->controller.mpc.ramp_rad_s2 =
+        sl.max_acceleration_mps2 * s.drive.winch.gear_ratio / s.drive.winch.drum_radius_m;
     p->controller.limits.speed_cap_rad_s = caps.speed_max_rad_s;
     p->controller.limits.increment_cap_rad_s = caps.increment_max_rad_s;
   } catch (const FieldErrorException& e) {

@@ -58,7 +58,7 @@ std::string PassiveKey(const CompareJob& job) {
   // the resolved text (sorted keys, two-space indent) without control.controller
   std::istringstream in(s.resolved_yaml);
   std::string key = s.source_path + "|" + std::to_string(s.control.period_s) + "|" +
-                    std::to_string(s.control.controller.mptp.prediction_horizon) + "|";
+                    std::to_string(PreviewHorizon(s.control.controller)) + "|";
   bool in_control = false;
   for (std::string line; std::getline(in, line);) {
     if (!line.empty() && line[0] != ' ') in_control = line.rfind("control:", 0) == 0;

@@ -112,7 +112,7 @@ std::shared_ptr<const PassiveRun> RecordPassiveRun(const Scenario& scenario) {
   // one prediction horizon past the end: the preview near the end is the real future,
   // and a run cut short sees what the same run taken further sees
   const long horizon_steps =
-      static_cast<long>(scenario.control.controller.mptp.prediction_horizon + 1) * model->rates.control_every;
+      static_cast<long>(PreviewHorizon(scenario.control.controller) + 1) * model->rates.control_every;
   Data data(*model);
   PassiveRecorder recorder(*out, model->rates.total_steps);
   recorder.Take(*model, data);

@@ -84,7 +84,7 @@ WinchLoop::WinchLoop(const Scenario& s, const PassiveRecord* passive, const Init
   } else {
     predictor_ = MakeArPredictor(s.predict, s.control.period_s);
   }
-  preview_.assign(static_cast<std::size_t>(s.control.controller.mptp.prediction_horizon) + 1, initial.length_m);
+  preview_.assign(static_cast<std::size_t>(PreviewHorizon(s.control.controller)) + 1, initial.length_m);
 }
 
 WinchLoop::~WinchLoop() = default;

@@ -33,7 +33,7 @@ TEST(ControllerMatrixTest, EveryShippedScenarioRunsWithEveryBuiltInController) {
   ASSERT_GE(scenarios.size(), 19u);  // the 8 paper cases, read strictly and faithfully, default, mesh, irregular
   const fs::path dir = TempDir("matrix");
   for (const auto& scenario : scenarios) {
-    for (const char* controller : {"pi", "adrc", "mptp", "pso-mptp"}) {
+    for (const char* controller : {"pi", "adrc", "mptp", "pso-mptp", "mpc"}) {
       const std::string name =
           scenario.parent_path().filename().string() + "_" + scenario.stem().string() + "_" + controller;
       const fs::path out = dir / name;
@@ -49,7 +49,8 @@ TEST(ControllerMatrixTest, EveryShippedScenarioRunsWithEveryBuiltInController) {
       const auto& limits = j["compensation"]["limits"];
       EXPECT_EQ(limits["W_cap_violations"].get<long>(), 0) << name << ": peak " << limits["speed_peak_mps"];
       EXPECT_EQ(limits["dW_cap_violations"].get<long>(), 0) << name << ": peak " << limits["increment_peak_mps"];
-      const bool bounds_deviation = std::string(controller) == "mptp" || std::string(controller) == "pso-mptp";
+      const std::string name_of = controller;
+      const bool bounds_deviation = name_of == "mptp" || name_of == "pso-mptp" || name_of == "mpc";
       if (limits["on"] == "absolute" || bounds_deviation) {
         EXPECT_EQ(limits["W_violations"].get<long>(), 0) << name << ": peak " << limits["W_peak_mps"];
         EXPECT_EQ(limits["dW_violations"].get<long>(), 0) << name << ": peak " << limits["dW_peak_mps"];

@@ -1,3 +1,3 @@
-# mpc is not a controller
+# lqr is not a controller
 control:
-  controller: mpc
+  controller: lqr

@@ -78,7 +78,7 @@ inline RandomMptp MakeRandomMptp(RandomStream& rng, int np, bool tight) {
   p.step.projection = rng.Uniform(0.2, 1.0);
   p.step.motor_angle_rad = a + 0.1 * rng.Uniform(-1, 1);
   p.step.previous_command_rad_s = p.limits.speed_max_rad_s * rng.Uniform(-1, 1);
-  p.step.previous_reference_rad = a - 0.01 * v + 0.01 * rng.Uniform(-1, 1);
+  p.step.previous_reference_step_rad = p.reference[0] - (a - 0.01 * v + 0.01 * rng.Uniform(-1, 1));
   p.step.reference_rad = p.reference.data();
   p.step.reference_count = np + 1;
   return p;

@@ -23,10 +23,10 @@ using control_test::RandomMptp;
 constexpr double kTol = 1e-9;
 
 // W_r(k+j) = (theta_r(k+j+1) - theta_r(k+j)) / (T c) straight from the reference the
-// problem was built from (j = -1: from theta_r(k-1))
+// problem was built from (j = -1: from the last step's theta_r(k) - theta_r(k-1))
 double ReferenceSpeed(const RandomMptp& p, int j) {
   const double b = p.step.period_s * p.step.projection;
-  return j < 0 ? (p.reference[0] - p.step.previous_reference_rad) / b : (p.reference[j + 1] - p.reference[j]) / b;
+  return j < 0 ? p.step.previous_reference_step_rad / b : (p.reference[j + 1] - p.reference[j]) / b;
 }
 
 // A deviation-mode problem that is feasible by construction: a smooth reference (speed,
@@ -39,7 +39,7 @@ RandomMptp MakeFeasibleDeviationProblem(RandomStream& rng, int np) {
     const double t = 0.01 * i;
     p.reference[i] = a + v * t + 0.5 * acc * t * t;
   }
-  p.step.previous_reference_rad = a - 0.01 * v + 0.5 * acc * 0.01 * 0.01;
+  p.step.previous_reference_step_rad = a - (a - 0.01 * v + 0.5 * acc * 0.01 * 0.01);
   p.limits.mode = LimitMode::kDeviation;
   p.limits.speed_max_rad_s = rng.Uniform(0.05, 1.0);
   p.limits.increment_max_rad_s = rng.Uniform(0.02, 0.3);

@@ -26,7 +26,7 @@ double PaperCost(const RandomMptp& p, const MptpParams& m, const Eigen::VectorXd
   const double b = p.step.period_s * p.step.projection;
   const std::vector<double>& r = p.reference;
   auto wr = [&](int j) {  // W_r(k+j), j >= -1
-    return j < 0 ? (r[0] - p.step.previous_reference_rad) / b : (r[j + 1] - r[j]) / b;
+    return j < 0 ? p.step.previous_reference_step_rad / b : (r[j + 1] - r[j]) / b;
   };
   Eigen::Matrix2d a;
   a << 1, b, 0, 1;
@@ -59,7 +59,7 @@ double RolloutCost(const RandomMptp& p, const MptpParams& m, const Eigen::Vector
   const double b = p.step.period_s * p.step.projection;
   const std::vector<double>& r = p.reference;
   auto wr = [&](int j) {
-    return j < 0 ? (r[0] - p.step.previous_reference_rad) / b : (r[j + 1] - r[j]) / b;
+    return j < 0 ? p.step.previous_reference_step_rad / b : (r[j + 1] - r[j]) / b;
   };
   double w = p.step.previous_command_rad_s, theta = p.step.motor_angle_rad, cost = 0.0;
   for (int i = 1; i <= m.prediction_horizon; ++i) {

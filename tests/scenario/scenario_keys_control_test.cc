@@ -35,9 +35,13 @@ ControlLimits CappedLimits(double speed_max_mps, double increment_max_mps, Limit
   return l;
 }
 
+// the mpc's model of the drive as the loader derives it: lag 2 zeta (1 - b) / w_n, ramp
+// 5 m/s^2 x G / r = 800 rad/s^2 (src/drive/speed_loop.h defaults, b = 0.5, zeta = 1)
 ControllerParams Expected(ControllerKind kind, double period_s, double w_s_rad_s,
                           std::uint64_t seed = 1) {
   ControllerParams p = DefaultControllerParams(kind, period_s, w_s_rad_s);
+  p.mpc.speed_loop_lag_s = 2.0 * 1.0 * (1.0 - 0.5) / w_s_rad_s;
+  p.mpc.ramp_rad_s2 = 5.0 * 40.0 / 0.25;
   p.limits = CappedLimits(1.0, 0.5);
   p.seed = seed;
   return p;
@@ -133,6 +137,7 @@ control:
   adrc: {b0: 1.1, controller_bandwidth_radps: 15, observer_bandwidth_radps: 70, td_bandwidth_radps: 50}
   mptp: {prediction_horizon: 30, control_horizon: 3, q_weight: 2, r_weight: 0.05,
          form: hold_speed}
+  mpc: {prediction_horizon: 40, control_horizon: 6, q_weight: 3, r_weight: 0.2, speed_loop_lag_s: 0.005}
   pso: {swarm_size: 40, iterations: 80, inertia: 0.6, cognitive: 1.4, social: 1.6,
         velocity_clamp: 0.4, penalty_factor: 20}
   qp: {max_iterations: 500, dual_tolerance: 1.0e-10}
@@ -157,6 +162,7 @@ sensors: {noise_sigma_m: 0.05, noise_fraction: 0.05, angle_noise_sigma_deg: 0.1,
   c.pi = PiGains{12, 40};
   c.adrc = AdrcGains{1.1, 15, 70, 50};
   c.mptp = MptpParams{30, 3, 2, 0.05, MptpForm::kHoldSpeed};
+  c.mpc = MpcParams{40, 6, 3, 0.2, 0.005, 5.0 * 40.0 / 0.25};  // the ramp from the drive
   c.pso = PsoSettings{40, 80, 0.6, 1.4, 1.6, 0.4, 20};
   c.qp = QpSettings{500, 1e-10};
   c.seed = 42;
@@ -191,7 +197,7 @@ TEST(ScenarioKeysControlTest, PluginPathIsRelativeToTheFileThatWritesIt) {
 
 TEST(ScenarioKeysControlTest, BadControllerNameSuggestsTheClosest) {
   EXPECT_EQ(OnlyError("control:\n  controller: pso_mptp\n"),
-            "case.yaml:2:15: control.controller: must be one of none, pi, adrc, mptp, pso-mptp; "
+            "case.yaml:2:15: control.controller: must be one of none, pi, adrc, mptp, pso-mptp, mpc; "
             "got \"pso_mptp\" (did you mean pso-mptp?)");
   EXPECT_EQ(OnlyError("control:\n  mptp: {form: hold}\n"),
             "case.yaml:2:16: control.mptp.form: must be one of paper_deviation, hold_speed; got "

@@ -179,7 +179,7 @@ int InitBuiltinWinch(void* state, const BuiltinWinchConfig& config, double initi
     b->initial_length_m = initial_length_m;
     b->rope_per_motor_rad = RopePerMotorRadian(config.drive.winch);
     b->reflection = ReflectOntoRope(config.drive.winch, b->drive->shaft_inertia_kg_m2());
-    b->reference_rad.assign(static_cast<std::size_t>(controller.mptp.prediction_horizon) + 1, 0.0);
+    b->reference_rad.assign(static_cast<std::size_t>(PreviewHorizon(controller)) + 1, 0.0);
     return 0;
   } catch (const std::exception& e) {
     b->~Builtin();  // the host destroys only a state whose init succeeded
