@@ -7,6 +7,8 @@
 //           further ahead
 //   ar:     causal; an autoregressive model of the measured reference fitted online by
 //           recursive least squares with forgetting, iterated Np steps ahead
+//   harmonic: causal; a Kalman filter on a level with a rate plus a bank of oscillators
+//           over the wave band, propagated Np steps ahead
 #pragma once
 
 #include <memory>
@@ -17,7 +19,7 @@
 
 namespace heavesim {
 
-enum class PredictorKind { kOracle, kAutoregressive };
+enum class PredictorKind { kOracle, kAutoregressive, kHarmonic };
 
 struct PredictorParams {
   PredictorKind kind = PredictorKind::kOracle;
@@ -25,6 +27,14 @@ struct PredictorParams {
   double ar_forgetting = 0.999;  // RLS forgetting factor per sample
   int ar_decimation = 5;         // fit the AR model on every n-th control sample
   double oracle_offset_s = 1.0;  // the oracle's offset filter and anchor decay, s
+  // the harmonic predictor's wave model (harmonic_predictor.cc says where each comes from)
+  int harmonic_count = 24;               // oscillators in the bank
+  double harmonic_min_radps = 0.25;      // lowest oscillator frequency, rad/s
+  double harmonic_max_radps = 2.5;       // highest oscillator frequency, rad/s
+  double harmonic_heave_m = 1.0;         // the heave's expected standard deviation, m
+  double harmonic_coherence_s = 30.0;    // an amplitude changes by its own size in this time, s
+  double harmonic_noise_m = 0.05;        // measurement noise standard deviation, m
+  double harmonic_level_rate_mps = 0.2;  // the level's rate changes by this per coherence time
 
   bool operator==(const PredictorParams&) const = default;
 };
@@ -48,5 +58,8 @@ class ReferencePredictor {
 std::unique_ptr<ReferencePredictor> MakeOraclePredictor(std::vector<double> recorded, double period_s,
                                                         double offset_time_s = 1.0);
 std::unique_ptr<ReferencePredictor> MakeArPredictor(const PredictorParams& params, double period_s);
+/// Throws std::invalid_argument naming the parameter and its value.
+std::unique_ptr<ReferencePredictor> MakeHarmonicPredictor(const PredictorParams& params,
+                                                          double period_s);
 
 }  // namespace heavesim

@@ -3,7 +3,8 @@
 // glibc a definition in the executable wins over libc's, and __libc_malloc is the
 // real one. Elsewhere, and under AddressSanitizer (which owns malloc itself), the
 // count is unavailable and the test skips. Include this from one test file of a binary
-// only (it defines the functions).
+// only (it defines the functions); another file of the same binary defines
+// ALLOC_COUNTER_DECLARATIONS_ONLY before including it.
 #pragma once
 
 #include <cstddef>
@@ -33,7 +34,7 @@ inline constexpr bool kAvailable = false;
 
 }  // namespace alloc_counter
 
-#if defined(HEAVESIM_COUNT_MALLOC)
+#if defined(HEAVESIM_COUNT_MALLOC) && !defined(ALLOC_COUNTER_DECLARATIONS_ONLY)
 extern "C" {
 void* __libc_malloc(std::size_t);
 void* __libc_calloc(std::size_t, std::size_t);

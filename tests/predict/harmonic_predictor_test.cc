@@ -1,0 +1,230 @@
+// The causal harmonic (Kalman filter) predictor: accuracy on a sinusoid between its
+// bank frequencies, against the AR predictor on two waves and on an irregular sea under
+// noise, determinism, checkpoints, no allocation in steady state, parameter checks.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <functional>
+#include <numbers>
+#include <random>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+// the counting functions are defined in ar_predictor_test.cc, of the same binary
+#define ALLOC_COUNTER_DECLARATIONS_ONLY
+#include "alloc_counter.h"
+#include "common/state_archive.h"
+#include "predict/predictor.h"
+
+namespace heavesim {
+namespace {
+
+constexpr double kT = 0.01;  // control period: 100 Hz
+constexpr int kAhead = 20;   // Np, 0.2 s
+constexpr double kWarmUp_s = 30.0;
+constexpr double kPi = std::numbers::pi;
+
+using Signal = std::function<double(double)>;
+using Factory = std::function<std::unique_ptr<ReferencePredictor>()>;
+
+std::unique_ptr<ReferencePredictor> Harmonic() { return MakeHarmonicPredictor(PredictorParams{}, kT); }
+std::unique_ptr<ReferencePredictor> Ar() { return MakeArPredictor(PredictorParams{}, kT); }
+
+// RMS of (prediction kAhead steps ahead - truth) over [warm-up, end); `noise` (standard
+// deviation, m) is added to the measurement only, Gaussian from mt19937_64 (bit
+// specified) and Box-Muller, so both predictors see the same samples
+double RmsAheadError(const Factory& make, const Signal& y, double end_s, double noise) {
+  auto pred = make();
+  std::mt19937_64 gen(5);
+  std::vector<double> out(kAhead + 1);
+  double sum2 = 0.0;
+  int n = 0;
+  for (int k = 0; k * kT < end_s; ++k) {
+    const double t = k * kT;
+    const double u1 = ((gen() >> 11) + 1) * 0x1.0p-53, u2 = (gen() >> 11) * 0x1.0p-53;
+    const double w = std::sqrt(-2 * std::log(u1)) * std::cos(2 * kPi * u2);
+    pred->Observe(t, y(t) + noise * w);
+    pred->Predict(kAhead, out.data());
+    if (t < kWarmUp_s) continue;
+    const double e = out[kAhead] - y((k + kAhead) * kT);
+    sum2 += e * e;
+    ++n;
+  }
+  return std::sqrt(sum2 / n);
+}
+
+double TwoWaves(double t) {
+  return 25.0 + 1.0 * std::sin(2 * kPi * t / 7.57 + 0.3) + 0.6 * std::sin(2 * kPi * t / 5.1 + 1.9);
+}
+
+// a JONSWAP sea (Hs 2 m, Tp 8 s, gamma 3.3) as 30 components with random phases, each
+// frequency jittered within its bin of 0.5..3 w_p, on a 25 m level
+struct Irregular {
+  std::vector<double> w, a, phase;
+  Irregular() {
+    std::mt19937_64 gen(7);
+    const double wp = 2 * kPi / 8.0, w0 = 0.5 * wp, dw = 2.5 * wp / 30;
+    std::vector<double> s(30);
+    double m0 = 0.0;
+    for (int i = 0; i < 30; ++i) {
+      const double wi = w0 + (i + 0.5) * dw, sigma = wi <= wp ? 0.07 : 0.09;
+      const double r = std::exp(-(wi - wp) * (wi - wp) / (2 * sigma * sigma * wp * wp));
+      s[i] = std::pow(wi, -5) * std::exp(-1.25 * std::pow(wp / wi, 4)) * std::pow(3.3, r);
+      m0 += s[i] * dw;
+    }
+    for (int i = 0; i < 30; ++i) {
+      const double u = (gen() >> 11) * 0x1.0p-53, v = (gen() >> 11) * 0x1.0p-53;
+      w.push_back(w0 + (i + u) * dw);
+      a.push_back(std::sqrt(2 * s[i] / m0 * (2.0 * 2.0 / 16) * dw));  // sum a^2 / 2 = Hs^2 / 16
+      phase.push_back(2 * kPi * v);
+    }
+  }
+  double operator()(double t) const {
+    double y = 25.0;
+    for (std::size_t i = 0; i < w.size(); ++i) y += a[i] * std::cos(w[i] * t + phase[i]);
+    return y;
+  }
+};
+
+TEST(HarmonicPredictorTest, PredictsASinusoidBetweenBankFrequencies) {
+  // oracle: the sinusoid itself at t + 0.2 s. 0.9 rad/s lies between the bank points
+  // 0.828 and 0.915 (log-spaced, ratio 1.105, 1.6 % from the nearer), so no oscillator
+  // carries it alone; noise free. Tolerance 3 % of the amplitude over 30..300 s
+  // (measured 1.4 %). Without noise this is not better than AR (see the header).
+  const Signal y = [](double t) { return 25.0 + 1.2 * std::sin(0.9 * t + 0.3); };
+  const double rms = RmsAheadError(Harmonic, y, 300.0, 0.0);
+  EXPECT_LT(rms, 0.03 * 1.2);
+  std::printf("[ info ] sinusoid at 0.9 rad/s: harmonic %.2e of the amplitude, AR %.2e\n",
+              rms / 1.2, RmsAheadError(Ar, y, 300.0, 0.0) / 1.2);
+}
+
+TEST(HarmonicPredictorTest, FollowsAPayoutRampWithoutLag) {
+  // oracle: the ramp 0.2 m/s (the paper's V) under one wave, at t + 0.2 s. The level's
+  // rate state follows a steady ramp with no error in steady state, so the error is
+  // that of the wave alone: bound the same 3 % of the amplitude as above, noise free.
+  const Signal y = [](double t) { return 25.0 + 0.2 * t + 1.2 * std::sin(2 * kPi * t / 7.57 + 0.3); };
+  const double rms = RmsAheadError(Harmonic, y, 300.0, 0.0);
+  EXPECT_LT(rms, 0.03 * 1.2);
+}
+
+TEST(HarmonicPredictorTest, BeatsArOnTwoSinusoidsWithNoise) {
+  // oracle: the AR predictor's error on the same noisy samples (a differential test).
+  // Noise 2 % of the larger amplitude (1 m). The AR model passes the noise into its
+  // coefficients; the filter averages it over the coherence time. Measured 0.017 m
+  // against 0.035 m; the bound 0.8 x AR leaves room for the seed.
+  const double noise = 0.02;
+  const double harmonic = RmsAheadError(Harmonic, TwoWaves, 300.0, noise);
+  const double ar = RmsAheadError(Ar, TwoWaves, 300.0, noise);
+  EXPECT_LT(harmonic, 0.8 * ar);
+  std::printf("[ info ] two waves, 2 %% noise: harmonic %.4f m, AR %.4f m RMS\n", harmonic, ar);
+}
+
+TEST(HarmonicPredictorTest, BeatsArOnAnIrregularSeaWithNoise) {
+  // oracle: the AR predictor on the same samples. The irregular sea (std 0.5 m) with
+  // noise of 1 cm (2 % of its std) and of 5 cm (a motion reference unit's accuracy,
+  // cases 4-6). Measured 0.015 / 0.043 m against AR 0.024 / 0.068 m; bound 0.8 x AR.
+  const Irregular sea;
+  const Signal y = [&](double t) { return sea(t); };
+  for (double noise : {0.01, 0.05}) {
+    const double harmonic = RmsAheadError(Harmonic, y, 300.0, noise);
+    const double ar = RmsAheadError(Ar, y, 300.0, noise);
+    EXPECT_LT(harmonic, 0.8 * ar) << "noise " << noise;
+    std::printf("[ info ] JONSWAP Tp 8 s, noise %.2f m: harmonic %.4f m, AR %.4f m RMS\n", noise,
+                harmonic, ar);
+  }
+}
+
+TEST(HarmonicPredictorTest, IsDeterministicAndRestoresItsState) {
+  // oracle: bit equality: two predictors fed the same series agree; a third, loaded at
+  // k = 3000 from the first one's SaveState, agrees with it from then on
+  auto a = Harmonic();
+  auto b = Harmonic();
+  EXPECT_STREQ(a->name(), "harmonic");
+  std::vector<double> oa(301), ob(301), oc(301);
+  std::unique_ptr<ReferencePredictor> c;
+  for (int k = 0; k < 6000; ++k) {
+    const double y = TwoWaves(k * kT) + 0.01 * std::sin(37.0 * k);
+    a->Observe(k * kT, y);
+    b->Observe(k * kT, y);
+    a->Predict(300, oa.data());
+    b->Predict(300, ob.data());
+    ASSERT_EQ(std::memcmp(oa.data(), ob.data(), oa.size() * sizeof(double)), 0) << k;
+    if (k == 3000) {
+      StateWriter w;
+      a->SaveState(w);
+      c = Harmonic();
+      StateReader r(w.bytes());
+      c->LoadState(r);
+      EXPECT_TRUE(r.AtEnd());
+    } else if (c) {
+      c->Observe(k * kT, y);
+    }
+    if (c) {
+      c->Predict(300, oc.data());
+      ASSERT_EQ(std::memcmp(oa.data(), oc.data(), oa.size() * sizeof(double)), 0) << k;
+    }
+  }
+}
+
+TEST(HarmonicPredictorTest, ObserveAndPredictDoNotAllocateInSteadyState) {
+  // oracle: a count of calls to malloc and operator new (alloc_counter.h) around
+  // Observe and Predict of 300 steps
+  if (!alloc_counter::kAvailable) GTEST_SKIP() << "malloc counting needs glibc, without ASan";
+  auto pred = Harmonic();
+  std::vector<double> out(301);
+  for (int k = 0; k < 100; ++k) {
+    pred->Observe(k * kT, TwoWaves(k * kT));
+    pred->Predict(300, out.data());
+  }
+  alloc_counter::Start();
+  for (int k = 100; k < 3000; ++k) {
+    pred->Observe(k * kT, TwoWaves(k * kT));
+    pred->Predict(300, out.data());
+  }
+  EXPECT_EQ(alloc_counter::Stop(), 0);
+}
+
+TEST(HarmonicPredictorTest, RejectsBadParametersNamingThemWithTheValue) {
+  // oracle: the message names the parameter and the value
+  const auto expect = [](PredictorParams p, const char* name, const char* got, double period_s = kT) {
+    try {
+      MakeHarmonicPredictor(p, period_s);
+      ADD_FAILURE() << name << ": no throw";
+    } catch (const std::invalid_argument& e) {
+      const std::string what = e.what();
+      EXPECT_NE(what.find(name), std::string::npos) << what;
+      EXPECT_NE(what.find(got), std::string::npos) << what;
+    }
+  };
+  PredictorParams p;
+  p.harmonic_count = 0;
+  expect(p, "harmonic_count", "got 0");
+  p = PredictorParams{};
+  p.harmonic_min_radps = -1.0;
+  expect(p, "harmonic_min_radps", "got -1");
+  p = PredictorParams{};
+  p.harmonic_max_radps = 0.2;  // below the minimum
+  expect(p, "harmonic_max_radps", "got 0.2");
+  p = PredictorParams{};
+  p.harmonic_max_radps = 400.0;  // above pi / T = 314 rad/s
+  expect(p, "harmonic_max_radps", "got 400");
+  p = PredictorParams{};
+  p.harmonic_heave_m = 0.0;
+  expect(p, "harmonic_heave_m", "got 0");
+  p = PredictorParams{};
+  p.harmonic_coherence_s = -3.0;
+  expect(p, "harmonic_coherence_s", "got -3");
+  p = PredictorParams{};
+  p.harmonic_noise_m = 0.0;
+  expect(p, "harmonic_noise_m", "got 0");
+  p = PredictorParams{};
+  p.harmonic_level_rate_mps = std::nan("");
+  expect(p, "harmonic_level_rate_mps", "got nan");
+  expect(PredictorParams{}, "period_s", "got 0", 0.0);
+}
+
+}  // namespace
+}  // namespace heavesim
