@@ -166,11 +166,20 @@ void ReadControl(ReadContext& ctx, MapView& control, const Scenario& s, const Po
 
 void ReadPredict(MapView& predict, PredictorParams* p) {
   predict.Enum("mode", &p->kind,
-               {{"oracle", PredictorKind::kOracle}, {"ar", PredictorKind::kAutoregressive}});
+               {{"oracle", PredictorKind::kOracle},
+                {"ar", PredictorKind::kAutoregressive},
+                {"harmonic", PredictorKind::kHarmonic}});
   predict.Integer("ar_order", &p->ar_order, 1, 64);
   predict.Number("ar_forgetting", &p->ar_forgetting, Range{0.0, 1.0, true, false});
   predict.Integer("ar_decimation", &p->ar_decimation, 1, 1000);
   predict.Number("oracle_offset_s", &p->oracle_offset_s, Range::Positive());
+  predict.Integer("harmonic_count", &p->harmonic_count, 1, 100);
+  predict.Number("harmonic_min_radps", &p->harmonic_min_radps, Range::Positive());
+  predict.Number("harmonic_max_radps", &p->harmonic_max_radps, Range::Positive());
+  predict.Number("harmonic_heave_m", &p->harmonic_heave_m, Range::Positive());
+  predict.Number("harmonic_coherence_s", &p->harmonic_coherence_s, Range::Positive());
+  predict.Number("harmonic_noise_m", &p->harmonic_noise_m, Range::Positive());
+  predict.Number("harmonic_level_rate_mps", &p->harmonic_level_rate_mps, Range::Positive());
 }
 
 }  // namespace heavesim::scenario_detail

@@ -126,6 +126,29 @@ sensors: {noise_sigma_m: 0.05, noise_fraction: 0.05, angle_noise_sigma_deg: 0.1,
   EXPECT_TRUE(s.sensors == sensors);
 }
 
+TEST(ScenarioKeysControlTest, HarmonicPredictorKeysReachTheirFields) {
+  // oracle: the struct written field by field
+  const Scenario s = MustLoad(R"(
+predict: {mode: harmonic, harmonic_count: 12, harmonic_min_radps: 0.3, harmonic_max_radps: 2,
+          harmonic_heave_m: 0.8, harmonic_coherence_s: 20, harmonic_noise_m: 0.01,
+          harmonic_level_rate_mps: 0.1}
+)");
+  PredictorParams want;
+  want.kind = PredictorKind::kHarmonic;
+  want.harmonic_count = 12;
+  want.harmonic_min_radps = 0.3;
+  want.harmonic_max_radps = 2.0;
+  want.harmonic_heave_m = 0.8;
+  want.harmonic_coherence_s = 20.0;
+  want.harmonic_noise_m = 0.01;
+  want.harmonic_level_rate_mps = 0.1;
+  EXPECT_TRUE(s.predict == want);
+  EXPECT_EQ(OnlyError("predict:\n  harmonic_count: 0\n"),
+            "case.yaml:2:19: predict.harmonic_count: must be in [1, 100], got 0");
+  EXPECT_EQ(OnlyError("predict:\n  harmonic_noise_m: 0\n"),
+            "case.yaml:2:21: predict.harmonic_noise_m: must be > 0, got 0");
+}
+
 TEST(ScenarioKeysControlTest, PluginPathIsRelativeToTheFileThatWritesIt) {
   ScratchDir dir;
   const std::string lib = dir.Write("plugins/libmine.so", "not really a library\n");
@@ -154,7 +177,7 @@ TEST(ScenarioKeysControlTest, BadControllerNameSuggestsTheClosest) {
   EXPECT_EQ(OnlyError("control:\n  period: 0.01\n"),
             "case.yaml:2:3: control.period: unknown key; did you mean \"control.period_s\"?");
   EXPECT_EQ(OnlyError("predict:\n  mode: AR\n"),
-            "case.yaml:2:9: predict.mode: must be one of oracle, ar; got \"AR\" (did you mean ar?)");
+            "case.yaml:2:9: predict.mode: must be one of oracle, ar, harmonic; got \"AR\" (did you mean ar?)");
 }
 
 TEST(ScenarioKeysControlTest, PeriodMustBeAWholeNumberOfPhysicsSteps) {
