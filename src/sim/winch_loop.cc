@@ -81,6 +81,8 @@ WinchLoop::WinchLoop(const Scenario& s, const PassiveRecord* passive, const Init
   if (s.predict.kind == PredictorKind::kOracle) {
     predictor_ = MakeOraclePredictor(passive ? passive->reference_m : std::vector<double>{}, s.control.period_s,
                                      s.predict.oracle_offset_s);
+  } else if (s.predict.kind == PredictorKind::kHarmonic) {
+    predictor_ = MakeHarmonicPredictor(s.predict, s.control.period_s);
   } else {
     predictor_ = MakeArPredictor(s.predict, s.control.period_s);
   }
