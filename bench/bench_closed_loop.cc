@@ -53,7 +53,7 @@ int main(int argc, char** argv) {
   std::printf("Case 2, %.0f s at %.0f Hz physics, control period %.0f ms\n", duration, base.physics.rate_hz,
               1e3 * base.control.period_s);
   std::printf("engine only (kinematic winch): %.3f s wall, %.0fx real time\n", engine_only, duration / engine_only);
-  for (const char* controller : {"mptp", "pso-mptp", "pi", "adrc"}) {
+  for (const char* controller : {"mptp", "pso-mptp", "pi", "adrc", "mpc"}) {
     const Scenario s = Case2(controller, duration);
     const double wall = TimeRun(s, closed);
     std::printf("closed loop %-8s: %.3f s wall, %.0fx real time, %.2f x engine only (adds %+.0f %%)\n", controller, wall,

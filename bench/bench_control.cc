@@ -1,5 +1,6 @@
 // Google Benchmark: compute time of one control step of each position controller on
-// the heave-like reference of bench/support/closed_loop.h (exact MPTP against PSO-MPTP).
+// the heave-like reference of bench/support/closed_loop.h (exact MPTP against PSO-MPTP,
+// and the mpc).
 #include <benchmark/benchmark.h>
 
 #include "bench/support/closed_loop.h"
@@ -26,6 +27,8 @@ BENCHMARK_CAPTURE(BM_ControlStep, mptp_nc3, ControllerKind::kMptp, 3)->Unit(benc
 BENCHMARK_CAPTURE(BM_ControlStep, pso_mptp_nc3, ControllerKind::kPsoMptp, 3)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_ControlStep, pi, ControllerKind::kPi, 1)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_ControlStep, adrc, ControllerKind::kAdrc, 1)->Unit(benchmark::kMicrosecond);
+// the mpc at its defaults: Np = Nc = 30, a 30-variable QP every period
+BENCHMARK_CAPTURE(BM_ControlStep, mpc_nc30, ControllerKind::kMpc, 1)->Unit(benchmark::kMicrosecond);
 
 }  // namespace heavesim
 
