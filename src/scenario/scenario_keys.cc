@@ -399,7 +399,7 @@ void ReadScenario(ReadContext& ctx, const YNode& root, Scenario* s) {
   }
   {
     MapView predict = top.Section("predict");
-    ReadPredict(predict, &s->predict);
+    ReadPredict(ctx, predict, s->control.period_s, &s->predict);
   }
   {
     MapView sensors = top.Section("sensors");

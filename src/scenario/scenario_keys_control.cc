@@ -213,7 +213,7 @@ void ReadControl(ReadContext& ctx, MapView& control, const Scenario& s, const Po
   }
 }
 
-void ReadPredict(MapView& predict, PredictorParams* p) {
+void ReadPredict(ReadContext& ctx, MapView& predict, double control_period_s, PredictorParams* p) {
   predict.Enum("mode", &p->kind,
                {{"oracle", PredictorKind::kOracle},
                 {"ar", PredictorKind::kAutoregressive},
@@ -229,6 +229,19 @@ void ReadPredict(MapView& predict, PredictorParams* p) {
   predict.Number("harmonic_coherence_s", &p->harmonic_coherence_s, Range::Positive());
   predict.Number("harmonic_noise_m", &p->harmonic_noise_m, Range::Positive());
   predict.Number("harmonic_level_rate_mps", &p->harmonic_level_rate_mps, Range::Positive());
+  // the oscillator bank as the predictor will check it, reported here at its key
+  CheckOrder(ctx, "predict.harmonic_min_radps", p->harmonic_min_radps, "predict.harmonic_max_radps",
+             p->harmonic_max_radps, false);
+  const double nyquist = std::acos(-1.0) / control_period_s;
+  if (p->harmonic_max_radps >= nyquist && !ctx.HadError("predict.harmonic_max_radps") &&
+      !ctx.HadError("control.period_s")) {
+    const YNode* at = ctx.Given("predict.harmonic_max_radps");
+    if (!at) at = ctx.Given("control.period_s");
+    if (at)
+      ctx.Error(at->pos, at == ctx.Given("control.period_s") ? "control.period_s" : "predict.harmonic_max_radps",
+                "predict.harmonic_max_radps must be below the Nyquist rate pi / control.period_s = " +
+                    FormatNumber(nyquist) + " rad/s, got " + FormatNumber(p->harmonic_max_radps));
+  }
 }
 
 }  // namespace heavesim::scenario_detail

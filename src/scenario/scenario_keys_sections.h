@@ -53,7 +53,7 @@ void ReadDrive(ReadContext& ctx, MapView& drive, const Pos& fallback, DriveParam
 void ReadControl(ReadContext& ctx, MapView& control, const Scenario& s, const Pos& fallback,
                  ControlParams* p);
 
-void ReadPredict(MapView& predict, PredictorParams* p);
+void ReadPredict(ReadContext& ctx, MapView& predict, double control_period_s, PredictorParams* p);
 /// sensors.*: noise, delay, rate, and the faults (dropouts, delay changes).
 void ReadSensors(ReadContext& ctx, MapView& sensors, SensorsParams* p);
 

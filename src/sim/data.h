@@ -40,6 +40,7 @@ struct RopeEvents {
 struct RunStatistics {
   RunningStats load_heave_m, tip_heave_m, hull_heave_m, tension_N, alpha_rad, beta_rad, waves_m,
       load_error_m, drift_m;
+  WindowedStats load_error_by_window_m;  // d in each window (metrics.h, kCeWindows)
   RopeEvents rope;
   WinchLimitCounter winch;   // W and dW as the host measures them (driven runs)
   DriveMetrics::Sums drive;  // the plugin's telemetry figures (driven runs)

@@ -1,5 +1,6 @@
 #include "sim/metrics.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 
@@ -11,6 +12,28 @@ namespace {
 bool Over(double value, double limit) { return std::abs(value) > limit * (1.0 + 1e-9) + 1e-12; }
 bool Violates(double value, double limit) { return Over(value, limit * (1.0 + kWinchLimitTolerance)); }
 }  // namespace
+
+int CeWindow(double t_s) {
+  // a boundary reached as a sum of steps (9.9999999999 or 10.0000000001) is the same
+  // row either way: 1e-6 s is far below any output period
+  const double k = std::ceil(t_s / kCeWindowSeconds - 1e-6 / kCeWindowSeconds) - 1.0;
+  return static_cast<int>(std::clamp(k, 0.0, double(kCeWindows - 1)));
+}
+
+nlohmann::ordered_json WindowedCeJson(const WindowedStats& d, const WindowedStats& h, double duration_s) {
+  nlohmann::ordered_json out = nlohmann::ordered_json::array();
+  for (int w = 0; w < kCeWindows; ++w) {
+    if (d[w].count() == 0) continue;
+    const double sd = d[w].stddev(), sh = h[w].stddev();
+    const double to = w == kCeWindows - 1 ? duration_s : std::min(kCeWindowSeconds * (w + 1), duration_s);
+    out.push_back({{"from_s", kCeWindowSeconds * w},
+                   {"to_s", to},
+                   {"ce_percent", CompensationEfficiency(sd, sh)},
+                   {"std_d_m", sd},
+                   {"std_h_m", sh}});
+  }
+  return out;
+}
 
 double CompensationEfficiency(double std_d, double std_h) {
   return std_h > 0.0 ? (1.0 - std_d / std_h) * 100.0 : 0.0;

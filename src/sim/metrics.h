@@ -7,6 +7,7 @@
 #pragma once
 
 #include <algorithm>
+#include <array>
 #include <string>
 #include <vector>
 
@@ -17,9 +18,22 @@
 
 namespace heavesim {
 
+/// Formula (41) over parts of the run too: windows of kCeWindowSeconds, so a CE that
+/// changes during the run (a hoist into the swing's resonance, Cases 3 and 6) shows
+/// where it changes. Fixed in time, not a fraction of the duration, so a run resumed
+/// with a longer duration bins as the straight run does; the last window takes the rest
+/// of a run longer than kCeWindows of them.
+inline constexpr double kCeWindowSeconds = 10.0;
+inline constexpr int kCeWindows = 64;
+/// The window of time t: a row on a boundary closes its window (t = 10 s is the first
+/// window's last row), t = 0 opens the first.
+int CeWindow(double t_s);
+using WindowedStats = std::array<RunningStats, kCeWindows>;
+
 struct PassiveStats {
   RunningStats load_error_m;     // h
   RunningStats boom_tip_heave_m; // h of the paper's literal reading
+  WindowedStats load_error_by_window_m;  // h in each window
 };
 
 /// Formula (37) as the host measures it, whatever the winch plugin reports: the rope
@@ -96,5 +110,9 @@ class DriveMetrics {
 
 /// CE of Formula (41) in % from the two standard deviations (0 when h is 0).
 double CompensationEfficiency(double std_d, double std_h);
+
+/// [{from_s, to_s, ce_percent, std_d_m, std_h_m}] of each window that has rows, to_s
+/// at most duration_s.
+nlohmann::ordered_json WindowedCeJson(const WindowedStats& d, const WindowedStats& h, double duration_s);
 
 }  // namespace heavesim

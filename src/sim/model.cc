@@ -57,6 +57,7 @@ class PassiveRecorder final : public RunObserver {
     }
     if (output) {
       out_.stats.load_error_m.Add(s.load_error_m);
+      out_.stats.load_error_by_window_m[CeWindow(s.time_s)].Add(s.load_error_m);
       out_.stats.boom_tip_heave_m.Add(s.boom_tip_heave_m);
     }
   }

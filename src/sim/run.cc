@@ -122,6 +122,7 @@ nlohmann::ordered_json Summary(const Model& model, const Data& data, const RunOu
     c["preview_rms_error_m"] = loop->preview_rms_error_m();
     c["ce_percent"] = CompensationEfficiency(std_d, std_h);
     c["ce_paper_literal_percent"] = CompensationEfficiency(std_d, std_h_ship);
+    c["ce_by_window"] = WindowedCeJson(st.load_error_by_window_m, passive.load_error_by_window_m, scenario.duration_s);
     c["std_d_m"] = std_d;
     c["std_h_m"] = std_h;
     c["std_h_ship_heave_m"] = std_h_ship;

@@ -53,8 +53,9 @@ void AccumulateStep(const Model& model, Data& data) {
   }
 }
 
-void AccumulateOutput(Data& data, const SimSample& s) {
+void AccumulateOutput(const Model& model, Data& data, const SimSample& s) {
   RunStatistics& st = data.stats;
+  st.load_error_by_window_m[CeWindow(s.time_s)].Add(s.load_error_m);
   st.load_heave_m.Add(s.load_heave_m);
   st.tip_heave_m.Add(s.boom_tip_heave_m);
   st.hull_heave_m.Add(s.hull_heave_m);
@@ -115,7 +116,7 @@ RunOutcome Run(const Model& model, Data& data, RunObserver* observer, long stop_
   if (stop_step < 0) stop_step = model.rates.total_steps;
   auto output = [&] {
     const SimSample s = Sample(model, data);
-    AccumulateOutput(data, s);
+    AccumulateOutput(model, data, s);
     if (observer) observer->OnOutput(model, data, s);
   };
   // the first row, unless this Data has written it already (a resumed run)

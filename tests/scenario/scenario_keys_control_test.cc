@@ -115,6 +115,16 @@ TEST(ScenarioKeysControlTest, CapsFollowTheDrive) {
   EXPECT_DOUBLE_EQ(s.control.controller.limits.speed_cap_rad_s, s.control.speed_cap_mps * 160.0);
 }
 
+TEST(ScenarioKeysControlTest, HarmonicBankIsCheckedWhereItIsWritten) {
+  // min < max, and max below the Nyquist rate pi / T (314 rad/s at T = 10 ms)
+  const std::string order = OnlyError("predict:\n  harmonic_min_radps: 3\n  harmonic_max_radps: 2\n");
+  EXPECT_TRUE(testing_util::Contains(order, "case.yaml:2:")) << order;
+  EXPECT_TRUE(testing_util::Contains(order, "predict.harmonic_min_radps")) << order;
+  const std::string nyquist = OnlyError("predict:\n  harmonic_max_radps: 400\n");
+  EXPECT_TRUE(testing_util::Contains(nyquist, "case.yaml:2:")) << nyquist;
+  EXPECT_TRUE(testing_util::Contains(nyquist, "Nyquist")) << nyquist;
+}
+
 TEST(ScenarioKeysControlTest, GivenGainsAreLaidOverTheRule) {
   const Scenario s = MustLoad("control: {controller: pi, pi: {kp_1ps: 30}}\n");
   EXPECT_EQ(s.control.controller.pi.kp_1ps, 30.0);
