@@ -2,9 +2,9 @@
 // build the condensed QP of mptp_problem.h, solve it exactly, apply the first move,
 //   W(k) = W(k-1) + dW*(k)                                            (Formula 40)
 // Nc = 1 (the paper's): the QP is a parabola on an interval, solved in closed form.
-// Nc > 1: the primal active-set method of active_set_qp.h, started from dW = 0 (always
-// feasible, since |W(k-1)| <= Wmax). W(k-1) is the previous command, as in (40), not
-// the measured speed. Where the paper solves (39) by PSO, this is the exact answer PSO
+// Nc > 1: the primal active-set method of active_set_qp.h, started from FeasibleStart
+// (speed_bounds.h). W(k-1) is the previous command, as in (40), except while the drive
+// saturates (then the measured speed: command_limit.h). Where the paper solves (39) by PSO, this is the exact answer PSO
 // can at best reach (pso_mptp_controller.h).
 #pragma once
 
@@ -28,7 +28,7 @@ class MptpController final : public PositionController {
   /// The last step's QP and (Nc > 1) its solver state: data, solution, multipliers.
   const ActiveSetQp& solver() const { return qp_; }
   const MptpProblem& problem() const { return problem_; }
-  // the QP is solved from dW = 0 every period: W(k-1) and theta_r(k-1) are the state
+  // the QP is solved afresh every period: W(k-1) and W_r(k-1) are the state
   void SaveState(StateWriter& out) const override { out.Put(memory_); }
   void LoadState(StateReader& in) override { in.Get(memory_); }
 

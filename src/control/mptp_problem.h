@@ -45,7 +45,7 @@ struct MptpStep {
 };
 
 /// The step of Formulas (29)-(39) from the loop's input and the controller's memory of
-/// W(k-1) and theta_r(k-1); shared by the exact and the swarm solvers.
+/// W(k-1) and W_r(k-1); shared by the exact and the swarm solvers.
 inline MptpStep MakeMptpStep(const PositionControlInput& in, double previous_command_rad_s,
                              double previous_reference_step_rad) {
   MptpStep step;
