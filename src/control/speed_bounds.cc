@@ -68,7 +68,6 @@ void WriteSpeedBounds(const SpeedBoundsStep& st, const ControlLimits& lim, QpDat
   }
 }
 
-
 void FeasibleStart(const QpData& qp, Eigen::VectorXd& x, Eigen::VectorXd& scratch) {
   // backward: F_j, the sums S_j from which rows j+1.. can still be met,
   // F_j = row_j n (F_{j+1} - box_{j+1}) (row 0 is dW_0's box); held in x (lower) and
