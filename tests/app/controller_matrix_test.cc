@@ -28,36 +28,44 @@ std::vector<fs::path> ShippedScenarios() {
   return out;
 }
 
-TEST(ControllerMatrixTest, EveryShippedScenarioRunsWithEveryBuiltInController) {
+// one test per controller, so that ctest runs them side by side
+class ControllerMatrixTest : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(ControllerMatrixTest, EveryShippedScenarioRunsWithTheController) {
+  const std::string controller = GetParam();
   const auto scenarios = ShippedScenarios();
   ASSERT_GE(scenarios.size(), 19u);  // the 8 paper cases, read strictly and faithfully, default, mesh, irregular
-  const fs::path dir = TempDir("matrix");
+  const fs::path dir = TempDir("matrix_" + controller);
   for (const auto& scenario : scenarios) {
-    for (const char* controller : {"pi", "adrc", "mptp", "pso-mptp", "mpc"}) {
-      const std::string name =
-          scenario.parent_path().filename().string() + "_" + scenario.stem().string() + "_" + controller;
-      const fs::path out = dir / name;
-      const auto r = Heavesim("run " + scenario.string() + " --set control.controller=" + controller +
-                              " --set duration_s=20 --out " + out.string());
-      EXPECT_EQ(r.exit_code, 0) << name << ": " << r.output;
-      if (r.exit_code != 0) continue;
-      const auto j = nlohmann::json::parse(ReadFile(out / "summary.json"));
-      EXPECT_EQ(j["status"], "ok") << name;
-      EXPECT_EQ(j["compensation"]["controller"], controller) << name;
-      // what each controller promises: the drive's caps always; Formula (37)'s limits on W,
-      // or on W~ where only the MPTP's QP bounds it (PI and ADRC have no W_r)
-      const auto& limits = j["compensation"]["limits"];
-      EXPECT_EQ(limits["W_cap_violations"].get<long>(), 0) << name << ": peak " << limits["speed_peak_mps"];
-      EXPECT_EQ(limits["dW_cap_violations"].get<long>(), 0) << name << ": peak " << limits["increment_peak_mps"];
-      const std::string name_of = controller;
-      const bool bounds_deviation = name_of == "mptp" || name_of == "pso-mptp" || name_of == "mpc";
-      if (limits["on"] == "absolute" || bounds_deviation) {
-        EXPECT_EQ(limits["W_violations"].get<long>(), 0) << name << ": peak " << limits["W_peak_mps"];
-        EXPECT_EQ(limits["dW_violations"].get<long>(), 0) << name << ": peak " << limits["dW_peak_mps"];
-      }
-      fs::remove_all(out);
+    const std::string name =
+        scenario.parent_path().filename().string() + "_" + scenario.stem().string() + "_" + controller;
+    const fs::path out = dir / name;
+    const auto r = Heavesim("run " + scenario.string() + " --set control.controller=" + controller +
+                            " --set duration_s=20 --out " + out.string());
+    EXPECT_EQ(r.exit_code, 0) << name << ": " << r.output;
+    if (r.exit_code != 0) continue;
+    const auto j = nlohmann::json::parse(ReadFile(out / "summary.json"));
+    EXPECT_EQ(j["status"], "ok") << name;
+    EXPECT_EQ(j["compensation"]["controller"], controller) << name;
+    // what each controller promises: the drive's caps always; Formula (37)'s limits on W,
+    // or on W~ where only the predictive controllers bound it (PI and ADRC have no W_r)
+    const auto& limits = j["compensation"]["limits"];
+    EXPECT_EQ(limits["W_cap_violations"].get<long>(), 0) << name << ": peak " << limits["speed_peak_mps"];
+    EXPECT_EQ(limits["dW_cap_violations"].get<long>(), 0) << name << ": peak " << limits["increment_peak_mps"];
+    const bool bounds_deviation = controller == "mptp" || controller == "pso-mptp" || controller == "mpc";
+    if (limits["on"] == "absolute" || bounds_deviation) {
+      EXPECT_EQ(limits["W_violations"].get<long>(), 0) << name << ": peak " << limits["W_peak_mps"];
+      EXPECT_EQ(limits["dW_violations"].get<long>(), 0) << name << ": peak " << limits["dW_peak_mps"];
     }
+    fs::remove_all(out);
   }
 }
+
+INSTANTIATE_TEST_SUITE_P(BuiltIn, ControllerMatrixTest, ::testing::Values("pi", "adrc", "mptp", "pso-mptp", "mpc"),
+                         [](const ::testing::TestParamInfo<const char*>& info) {
+                           std::string n = info.param;
+                           std::replace(n.begin(), n.end(), '-', '_');
+                           return n;
+                         });
 
 }  // namespace
