@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <chrono>
 
-#include "control/mptp_problem.h"
 #include "control/speed_bounds.h"
 
 namespace heavesim {
@@ -39,16 +38,8 @@ PositionControlOutput MpcController::Step(const PositionControlInput& in) {
   step.reference_count = in.reference_count;
   problem_.Build(step, lim, qp_.data());
 
-  SolveInfo info;
   double dw = 0.0;
-  if (params_.control_horizon == 1) {
-    dw = SolveScalarQp(qp_.data());
-    info.cost = qp_.data().Objective(&dw);
-  } else {
-    FeasibleStart(qp_.data(), start_, scratch_);
-    info = qp_.Solve(start_);
-    dw = info.status > 0 ? qp_.x()(0) : start_(0);
-  }
+  SolveInfo info = SolveFirstMove(qp_, start_, scratch_, &dw);
   const double w = LimitCommand(w_prev + dw, w_prev, lim);
   info.solve_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return memory_.Commit(w, in, info);

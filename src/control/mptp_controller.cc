@@ -26,17 +26,8 @@ PositionControlOutput MptpController::Step(const PositionControlInput& in) {
   problem_.Build(MakeMptpStep(in, w_prev, memory_.previous_reference_step_rad), limits_, qp_.data());
 
   // exact solution: closed form for Nc = 1, active set otherwise
-  SolveInfo info;
   double dw = 0.0;
-  if (params_.control_horizon == 1) {
-    dw = SolveScalarQp(qp_.data());
-    info.cost = qp_.data().Objective(&dw);
-  } else {
-    FeasibleStart(qp_.data(), start_, scratch_);
-    info = qp_.Solve(start_);
-    // the iterate is feasible even at the iteration cap; on failure hold W(k-1)
-    if (info.status > 0) dw = qp_.x()(0);
-  }
+  SolveInfo info = SolveFirstMove(qp_, start_, scratch_, &dw);
 
   // Formula (40), held inside (37) to the last ulp
   const double w = LimitCommand(w_prev + dw, w_prev, limits_);

@@ -29,6 +29,15 @@ void Require(bool ok, const char* field, const char* rule, double value) {
 
 bool Finite(double v) { return std::isfinite(v); }
 
+// the horizons and weights of the MPTP and the mpc, under control.<prefix>
+void RequireHorizonsAndWeights(const std::string& prefix, int np, int nc, double q, double r) {
+  Require(np >= 1 && np <= 10000, (prefix + ".prediction_horizon").c_str(), "in [1, 10000]", np);
+  Require(nc >= 1 && nc <= std::min(np, 100), (prefix + ".control_horizon").c_str(),
+          "in [1, min(prediction_horizon, 100)]", nc);
+  Require(Finite(q) && q > 0, (prefix + ".q_weight").c_str(), "> 0", q);
+  Require(Finite(r) && r >= 0, (prefix + ".r_weight").c_str(), ">= 0", r);
+}
+
 void Validate(const ControllerParams& p) {
   const ControlLimits& l = p.limits;
   Require(Finite(l.speed_max_rad_s) && l.speed_max_rad_s > 0, "limits.speed_max_rad_s", "> 0",
@@ -54,12 +63,7 @@ void Validate(const ControllerParams& p) {
       return;
     case ControllerKind::kMpc: {
       const MpcParams& m = p.mpc;
-      Require(m.prediction_horizon >= 1 && m.prediction_horizon <= 10000, "mpc.prediction_horizon",
-              "in [1, 10000]", m.prediction_horizon);
-      Require(m.control_horizon >= 1 && m.control_horizon <= std::min(m.prediction_horizon, 100),
-              "mpc.control_horizon", "in [1, min(prediction_horizon, 100)]", m.control_horizon);
-      Require(Finite(m.q_weight) && m.q_weight > 0, "mpc.q_weight", "> 0", m.q_weight);
-      Require(Finite(m.r_weight) && m.r_weight >= 0, "mpc.r_weight", ">= 0", m.r_weight);
+      RequireHorizonsAndWeights("mpc", m.prediction_horizon, m.control_horizon, m.q_weight, m.r_weight);
       Require(Finite(m.speed_loop_lag_s) && m.speed_loop_lag_s >= 0, "mpc.speed_loop_lag_s", ">= 0",
               m.speed_loop_lag_s);
       Require(Finite(m.ramp_rad_s2) && m.ramp_rad_s2 >= 0, "mpc.ramp_rad_s2", ">= 0", m.ramp_rad_s2);
@@ -71,12 +75,7 @@ void Validate(const ControllerParams& p) {
       break;
   }
   const MptpParams& m = p.mptp;
-  Require(m.prediction_horizon >= 1 && m.prediction_horizon <= 10000, "mptp.prediction_horizon",
-          "in [1, 10000]", m.prediction_horizon);
-  Require(m.control_horizon >= 1 && m.control_horizon <= std::min(m.prediction_horizon, 100),
-          "mptp.control_horizon", "in [1, min(prediction_horizon, 100)]", m.control_horizon);
-  Require(Finite(m.q_weight) && m.q_weight > 0, "mptp.q_weight", "> 0", m.q_weight);
-  Require(Finite(m.r_weight) && m.r_weight >= 0, "mptp.r_weight", ">= 0", m.r_weight);
+  RequireHorizonsAndWeights("mptp", m.prediction_horizon, m.control_horizon, m.q_weight, m.r_weight);
   if (p.kind == ControllerKind::kMptp) {
     Require(p.qp.max_iterations >= 0, "qp.max_iterations", ">= 0", p.qp.max_iterations);
     Require(Finite(p.qp.dual_tolerance) && p.qp.dual_tolerance >= 0, "qp.dual_tolerance", ">= 0",

@@ -3,6 +3,8 @@
 
 #include <algorithm>
 
+#include "control/mptp_problem.h"
+
 namespace heavesim {
 namespace {
 
@@ -90,6 +92,20 @@ void FeasibleStart(const QpData& qp, Eigen::VectorXd& x, Eigen::VectorXd& scratc
     x(l) = move;
     sum += move;
   }
+}
+
+SolveInfo SolveFirstMove(ActiveSetQp& solver, Eigen::VectorXd& start, Eigen::VectorXd& scratch, double* first_move) {
+  SolveInfo info;
+  *first_move = 0.0;
+  if (solver.data().variables() == 1) {
+    *first_move = SolveScalarQp(solver.data());
+    info.cost = solver.data().Objective(first_move);
+    return info;
+  }
+  FeasibleStart(solver.data(), start, scratch);
+  info = solver.Solve(start);
+  if (info.status > 0) *first_move = solver.x()(0);
+  return info;
 }
 
 }  // namespace heavesim

@@ -12,6 +12,7 @@
 
 #include <Eigen/Core>
 
+#include "control/active_set_qp.h"
 #include "control/position_controller.h"
 #include "control/qp_data.h"
 
@@ -30,5 +31,10 @@ void WriteSpeedBounds(const SpeedBoundsStep& step, const ControlLimits& limits, 
 /// the moves nearest 0 from which every later row can still be met. x and scratch have
 /// Nc entries. Allocates nothing.
 void FeasibleStart(const QpData& qp, Eigen::VectorXd& x, Eigen::VectorXd& scratch);
+
+/// The exact first move dW_0 of the QP in solver.data(): the clipped parabola for
+/// Nc = 1, the active set from FeasibleStart otherwise (its iterate is feasible even at
+/// the iteration cap). On a failed solve *first_move is 0: W(k-1) is held.
+SolveInfo SolveFirstMove(ActiveSetQp& solver, Eigen::VectorXd& start, Eigen::VectorXd& scratch, double* first_move);
 
 }  // namespace heavesim
