@@ -9,7 +9,13 @@
 
 namespace heavesim {
 
-enum class HullForceModel { kPressure, kPaper };
+/// pressure: nonlinear hydrostatics + Froude-Krylov on the wetted surface; linear: the
+/// hydrodynamic database's model (linear hydrostatics, excitation X, radiation); paper:
+/// Formulas (2) and (3) with linear hydrostatics (docs/hydrodynamics.md).
+enum class HullForceModel { kPressure, kLinear, kPaper };
+
+/// Where the hull's frequency-domain coefficients come from (hydro/hydro_database.h).
+enum class HullDatabaseSource { kNone, kStripTheory, kFile };
 
 /// Which reading of the paper's Formulas (2) and (3) the `paper` force model uses.
 enum class PaperForceReading { kCorrected, kLiteral };
@@ -30,10 +36,17 @@ struct HullParams {
   HullForceModel forces = HullForceModel::kPressure;
   PaperForceReading paper_reading = PaperForceReading::kCorrected;
   double hydro_rate_hz = 50.0;         // pressure integration rate; forces extrapolated between
+  // frequency-domain database: radiation (A(inf) and the memory of B(w)) and excitation
+  // in Cummins' equation (hydro/cummins.h); none: the ratios below, as before
+  HullDatabaseSource database = HullDatabaseSource::kNone;
+  std::string database_path;           // kFile: resolved relative to the scenario file
+  double radiation_memory_s = 20.0;    // length of the radiation kernel's window
   // added mass: translations as a ratio of the hull mass, rotations of the hull inertia
+  // (with a database: A(inf) instead, the loader refuses these keys)
   Vec3 added_mass_ratio = Vec3(0.05, 0.3, 1.0);     // surge, sway, heave
   Vec3 added_inertia_ratio = Vec3(0.2, 1.0, 0.3);   // roll, pitch, yaw
-  // linear radiation damping as a fraction of critical damping
+  // linear radiation damping as a fraction of critical damping (with a database: 0
+  // unless given, then linear viscous damping on top of the radiation memory)
   double heave_damping_ratio = 0.10;
   double roll_damping_ratio = 0.05;
   double pitch_damping_ratio = 0.10;
