@@ -12,6 +12,7 @@
 #include "common/types.h"
 #include "hydro/hull_mesh.h"
 #include "hydro/hull_params.h"
+#include "hydro/hydro_database.h"
 #include "sea/wave_field.h"
 
 namespace heavesim {
@@ -48,6 +49,11 @@ struct HullModel {
 /// Builds the mesh, mass properties, equilibrium and stiffnesses (the loader has
 /// already made mesh_path absolute). Throws std::runtime_error on a bad mesh.
 HullModel BuildHullModel(const HullParams& params, double rho_kgpm3, double g_mps2);
+
+/// Replaces the hull's added mass by a database's: the diagonal of A(inf) about the CoG
+/// (surge..yaw), and remakes the damping (params' ratios of critical, which are then
+/// viscous damping on top of the radiation) and the mooring with it.
+void UseDatabaseAddedMass(const HullParams& params, const Vec6& added_mass_diagonal, HullModel& hull);
 
 /// The equilibrium pose of the hull frame's CoG in still water (level, at its draft).
 Pose EquilibriumPose(const HullModel& hull);
@@ -108,6 +114,23 @@ class PaperHullForces final : public HullForceModelBase {
   const WaveField& waves_;
   PaperForceReading reading_;
   Vec3 centre_from_cog_m_ = Vec3::Zero();  // box waterplane centre (x, y) from the CoG, body
+};
+
+/// Linear hydrostatics about the still-water equilibrium: the buoyancy that balances the
+/// weight, -K33 dz, and roll and pitch restoring about the heading-frame axes from the
+/// tilt of the body z axis (the paper model's hydrostatics, and the linear model's C x).
+Wrench LinearHydrostatics(const HullModel& hull, const Pose& cog_pose, double g_mps2);
+
+/// The linear model's part of the force model: LinearHydrostatics alone (the database
+/// gives the waves and the radiation, hydro/cummins.h).
+class LinearHullForces final : public HullForceModelBase {
+ public:
+  LinearHullForces(const HullModel& hull, double g_mps2) : hull_(hull), g_(g_mps2) {}
+  Wrench Compute(const Pose& cog_pose, double) const override { return LinearHydrostatics(hull_, cog_pose, g_); }
+
+ private:
+  const HullModel& hull_;
+  double g_;
 };
 
 /// Linear radiation damping (heave, roll, pitch) and the soft mooring (surge, sway,

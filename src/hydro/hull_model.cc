@@ -27,6 +27,35 @@ std::string Num(double x) {
   return buf;
 }
 
+// linear damping (a fraction of critical, with the hull's added mass) and the soft
+// mooring; remade when a database replaces the added mass
+void SetDampingAndMooring(const HullParams& params, HullModel& hull) {
+  // linear radiation damping: a fraction of critical, 2 zeta sqrt(K (M + A)) per DOF
+  const auto critical = [](double k, double m) { return 2.0 * std::sqrt(k * m); };
+  hull.heave_damping_Nspm =
+      params.heave_damping_ratio *
+      critical(hull.heave_stiffness_Npm, hull.mass_kg + hull.added_mass_kg.z());
+  hull.roll_damping_Nmsprad =
+      params.roll_damping_ratio *
+      critical(hull.roll_stiffness_Nmprad, hull.inertia_kgm2.x() + hull.added_inertia_kgm2.x());
+  hull.pitch_damping_Nmsprad =
+      params.pitch_damping_ratio *
+      critical(hull.pitch_stiffness_Nmprad, hull.inertia_kgm2.y() + hull.added_inertia_kgm2.y());
+
+  // soft mooring with natural period T: K = M_eff (2 pi / T)^2, c = 2 zeta M_eff (2 pi / T).
+  // One stiffness serves surge and sway, so M_eff is the mass plus the mean of the surge
+  // and sway added masses; yaw uses the yaw inertia plus its added inertia. T <= 0: none.
+  if (params.mooring_period_s > 0.0) {
+    const double w = 2.0 * kPi / params.mooring_period_s;
+    const double m_eff = hull.mass_kg + 0.5 * (hull.added_mass_kg.x() + hull.added_mass_kg.y());
+    const double i_eff = hull.inertia_kgm2.z() + hull.added_inertia_kgm2.z();
+    hull.mooring_stiffness_Npm = m_eff * w * w;
+    hull.mooring_damping_Nspm = 2.0 * params.mooring_damping_ratio * m_eff * w;
+    hull.yaw_mooring_stiffness_Nmprad = i_eff * w * w;
+    hull.yaw_mooring_damping_Nmsprad = 2.0 * params.mooring_damping_ratio * i_eff * w;
+  }
+}
+
 }  // namespace
 
 HullModel BuildHullModel(const HullParams& params, double rho_kgpm3, double g_mps2) {
@@ -123,31 +152,14 @@ HullModel BuildHullModel(const HullParams& params, double rho_kgpm3, double g_mp
         "too high?)");
   }
 
-  // linear radiation damping: a fraction of critical, 2 zeta sqrt(K (M + A)) per DOF
-  const auto critical = [](double k, double m) { return 2.0 * std::sqrt(k * m); };
-  hull.heave_damping_Nspm =
-      params.heave_damping_ratio *
-      critical(hull.heave_stiffness_Npm, hull.mass_kg + hull.added_mass_kg.z());
-  hull.roll_damping_Nmsprad =
-      params.roll_damping_ratio *
-      critical(hull.roll_stiffness_Nmprad, hull.inertia_kgm2.x() + hull.added_inertia_kgm2.x());
-  hull.pitch_damping_Nmsprad =
-      params.pitch_damping_ratio *
-      critical(hull.pitch_stiffness_Nmprad, hull.inertia_kgm2.y() + hull.added_inertia_kgm2.y());
-
-  // soft mooring with natural period T: K = M_eff (2 pi / T)^2, c = 2 zeta M_eff (2 pi / T).
-  // One stiffness serves surge and sway, so M_eff is the mass plus the mean of the surge
-  // and sway added masses; yaw uses the yaw inertia plus its added inertia. T <= 0: none.
-  if (params.mooring_period_s > 0.0) {
-    const double w = 2.0 * kPi / params.mooring_period_s;
-    const double m_eff = hull.mass_kg + 0.5 * (hull.added_mass_kg.x() + hull.added_mass_kg.y());
-    const double i_eff = hull.inertia_kgm2.z() + hull.added_inertia_kgm2.z();
-    hull.mooring_stiffness_Npm = m_eff * w * w;
-    hull.mooring_damping_Nspm = 2.0 * params.mooring_damping_ratio * m_eff * w;
-    hull.yaw_mooring_stiffness_Nmprad = i_eff * w * w;
-    hull.yaw_mooring_damping_Nmsprad = 2.0 * params.mooring_damping_ratio * i_eff * w;
-  }
+  SetDampingAndMooring(params, hull);
   return hull;
+}
+
+void UseDatabaseAddedMass(const HullParams& params, const Vec6& added_mass_diagonal, HullModel& hull) {
+  hull.added_mass_kg = added_mass_diagonal.head<3>();
+  hull.added_inertia_kgm2 = added_mass_diagonal.tail<3>();
+  SetDampingAndMooring(params, hull);
 }
 
 Pose EquilibriumPose(const HullModel& hull) {
@@ -183,6 +195,7 @@ Wrench DampingAndMooring(const HullModel& hull, const Pose& cog_pose, const Twis
 
 std::unique_ptr<HullForceModelBase> MakeHullForces(const HullParams& params, const HullModel& hull,
                                                    const WaveField& waves) {
+  if (params.forces == HullForceModel::kLinear) return std::make_unique<LinearHullForces>(hull, waves.gravity_mps2());
   if (params.forces == HullForceModel::kPaper) {
     return std::make_unique<PaperHullForces>(hull, waves, params.paper_reading);
   }

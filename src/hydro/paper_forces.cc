@@ -144,6 +144,24 @@ Wrench PaperHullForces::WaveWrench(double heading_rel_rad, double t_s, const Vec
   return total;
 }
 
+Wrench LinearHydrostatics(const HullModel& hull, const Pose& cog_pose, double g_mps2) {
+  // buoyancy that balances the weight, heave restoring -K33 dz, roll and pitch restoring
+  // about the heading-frame axes from the tilt of the body z axis (its rotation vector)
+  const Eigen::Matrix3d R = cog_pose.orientation.toRotationMatrix();
+  const Eigen::Matrix3d Rz = Eigen::AngleAxisd(YawOf(R), Vec3::UnitZ()).toRotationMatrix();
+  Wrench w;
+  w.force_N.z() = hull.mass_kg * g_mps2 -
+                  hull.heave_stiffness_Npm * (cog_pose.position_m.z() - hull.equilibrium_cog_z_m);
+  const Vec3 ez = R.col(2);
+  const Vec3 axis = Vec3::UnitZ().cross(ez);
+  const double s = axis.norm();
+  if (s > 0.0) {
+    const Vec3 tilt = Rz.transpose() * (axis * (std::atan2(s, ez.z()) / s));
+    w.moment_Nm = Rz * Vec3(-hull.roll_stiffness_Nmprad * tilt.x(), -hull.pitch_stiffness_Nmprad * tilt.y(), 0.0);
+  }
+  return w;
+}
+
 Wrench PaperHullForces::Compute(const Pose& cog_pose, double t_s) const {
   const Eigen::Matrix3d R = cog_pose.orientation.toRotationMatrix();
   const double yaw = YawOf(R);
@@ -156,20 +174,8 @@ Wrench PaperHullForces::Compute(const Pose& cog_pose, double t_s) const {
   w.force_N = Rz * wave.force_N;
   w.moment_Nm = Rz * wave.moment_Nm;
 
-  // linear hydrostatics about the equilibrium pose (not in the paper): buoyancy that
-  // balances the weight, heave restoring -K33 dz, roll and pitch restoring about the
-  // heading-frame axes from the tilt of the body z axis (its rotation vector)
-  w.force_N.z() +=
-      hull_.mass_kg * waves_.gravity_mps2() -
-      hull_.heave_stiffness_Npm * (cog_pose.position_m.z() - hull_.equilibrium_cog_z_m);
-  const Vec3 ez = R.col(2);
-  const Vec3 axis = Vec3::UnitZ().cross(ez);
-  const double s = axis.norm();
-  if (s > 0.0) {
-    const Vec3 tilt = Rz.transpose() * (axis * (std::atan2(s, ez.z()) / s));
-    w.moment_Nm += Rz * Vec3(-hull_.roll_stiffness_Nmprad * tilt.x(),
-                             -hull_.pitch_stiffness_Nmprad * tilt.y(), 0.0);
-  }
+  // linear hydrostatics about the equilibrium pose (not in the paper)
+  w += LinearHydrostatics(hull_, cog_pose, waves_.gravity_mps2());
   return w;
 }
 

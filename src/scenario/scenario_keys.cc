@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <system_error>
 
+#include "hydro/bem_import.h"
 #include "scenario/scenario_keys_sections.h"
 
 namespace heavesim::scenario_detail {
@@ -109,6 +110,60 @@ void ReadMesh(ReadContext& ctx, const YNode& node, HullParams* p) {
   if (ReadExistingFile(ctx, node, "hull.mesh", &resolved)) p->mesh_path = resolved;
 }
 
+// hull.database: none, strip_theory, or a BEM file read here, so that a file the import
+// cannot read is an error at the key (the model reads it again when it compiles)
+const YNode* ReadDatabase(ReadContext& ctx, MapView& hull, const SeaParams& sea, HullParams* p) {
+  const YNode* node = hull.Find("database");
+  if (!node || node->IsNull()) return nullptr;
+  std::string text;
+  if (!ReadString(ctx, *node, "hull.database", &text)) return node;
+  if (text == "none") {
+    p->database = HullDatabaseSource::kNone;
+    return node;
+  }
+  if (text == "strip_theory") {
+    p->database = HullDatabaseSource::kStripTheory;
+    return node;
+  }
+  std::string resolved;
+  if (!ReadExistingFile(ctx, *node, "hull.database", &resolved)) return node;
+  BemImportOptions options;
+  options.rho_kgpm3 = sea.water_density_kgpm3;
+  options.g_mps2 = sea.gravity_mps2;
+  try {
+    const HydroDatabase db = ReadHydroDatabaseFile(resolved, options);
+    ValidateHydroDatabase(db);
+    if (db.froude_krylov.empty() && p->forces == HullForceModel::kPressure)
+      ctx.Error(node->pos, "hull.database",
+                "has no Froude-Krylov part: hull.forces pressure integrates it itself and takes only the "
+                "diffraction part X - X_FK from the database (give hull.forces: linear, or a file with it)");
+  } catch (const std::exception& e) {
+    ctx.Error(node->pos, "hull.database",
+              std::string("none, strip_theory, or a readable BEM file; cannot read ") + resolved + ": " + e.what());
+    return node;
+  }
+  p->database = HullDatabaseSource::kFile;
+  p->database_path = resolved;
+  return node;
+}
+
+// with a database, A(inf) is the added mass and the radiation memory the damping: the
+// ratio keys' defaults give way (an explicit damping ratio is viscous damping on top)
+void CheckDatabaseKeys(ReadContext& ctx, const YNode* database, const YNode* forces, HullParams* p) {
+  if (p->database == HullDatabaseSource::kNone) {
+    if (p->forces == HullForceModel::kLinear && forces)
+      ctx.Error(forces->pos, "hull.forces", "linear needs a hydrodynamic database: give hull.database");
+    return;
+  }
+  if (const YNode* added = ctx.Given("hull.added_mass"))
+    ctx.Error(added->pos, "hull.added_mass",
+              "not with hull.database: the added mass is the database's A(inf) (remove hull.added_mass)");
+  if (!ctx.Given("hull.damping.heave")) p->heave_damping_ratio = 0.0;
+  if (!ctx.Given("hull.damping.roll")) p->roll_damping_ratio = 0.0;
+  if (!ctx.Given("hull.damping.pitch")) p->pitch_damping_ratio = 0.0;
+  (void)database;
+}
+
 void ReadHull(ReadContext& ctx, MapView& hull, const SeaParams& sea, HullParams* p) {
   const YNode* box_node = hull.Find("box");
   {
@@ -127,7 +182,11 @@ void ReadHull(ReadContext& ctx, MapView& hull, const SeaParams& sea, HullParams*
   hull.Vector3("radii_of_gyration_m", &p->radii_of_gyration_m, Range::Positive());
   const YNode* forces = hull.Enum("forces", &p->forces,
                                   {{"pressure", HullForceModel::kPressure},
+                                   {"linear", HullForceModel::kLinear},
                                    {"paper", HullForceModel::kPaper}});
+  const YNode* database = ReadDatabase(ctx, hull, sea, p);
+  // at most ten minutes of memory: a ship's kernel has died out long before
+  hull.Number("radiation_memory_s", &p->radiation_memory_s, Range{0.0, 600.0, true, false});
   hull.Enum("paper_reading", &p->paper_reading,
             {{"corrected", PaperForceReading::kCorrected},
              {"literal", PaperForceReading::kLiteral}});
@@ -158,6 +217,7 @@ void ReadHull(ReadContext& ctx, MapView& hull, const SeaParams& sea, HullParams*
     initial.Number("roll_deg", &p->initial_roll_deg, Range::Open(-45.0, 45.0));
     initial.Number("pitch_deg", &p->initial_pitch_deg, Range::Open(-45.0, 45.0));
   }
+  CheckDatabaseKeys(ctx, database, forces, p);
 
   const bool has_box = box_node && !box_node->IsNull();
   const bool has_mesh = mesh && !mesh->IsNull();

@@ -286,6 +286,7 @@ ScenarioLoad Load(const std::string* text_in_memory, const std::string& path,
       // the resolved document stands on its own: its mesh and plugin paths no longer
       // depend on which file of the extends chain wrote them
       SetResolvedPath(&*merged, "hull", "mesh", s.hull.mesh_path);
+      SetResolvedPath(&*merged, "hull", "database", s.hull.database_path);
       SetResolvedPath(&*merged, "payload", "mesh", s.payload.mesh_path);
       SetResolvedPath(&*merged, "control", "plugin", s.control.plugin_path);
       out.resolved_yaml = EmitSorted(*merged);

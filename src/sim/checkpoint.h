@@ -24,7 +24,7 @@ class CheckpointError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-inline constexpr std::uint32_t kCheckpointFormatVersion = 4;  // 2: the drum joint; 3: the host's deviation limits; 4: peak power
+inline constexpr std::uint32_t kCheckpointFormatVersion = 5;  // 2: the drum joint; 3: the host's deviation limits; 4: peak power; 5: the radiation memory
 
 struct Checkpoint {
   std::string heavesim_version;

@@ -26,6 +26,7 @@ Data::Data(const Model& model)
   std::memset(static_cast<void*>(&stats), 0, sizeof stats);
   new (&stats) RunStatistics();
   StartLiftStats(model, stats.lift);
+  if (model.hull_database) cummins = std::make_unique<CumminsForces>(*model.hull_database, model.waves, model.rest_pose);
   // the winch first: a plugin that drives a drum puts it into the engine
   EngineDef def = model.engine;
   if (model.driven) {
@@ -61,6 +62,8 @@ std::vector<std::uint8_t> SaveData(const Model& model, const Data& data) {
   w.Put(data.hydro.applied);
   w.Put(data.hydro.has_previous);
   w.Put(data.hydro.updates);
+  w.Put<std::uint8_t>(data.cummins ? 1 : 0);
+  if (data.cummins) data.cummins->SaveState(w);
   w.Put(data.payout.state());
   w.Put(data.load_z0_m);
   w.Put(data.tip_z0_m);
@@ -86,6 +89,9 @@ void RestoreData(const Model& model, Data& data, const std::vector<std::uint8_t>
   for (Wrench* w : {&data.hydro.last, &data.hydro.previous, &data.hydro.applied}) r.Get(*w);
   r.Get(data.hydro.has_previous);
   r.Get(data.hydro.updates);
+  if ((r.Get<std::uint8_t>() != 0) != bool(data.cummins))
+    throw StateError("checkpoint and scenario disagree on whether the hull has a radiation memory");
+  if (data.cummins) data.cummins->LoadState(r);
   data.payout.set_state(r.Get<PayoutState>());
   r.Get(data.load_z0_m);
   r.Get(data.tip_z0_m);

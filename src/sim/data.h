@@ -79,6 +79,7 @@ class Data {
 
   std::unique_ptr<Engine> engine;
   std::unique_ptr<HullForceModelBase> forces;  // holds the pressure integration's scratch
+  std::unique_ptr<CumminsForces> cummins;      // hull.database: radiation memory, excitation
   HydroState hydro;
   PayoutProfile payout;
   std::unique_ptr<WinchLoop> winch;  // driven runs only

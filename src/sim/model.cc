@@ -6,7 +6,9 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "hydro/bem_import.h"
 #include "hydro/static_balance.h"
+#include "hydro/strip_theory.h"
 #include "sim/step.h"
 
 namespace heavesim {
@@ -15,6 +17,24 @@ namespace {
 
 int Every(double rate_hz, double physics_rate_hz) {
   return std::max(1, static_cast<int>(std::lround(physics_rate_hz / rate_hz)));
+}
+
+// the scenario's hydrodynamic database (or the one the caller gives), null for none
+std::shared_ptr<const HydroDatabase> HydroDatabaseOf(const Scenario& s, const HullModel& hull,
+                                                     const CompileOptions& options) {
+  if (options.hydro_database) return options.hydro_database;
+  const double rho = s.sea.water_density_kgpm3, g = s.sea.gravity_mps2;
+  switch (s.hull.database) {
+    case HullDatabaseSource::kNone: return nullptr;
+    case HullDatabaseSource::kStripTheory: return std::make_shared<HydroDatabase>(StripTheoryDatabase(hull, rho, g));
+    case HullDatabaseSource::kFile: {
+      BemImportOptions bem;
+      bem.rho_kgpm3 = rho;
+      bem.g_mps2 = g;
+      return std::make_shared<HydroDatabase>(ReadHydroDatabaseFile(s.hull.database_path, bem));
+    }
+  }
+  return nullptr;
 }
 
 }  // namespace
@@ -167,6 +187,19 @@ std::shared_ptr<const Model> CompileModel(const Scenario& scenario, const Compil
   m->rates = MakeRateTable(scenario);
   m->waves = WaveField::FromParams(scenario.sea, scenario.seed);
   m->hull = BuildHullModel(scenario.hull, scenario.sea.water_density_kgpm3, scenario.sea.gravity_mps2);
+  // Cummins' equation: A(inf) replaces the added-mass ratios before anything uses them
+  if (auto db = HydroDatabaseOf(scenario, m->hull, options)) {
+    try {
+      const double dt = m->rates.hydro_every * m->rates.physics_dt_s;
+      m->hull_database = std::make_shared<HullDatabaseModel>(
+          MakeHullDatabaseModel(*db, m->hull, scenario.hull.forces, dt, scenario.hull.radiation_memory_s));
+    } catch (const std::invalid_argument& e) {
+      throw std::runtime_error(std::string("hull.database: ") + e.what());
+    }
+    UseDatabaseAddedMass(scenario.hull, m->hull_database->database.added_mass_infinite.diagonal(), m->hull);
+  } else if (scenario.hull.forces == HullForceModel::kLinear) {
+    throw std::runtime_error("hull.forces: linear needs a hydrodynamic database (hull.database)");
+  }
   const Vec3 tip_from_cog = scenario.crane.boom_tip_m - m->hull.cog_in_hull_m;
   m->rest_pose = SolveStaticBalance(scenario.hull, m->hull, tip_from_cog, scenario.payload.mass_kg,
                                     scenario.sea.water_density_kgpm3, scenario.sea.gravity_mps2)

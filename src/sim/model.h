@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "engine/engine.h"
+#include "hydro/cummins.h"
 #include "hydro/hull_forces.h"
 #include "scenario/scenario.h"
 #include "sea/wave_field.h"
@@ -93,6 +94,9 @@ struct Model {
   bool driven = false;       // a drive or a plugin moves the winch (else: pay-out profile)
   double stretch_factor = 1; // 1 + m g / EA: unstretched length per geometric length
   std::shared_ptr<const PassiveRun> passive;  // driven runs only
+  // hull.database: the coefficients about the CoG, the radiation kernel and its fit
+  // error (hydro/cummins.h); null without a database
+  std::shared_ptr<const HullDatabaseModel> hull_database;
 };
 
 struct CompileOptions {
@@ -105,12 +109,16 @@ struct CompileOptions {
   // start the hull at its still-water equilibrium without the load's heel (the captive
   // test) instead of the static balance with the load hanging
   bool hull_at_still_water_equilibrium = false;
+  // a hydrodynamic database to use instead of the scenario's hull.database source (tests
+  // build theirs in code); null: the scenario's
+  std::shared_ptr<const HydroDatabase> hydro_database;
 };
 
 /// The engine's definition of a scenario's bodies with the hull at `hull_pose`.
 EngineDef MakeEngineDef(const Scenario& s, const HullModel& hull, const Pose& hull_pose);
 
-/// Throws std::runtime_error when the hull cannot be built (bad mesh).
+/// Throws std::runtime_error when the hull cannot be built (bad mesh) or its database
+/// cannot be read or used.
 std::shared_ptr<const Model> CompileModel(const Scenario& scenario, const CompileOptions& options = {});
 
 /// The passive pre-run of a scenario (the same sea, hull and seed, the winch following

@@ -20,7 +20,8 @@ double SetpointZ(const Model& model, const Data& data, double payout_length_m) {
 
 Wrench HullWrench(const Model& model, Data& data) {
   // pressure integration is the expensive part: run it every rates.hydro_every steps
-  // and extrapolate linearly in between (second-order accurate, no lag)
+  // and extrapolate linearly in between (second-order accurate, no lag); the database's
+  // terms ride with it (the radiation memory is sampled at that rate)
   const EngineState& s = data.engine_state();
   const int every = model.rates.hydro_every;
   const long phase = s.steps % every;
@@ -29,6 +30,8 @@ Wrench HullWrench(const Model& model, Data& data) {
     h.previous = h.last;
     h.has_previous = h.updates++ > 0;
     h.last = data.forces->Compute(s.hull_cog, s.time_s);
+    // Cummins' equation: the database's radiation memory and excitation (hydro/cummins.h)
+    if (data.cummins) h.last += data.cummins->Update(s.hull_cog, s.hull_twist, s.time_s);
   }
   Wrench w = h.last;
   if (h.has_previous) w = Lerp(h.previous, h.last, 1.0 + double(phase) / every);

@@ -24,7 +24,7 @@ namespace fs = std::filesystem;
 // One row per block: the blocks it may include from (its own is always allowed). An
 // entry "block/header.h" allows only that header of the block: the scenario reads the
 // plain parameter headers of the physics blocks (and the mesh reader, which checks a
-// payload mesh), not the blocks themselves.
+// payload mesh, and the BEM import, which checks hull.database), not the blocks themselves.
 const std::map<std::string, std::vector<std::string>> kAllowed = {
     {"common", {}},
     {"sea", {"common"}},
@@ -37,7 +37,7 @@ const std::map<std::string, std::vector<std::string>> kAllowed = {
     {"sensors", {"common"}},
     {"scenario",
      {"common", "drive", "control", "predict", "sea/sea_params.h", "hydro/hull_params.h",
-      "hydro/hull_mesh.h", "engine/rig_params.h", "sensors/sensors_params.h"}},
+      "hydro/hull_mesh.h", "hydro/bem_import.h", "engine/rig_params.h", "sensors/sensors_params.h"}},
     // heavesim/ is the plugin's public C ABI (src/plugin/include/heavesim/)
     {"plugin", {"common", "drive", "control"}},  // the built-in winch: typed config, no loader
     {"plot", {"common"}},

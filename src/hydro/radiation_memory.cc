@@ -1,0 +1,165 @@
+#include "hydro/radiation_memory.h"
+
+#include <cmath>
+#include <complex>
+#include <stdexcept>
+
+namespace heavesim {
+namespace {
+
+// int_x^inf sin(u) / u du = pi/2 - Si(x), x >= 0: the power series of Si below 4 (its
+// largest term is ~2, so ~1 digit is lost), above it the continued fraction of E1(i x)
+// (Abramowitz and Stegun 5.1.22, evaluated by Lentz's method): pi/2 - Si(x) = -Im E1(ix)
+double SineIntegralTail(double x) {
+  if (x < 4.0) {
+    double term = x, sum = x;
+    for (int n = 1; n < 40; ++n) {
+      term *= -x * x / ((2.0 * n) * (2.0 * n + 1.0));
+      const double add = term / (2.0 * n + 1.0);
+      sum += add;
+      if (std::abs(add) < 1e-17 * std::abs(sum)) break;
+    }
+    return 0.5 * kPi - sum;
+  }
+  using C = std::complex<double>;
+  C b(1.0, x);
+  C c = 1e300, d = 1.0 / b, h = d;
+  for (int i = 2; i < 200; ++i) {
+    const double a = -double(i - 1) * double(i - 1);
+    b += 2.0;
+    d = 1.0 / (a * d + b);
+    c = b + a / c;
+    const C del = c * d;
+    h *= del;
+    if (std::abs(del - 1.0) < 1e-16) break;
+  }
+  h *= C(std::cos(x), -std::sin(x));  // E1(ix)
+  return -h.imag();
+}
+
+// (2 / pi) int_0^inf B(w) cos(w t) dw of one entry: B linear through (0, 0), (w_i, b_i),
+// then b_N (w_N / w)^2
+double EntryKernel(const std::vector<double>& w, const std::vector<double>& b, double t) {
+  double sum = 0.0;
+  double wa = 0.0, ba = 0.0;
+  for (std::size_t i = 0; i < w.size(); ++i) {
+    const double wb = w[i], bb = b[i];
+    const double slope = (bb - ba) / (wb - wa);
+    if (t == 0.0) {
+      sum += 0.5 * (ba + bb) * (wb - wa);
+    } else {
+      // int (ba + s (w - wa)) cos(w t) dw = [B sin(w t) / t + s cos(w t) / t^2]
+      sum += (bb * std::sin(wb * t) - ba * std::sin(wa * t)) / t +
+             slope * (std::cos(wb * t) - std::cos(wa * t)) / (t * t);
+    }
+    wa = wb;
+    ba = bb;
+  }
+  // the tail: b_N w_N^2 int_{w_N}^inf cos(w t) / w^2 dw = b_N w_N^2 t (cos x / x - tail_Si(x))
+  if (t == 0.0) {
+    sum += ba * wa;
+  } else {
+    const double x = wa * t;
+    sum += ba * wa * wa * t * (std::cos(x) / x - SineIntegralTail(x));
+  }
+  return 2.0 / kPi * sum;
+}
+
+}  // namespace
+
+Mat6 RadiationKernelAt(const HydroDatabase& db, double t_s) {
+  Mat6 k = Mat6::Zero();
+  std::vector<double> b(db.omega_rad_s.size());
+  for (int r = 0; r < 6; ++r)
+    for (int c = 0; c < 6; ++c) {
+      bool any = false;
+      for (std::size_t i = 0; i < b.size(); ++i) {
+        b[i] = db.radiation_damping[i](r, c);
+        any = any || b[i] != 0.0;
+      }
+      if (any) k(r, c) = EntryKernel(db.omega_rad_s, b, t_s);
+    }
+  return k;
+}
+
+RadiationKernel MakeRadiationKernel(const HydroDatabase& db, double dt_s, double window_s) {
+  if (!(dt_s > 0.0) || !(window_s >= dt_s))
+    throw std::invalid_argument("radiation kernel: need dt > 0 and a window of at least one step");
+  RadiationKernel k;
+  k.dt_s = dt_s;
+  k.samples = static_cast<int>(std::lround(window_s / dt_s)) + 1;
+  k.weighted.resize(6, 6 * k.samples);
+  k.kernel.resize(k.samples);
+  for (int j = 0; j < k.samples; ++j) {
+    k.kernel[j] = RadiationKernelAt(db, j * dt_s);
+    const double weight = (j == 0 || j == k.samples - 1) ? 0.5 : 1.0;
+    k.weighted.block<6, 6>(0, 6 * j) = dt_s * weight * k.kernel[j];
+  }
+  return k;
+}
+
+Mat6 RealisedDampingAt(const RadiationKernel& k, double omega_rad_s) {
+  Mat6 b = Mat6::Zero();
+  for (int j = 0; j < k.samples; ++j) b += std::cos(omega_rad_s * j * k.dt_s) * k.weighted.block<6, 6>(0, 6 * j);
+  return b;
+}
+
+Mat6 RealisedAddedMassAt(const RadiationKernel& k, const Mat6& added_mass_infinite, double omega_rad_s) {
+  Mat6 s = Mat6::Zero();
+  for (int j = 0; j < k.samples; ++j) s += std::sin(omega_rad_s * j * k.dt_s) * k.weighted.block<6, 6>(0, 6 * j);
+  return added_mass_infinite - s / omega_rad_s;
+}
+
+RadiationFitError FitErrorOf(const HydroDatabase& db, const RadiationKernel& k) {
+  RadiationFitError e;
+  Vec6 b_scale = Vec6::Zero(), a_scale = Vec6::Zero(), b_err = Vec6::Zero(), a_err = Vec6::Zero();
+  for (std::size_t i = 0; i < db.omega_rad_s.size(); ++i) {
+    const double w = db.omega_rad_s[i];
+    const Mat6 b = RealisedDampingAt(k, w);
+    const Mat6 a = RealisedAddedMassAt(k, db.added_mass_infinite, w);
+    for (int d = 0; d < 6; ++d) {
+      b_scale(d) = std::max(b_scale(d), std::abs(db.radiation_damping[i](d, d)));
+      a_scale(d) = std::max(a_scale(d), std::abs(db.added_mass[i](d, d) - db.added_mass_infinite(d, d)));
+      b_err(d) = std::max(b_err(d), std::abs(b(d, d) - db.radiation_damping[i](d, d)));
+      a_err(d) = std::max(a_err(d), std::abs(a(d, d) - db.added_mass[i](d, d)));
+    }
+  }
+  for (int d = 0; d < 6; ++d) {
+    e.damping(d) = b_scale(d) > 0.0 ? b_err(d) / b_scale(d) : 0.0;
+    e.added_mass(d) = a_scale(d) > 0.0 ? a_err(d) / a_scale(d) : 0.0;
+  }
+  e.damping_max = e.damping.maxCoeff();
+  e.added_mass_max = e.added_mass.maxCoeff();
+  return e;
+}
+
+RadiationMemory::RadiationMemory(const RadiationKernel& kernel)
+    : kernel_(kernel), history_(12 * static_cast<std::size_t>(kernel.samples), 0.0), head_(0) {}
+
+Vec6 RadiationMemory::Push(const Vec6& velocity) {
+  const int n = kernel_.samples;
+  head_ = head_ == 0 ? n - 1 : head_ - 1;
+  for (int d = 0; d < 6; ++d) {
+    history_[6 * head_ + d] = velocity(d);
+    history_[6 * (head_ + n) + d] = velocity(d);
+  }
+  const Eigen::Map<const Eigen::VectorXd> window(history_.data() + 6 * head_, 6 * n);
+  return kernel_.weighted * window;
+}
+
+void RadiationMemory::SaveState(StateWriter& out) const {
+  out.Put<std::int32_t>(head_);
+  out.PutVector(history_);
+}
+
+void RadiationMemory::LoadState(StateReader& in) {
+  const auto head = in.Get<std::int32_t>();
+  std::vector<double> history;
+  in.GetVector(history);
+  if (history.size() != history_.size() || head < 0 || head >= kernel_.samples)
+    throw StateError("radiation memory: the checkpoint's window is not this scenario's");
+  head_ = head;
+  history_ = std::move(history);
+}
+
+}  // namespace heavesim
