@@ -121,7 +121,10 @@ HydroDatabase MovedTo(const HydroDatabase& db, const Vec3& new_reference_point_m
         const double w = db.omega_rad_s[i];
         const double k = w * w / db.gravity_mps2;
         const std::complex<double> shift = std::polar(1.0, -k * (r.x() * dir_x + r.y() * dir_y));
-        table[h][i] = (t.transpose().cast<std::complex<double>>() * table[h][i]) * shift;
+        // into a temporary first: Eigen's small fixed-size product is lazy and would
+        // read the rows it has already overwritten
+        const Vec6c moved = t.transpose().cast<std::complex<double>>() * table[h][i];
+        table[h][i] = moved * shift;
       }
     }
   };
