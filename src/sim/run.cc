@@ -100,6 +100,24 @@ nlohmann::ordered_json Summary(const Model& model, const Data& data, const RunOu
       {"heave_natural_period_s", 2 * kPi * std::sqrt((hull.mass_kg + hull.added_mass_kg.z()) / hull.heave_stiffness_Npm)},
       {"roll_natural_period_s", 2 * kPi * std::sqrt((hull.inertia_kgm2.x() + hull.added_inertia_kgm2.x()) / hull.roll_stiffness_Nmprad)},
       {"pitch_natural_period_s", 2 * kPi * std::sqrt((hull.inertia_kgm2.y() + hull.added_inertia_kgm2.y()) / hull.pitch_stiffness_Nmprad)}};
+  if (const HullDatabaseModel* db = model.hull_database.get()) {
+    // Cummins' equation: the database and what its radiation realisation reproduces of it
+    // (hydro/radiation_memory.h FitErrorOf), and the A(inf) coupling the engine leaves out
+    const auto per_dof = [](const Vec6& v) {
+      return nlohmann::ordered_json{{"surge", v(0)}, {"sway", v(1)}, {"heave", v(2)},
+                                    {"roll", v(3)},  {"pitch", v(4)}, {"yaw", v(5)}};
+    };
+    summary["hull"]["database"] = {
+        {"source", db->database.source},
+        {"frequencies", db->database.omega_rad_s.size()},
+        {"radiation_memory_s", (db->kernel.samples - 1) * db->kernel.dt_s},
+        {"radiation_memory_dt_s", db->kernel.dt_s},
+        {"radiation_fit_error", {{"damping_max", db->fit.damping_max},
+                                 {"added_mass_max", db->fit.added_mass_max},
+                                 {"damping", per_dof(db->fit.damping)},
+                                 {"added_mass", per_dof(db->fit.added_mass)}}},
+        {"added_mass_coupling_left_out", db->added_mass_coupling_left_out}};
+  }
   summary["pendulum_period_s"] = 2 * kPi * std::sqrt(scenario.rope.length_m / g);
   summary["load_heave_m"] = StatsJson(st.load_heave_m);
   summary["boom_tip_heave_m"] = StatsJson(st.tip_heave_m);

@@ -42,8 +42,10 @@ inline Mode ModeFor(double rigid, double stiffness, double added_ratio, double z
   Mode m;
   m.a_inf = added_ratio * rigid;
   const double wn = std::sqrt(stiffness / (rigid + m.a_inf));
+  // a broad peak on the natural frequency, as a hull's B(w) is (z0 < 1 keeps the closed
+  // form's oscillating kernel)
   m.w0 = wn;
-  m.z0 = 0.5;
+  m.z0 = 0.8;
   // B(w0) = c / (2 z0 w0) = 2 zeta wn (M + A)
   m.c = 2 * zeta * wn * (rigid + m.a_inf) * 2 * m.z0 * m.w0;
   return m;

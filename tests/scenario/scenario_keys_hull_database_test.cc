@@ -1,0 +1,64 @@
+// hull.database and hull.forces linear: the sources, what the ratio keys become with a
+// database, and the errors at the key. Oracle: positions counted by hand.
+#include <gtest/gtest.h>
+
+#include "scenario/scenario_loader.h"
+#include "scenario_test_util.h"
+
+namespace heavesim {
+namespace {
+
+using testing_util::MustLoad;
+using testing_util::OnlyError;
+
+TEST(ScenarioKeysHullDatabaseTest, DefaultIsNoDatabaseAndTheRatios) {
+  const Scenario s = MustLoad("seed: 1\n");
+  EXPECT_EQ(s.hull.database, HullDatabaseSource::kNone);
+  EXPECT_EQ(s.hull.forces, HullForceModel::kPressure);
+  EXPECT_EQ(s.hull.heave_damping_ratio, 0.10);
+  EXPECT_EQ(s.hull.radiation_memory_s, 20.0);
+  const Scenario none = MustLoad("hull:\n  database: none\n");
+  EXPECT_EQ(none.hull.database, HullDatabaseSource::kNone);
+}
+
+TEST(ScenarioKeysHullDatabaseTest, ADatabaseTakesTheRatiosDampingOnlyWhereGiven) {
+  const Scenario s = MustLoad("hull:\n  database: strip_theory\n  forces: linear\n  radiation_memory_s: 30\n");
+  EXPECT_EQ(s.hull.database, HullDatabaseSource::kStripTheory);
+  EXPECT_EQ(s.hull.forces, HullForceModel::kLinear);
+  EXPECT_EQ(s.hull.radiation_memory_s, 30.0);
+  // the radiation memory is the damping: the ratios' defaults give way
+  EXPECT_EQ(s.hull.heave_damping_ratio, 0.0);
+  EXPECT_EQ(s.hull.roll_damping_ratio, 0.0);
+  EXPECT_EQ(s.hull.pitch_damping_ratio, 0.0);
+  // a ratio given explicitly is viscous damping on top
+  const Scenario v = MustLoad("hull:\n  database: strip_theory\n  damping:\n    roll: 0.03\n");
+  EXPECT_EQ(v.hull.roll_damping_ratio, 0.03);
+  EXPECT_EQ(v.hull.heave_damping_ratio, 0.0);
+}
+
+TEST(ScenarioKeysHullDatabaseTest, ErrorsNameTheKeyAndThePlace) {
+  EXPECT_EQ(OnlyError("hull:\n  forces: linear\n"),
+            "case.yaml:2:11: hull.forces: linear needs a hydrodynamic database: give hull.database");
+  EXPECT_EQ(OnlyError("hull:\n  forces: waves\n"),
+            "case.yaml:2:11: hull.forces: must be one of pressure, linear, paper; got \"waves\"");
+  EXPECT_EQ(OnlyError("hull:\n  database: strip_theory\n  added_mass:\n    heave: 1\n"),
+            "case.yaml:4:5: hull.added_mass: not with hull.database: the added mass is the database's A(inf) "
+            "(remove hull.added_mass)");
+  EXPECT_EQ(OnlyError("hull:\n  radiation_memory_s: 0\n"),
+            "case.yaml:2:23: hull.radiation_memory_s: must be in (0, 600], got 0");
+  const std::string missing = OnlyError("hull:\n  database: /no/such/file.hdb\n");
+  EXPECT_EQ(missing, "case.yaml:2:13: hull.database: file not found: /no/such/file.hdb");
+}
+
+TEST(ScenarioKeysHullDatabaseTest, AFileTheImportCannotReadIsAnErrorAtTheKey) {
+  // a file that is no BEM result (this test's own source)
+  const std::string path = std::string(HEAVESIM_SOURCE_DIR) + "/tests/scenario/scenario_keys_hull_database_test.cc";
+  const std::string error = OnlyError("hull:\n  database: " + path + "\n");
+  EXPECT_EQ(error.rfind("case.yaml:2:13: hull.database: none, strip_theory, or a readable BEM file; cannot read " + path,
+                        0),
+            0u)
+      << error;
+}
+
+}  // namespace
+}  // namespace heavesim
