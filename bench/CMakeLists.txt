@@ -10,6 +10,12 @@ add_executable(bench_realtime bench_realtime.cc)
 target_link_libraries(bench_realtime PRIVATE heavesim_sim)
 target_compile_definitions(bench_realtime PRIVATE HEAVESIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
+# the real-time factor with Cummins' equation (radiation memory, database excitation)
+add_executable(bench_cummins bench_cummins.cc)
+target_link_libraries(bench_cummins PRIVATE heavesim_sim)
+target_include_directories(bench_cummins PRIVATE ${CMAKE_SOURCE_DIR})
+target_compile_definitions(bench_cummins PRIVATE HEAVESIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
 # closed loop (engine + drive + controller) on Case 2 against the engine-only run
 add_executable(bench_closed_loop bench_closed_loop.cc)
 target_link_libraries(bench_closed_loop PRIVATE heavesim_sim)

@@ -212,13 +212,16 @@ std::shared_ptr<const Model> CompileModel(const Scenario& scenario, const Compil
   m->driven = scenario.control.mode != WinchMode::kPassive && !options.force_passive;
   if (m->driven)
     m->passive = options.passive ? options.passive
-                                 : RecordPassiveRun(scenario, options.concurrent_passive && SecondCoreAvailable());
+                                 : RecordPassiveRun(scenario, options.concurrent_passive && SecondCoreAvailable(),
+                                                    options.hydro_database);
   return m;
 }
 
-std::shared_ptr<const PassiveRun> RecordPassiveRun(const Scenario& scenario, bool concurrent) {
+std::shared_ptr<const PassiveRun> RecordPassiveRun(const Scenario& scenario, bool concurrent,
+                                                   std::shared_ptr<const HydroDatabase> hydro_database) {
   CompileOptions passive;
   passive.force_passive = true;
+  passive.hydro_database = std::move(hydro_database);
   auto model = CompileModel(scenario, passive);
   // one prediction horizon past the end: the preview near the end is the real future,
   // and a run cut short sees what the same run taken further sees

@@ -66,7 +66,8 @@ class PassiveRun final : public RecordedReference {
 
  private:
   class Recorder;  // the pre-run's observer (model.cc)
-  friend std::shared_ptr<const PassiveRun> RecordPassiveRun(const Scenario& scenario, bool concurrent);
+  friend std::shared_ptr<const PassiveRun> RecordPassiveRun(const Scenario& scenario, bool concurrent,
+                                                            std::shared_ptr<const HydroDatabase> hydro_database);
   explicit PassiveRun(long capacity);
   void Publish(double reference_m);  // the next control tick's reference
   void Finish(std::exception_ptr error);
@@ -124,7 +125,9 @@ std::shared_ptr<const Model> CompileModel(const Scenario& scenario, const Compil
 /// The passive pre-run of a scenario (the same sea, hull and seed, the winch following
 /// only the pay-out profile), run with the same Step as every other run: on a thread of
 /// its own when `concurrent` (it returns at once), else here.
-std::shared_ptr<const PassiveRun> RecordPassiveRun(const Scenario& scenario, bool concurrent = false);
+/// `hydro_database`: CompileOptions::hydro_database of the driven run, if any.
+std::shared_ptr<const PassiveRun> RecordPassiveRun(const Scenario& scenario, bool concurrent = false,
+                                                   std::shared_ptr<const HydroDatabase> hydro_database = nullptr);
 /// Whether this process may use a second core: more than one CPU in its affinity mask
 /// (a Slurm task or `taskset` with one CPU gets false).
 bool SecondCoreAvailable();

@@ -208,6 +208,7 @@ RunResult RunScenario(const Scenario& scenario, const RunOptions& options) {
   const auto wall_start = std::chrono::steady_clock::now();
   CompileOptions compile;
   compile.passive = options.passive;
+  compile.hydro_database = options.hydro_database;
   const std::shared_ptr<const Model> model = CompileModel(scenario, compile);
   Data data(*model);
   if (options.resume) ResumeFrom(*options.resume, *model, data);

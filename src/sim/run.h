@@ -21,6 +21,9 @@ struct RunOptions {
   ProgressFn progress;               // may be empty
   RunObserver* observer = nullptr;   // e.g. the live renderer; may be null
   std::shared_ptr<const PassiveRun> passive;  // a pre-run shared between runs (compare)
+  // a hydrodynamic database instead of the scenario's hull.database source (programs that
+  // bring their own, e.g. bench/bench_cummins.cc); null: the scenario's
+  std::shared_ptr<const HydroDatabase> hydro_database;
   // write a checkpoint when the run reaches this time (rounded to a physics step)
   double checkpoint_at_s = -1.0;
   std::string checkpoint_path;

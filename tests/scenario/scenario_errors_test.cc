@@ -67,7 +67,7 @@ TEST(ScenarioErrorsTest, WrongTypes) {
   EXPECT_EQ(OnlyError("rope:\n  length_m:\n"),
             "case.yaml:2:3: rope.length_m: expected a number, got null");
   EXPECT_EQ(OnlyError("hull:\n  forces: presure\n"),
-            "case.yaml:2:11: hull.forces: must be one of pressure, paper; got \"presure\" (did "
+            "case.yaml:2:11: hull.forces: must be one of pressure, linear, paper; got \"presure\" (did "
             "you mean pressure?)");
 }
 
