@@ -88,25 +88,41 @@ RadiationKernel MakeRadiationKernel(const HydroDatabase& db, double dt_s, double
   RadiationKernel k;
   k.dt_s = dt_s;
   k.samples = static_cast<int>(std::lround(window_s / dt_s)) + 1;
-  k.weighted.resize(6, 6 * k.samples);
   k.kernel.resize(k.samples);
-  for (int j = 0; j < k.samples; ++j) {
-    k.kernel[j] = RadiationKernelAt(db, j * dt_s);
-    const double weight = (j == 0 || j == k.samples - 1) ? 0.5 : 1.0;
-    k.weighted.block<6, 6>(0, 6 * j) = dt_s * weight * k.kernel[j];
-  }
+  for (int j = 0; j < k.samples; ++j) k.kernel[j] = RadiationKernelAt(db, j * dt_s);
+  for (int r = 0; r < 6; ++r)
+    for (int c = 0; c < 6; ++c) {
+      bool any = false;
+      for (const Mat6& b : db.radiation_damping) any = any || b(r, c) != 0.0;
+      if (!any) continue;
+      RadiationKernel::Entry e;
+      e.row = r;
+      e.col = c;
+      e.weighted.resize(k.samples);
+      for (int j = 0; j < k.samples; ++j) {
+        const double weight = (j == 0 || j == k.samples - 1) ? 0.5 : 1.0;
+        e.weighted(j) = dt_s * weight * k.kernel[j](r, c);
+      }
+      k.entries.push_back(std::move(e));
+    }
   return k;
+}
+
+Mat6 RadiationKernel::Weighted(int j) const {
+  Mat6 w = Mat6::Zero();
+  for (const Entry& e : entries) w(e.row, e.col) = e.weighted(j);
+  return w;
 }
 
 Mat6 RealisedDampingAt(const RadiationKernel& k, double omega_rad_s) {
   Mat6 b = Mat6::Zero();
-  for (int j = 0; j < k.samples; ++j) b += std::cos(omega_rad_s * j * k.dt_s) * k.weighted.block<6, 6>(0, 6 * j);
+  for (int j = 0; j < k.samples; ++j) b += std::cos(omega_rad_s * j * k.dt_s) * k.Weighted(j);
   return b;
 }
 
 Mat6 RealisedAddedMassAt(const RadiationKernel& k, const Mat6& added_mass_infinite, double omega_rad_s) {
   Mat6 s = Mat6::Zero();
-  for (int j = 0; j < k.samples; ++j) s += std::sin(omega_rad_s * j * k.dt_s) * k.weighted.block<6, 6>(0, 6 * j);
+  for (int j = 0; j < k.samples; ++j) s += std::sin(omega_rad_s * j * k.dt_s) * k.Weighted(j);
   return added_mass_infinite - s / omega_rad_s;
 }
 
@@ -140,11 +156,16 @@ Vec6 RadiationMemory::Push(const Vec6& velocity) {
   const int n = kernel_.samples;
   head_ = head_ == 0 ? n - 1 : head_ - 1;
   for (int d = 0; d < 6; ++d) {
-    history_[6 * head_ + d] = velocity(d);
-    history_[6 * (head_ + n) + d] = velocity(d);
+    double* h = history_.data() + 2 * static_cast<std::size_t>(n) * d;
+    h[head_] = velocity(d);
+    h[head_ + n] = velocity(d);
   }
-  const Eigen::Map<const Eigen::VectorXd> window(history_.data() + 6 * head_, 6 * n);
-  return kernel_.weighted * window;
+  Vec6 mu = Vec6::Zero();
+  for (const RadiationKernel::Entry& e : kernel_.entries) {
+    const Eigen::Map<const Eigen::VectorXd> window(history_.data() + 2 * static_cast<std::size_t>(n) * e.col + head_, n);
+    mu(e.row) += e.weighted.dot(window);
+  }
+  return mu;
 }
 
 void RadiationMemory::SaveState(StateWriter& out) const {

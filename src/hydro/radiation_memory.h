@@ -6,7 +6,7 @@
 // with the sine integral). K is sampled every dt over a window of length T and the
 // convolution is the trapezoid rule over that window: a cheap, exact-for-the-samples
 // realisation with no fitting step (a state-space fit would be faster still but can fail
-// to fit; at 50 Hz and 20 s the convolution is one 6 x 6000 matrix-vector product).
+// to fit; at 50 Hz and 20 s the convolution is a 1001-term dot product per coupled entry).
 // What the realisation reproduces of the database (RealisedDampingAt, RealisedAddedMassAt,
 // FitErrorOf) is its whole error: the tail model, the sampling and the truncation.
 // inputs: twist at the reference point, heading frame   output: memory force -mu(t)
@@ -24,9 +24,17 @@ namespace heavesim {
 struct RadiationKernel {
   double dt_s = 0.02;
   int samples = 0;  // N: t_j = j dt, j = 0..N-1
-  // [W_0 W_1 ... W_{N-1}], W_j = dt w_j K(t_j) with the trapezoid weights w_j (6 x 6N)
-  Eigen::Matrix<double, 6, Eigen::Dynamic> weighted;
   std::vector<Mat6> kernel;  // K(t_j), N s/m^2 ... (tests, diagnostics)
+  // the entries the convolution runs over: those whose B(w) is not zero everywhere (a
+  // hull symmetric about its centreline couples surge, heave and pitch, and sway, roll
+  // and yaw, so at most 18 of the 36), each with W_j = dt w_j K_rc(t_j), the trapezoid
+  // weights w_j folded in
+  struct Entry {
+    int row = 0, col = 0;
+    Eigen::VectorXd weighted;  // N
+  };
+  std::vector<Entry> entries;
+  Mat6 Weighted(int j) const;  // dt w_j K(t_j)
 };
 
 /// K(t) of the database's B(w) (with the tails above) at one time.
@@ -63,9 +71,9 @@ class RadiationMemory {
 
  private:
   const RadiationKernel& kernel_;
-  // each sample written twice, at p and p + N, so that [p, p + N) is the window, newest
-  // first, without wrapping
-  std::vector<double> history_;  // 6 per sample, 2N samples
+  // per DOF, each sample written twice, at p and p + N, so that [p, p + N) is the window,
+  // newest first, without wrapping
+  std::vector<double> history_;  // 6 DOFs x 2N samples
   int head_ = 0;
 };
 
