@@ -1,0 +1,162 @@
+// The 2-D section solver (Frank's close-fit method) against closed forms and against
+// itself by independent routes: E1 at tabulated values, the semicircle's high-frequency
+// and low-frequency limits, roll of a circle about its centre, the Haskind/energy
+// relation, diffraction by Green's theorem against the scattering problem solved
+// directly, and a rectangle against an independent 2-D solution.
+#include "hydro/section_solver.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace heavesim {
+namespace {
+
+constexpr double kRho = 1025.0, kG = 9.81, kPi = 3.14159265358979323846;
+
+HalfSection Semicircle(double r, int n) {
+  HalfSection s;
+  for (int i = 0; i <= n; ++i) {
+    const double th = -0.5 * kPi + 0.5 * kPi * i / n;
+    s.points_m.push_back(Vec2(i == 0 ? 0.0 : r * std::cos(th), i == n ? 0.0 : r * std::sin(th)));
+  }
+  return s;
+}
+
+HalfSection Rectangle(double beam, double draft) {
+  HalfSection s;
+  s.points_m = {Vec2(0, -draft), Vec2(0.5 * beam, -draft), Vec2(0.5 * beam, 0)};
+  return s;
+}
+
+TEST(ExponentialIntegral, MatchesTabulatedValues) {
+  // Abramowitz and Stegun, table 5.1 (E1 of positive reals); Ei(1) for the cut
+  struct Case {
+    double x, e1;
+  };
+  for (const Case c : {Case{0.5, 0.5597735947761608}, Case{1.0, 0.2193839343955203}, Case{2.0, 0.04890051070806112},
+                       Case{5.0, 0.001148295591275326}, Case{10.0, 4.156968929685324e-06}}) {
+    EXPECT_NEAR(ExponentialIntegralE1(c.x).real() / c.e1, 1.0, 1e-12) << c.x;
+    EXPECT_NEAR(ExponentialIntegralE1(c.x).imag(), 0.0, 1e-15);
+  }
+  // just above the negative real axis: E1(-x + i0) = -Ei(x) - i pi
+  const std::complex<double> above = ExponentialIntegralE1({-1.0, 1e-15});
+  EXPECT_NEAR(above.real(), -1.895117816355937, 1e-9);
+  EXPECT_NEAR(above.imag(), -kPi, 1e-9);
+}
+
+TEST(ExponentialIntegral, SatisfiesItsDerivativeAcrossBothMethods) {
+  // E1'(z) = -e^{-z} / z; points on both sides of the series / continued-fraction switch
+  for (const std::complex<double> z : {std::complex<double>(3.9, 0.5), {4.1, 0.5}, {-3.0, 3.0}, {-2.0, 9.0},
+                                       {-8.0, 1.5}, {0.3, -6.0}, {-12.0, 4.0}}) {
+    const double h = 1e-5;
+    const std::complex<double> d = (ExponentialIntegralE1(z + h) - ExponentialIntegralE1(z - h)) / (2.0 * h);
+    const std::complex<double> exact = -std::exp(-z) / z;
+    EXPECT_NEAR(std::abs(d - exact) / std::abs(exact), 0.0, 1e-7) << z;
+  }
+}
+
+TEST(SectionSolver, SemicircleHighFrequencyLimitIsHalfTheCircleInUnboundedFluid) {
+  // w -> inf: phi = 0 on the free surface; heave of a half-immersed circle then has the
+  // added mass of half a circle in unbounded fluid, rho pi R^2 / 2 (Ursell 1949). 64
+  // chords of the arc: the polygon's own value differs by ~0.5 %; tolerance 1 %.
+  SectionSolver s(Semicircle(1.0, 64), 64);
+  s.Solve(0.0, kG);
+  const SectionCoefficients c = s.Coefficients(kRho);
+  EXPECT_NEAR(c.a33 / (kRho * kPi / 2.0), 1.0, 0.01);
+}
+
+TEST(SectionSolver, RollOfACircleAboutItsCentreRadiatesNothing) {
+  // every normal of a circle passes through its centre: n4 = y n_z - z n_y = 0 there;
+  // on the chords it is of order (chord / R)^2, so a44 and b44 vanish to that order
+  SectionSolver s(Semicircle(2.0, 64), 64);
+  s.Solve(1.2, kG);
+  const SectionCoefficients c = s.Coefficients(kRho);
+  const double scale = kRho * kPi * 16.0;  // rho pi R^4
+  EXPECT_LT(std::abs(c.a44) / scale, 1e-6);
+  EXPECT_LT(std::abs(c.b44) / (scale * 1.2), 1e-6);
+}
+
+TEST(SectionSolver, SemicircleLowFrequencyDampingTendsToItsClosedForm) {
+  // w -> 0: the exciting force is hydrostatic, |X3| -> rho g B, and the Haskind
+  // relation below makes B33 -> w rho B^2, i.e. B33 / (w rho pi R^2 / 2) -> 8 / pi. The
+  // approach is logarithmic in w (the 2-D source's log): at nu R = 1e-5 the value is
+  // within 2 % of its limit.
+  const double r = 1.0;
+  SectionSolver s(Semicircle(r, 32), 32);
+  const double w = std::sqrt(1e-5 * kG / r);
+  s.Solve(w, kG);
+  const SectionCoefficients c = s.Coefficients(kRho);
+  EXPECT_NEAR(c.b33 / (w * kRho * kPi * r * r / 2.0) / (8.0 / kPi), 1.0, 0.02);
+}
+
+TEST(SectionSolver, HaskindRelationLinksDampingToTheExcitingForce) {
+  // energy radiated to both sides equals what the waves from either side can do (2-D
+  // Haskind-Newman): B_jj = w / (2 rho g^2) (|X_j(+)|^2 + |X_j(-)|^2), X = FK +
+  // diffraction for beam waves from each side. The discretisation error falls as 1 /
+  // panels (wide rectangle, sway: 1.9 % at 32 panels, 0.8 % at 64, 0.4 % at 128); at 64
+  // it is under 0.8 % for these shapes, tolerance 1 %.
+  for (const HalfSection& shape : {Semicircle(1.5, 32), Rectangle(16.0, 2.0), Rectangle(4.0, 3.0)}) {
+    SectionSolver s(shape, 64);
+    for (double w : {0.4, 0.83, 1.4}) {
+      s.Solve(w, kG);
+      const SectionCoefficients c = s.Coefficients(kRho);
+      const auto x = [&](double side) {
+        const SectionExcitation fk = s.FroudeKrylov(side, kRho), d = s.Diffraction(side, kRho);
+        return SectionExcitation{fk.sway + d.sway, fk.heave + d.heave, fk.roll + d.roll};
+      };
+      const SectionExcitation p = x(1.0), m = x(-1.0);
+      const double k = w / (2.0 * kRho * kG * kG);
+      EXPECT_NEAR(k * (std::norm(p.heave) + std::norm(m.heave)) / c.b33, 1.0, 0.01) << "heave w " << w;
+      EXPECT_NEAR(k * (std::norm(p.sway) + std::norm(m.sway)) / c.b22, 1.0, 0.01) << "sway w " << w;
+    }
+  }
+}
+
+TEST(SectionSolver, DiffractionByGreensTheoremEqualsTheScatteringSolution) {
+  // the production route (radiation potentials, Green's theorem) against the scattering
+  // problem solved with the same panels: the two differ only by the collocation error,
+  // which falls as 1 / panels. On the wide rectangle at 64 panels: heave under 0.5 %,
+  // sway (the small force on its 2 m sides) under 5 %, both about halved from 32 panels.
+  const auto difference = [](int panels, double w, double side) {
+    SectionSolver s(Rectangle(16.0, 2.0), panels);
+    s.Solve(w, kG);
+    const SectionExcitation a = s.Diffraction(side, kRho);
+    const SectionExcitation b = s.DiffractionByScattering(side, kRho);
+    return std::pair{std::abs(a.heave - b.heave) / std::abs(b.heave), std::abs(a.sway - b.sway) / std::abs(b.sway)};
+  };
+  for (double w : {0.5, 0.83, 1.3}) {
+    for (double side : {1.0, 0.5, -0.7}) {
+      const auto [heave64, sway64] = difference(64, w, side);
+      const auto [heave32, sway32] = difference(32, w, side);
+      EXPECT_LT(heave64, 5e-3) << w << " " << side;
+      EXPECT_LT(heave64, 0.7 * heave32) << w << " " << side;
+      EXPECT_LT(sway64, 0.05) << w << " " << side;
+      EXPECT_LT(sway64, 0.6 * sway32) << w << " " << side;
+    }
+  }
+}
+
+TEST(SectionSolver, WideRectangleHeaveAddedMassMatchesAnIndependentSolution) {
+  // 16 m x 2 m at w = 0.830 rad/s: an independent 2-D section solution, converged in its
+  // mesh to 0.1 %, gives a33 = 3.1 rho B T (quoted to two figures, hence 3 %)
+  SectionSolver s(Rectangle(16.0, 2.0), 48);
+  s.Solve(0.830, kG);
+  EXPECT_NEAR(s.Coefficients(kRho).a33 / (kRho * 16.0 * 2.0), 3.1, 0.1);
+  EXPECT_NEAR(s.area_m2(), 32.0, 1e-9);
+}
+
+TEST(SectionSolver, RejectsAContourThatDoesNotSpanKeelToWaterline) {
+  HalfSection bad;
+  bad.points_m = {Vec2(1.0, -2.0), Vec2(8.0, 0.0)};
+  EXPECT_THROW(SectionSolver(bad, 10), std::invalid_argument);
+}
+
+TEST(SectionSolver, IrregularFrequencyOfTheRectangleLid) {
+  // nu = (pi / B) coth(pi T / B); B = 16, T = 2: 0.5255 1/m, w = 2.270 rad/s
+  EXPECT_NEAR(FirstIrregularFrequency(16.0, 2.0, kG), std::sqrt(kG * kPi / 16.0 / std::tanh(kPi / 8.0)), 1e-12);
+  EXPECT_NEAR(FirstIrregularFrequency(16.0, 2.0, kG), 2.270, 1e-3);
+}
+
+}  // namespace
+}  // namespace heavesim
