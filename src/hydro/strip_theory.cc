@@ -1,0 +1,362 @@
+// Zero-speed strip theory (Salvesen, Tuck and Faltinsen 1970, their speed terms left
+// out): the hull cut into strips across its length, each strip's 2-D coefficients from
+// SectionSolver, integrated along x with the rigid-body arms:
+//   A22 = int a22, A33 = int a33, A44 = int a44, A24 = int a24,
+//   A26 = int x a22, A35 = -int x a33, A46 = int x a24, A55 = int x^2 a33, A66 = int x^2 a22
+// (B likewise), about the waterline point on the centreline at x = 0. The exciting force
+// per strip is Froude-Krylov plus diffraction (section_solver.h), times e^{-i k x cos b}.
+// The hull's end faces (n_x) give surge's Froude-Krylov force from the mesh itself.
+#include "hydro/strip_theory.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <stdexcept>
+#include <thread>
+
+#include "hydro/section_solver.h"
+
+namespace heavesim {
+namespace {
+
+using cd = std::complex<double>;
+
+std::vector<double> DefaultFrequencies() {
+  // fine where hulls respond (0.1-2 rad/s), coarser above, where waves carry little
+  std::vector<double> w;
+  for (int i = 0; i <= 38; ++i) w.push_back(0.1 + 0.05 * i);
+  for (int i = 1; i <= 10; ++i) w.push_back(2.0 + 0.1 * i);
+  return w;
+}
+
+std::vector<double> DefaultHeadings() {
+  std::vector<double> h;
+  for (int i = 0; i <= 12; ++i) h.push_back(DegToRad(15.0 * i));
+  return h;
+}
+
+// The wetted half section of the mesh (hull frame) at x = x_m below z = waterline_m, as
+// the section solver takes it (z measured from the waterline). Points are ordered by
+// their angle about the centreline at mid-draft, which is the contour's order for any
+// section star-shaped about that point (barge and ship sections are). Empty when the
+// plane misses the wetted hull.
+HalfSection SliceHalfSection(const HullMesh& mesh, double x_m, double waterline_m) {
+  std::vector<Vec2> pts;
+  const auto clip_add = [&](Vec2 a, Vec2 b) {
+    // keep the part with y >= 0 and z <= waterline
+    const auto clip = [](Vec2& p, Vec2& q, int axis, double bound, bool keep_below) -> bool {
+      const double fp = keep_below ? bound - p(axis) : p(axis) - bound;
+      const double fq = keep_below ? bound - q(axis) : q(axis) - bound;
+      if (fp < 0.0 && fq < 0.0) return false;
+      if (fp < 0.0) p = p + (q - p) * (fp / (fp - fq));
+      if (fq < 0.0) q = q + (p - q) * (fq / (fq - fp));
+      return true;
+    };
+    if (!clip(a, b, 0, 0.0, false)) return;
+    if (!clip(a, b, 1, waterline_m, true)) return;
+    pts.push_back(a);
+    pts.push_back(b);
+  };
+  for (const auto& t : mesh.triangles) {
+    Vec2 hits[3];
+    int n = 0;
+    for (int e = 0; e < 3 && n < 3; ++e) {
+      const Vec3& p = mesh.vertices_m[t[e]];
+      const Vec3& q = mesh.vertices_m[t[(e + 1) % 3]];
+      const double fp = p.x() - x_m, fq = q.x() - x_m;
+      if ((fp < 0.0) == (fq < 0.0)) continue;
+      const double s = fp / (fp - fq);
+      const Vec3 h = p + s * (q - p);
+      hits[n++] = Vec2(h.y(), h.z());
+    }
+    if (n == 2) clip_add(hits[0], hits[1]);
+  }
+  HalfSection out;
+  if (pts.empty()) return out;
+  double z_min = waterline_m;
+  for (const Vec2& p : pts) z_min = std::min(z_min, p.y());
+  if (!(z_min < waterline_m - 1e-6)) return out;
+  const double zc = 0.5 * (z_min + waterline_m);
+  const auto angle = [&](const Vec2& p) { return std::atan2(p.x(), zc - p.y()); };
+  std::sort(pts.begin(), pts.end(), [&](const Vec2& a, const Vec2& b) { return angle(a) < angle(b); });
+  // drop repeats and points on a straight run (corners stay panel ends)
+  std::vector<Vec2> chain;
+  for (const Vec2& p : pts) {
+    if (!chain.empty() && (p - chain.back()).norm() < 1e-6) continue;
+    if (chain.size() >= 2) {
+      const Vec2 u = chain.back() - chain[chain.size() - 2], v = p - chain.back();
+      if (std::abs(u.x() * v.y() - u.y() * v.x()) < 1e-9 * u.norm() * v.norm() && u.dot(v) > 0.0) chain.back() = p;
+      else chain.push_back(p);
+    } else {
+      chain.push_back(p);
+    }
+  }
+  if (chain.size() < 2 || std::abs(chain.front().x()) > 1e-6 || std::abs(chain.back().y() - waterline_m) > 1e-6)
+    return out;
+  for (Vec2& p : chain) p.y() -= waterline_m;
+  chain.front().x() = 0.0;
+  chain.back().y() = 0.0;
+  out.points_m = chain;
+  return out;
+}
+
+// The strips' results at one frequency
+struct SectionResult {
+  SectionCoefficients coefficients;
+  std::vector<SectionExcitation> froude_krylov, diffraction;  // per heading
+};
+
+struct DistinctSection {
+  HalfSection shape;
+  std::vector<SectionResult> by_frequency;
+  SectionCoefficients infinite;
+};
+
+// frequencies first, first + stride, ... of one section (by_frequency already sized);
+// first == 0 also solves the infinite-frequency limit
+void SolveFrequencies(DistinctSection& d, const StripTheoryOptions& o, const std::vector<double>& omegas,
+                      const std::vector<double>& headings, double rho, double g, std::size_t first,
+                      std::size_t stride) {
+  SectionSolver solver(d.shape, o.panels_per_section);
+  if (first == 0) {
+    solver.Solve(0.0, g);
+    d.infinite = solver.Coefficients(rho);
+  }
+  for (std::size_t i = first; i < omegas.size(); i += stride) {
+    solver.Solve(omegas[i], g);
+    SectionResult& r = d.by_frequency[i];
+    r.coefficients = solver.Coefficients(rho);
+    for (double h : headings) {
+      r.froude_krylov.push_back(solver.FroudeKrylov(std::sin(h), rho));
+      r.diffraction.push_back(solver.Diffraction(std::sin(h), rho));
+    }
+  }
+}
+
+void RemoveIrregularFrequencies(DistinctSection& d, const std::vector<double>& omegas,
+                                const std::vector<double>& headings, double g) {
+  // Near an irregular frequency the source method's system is singular and its answer
+  // wrong (a narrow spike); there the strip's values are interpolated from the nearest
+  // trusted frequencies on either side. The rectangle's sloshing-lid modes
+  // nu_m = (m pi / B) coth(m pi T / B) locate them (section_solver.h).
+  double beam = 0.0, draft = 0.0;
+  for (const Vec2& p : d.shape.points_m) {
+    beam = std::max(beam, 2.0 * p.x());
+    draft = std::max(draft, -p.y());
+  }
+  std::vector<bool> bad(omegas.size(), false);
+  for (int m = 1; m < 50; ++m) {
+    const double w_m = FirstIrregularFrequency(beam / m, draft, g);
+    if (w_m > 1.1 * omegas.back()) break;
+    for (std::size_t i = 0; i < omegas.size(); ++i)
+      if (std::abs(omegas[i] / w_m - 1.0) < 0.04) bad[i] = true;
+  }
+  for (std::size_t i = 0; i < omegas.size(); ++i) {
+    if (!bad[i]) continue;
+    std::size_t lo = i, hi = i;
+    while (lo > 0 && bad[lo]) --lo;
+    while (hi + 1 < omegas.size() && bad[hi]) ++hi;
+    if (bad[lo]) lo = hi;
+    if (bad[hi]) hi = lo;
+    if (bad[lo]) continue;  // nothing trusted: keep what there is
+    const double w = hi == lo ? 0.0 : (omegas[i] - omegas[lo]) / (omegas[hi] - omegas[lo]);
+    const SectionResult& a = d.by_frequency[lo];
+    const SectionResult& b = d.by_frequency[hi];
+    SectionResult& r = d.by_frequency[i];
+    const auto mix = [w](double x, double y) { return (1.0 - w) * x + w * y; };
+    const auto mixc = [w](cd x, cd y) { return (1.0 - w) * x + w * y; };
+    SectionCoefficients& c = r.coefficients;
+    const SectionCoefficients &ca = a.coefficients, &cb = b.coefficients;
+    c = {mix(ca.a22, cb.a22), mix(ca.a33, cb.a33), mix(ca.a44, cb.a44), mix(ca.a24, cb.a24),
+         mix(ca.b22, cb.b22), mix(ca.b33, cb.b33), mix(ca.b44, cb.b44), mix(ca.b24, cb.b24)};
+    for (std::size_t h = 0; h < headings.size(); ++h) {
+      const SectionExcitation &da = a.diffraction[h], &db = b.diffraction[h];
+      r.diffraction[h] = {mixc(da.sway, db.sway), mixc(da.heave, db.heave), mixc(da.roll, db.roll)};
+    }
+  }
+}
+
+void AddStrip(Mat6& m, const SectionCoefficients& c, bool damping, double x, double dx) {
+  const double k22 = damping ? c.b22 : c.a22, k33 = damping ? c.b33 : c.a33;
+  const double k44 = damping ? c.b44 : c.a44, k24 = damping ? c.b24 : c.a24;
+  m(1, 1) += k22 * dx;
+  m(2, 2) += k33 * dx;
+  m(3, 3) += k44 * dx;
+  m(1, 3) += k24 * dx;
+  m(3, 1) += k24 * dx;
+  m(1, 5) += x * k22 * dx;
+  m(5, 1) += x * k22 * dx;
+  m(2, 4) -= x * k33 * dx;
+  m(4, 2) -= x * k33 * dx;
+  m(3, 5) += x * k24 * dx;
+  m(5, 3) += x * k24 * dx;
+  m(4, 4) += x * x * k33 * dx;
+  m(5, 5) += x * x * k22 * dx;
+}
+
+void AddStripForce(Vec6c& f, const SectionExcitation& s, double x, double dx, cd phase) {
+  f(1) += s.sway * phase * dx;
+  f(2) += s.heave * phase * dx;
+  f(3) += s.roll * phase * dx;
+  f(4) -= x * s.heave * phase * dx;
+  f(5) += x * s.sway * phase * dx;
+}
+
+// Froude-Krylov force of the end faces' x-component of the normal (surge, and its
+// moments), about (0, 0, waterline): -int p0 n_x dS over the wetted mesh, each wetted
+// triangle subdivided until k h <= 0.25 and integrated by its 3-point rule (degree 2)
+void AddEndFaceSurge(const HullMesh& mesh, double waterline_m, double k, const std::vector<double>& headings,
+                     double rho, double g, std::vector<Vec6c>& out) {
+  for (const auto& t : mesh.triangles) {
+    const Vec3 &a0 = mesh.vertices_m[t[0]], &b0 = mesh.vertices_m[t[1]], &c0 = mesh.vertices_m[t[2]];
+    Vec3 n = (b0 - a0).cross(c0 - a0);
+    const double area2 = n.norm();
+    if (area2 <= 0.0) continue;
+    n /= area2;
+    if (std::abs(n.x()) < 1e-9) continue;
+    if (std::min({a0.z(), b0.z(), c0.z()}) >= waterline_m) continue;
+    // the wet part: clip the triangle at the waterline (a polygon of 3 or 4 corners)
+    std::vector<Vec3> poly;
+    const Vec3 tri[3] = {a0, b0, c0};
+    for (int e = 0; e < 3; ++e) {
+      const Vec3 &p = tri[e], &q = tri[(e + 1) % 3];
+      const bool pin = p.z() <= waterline_m, qin = q.z() <= waterline_m;
+      if (pin) poly.push_back(p);
+      if (pin != qin) poly.push_back(p + (q - p) * ((waterline_m - p.z()) / (q.z() - p.z())));
+    }
+    for (std::size_t f = 1; f + 1 < poly.size(); ++f) {
+      const Vec3 &A = poly[0], &B = poly[f], &C = poly[f + 1];
+      const double edge = std::max({(B - A).norm(), (C - B).norm(), (A - C).norm()});
+      const int m = std::max(1, static_cast<int>(std::ceil(4.0 * k * edge)));
+      const double sub_area = 0.5 * (B - A).cross(C - A).norm() / (m * m);
+      // the m^2 sub-triangles, each by its edge-midpoint rule
+      for (int i = 0; i < m; ++i) {
+        for (int j = 0; j < m - i; ++j) {
+          for (int up = 0; up < (j < m - i - 1 ? 2 : 1); ++up) {
+            Vec3 v[3];
+            const auto at = [&](double u, double w) { return A + (B - A) * (u / m) + (C - A) * (w / m); };
+            if (up == 0) {
+              v[0] = at(i, j), v[1] = at(i + 1, j), v[2] = at(i, j + 1);
+            } else {
+              v[0] = at(i + 1, j), v[1] = at(i + 1, j + 1), v[2] = at(i, j + 1);
+            }
+            for (int e = 0; e < 3; ++e) {
+              const Vec3 q = 0.5 * (v[e] + v[(e + 1) % 3]);
+              const Vec3 r(q.x(), q.y(), q.z() - waterline_m);
+              const double weight = rho * g * std::exp(k * r.z()) * sub_area / 3.0;
+              for (std::size_t h = 0; h < headings.size(); ++h) {
+                const cd p0 = weight * std::polar(1.0, -k * (r.x() * std::cos(headings[h]) + r.y() * std::sin(headings[h])));
+                const Vec3 fx(-n.x(), 0.0, 0.0);  // the x part of -n, times p0
+                const Vec3 moment = r.cross(fx);
+                out[h](0) += p0 * fx.x();
+                out[h](4) += p0 * moment.y();
+                out[h](5) += p0 * moment.z();
+              }
+            }
+          }
+        }
+      }
+    }
+  }
+}
+
+}  // namespace
+
+HydroDatabase StripTheoryDatabase(const HullModel& hull, double rho_kgpm3, double g_mps2,
+                                  const StripTheoryOptions& options) {
+  const std::vector<double> omegas = options.omega_rad_s.empty() ? DefaultFrequencies() : options.omega_rad_s;
+  const std::vector<double> headings = options.heading_rad.empty() ? DefaultHeadings() : options.heading_rad;
+  if (options.sections < 1 || options.panels_per_section < 4)
+    throw std::invalid_argument("strip theory: needs >= 1 section and >= 4 panels per section");
+
+  // the mesh in the hull frame; the waterline at rest, level
+  HullMesh mesh = hull.mesh_body;
+  for (Vec3& v : mesh.vertices_m) v += hull.cog_in_hull_m;
+  const Bounds bounds = ComputeBounds(mesh);
+  const double waterline = bounds.min_m.z() + hull.equilibrium_draft_m;
+
+  // strips of equal width over the hull's length; equal sections solved once
+  const int n = options.sections;
+  const double x0 = bounds.min_m.x(), dx = (bounds.max_m.x() - bounds.min_m.x()) / n;
+  std::vector<DistinctSection> distinct;
+  std::vector<int> section_of(n, -1);
+  std::map<std::vector<double>, int> index;
+  for (int s = 0; s < n; ++s) {
+    HalfSection half = SliceHalfSection(mesh, x0 + (s + 0.5) * dx, waterline);
+    if (half.points_m.empty()) continue;
+    std::vector<double> key;
+    for (const Vec2& p : half.points_m) {
+      key.push_back(std::round(p.x() * 1e9) / 1e9);
+      key.push_back(std::round(p.y() * 1e9) / 1e9);
+    }
+    auto it = index.find(key);
+    if (it == index.end()) {
+      it = index.emplace(key, static_cast<int>(distinct.size())).first;
+      distinct.push_back({half, {}, {}});
+    }
+    section_of[s] = it->second;
+  }
+  if (distinct.empty()) throw std::runtime_error("strip theory: no section of the hull is wetted");
+
+  // every section's frequencies shared out over two threads (each writes its own
+  // entries; the results do not depend on the split)
+  for (DistinctSection& d : distinct) d.by_frequency.resize(omegas.size());
+  {
+    constexpr std::size_t kThreads = 2;
+    std::vector<std::thread> workers;
+    for (std::size_t w = 0; w < kThreads; ++w) {
+      workers.emplace_back([&, w] {
+        for (DistinctSection& d : distinct)
+          SolveFrequencies(d, options, omegas, headings, rho_kgpm3, g_mps2, w, kThreads);
+      });
+    }
+    for (auto& t : workers) t.join();
+  }
+  for (DistinctSection& d : distinct) RemoveIrregularFrequencies(d, omegas, headings, g_mps2);
+
+  HydroDatabase db;
+  db.source = "strip theory";
+  db.water_density_kgpm3 = rho_kgpm3;
+  db.gravity_mps2 = g_mps2;
+  db.reference_point_m = Vec3(0.0, 0.0, waterline);
+  db.omega_rad_s = omegas;
+  db.heading_rad = headings;
+  db.added_mass.assign(omegas.size(), Mat6::Zero());
+  db.radiation_damping.assign(omegas.size(), Mat6::Zero());
+  db.excitation.assign(headings.size(), std::vector<Vec6c>(omegas.size(), Vec6c::Zero()));
+  db.froude_krylov = db.excitation;
+  // surge: no strip result; the hull model's added-mass ratio, undamped
+  const double a11 = hull.added_mass_kg.x();
+  db.added_mass_infinite(0, 0) = a11;
+  for (int s = 0; s < n; ++s) {
+    if (section_of[s] < 0) continue;
+    const DistinctSection& d = distinct[section_of[s]];
+    const double x = x0 + (s + 0.5) * dx;
+    AddStrip(db.added_mass_infinite, d.infinite, false, x, dx);
+    for (std::size_t i = 0; i < omegas.size(); ++i) {
+      const SectionResult& r = d.by_frequency[i];
+      AddStrip(db.added_mass[i], r.coefficients, false, x, dx);
+      AddStrip(db.radiation_damping[i], r.coefficients, true, x, dx);
+      const double k = omegas[i] * omegas[i] / g_mps2;
+      for (std::size_t h = 0; h < headings.size(); ++h) {
+        const cd phase = std::polar(1.0, -k * x * std::cos(headings[h]));
+        AddStripForce(db.froude_krylov[h][i], r.froude_krylov[h], x, dx, phase);
+        AddStripForce(db.excitation[h][i], r.diffraction[h], x, dx, phase);
+      }
+    }
+  }
+  for (std::size_t i = 0; i < omegas.size(); ++i) {
+    db.added_mass[i](0, 0) = a11;
+    const double k = omegas[i] * omegas[i] / g_mps2;
+    std::vector<Vec6c> ends(headings.size(), Vec6c::Zero());
+    AddEndFaceSurge(mesh, waterline, k, headings, rho_kgpm3, g_mps2, ends);
+    for (std::size_t h = 0; h < headings.size(); ++h) {
+      db.froude_krylov[h][i] += ends[h];
+      db.excitation[h][i] += db.froude_krylov[h][i];  // diffraction + Froude-Krylov
+    }
+  }
+  ValidateHydroDatabase(db);
+  return MovedTo(db, hull.cog_in_hull_m);
+}
+
+}  // namespace heavesim

@@ -1,0 +1,120 @@
+// Strip theory over the default box barge (40 x 16 m, 2 m draft) against closed forms
+// and against the section solver it integrates.
+#include "hydro/strip_theory.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include <Eigen/Eigenvalues>
+
+#include "hydro/section_solver.h"
+
+namespace heavesim {
+namespace {
+
+constexpr double kRho = 1025.0, kG = 9.81;
+
+const HullModel& Barge() {
+  static const HullModel hull = BuildHullModel(HullParams{}, kRho, kG);
+  return hull;
+}
+
+StripTheoryOptions FewFrequencies() {
+  StripTheoryOptions o;
+  o.omega_rad_s = {0.5, 0.83, 1.2};
+  o.heading_rad = {0.0, DegToRad(45.0), DegToRad(90.0)};
+  return o;
+}
+
+const HydroDatabase& Database() {
+  static const HydroDatabase db = StripTheoryDatabase(Barge(), kRho, kG, FewFrequencies());
+  return db;
+}
+
+TEST(StripTheory, PrismaticHullIsItsSectionTimesLengthWithTheRigidBodyArms) {
+  // 20 equal strips of width dx: sum x^2 dx = L^3 / 12 - L dx^2 / 12 (midpoint rule on x^2)
+  const HydroDatabase& db = Database();
+  SectionSolver s(HalfSection{{Vec2(0, -2), Vec2(8, -2), Vec2(8, 0)}}, StripTheoryOptions{}.panels_per_section);
+  s.Solve(0.83, kG);
+  const SectionCoefficients c = s.Coefficients(kRho);
+  const double length = 40.0, dx = 2.0;
+  const double x2 = length * length * length / 12.0 - length * dx * dx / 12.0;
+  // the database is about the CoG, 3 m above the waterline: heave does not move with a
+  // vertical shift, pitch picks up the surge added mass times the arm squared
+  const Mat6 a = db.added_mass[1];
+  const double a11 = Barge().added_mass_kg.x();
+  EXPECT_NEAR(a(2, 2) / (c.a33 * length), 1.0, 1e-9);
+  EXPECT_NEAR(a(4, 4) / (c.a33 * x2 + 9.0 * a11), 1.0, 1e-9);
+  EXPECT_NEAR(a(2, 4), 0.0, 1e-6 * a(2, 2));
+  EXPECT_NEAR(db.radiation_damping[1](2, 2) / (c.b33 * length), 1.0, 1e-9);
+  EXPECT_NEAR(a(5, 5) / (c.a22 * x2), 1.0, 1e-9);
+  EXPECT_NEAR(db.reference_point_m.z(), Barge().cog_in_hull_m.z(), 1e-12);
+}
+
+TEST(StripTheory, MatricesAreSymmetricAndDampingDissipates) {
+  const HydroDatabase& db = Database();
+  for (std::size_t i = 0; i < db.omega_rad_s.size(); ++i) {
+    const Mat6& a = db.added_mass[i];
+    const Mat6& b = db.radiation_damping[i];
+    EXPECT_LT((a - a.transpose()).norm(), 1e-9 * a.norm());
+    EXPECT_LT((b - b.transpose()).norm(), 1e-9 * b.norm());
+    // radiated power 1/2 u^T B u >= 0 for every motion; the panels' discretisation
+    // error (~1e-3 of the coefficients) may leave a sway-roll determinant slightly
+    // negative: bound it at 1e-3 of the largest eigenvalue
+    const Eigen::SelfAdjointEigenSolver<Mat6> eig(b);
+    EXPECT_GT(eig.eigenvalues().minCoeff(), -1e-3 * eig.eigenvalues().maxCoeff()) << db.omega_rad_s[i];
+  }
+}
+
+TEST(StripTheory, HeaveFroudeKrylovMatchesTheBoxClosedForm) {
+  // rho g a e^{-kT} L B sinc(k L cos b / 2) sinc(k B sin b / 2) (exact for a box bottom);
+  // the strips sample e^{-i k x cos b} at their midpoints, which overstates each strip
+  // by 1 / sinc(k dx cos b / 2) - 1 ~ (k dx cos b)^2 / 24 (0.35 % at 1.2 rad/s, head seas)
+  const HydroDatabase& db = Database();
+  for (std::size_t h = 0; h < db.heading_rad.size(); ++h) {
+    for (std::size_t i = 0; i < db.omega_rad_s.size(); ++i) {
+      const double w = db.omega_rad_s[i], k = w * w / kG;
+      const double exact = BoxHeaveForceAmplitude(kRho, kG, 1.0, k, 2.0, 40.0, 16.0, db.heading_rad[h]);
+      const double kdx = k * 2.0 * std::cos(db.heading_rad[h]);
+      EXPECT_NEAR(std::abs(db.froude_krylov[h][i](2)) / exact, 1.0, 1.1 * kdx * kdx / 24.0 + 1e-4)
+          << w << " " << db.heading_rad[h];
+    }
+  }
+}
+
+TEST(StripTheory, SurgeFroudeKrylovOfTheEndFacesMatchesItsClosedForm) {
+  // head seas on a box: the two end faces, 2 i rho g B (1 - e^{-kT}) / k sin(k L / 2)
+  const HydroDatabase& db = Database();
+  for (std::size_t i = 0; i < db.omega_rad_s.size(); ++i) {
+    const double k = db.omega_rad_s[i] * db.omega_rad_s[i] / kG;
+    const double exact = 2.0 * kRho * kG * 16.0 * (1.0 - std::exp(-2.0 * k)) / k * std::abs(std::sin(20.0 * k));
+    EXPECT_NEAR(std::abs(db.froude_krylov[0][i](0)) / exact, 1.0, 5e-3) << db.omega_rad_s[i];
+  }
+}
+
+TEST(StripTheory, DiffractionReducesTheHeaveForceAsTheSectionSolverSays) {
+  // beam seas on a prismatic hull: the total heave force is L times the section's
+  const HydroDatabase& db = Database();
+  SectionSolver s(HalfSection{{Vec2(0, -2), Vec2(8, -2), Vec2(8, 0)}}, StripTheoryOptions{}.panels_per_section);
+  s.Solve(0.83, kG);
+  const std::complex<double> section = s.FroudeKrylov(1.0, kRho).heave + s.Diffraction(1.0, kRho).heave;
+  EXPECT_NEAR(std::abs(db.excitation[2][1](2)) / (40.0 * std::abs(section)), 1.0, 1e-9);
+  EXPECT_LT(std::abs(db.excitation[2][1](2)), std::abs(db.froude_krylov[2][1](2)));
+}
+
+TEST(StripTheory, AMeshHullGivesTheSameDatabaseAsItsBox) {
+  // the sections are cut from the mesh: a different panelling of the same box must not
+  // change them (only the end faces' surge quadrature follows the panels, ~1e-6)
+  HullParams coarse;
+  coarse.panel_size_m = 4.0;
+  const HydroDatabase other = StripTheoryDatabase(BuildHullModel(coarse, kRho, kG), kRho, kG, FewFrequencies());
+  const HydroDatabase& db = Database();
+  for (std::size_t i = 0; i < db.omega_rad_s.size(); ++i) {
+    EXPECT_LT((other.added_mass[i] - db.added_mass[i]).norm(), 1e-6 * db.added_mass[i].norm());
+    EXPECT_LT((other.excitation[1][i] - db.excitation[1][i]).norm(), 1e-5 * db.excitation[1][i].norm());
+  }
+}
+
+}  // namespace
+}  // namespace heavesim
