@@ -113,6 +113,7 @@ HydroDatabase MovedTo(const HydroDatabase& db, const Vec3& new_reference_point_m
   for (Mat6& b : out.radiation_damping) b = t.transpose() * b * t;
   out.added_mass_infinite = t.transpose() * db.added_mass_infinite * t;
   // the elevation at the old point lags the new point's by k (r . direction) in phase
+  const Eigen::Matrix<std::complex<double>, 6, 6> tc = t.transpose().cast<std::complex<double>>();
   const auto move_table = [&](std::vector<std::vector<Vec6c>>& table) {
     for (std::size_t h = 0; h < table.size(); ++h) {
       const double dir_x = std::cos(db.heading_rad[h]);
@@ -121,7 +122,8 @@ HydroDatabase MovedTo(const HydroDatabase& db, const Vec3& new_reference_point_m
         const double w = db.omega_rad_s[i];
         const double k = w * w / db.gravity_mps2;
         const std::complex<double> shift = std::polar(1.0, -k * (r.x() * dir_x + r.y() * dir_y));
-        table[h][i] = (t.transpose().cast<std::complex<double>>() * table[h][i]) * shift;
+        const Vec6c moved = tc * table[h][i];
+        table[h][i] = moved * shift;
       }
     }
   };

@@ -68,8 +68,11 @@ TEST(HydroDatabase, MovingTheReferencePointKeepsPowerAndMoments) {
   const double k = 0.25 / 9.81;
   const std::complex<double> shift = std::polar(1.0, -k * r.x());  // heading 0: along x
   for (int d = 0; d < 3; ++d) EXPECT_NEAR(std::abs(x_new(d) - x_old(d) * shift), 0.0, 1e-12);
+  // r x F written out (Eigen's cross() of complex vectors conjugates)
   const Eigen::Vector3cd f = x_old.head<3>(), m = x_old.tail<3>();
-  const Eigen::Vector3cd m_new = (m + r.cast<std::complex<double>>().cross(f)) * shift;
+  const Eigen::Vector3cd r_cross_f(r.y() * f.z() - r.z() * f.y(), r.z() * f.x() - r.x() * f.z(),
+                                   r.x() * f.y() - r.y() * f.x());
+  const Eigen::Vector3cd m_new = (m + r_cross_f) * shift;
   for (int d = 0; d < 3; ++d) EXPECT_NEAR(std::abs(x_new(3 + d) - m_new(d)), 0.0, 1e-12);
 }
 
