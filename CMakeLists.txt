@@ -36,6 +36,8 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 CONFIG QUIET)
 find_package(assimp REQUIRED)
+# BEM databases in the BEMIO HDF5 layout (hydro/bem_import.h): Debian's libhdf5-dev, C API
+find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(Threads REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 
@@ -70,7 +72,7 @@ endfunction()
 # defaults); tests/common/include_rules_test.cc checks every #include against the table
 # of allowed block dependencies, which these DEPS follow.
 heavesim_block(sea)
-heavesim_block(hydro DEPS heavesim_sea PRIVATE_DEPS assimp::assimp)
+heavesim_block(hydro DEPS heavesim_sea PRIVATE_DEPS assimp::assimp HDF5::HDF5)
 # the engine block is the only one that sees Bullet's headers (PRIVATE link)
 heavesim_block(engine PRIVATE_DEPS PkgConfig::BULLET)
 heavesim_block(pendulum)

@@ -50,6 +50,10 @@ if(TARGET plugin_tests)
   add_dependencies(plugin_tests bad_abi_plugin no_entry_plugin failing_init_plugin reckless_v1_plugin ideal_winch)
   target_link_libraries(plugin_tests PRIVATE heavesim_builtin_winch)
 endif()
+# the BEM import tests write their own small BEMIO files with the HDF5 C API
+if(TARGET hydro_tests)
+  target_link_libraries(hydro_tests PRIVATE HDF5::HDF5)
+endif()
 # the benchmark workload that factory_test checks lives in bench/support
 if(TARGET control_tests)
   target_link_libraries(control_tests PRIVATE heavesim_closed_loop)

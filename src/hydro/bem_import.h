@@ -1,5 +1,35 @@
 // Import of hydrodynamic coefficients computed elsewhere by a BEM code: the BEMIO HDF5
 // layout (WEC-Sim's, as Capytaine and HydroChrono write it) and WAMIT's .1/.3 text files.
+//
+// What is read, and how it is made dimensional (docs/hydrodynamics.md, "Importing BEM
+// results", has the details and the sources):
+//   BEMIO .h5   A = A' rho, B = B' rho w, X = X' rho g; rho and g from the file's
+//               /simulation_parameters; w (or T), wave_dir (deg); body N's rows and its own
+//               6 columns (dof_start) of added_mass/all, inf_freq, radiation_damping/all;
+//               excitation/re, im and, when present, excitation/froude-krylov/re, im.
+//   WAMIT .1/.3 A = Abar rho L^k, B = Bbar rho w L^k (k = 3, 4, 5 for translation-
+//               translation, mixed, rotation-rotation), X = Xbar rho g L^m (m = 2 forces,
+//               3 moments); L = length_scale_m (ULEN). PER = 0 rows give A(inf), PER = -1
+//               rows (zero frequency) are skipped. The first column is a period unless a
+//               .cfg beside the .1 says IPEROUT = 2 (rad/s) or 3 (infinite-depth K L).
+//               A .3fk beside them, when present, gives the Froude-Krylov part.
+// Frequencies come out ascending; headings (direction of travel from +x) in radians,
+// wrapped to (-pi, pi] and ascending.
+//
+// Phase: the database is e^{+iwt} (hydro_database.h). kAuto takes each format's own
+// convention, which for both is e^{+iwt}: WAMIT's, and BEMIO's, whose writer conjugates
+// Capytaine's and NEMOH's e^{-iwt} data when it reads them. kMinusIwt conjugates the
+// excitation of a file written straight from Capytaine's e^{-iwt} values.
+//
+// Reference point: the coefficients are about the BEM run's body origin (WAMIT: XBODY,
+// assumed to be the run's global origin, which .1/.3 files do not record) or about the
+// body's cg (BEMIO: /bodyN/properties/cg, where WEC-Sim's readers put XBODY or the
+// rotation centre), and excitation phases refer to the wave at the run's global origin.
+// That origin sits on the still-water plane; where it is in the hull frame (keel, midship,
+// centreline) only the caller knows: `bem_origin_in_hull_frame_m`, typically
+// (0, 0, draft) for a mesh made with its origin at midship on the waterline.
+// reference_point_m = bem_origin_in_hull_frame_m (+ cg for BEMIO), and the excitation
+// phase is moved from the global origin to the reference point's horizontal position.
 #pragma once
 
 #include <string>
@@ -8,9 +38,27 @@
 
 namespace heavesim {
 
-/// Reads a database by its extension: .h5/.hdf5 (BEMIO), .1 (WAMIT; the .3 beside it
-/// gives the excitation). rho and g dimensionalise WAMIT's non-dimensional values.
-/// Throws std::runtime_error naming the file and what is wrong with it.
+enum class BemPhaseConvention { kAuto, kPlusIwt /* WAMIT, WEC-Sim */, kMinusIwt /* Capytaine */ };
+
+struct BemImportOptions {
+  double rho_kgpm3 = 1025.0;     // dimensionalises WAMIT's values (BEMIO files carry their own)
+  double g_mps2 = 9.81;
+  double length_scale_m = 1.0;   // WAMIT's ULEN
+  int body = 1;                  // BEMIO body number (body1, body2, ...)
+  BemPhaseConvention phase = BemPhaseConvention::kAuto;
+  // where the BEM run's global origin (on the still-water plane) is in the hull frame
+  Vec3 bem_origin_in_hull_frame_m = Vec3::Zero();
+};
+
+/// Reads a database by its extension: .h5/.hdf5 (BEMIO), .1 (WAMIT; the .3 beside it gives the excitation). Throws std::runtime_error naming the file and what is wrong with it.
+HydroDatabase ReadHydroDatabaseFile(const std::string& path, const BemImportOptions& options = {});
+
+/// The same with only WAMIT's rho and g set (the form main's first header declared).
 HydroDatabase ReadHydroDatabaseFile(const std::string& path, double rho_kgpm3, double g_mps2);
+
+/// The two readers behind ReadHydroDatabaseFile, whatever the file's extension.
+HydroDatabase ReadBemioH5(const std::string& path, const BemImportOptions& options = {});
+/// path_1: the .1 file; the .3 (and optional .3fk, .cfg) share its stem.
+HydroDatabase ReadWamit(const std::string& path_1, const BemImportOptions& options = {});
 
 }  // namespace heavesim

@@ -77,6 +77,9 @@ const std::vector<ExternalRule> kExternal = {
     {"CLI/", {"app"}},
     {"CLI11.hpp", {"app"}},
     {"yaml-cpp/", {"scenario"}},
+    {"hdf5.h", {"hydro"}},  // BEMIO databases (hydro/bem_import.h)
+    {"hdf5_hl.h", {"hydro"}},
+    {"H5", {"hydro"}},  // H5public.h, H5Cpp.h, ...
     {"pybind11/", {"python"}},
 };
 

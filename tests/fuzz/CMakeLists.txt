@@ -27,6 +27,7 @@ endif()
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(assimp REQUIRED)
+find_package(HDF5 REQUIRED COMPONENTS C)
 
 get_filename_component(HEAVESIM_ROOT ${CMAKE_CURRENT_SOURCE_DIR}/../.. ABSOLUTE)
 set(blocks scenario drive control predict hydro sea)
@@ -45,7 +46,7 @@ add_library(heavesim_fuzz_blocks STATIC ${sources})
 target_include_directories(heavesim_fuzz_blocks PUBLIC ${HEAVESIM_ROOT}/src)
 target_compile_options(heavesim_fuzz_blocks PUBLIC ${HEAVESIM_FUZZ_FLAGS}
                        PRIVATE -fsanitize=fuzzer-no-link)
-target_link_libraries(heavesim_fuzz_blocks PUBLIC Eigen3::Eigen yaml-cpp assimp::assimp)
+target_link_libraries(heavesim_fuzz_blocks PUBLIC Eigen3::Eigen yaml-cpp assimp::assimp HDF5::HDF5)
 
 add_executable(scenario_fuzzer scenario_fuzzer.cc)
 target_compile_options(scenario_fuzzer PRIVATE -fsanitize=fuzzer)
