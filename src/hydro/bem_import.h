@@ -58,7 +58,8 @@ HydroDatabase ReadHydroDatabaseFile(const std::string& path, double rho_kgpm3, d
 
 /// The two readers behind ReadHydroDatabaseFile, whatever the file's extension.
 HydroDatabase ReadBemioH5(const std::string& path, const BemImportOptions& options = {});
-/// path_1: the .1 file; the .3 (and optional .3fk, .cfg) share its stem.
+/// path_1: the .1 file; the .3 (and optional .3fk, .cfg) share its stem. options.body
+/// picks WAMIT's modes 6 body - 5 .. 6 body of a multi-body run.
 HydroDatabase ReadWamit(const std::string& path_1, const BemImportOptions& options = {});
 
 }  // namespace heavesim

@@ -11,7 +11,8 @@
 #
 # or tests/fuzz/run_fuzz.sh SECONDS, which does all of it. See docs/fuzzing.md.
 cmake_minimum_required(VERSION 3.25)
-project(HeaveSimFuzz LANGUAGES CXX)
+# C: FindHDF5 (the hydro block reads BEMIO files) probes the library with a C compile
+project(HeaveSimFuzz LANGUAGES C CXX)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
