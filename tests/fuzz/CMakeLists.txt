@@ -11,7 +11,8 @@
 #
 # or tests/fuzz/run_fuzz.sh SECONDS, which does all of it. See docs/fuzzing.md.
 cmake_minimum_required(VERSION 3.25)
-project(HeaveSimFuzz LANGUAGES CXX)
+# C: FindHDF5 (the hydro block reads BEMIO files) probes the library with a C compile
+project(HeaveSimFuzz LANGUAGES C CXX)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -27,6 +28,7 @@ endif()
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(assimp REQUIRED)
+find_package(HDF5 REQUIRED COMPONENTS C)
 
 get_filename_component(HEAVESIM_ROOT ${CMAKE_CURRENT_SOURCE_DIR}/../.. ABSOLUTE)
 set(blocks scenario drive control predict hydro sea)
@@ -45,7 +47,7 @@ add_library(heavesim_fuzz_blocks STATIC ${sources})
 target_include_directories(heavesim_fuzz_blocks PUBLIC ${HEAVESIM_ROOT}/src)
 target_compile_options(heavesim_fuzz_blocks PUBLIC ${HEAVESIM_FUZZ_FLAGS}
                        PRIVATE -fsanitize=fuzzer-no-link)
-target_link_libraries(heavesim_fuzz_blocks PUBLIC Eigen3::Eigen yaml-cpp assimp::assimp)
+target_link_libraries(heavesim_fuzz_blocks PUBLIC Eigen3::Eigen yaml-cpp assimp::assimp HDF5::HDF5)
 
 add_executable(scenario_fuzzer scenario_fuzzer.cc)
 target_compile_options(scenario_fuzzer PRIVATE -fsanitize=fuzzer)
