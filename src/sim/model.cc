@@ -8,7 +8,7 @@
 
 #include "hydro/bem_import.h"
 #include "hydro/static_balance.h"
-#include "hydro/strip_theory.h"
+#include "hydro/database_cache.h"
 #include "sim/step.h"
 
 namespace heavesim {
@@ -26,7 +26,7 @@ std::shared_ptr<const HydroDatabase> HydroDatabaseOf(const Scenario& s, const Hu
   const double rho = s.sea.water_density_kgpm3, g = s.sea.gravity_mps2;
   switch (s.hull.database) {
     case HullDatabaseSource::kNone: return nullptr;
-    case HullDatabaseSource::kStripTheory: return std::make_shared<HydroDatabase>(StripTheoryDatabase(hull, rho, g));
+    case HullDatabaseSource::kStripTheory: return std::make_shared<HydroDatabase>(CachedStripTheoryDatabase(hull, rho, g));
     case HullDatabaseSource::kFile: {
       BemImportOptions bem;
       bem.rho_kgpm3 = rho;
