@@ -20,6 +20,12 @@ enum class HullDatabaseSource { kNone, kStripTheory, kFile };
 /// Which reading of the paper's Formulas (2) and (3) the `paper` force model uses.
 enum class PaperForceReading { kCorrected, kLiteral };
 
+/// The ratio model's damping (heave, roll, pitch; fraction of critical), the loader's
+/// default for `hull.damping` with `hull.database: none` (scenarios/README.md).
+inline constexpr double kRatioModelHeaveDamping = 0.10;
+inline constexpr double kRatioModelRollDamping = 0.05;
+inline constexpr double kRatioModelPitchDamping = 0.10;
+
 struct HullParams {
   // geometry: a generated box, or a mesh file (OBJ/glTF through assimp)
   double length_m = 40.0;
@@ -37,19 +43,22 @@ struct HullParams {
   PaperForceReading paper_reading = PaperForceReading::kCorrected;
   double hydro_rate_hz = 50.0;         // pressure integration rate; forces extrapolated between
   // frequency-domain database: radiation (A(inf) and the memory of B(w)) and excitation
-  // in Cummins' equation (hydro/cummins.h); none: the ratios below, as before
-  HullDatabaseSource database = HullDatabaseSource::kNone;
+  // in Cummins' equation (hydro/cummins.h). The strip theory by default; none: the
+  // constant ratios below
+  HullDatabaseSource database = HullDatabaseSource::kStripTheory;
   std::string database_path;           // kFile: resolved relative to the scenario file
   double radiation_memory_s = 20.0;    // length of the radiation kernel's window
   // added mass: translations as a ratio of the hull mass, rotations of the hull inertia
-  // (with a database: A(inf) instead, the loader refuses these keys)
+  // (database none only: with a database A(inf) is the added mass, the loader refuses
+  // these keys)
   Vec3 added_mass_ratio = Vec3(0.05, 0.3, 1.0);     // surge, sway, heave
   Vec3 added_inertia_ratio = Vec3(0.2, 1.0, 0.3);   // roll, pitch, yaw
-  // linear radiation damping as a fraction of critical damping (with a database: 0
-  // unless given, then linear viscous damping on top of the radiation memory)
-  double heave_damping_ratio = 0.10;
-  double roll_damping_ratio = 0.05;
-  double pitch_damping_ratio = 0.10;
+  // linear damping as a fraction of critical damping: with a database, viscous damping
+  // on top of the radiation memory (none by default); with database none, the ratio
+  // model's radiation damping, which the loader sets to kRatioModelDamping unless given
+  double heave_damping_ratio = 0.0;
+  double roll_damping_ratio = 0.0;
+  double pitch_damping_ratio = 0.0;
   // soft mooring (surge, sway, yaw) so second-order drift stays bounded
   double mooring_period_s = 60.0;
   double mooring_damping_ratio = 0.3;

@@ -110,23 +110,24 @@ void ReadMesh(ReadContext& ctx, const YNode& node, HullParams* p) {
   if (ReadExistingFile(ctx, node, "hull.mesh", &resolved)) p->mesh_path = resolved;
 }
 
-// hull.database: none, strip_theory, or a BEM file read here, so that a file the import
-// cannot read is an error at the key (the model reads it again when it compiles)
-const YNode* ReadDatabase(ReadContext& ctx, MapView& hull, const SeaParams& sea, HullParams* p) {
+// hull.database: none, strip_theory (the default), or a BEM file read here, so that a
+// file the import cannot read is an error at the key (the model reads it again when it
+// compiles)
+void ReadDatabase(ReadContext& ctx, MapView& hull, const SeaParams& sea, HullParams* p) {
   const YNode* node = hull.Find("database");
-  if (!node || node->IsNull()) return nullptr;
+  if (!node || node->IsNull()) return;
   std::string text;
-  if (!ReadString(ctx, *node, "hull.database", &text)) return node;
+  if (!ReadString(ctx, *node, "hull.database", &text)) return;
   if (text == "none") {
     p->database = HullDatabaseSource::kNone;
-    return node;
+    return;
   }
   if (text == "strip_theory") {
     p->database = HullDatabaseSource::kStripTheory;
-    return node;
+    return;
   }
   std::string resolved;
-  if (!ReadExistingFile(ctx, *node, "hull.database", &resolved)) return node;
+  if (!ReadExistingFile(ctx, *node, "hull.database", &resolved)) return;
   BemImportOptions options;
   options.rho_kgpm3 = sea.water_density_kgpm3;
   options.g_mps2 = sea.gravity_mps2;
@@ -140,28 +141,28 @@ const YNode* ReadDatabase(ReadContext& ctx, MapView& hull, const SeaParams& sea,
   } catch (const std::exception& e) {
     ctx.Error(node->pos, "hull.database",
               std::string("none, strip_theory, or a readable BEM file; cannot read ") + resolved + ": " + e.what());
-    return node;
+    return;
   }
   p->database = HullDatabaseSource::kFile;
   p->database_path = resolved;
-  return node;
 }
 
-// with a database, A(inf) is the added mass and the radiation memory the damping: the
-// ratio keys' defaults give way (an explicit damping ratio is viscous damping on top)
-void CheckDatabaseKeys(ReadContext& ctx, const YNode* database, const YNode* forces, HullParams* p) {
+// with a database, A(inf) is the added mass and the radiation memory the damping (an
+// explicit damping ratio is viscous damping on top); without one, the ratio model's
+// damping is the default
+void CheckDatabaseKeys(ReadContext& ctx, const YNode* forces, HullParams* p) {
   if (p->database == HullDatabaseSource::kNone) {
     if (p->forces == HullForceModel::kLinear && forces)
       ctx.Error(forces->pos, "hull.forces", "linear needs a hydrodynamic database: give hull.database");
+    if (!ctx.Given("hull.damping.heave")) p->heave_damping_ratio = kRatioModelHeaveDamping;
+    if (!ctx.Given("hull.damping.roll")) p->roll_damping_ratio = kRatioModelRollDamping;
+    if (!ctx.Given("hull.damping.pitch")) p->pitch_damping_ratio = kRatioModelPitchDamping;
     return;
   }
   if (const YNode* added = ctx.Given("hull.added_mass"))
     ctx.Error(added->pos, "hull.added_mass",
-              "not with hull.database: the added mass is the database's A(inf) (remove hull.added_mass)");
-  if (!ctx.Given("hull.damping.heave")) p->heave_damping_ratio = 0.0;
-  if (!ctx.Given("hull.damping.roll")) p->roll_damping_ratio = 0.0;
-  if (!ctx.Given("hull.damping.pitch")) p->pitch_damping_ratio = 0.0;
-  (void)database;
+              "not with a hydrodynamic database (hull.database, strip_theory unless given): the added mass "
+              "is the database's A(inf); give hull.database: none for the constant ratios");
 }
 
 void ReadHull(ReadContext& ctx, MapView& hull, const SeaParams& sea, HullParams* p) {
@@ -184,7 +185,7 @@ void ReadHull(ReadContext& ctx, MapView& hull, const SeaParams& sea, HullParams*
                                   {{"pressure", HullForceModel::kPressure},
                                    {"linear", HullForceModel::kLinear},
                                    {"paper", HullForceModel::kPaper}});
-  const YNode* database = ReadDatabase(ctx, hull, sea, p);
+  ReadDatabase(ctx, hull, sea, p);
   // at most ten minutes of memory: a ship's kernel has died out long before
   hull.Number("radiation_memory_s", &p->radiation_memory_s, Range{0.0, 600.0, true, false});
   hull.Enum("paper_reading", &p->paper_reading,
@@ -217,7 +218,7 @@ void ReadHull(ReadContext& ctx, MapView& hull, const SeaParams& sea, HullParams*
     initial.Number("roll_deg", &p->initial_roll_deg, Range::Open(-45.0, 45.0));
     initial.Number("pitch_deg", &p->initial_pitch_deg, Range::Open(-45.0, 45.0));
   }
-  CheckDatabaseKeys(ctx, database, forces, p);
+  CheckDatabaseKeys(ctx, forces, p);
 
   const bool has_box = box_node && !box_node->IsNull();
   const bool has_mesh = mesh && !mesh->IsNull();

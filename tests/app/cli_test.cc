@@ -132,8 +132,9 @@ TEST(CliTest, SetOverridesAreValidated) {
 TEST(CliTest, ForcesWritesCaptiveTest) {
   const fs::path dir = TempDir("forces");
   // 0.5 m waves: Case 1's 2.46 m trough is deeper than the 2 m draft, so a hull held
-  // still would lift its bottom out of the water there and leave the linear regime
-  const auto r = Heavesim("forces " + Scenario("scenarios/paper/case1.yaml") + " --set sea.amplitude_m=0.5 --out " +
+  // still would lift its bottom out of the water there and leave the linear regime; the
+  // ratio model, so that the force is Froude-Krylov alone (no diffraction from a database)
+  const auto r = Heavesim("forces " + Scenario("scenarios/paper/case1.yaml") + " --set sea.amplitude_m=0.5 --set hull.database=none --out " +
                           dir.string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto summary = nlohmann::json::parse(ReadFile(dir / "summary.json"));

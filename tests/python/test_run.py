@@ -61,8 +61,9 @@ def test_compare_writes_the_table(tmp_path):
 
 
 def test_a_fault_stops_the_run_as_the_cli_does(tmp_path, heavesim_binary):
-    # a tension limit of 1.05 x the load's weight: the first wave crest trips it
-    sets = {"duration_s": 10, "control.controller": "none", "physics.max_tension_factor": 1.05}
+    # a tension limit of 1.02 x the load's weight: the first wave crest trips it (it peaks at
+    # 1.03 in the first 10 s)
+    sets = {"duration_s": 10, "control.controller": "none", "physics.max_tension_factor": 1.02}
     out = tmp_path / "cli"
     args = [heavesim_binary, "run", str(CASE1), "--out", str(out), "--force"]
     for k, v in sets.items():

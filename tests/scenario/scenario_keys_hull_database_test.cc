@@ -11,14 +11,18 @@ namespace {
 using testing_util::MustLoad;
 using testing_util::OnlyError;
 
-TEST(ScenarioKeysHullDatabaseTest, DefaultIsNoDatabaseAndTheRatios) {
+TEST(ScenarioKeysHullDatabaseTest, DefaultIsTheStripTheoryAndNoneGivesTheRatios) {
   const Scenario s = MustLoad("seed: 1\n");
-  EXPECT_EQ(s.hull.database, HullDatabaseSource::kNone);
+  EXPECT_EQ(s.hull.database, HullDatabaseSource::kStripTheory);
   EXPECT_EQ(s.hull.forces, HullForceModel::kPressure);
-  EXPECT_EQ(s.hull.heave_damping_ratio, 0.10);
+  EXPECT_EQ(s.hull.heave_damping_ratio, 0.0);
   EXPECT_EQ(s.hull.radiation_memory_s, 20.0);
   const Scenario none = MustLoad("hull:\n  database: none\n");
   EXPECT_EQ(none.hull.database, HullDatabaseSource::kNone);
+  EXPECT_EQ(none.hull.heave_damping_ratio, 0.10);
+  EXPECT_EQ(none.hull.roll_damping_ratio, 0.05);
+  const Scenario ratios = MustLoad("hull:\n  database: none\n  added_mass:\n    heave: 3\n");
+  EXPECT_EQ(ratios.hull.added_mass_ratio[2], 3.0);
 }
 
 TEST(ScenarioKeysHullDatabaseTest, ADatabaseTakesTheRatiosDampingOnlyWhereGiven) {
@@ -37,13 +41,16 @@ TEST(ScenarioKeysHullDatabaseTest, ADatabaseTakesTheRatiosDampingOnlyWhereGiven)
 }
 
 TEST(ScenarioKeysHullDatabaseTest, ErrorsNameTheKeyAndThePlace) {
-  EXPECT_EQ(OnlyError("hull:\n  forces: linear\n"),
-            "case.yaml:2:11: hull.forces: linear needs a hydrodynamic database: give hull.database");
+  EXPECT_EQ(OnlyError("hull:\n  database: none\n  forces: linear\n"),
+            "case.yaml:3:11: hull.forces: linear needs a hydrodynamic database: give hull.database");
   EXPECT_EQ(OnlyError("hull:\n  forces: waves\n"),
             "case.yaml:2:11: hull.forces: must be one of pressure, linear, paper; got \"waves\"");
   EXPECT_EQ(OnlyError("hull:\n  database: strip_theory\n  added_mass:\n    heave: 1\n"),
-            "case.yaml:4:5: hull.added_mass: not with hull.database: the added mass is the database's A(inf) "
-            "(remove hull.added_mass)");
+            "case.yaml:4:5: hull.added_mass: not with a hydrodynamic database (hull.database, strip_theory "
+            "unless given): the added mass is the database's A(inf); give hull.database: none for the "
+            "constant ratios");
+  // the default is a database too
+  EXPECT_EQ(OnlyError("hull:\n  added_mass:\n    heave: 1\n").rfind("case.yaml:3:5: hull.added_mass: not with", 0), 0u);
   EXPECT_EQ(OnlyError("hull:\n  radiation_memory_s: 0\n"),
             "case.yaml:2:23: hull.radiation_memory_s: must be in (0, 600], got 0");
   const std::string missing = OnlyError("hull:\n  database: /no/such/file.hdb\n");

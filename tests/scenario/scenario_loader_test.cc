@@ -58,8 +58,9 @@ hull:
   forces: pressure
   paper_reading: corrected
   hydro_rate_Hz: 50
-  added_mass: {surge: 0.05, sway: 0.3, heave: 1.0, roll: 0.2, pitch: 1.0, yaw: 0.3}
-  damping: {heave: 0.10, roll: 0.05, pitch: 0.10}
+  database: strip_theory
+  radiation_memory_s: 20
+  damping: {heave: 0, roll: 0, pitch: 0}
   mooring: {period_s: 60, damping_ratio: 0.3}
   initial: {heave_m: 0, roll_deg: 0, pitch_deg: 0}
 crane:
@@ -138,6 +139,7 @@ hull:
   forces: paper
   paper_reading: literal
   hydro_rate_Hz: 100
+  database: none
   added_mass: {surge: 0.1, sway: 0.4, heave: 1.2, roll: 0.25, pitch: 0.9, yaw: 0.35}
   damping: {heave: 0.2, roll: 0.06, pitch: 0.15}
   mooring: {period_s: 90, damping_ratio: 0.5}

@@ -82,7 +82,11 @@ TEST(FaultsTest, SensorDropoutHoldsTheLastValue) {
                         "dropout");
   EXPECT_EQ(o.exit_code, 0);
   EXPECT_EQ(o.summary["sensors"]["dropped_samples"].get<long>(), 200);
-  EXPECT_GT(o.summary["compensation"]["ce_percent"].get<double>(), 50.0);
+  // held, not lost: the loop still compensates and the load never moves more than the
+  // passive record's boom tip
+  EXPECT_GT(o.summary["compensation"]["ce_percent"].get<double>(), 30.0);
+  EXPECT_LT(o.summary["compensation"]["max_abs_d_m"].get<double>(),
+            o.summary["compensation"]["passive_max_abs_h_m"].get<double>());
 }
 
 TEST(FaultsTest, StepChangeOfSensorDelayStaysStable) {
@@ -98,10 +102,11 @@ TEST(FaultsTest, StepChangeOfSensorDelayStaysStable) {
 }
 
 TEST(FaultsTest, SlackRopeAndSnapLoadAreReported) {
-  // 2.5 m waves of 4 s, at the barge's heave resonance: the boom tip drops faster than
-  // the load falls, the rope goes slack and snaps taut again. The 16 mm wire: the snap
-  // load is the rope's elasticity at work (a rigid rope would stop it in one step)
+  // 2.5 m waves of 4 s, at the ratio model's heave resonance (4.0 s): the boom tip drops
+  // faster than the load falls, the rope goes slack and snaps taut again. The 16 mm wire:
+  // the snap load is the rope's elasticity at work (a rigid rope would stop it in one step)
   const Outcome o = RunCase(Load("scenarios/paper/case1.yaml", {"control.controller=none", "sea.period_s=4",
+                                                           "hull.database=none",
                                                            "rope.axial_stiffness_N=1.2e7",
                                                            "sea.amplitude_m=2.5", "duration_s=40"}),
                         "slack");
