@@ -27,8 +27,13 @@ Drive::Drive(DriveParams params) : params_(std::move(params)) {
   speed_gains_.max_acceleration_rad_s2 = params_.speed_loop.max_acceleration_mps2 / rope_per_rad;
 
   state_.electrical = params_.motor.electrical;
+  RefreshStepConstants();
   ApplyDueChanges();
   UpdateOutput();
+}
+
+void Drive::RefreshStepConstants() {
+  step_constants_ = PrecomputeSubStep(params_.motor, state_.electrical, load_, substep_s_);
 }
 
 void Drive::ApplyDueChanges() {
@@ -36,12 +41,15 @@ void Drive::ApplyDueChanges() {
   const double now = static_cast<double>(state_.tick) * substep_s_;
   const double eps = 1e-6 * substep_s_;
   const int n = static_cast<int>(params_.schedule.size());
+  const int first = state_.next_change;
   while (state_.next_change < n && params_.schedule[state_.next_change].at_s <= now + eps) {
     const PmsmChange& c = params_.schedule[state_.next_change++];
     if (c.R_s_ohm) state_.electrical.R_s_ohm = *c.R_s_ohm;
     if (c.L_d_H) state_.electrical.L_d_H = *c.L_d_H;
     if (c.L_q_H) state_.electrical.L_q_H = *c.L_q_H;
   }
+  if (state_.next_change > first && !(state_.electrical == step_constants_.electrical))
+    RefreshStepConstants();
 }
 
 void Drive::SubStep(double speed_reference_rad_s) {
@@ -70,7 +78,10 @@ void Drive::SubStep(double speed_reference_rad_s) {
   }
 
   // the plant, Formulas 11-14, over one sub-step with the held voltage
-  torque_sum_Nm_ += PmsmSubStep(params_.motor, s.electrical, load_, s.u_d_V, s.u_q_V, substep_s_, &s.motor);
+  if (params_.electrical_step == ElectricalStep::kPrecomputed)
+    torque_sum_Nm_ += PmsmSubStepPrecomputed(step_constants_, load_.load_torque_Nm, s.u_d_V, s.u_q_V, &s.motor);
+  else
+    torque_sum_Nm_ += PmsmSubStep(params_.motor, s.electrical, load_, s.u_d_V, s.u_q_V, substep_s_, &s.motor);
   ++s.tick;
 }
 
@@ -127,6 +138,7 @@ void Drive::HoldLoad(double rope_tension_N) {
 void Drive::set_state(const DriveState& s) {
   state_ = s;
   load_.load_torque_Nm = s.load_torque_Nm;
+  if (!(state_.electrical == step_constants_.electrical)) RefreshStepConstants();
   UpdateOutput();
 }
 

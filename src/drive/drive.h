@@ -15,7 +15,9 @@
 //   every PWM period (default 10 kHz):         (u_d, u_q) = CurrentPI(0, i_q_ref, i, w_e)
 //   every electrical sub-step h (default 20 kHz, two per PWM period): scheduled
 //     parameter changes due by t, then the exact electrical step and the mechanical
-//     step (PmsmSubStep) with the held voltage and T_L = F r / (G eta).
+//     step with the held voltage and T_L = F r / (G eta): PmsmSubStepPrecomputed
+//     with the speed-free terms built once per parameter change (the default), or the
+//     reference PmsmSubStep (DriveParams::electrical_step); equal to round-off.
 // dt need not be a multiple of h: the remainder is carried to the next Step.
 // Where the engine simulates the drum (its joint carries the reflected inertia and the
 // motor's force), the drive's own mechanical step only predicts the shaft speed within
@@ -101,6 +103,7 @@ class Drive {
 
  private:
   void ApplyDueChanges();
+  void RefreshStepConstants();
   void SubStep(double speed_reference_rad_s);
   void UpdateOutput();
 
@@ -113,6 +116,7 @@ class Drive {
   int substeps_per_current_ = 1;
   int current_per_speed_ = 1;
   double torque_sum_Nm_ = 0.0;  // scratch of one Step
+  PmsmStepConstants step_constants_;  // for state_.electrical; rebuilt when it changes
   DriveState state_;
   DriveOutput output_;
 };

@@ -61,6 +61,15 @@ struct PmsmChange {
   bool operator==(const PmsmChange&) const = default;
 };
 
+/// How Drive evaluates each electrical sub-step (scenario key drive.electrical_step);
+/// both are the same exact ZOH step with w_e frozen over h (pmsm.h) and agree to
+/// round-off: one sub-step in tests/drive/pmsm_test.cc, a closed-loop Case 1 in
+/// tests/sim/closed_loop_test.cc.
+enum class ElectricalStep {
+  kPrecomputed,  // PmsmSubStepPrecomputed: speed-free terms once per parameter change
+  kClosedForm,   // PmsmSubStep: the 2x2 exponential from scratch every sub-step
+};
+
 struct DriveParams {
   PmsmParams motor;
   WinchParams winch;
@@ -68,6 +77,7 @@ struct DriveParams {
   CurrentLoopParams current_loop;
   SpeedLoopParams speed_loop;
   std::vector<PmsmChange> schedule;  // sorted by at_s; applied inside Drive::Step
+  ElectricalStep electrical_step = ElectricalStep::kPrecomputed;
 
   bool operator==(const DriveParams&) const = default;
 };

@@ -92,8 +92,48 @@ inline double ElectricalPower(double u_d_V, double u_q_V, double i_d_A, double i
 
 /// Advances the motor by h_s: exact electrical step with w_e frozen at its start value,
 /// then the mechanical part, semi-implicit. Returns the sub-step's mean T_e (N m).
-/// Allocates nothing; stable for any h_s > 0 electrically.
+/// Allocates nothing; stable for any h_s > 0 electrically. The reference form of the
+/// step: everything, the exponential and the trigonometry included, from scratch.
 double PmsmSubStep(const PmsmParams& m, const PmsmElectrical& active, const ShaftLoad& load,
                    double u_d_V, double u_q_V, double h_s, PmsmState* s);
+
+/// What PmsmSubStep computes that does not depend on the shaft speed, for one motor,
+/// one set of electrical values, one shaft (J, b) and one h: built once per parameter
+/// change (PrecomputeSubStep), then used by every sub-step (PmsmSubStepPrecomputed).
+struct PmsmStepConstants {
+  PmsmParams motor;
+  PmsmElectrical electrical;
+  ShaftLoad shaft;                  // inertia and friction; the load torque comes per call
+  double h_s = 0.0;
+  double a_dd = 0.0, a_qq = 0.0;    // -R/L_d, -R/L_q: A's diagonal
+  double lq_over_ld = 0.0, ld_over_lq = 0.0;  // A's off-diagonal per unit w_e
+  double half_trace = 0.0;          // s = tr(A)/2
+  double half_diff = 0.0;           // (a_dd - a_qq)/2
+  double half_diff_sq = 0.0;
+  double decay = 0.0;               // e^{s h}
+  double det_at_rest = 0.0;         // det A at w_e = 0: R^2 / (L_d L_q)
+  double inv_det_at_rest = 0.0;
+  double inv_l_d = 0.0, inv_l_q = 0.0, inv_h = 0.0;
+  double torque_per_iq = 0.0;       // 1.5 p psi_f
+  double torque_per_idiq = 0.0;     // 1.5 p (L_d - L_q)
+  double h_over_j = 0.0;            // h / J
+  double inv_friction = 0.0;        // 1 / (1 + h b / J)
+};
+
+PmsmStepConstants PrecomputeSubStep(const PmsmParams& m, const PmsmElectrical& active,
+                                    const ShaftLoad& shaft, double h_s);
+
+/// The same step as PmsmSubStep, with the same w_e frozen over h and the same held
+/// voltage, for the motor, electrical values, shaft and h of `c` (load.load_torque_Nm
+/// per call). Equal to PmsmSubStep to round-off (tests/drive/pmsm_test.cc): the
+/// exponential's speed-free factor e^{s h} comes from `c`; its speed-dependent factor
+/// cosh / cos (sqrt(d) h) and sinh / sin (sqrt(d) h) / sqrt(d) is the Taylor series
+/// in x = d h^2 (both are entire in x) to the term where the rest is below 1e-18,
+/// for |x| <= kSeriesLimit; beyond it (|w_e h| > 0.3 at L_d = L_q, never at the default
+/// 50 us and 277 rad/s top speed, where |x| <= 0.003) the closed form of
+/// DiscretiseElectrical. Divisions become products with precomputed reciprocals, and
+/// 1 / det A a two-term series in w_e^2 / det_at_rest while that is below 1e-6.
+double PmsmSubStepPrecomputed(const PmsmStepConstants& c, double load_torque_Nm, double u_d_V,
+                              double u_q_V, PmsmState* s);
 
 }  // namespace heavesim

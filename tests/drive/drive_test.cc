@@ -324,5 +324,46 @@ TEST(DriveTest, ClonedStateContinuesBitForBit) {
   EXPECT_NEAR(a.output().time_s, 0.2507, 1e-12);
 }
 
+TEST(DriveTest, PrecomputedStepFollowsTheScheduleAndRestoredStates) {
+  // The precomputed sub-step keeps constants built for one set of R_s, L_d, L_q, so
+  // they must be rebuilt when the schedule changes the motor and when a state with
+  // other values is restored (a checkpoint taken after Case 8's change, resumed in a
+  // drive that starts at the nominal values). Oracles: (1) the reference step on the
+  // same run, across a change at 0.3 s; tolerance 1e-9 relative: both steps agree to
+  // ~1e-15 per sub-step (pmsm_test.cc) and the closed loop is contracting; constants
+  // left at 4 ohm fail it in the first millisecond after the change (tried by hand).
+  // (2) the drive itself: a fresh drive given the state after the change continues
+  // bit for bit, as ClonedStateContinuesBitForBit does without a change.
+  DriveParams p;
+  PmsmChange change = Case8MotorChange();
+  change.at_s = 0.3;
+  p.schedule = {change};
+  DriveParams reference_params = p;
+  reference_params.electrical_step = ElectricalStep::kClosedForm;
+  Drive fast{p}, reference{reference_params};
+  fast.HoldLoad(kHoverTensionN);
+  reference.HoldLoad(kHoverTensionN);
+  for (int k = 0; k < 600; ++k) {
+    const double ref = 60.0 * std::sin(k * 0.01);
+    const DriveOutput& f = fast.Step(ref, kHoverTensionN, kDt);
+    const DriveOutput& r = reference.Step(ref, kHoverTensionN, kDt);
+    ASSERT_EQ(f.electrical, r.electrical) << "t " << f.time_s;
+    ASSERT_NEAR(f.i_q_A, r.i_q_A, 1e-9 * 50.0) << "t " << f.time_s;
+    ASSERT_NEAR(f.i_d_A, r.i_d_A, 1e-9 * 50.0) << "t " << f.time_s;
+    ASSERT_NEAR(f.motor_speed_rad_s, r.motor_speed_rad_s, 1e-9 * 60.0) << "t " << f.time_s;
+  }
+  ASSERT_EQ(fast.output().electrical.R_s_ohm, 5.0);  // the change was made
+
+  Drive resumed{p};  // its constants are for the nominal 4 ohm
+  resumed.set_state(fast.state());
+  for (int k = 0; k < 100; ++k) {
+    fast.Step(-20.0, kHoverTensionN, kDt);
+    resumed.Step(-20.0, kHoverTensionN, kDt);
+  }
+  EXPECT_EQ(resumed.output().i_q_A, fast.output().i_q_A);
+  EXPECT_EQ(resumed.output().i_d_A, fast.output().i_d_A);
+  EXPECT_EQ(resumed.output().motor_speed_rad_s, fast.output().motor_speed_rad_s);
+}
+
 }  // namespace
 }  // namespace heavesim

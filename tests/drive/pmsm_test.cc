@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <complex>
 #include <unsupported/Eigen/MatrixFunctions>
 
@@ -122,6 +123,61 @@ TEST(PmsmTest, MechanicalStepFollowsConstantTorqueAndFrictionSteadyState) {
   PmsmElectrical open{1e15, 0.07e-3, 0.07e-3};
   for (int k = 0; k < 400000; ++k) PmsmSubStep(m, open, load, 0.0, 0.0, 1e-3, &s);
   EXPECT_NEAR(s.speed_rad_s, 10.0 / 0.004, 1e-9 * 2500.0);
+}
+
+// The precomputed sub-step against the reference PmsmSubStep (its oracle: both are the
+// same exact ZOH step with w_e frozen; only the evaluation differs). Tolerance 1e-12
+// relative to the state's scale: the series' truncation is < 1.2e-18, what remains is
+// round-off of ~40 operations on each side (~1e-15), with a margin of 1000.
+TEST(PmsmTest, PrecomputedSubStepEqualsReferenceToRoundOff) {
+  const PmsmParams paper = PaperMotor();
+  ShaftLoad shaft{0.0525, 0.004, 0.0};
+  for (const PmsmElectrical& e : {paper.electrical, PmsmElectrical{5.0, 0.08e-3, 0.08e-3},
+                                   PmsmElectrical{4.0, 0.05e-3, 0.12e-3}}) {
+    for (double h : {1e-6, 50e-6, 100e-6, 1e-3}) {
+      const PmsmStepConstants c = PrecomputeSubStep(paper, e, shaft, h);
+      // speeds from rest to far above the top speed: the series, both fallbacks
+      for (double w_m : {0.0, 0.3, -12.0, 160.0, -277.0, 2000.0}) {
+        for (double t_l : {0.0, 61.3}) {
+          PmsmState ref{3.0, -26.0, w_m, 1.5};
+          PmsmState fast = ref;
+          ShaftLoad load = shaft;
+          load.load_torque_Nm = t_l;
+          const double t_ref = PmsmSubStep(paper, e, load, -12.0, 354.0, h, &ref);
+          const double t_fast = PmsmSubStepPrecomputed(c, t_l, -12.0, 354.0, &fast);
+          const double i_scale = std::max({std::abs(ref.i_d_A), std::abs(ref.i_q_A), 1.0});
+          EXPECT_NEAR(fast.i_d_A, ref.i_d_A, 1e-12 * i_scale) << "w " << w_m << " h " << h;
+          EXPECT_NEAR(fast.i_q_A, ref.i_q_A, 1e-12 * i_scale) << "w " << w_m << " h " << h;
+          EXPECT_NEAR(t_fast, t_ref, 1e-12 * std::max(std::abs(t_ref), 1.0));
+          EXPECT_NEAR(fast.speed_rad_s, ref.speed_rad_s, 1e-12 * std::max(std::abs(ref.speed_rad_s), 1.0));
+          EXPECT_NEAR(fast.angle_rad, ref.angle_rad, 1e-12 * std::max(std::abs(ref.angle_rad), 1.0));
+        }
+      }
+    }
+  }
+}
+
+TEST(PmsmTest, PrecomputedSubStepTracksReferenceOverOneSecondOfSubSteps) {
+  // 20000 coupled sub-steps (the speed feeds the next w_e): a spin-up against a load
+  // under a held voltage, the motor going from rest to its rotating steady state.
+  // Oracle: the reference step from the same start. The map is contracting, so the
+  // round-off differences do not grow; 1e-10 relative allows 100 x growth of 1e-12.
+  const PmsmParams m = PaperMotor();
+  const ShaftLoad shaft{0.0525, 0.004, 0.0};
+  const double h = 50e-6;
+  const PmsmStepConstants c = PrecomputeSubStep(m, m.electrical, shaft, h);
+  PmsmState ref, fast;
+  ShaftLoad load = shaft;
+  load.load_torque_Nm = -20.0;
+  for (int k = 0; k < 20000; ++k) {
+    PmsmSubStep(m, m.electrical, load, -3.0, 300.0, h, &ref);
+    PmsmSubStepPrecomputed(c, load.load_torque_Nm, -3.0, 300.0, &fast);
+  }
+  ASSERT_GT(ref.speed_rad_s, 100.0);  // it did spin up: the coupled terms were exercised
+  EXPECT_NEAR(fast.speed_rad_s, ref.speed_rad_s, 1e-10 * ref.speed_rad_s);
+  EXPECT_NEAR(fast.angle_rad, ref.angle_rad, 1e-10 * ref.angle_rad);
+  EXPECT_NEAR(fast.i_q_A, ref.i_q_A, 1e-10 * std::abs(ref.i_q_A) + 1e-10);
+  EXPECT_NEAR(fast.i_d_A, ref.i_d_A, 1e-10 * std::abs(ref.i_q_A) + 1e-10);
 }
 
 }  // namespace
