@@ -91,6 +91,9 @@ void ReadDrive(ReadContext& ctx, MapView& drive, const Pos& fallback, DriveParam
     speed.Number("max_acceleration_mps2", &p->speed_loop.max_acceleration_mps2, Range::NonNegative());
     speed.Bool("tension_feedforward", &p->speed_loop.tension_feedforward);
   }
+  // how each electrical sub-step is evaluated: the same exact step either way (pmsm.h)
+  drive.Enum("electrical_step", &p->electrical_step,
+             {{"precomputed", ElectricalStep::kPrecomputed}, {"closed_form", ElectricalStep::kClosedForm}});
   ReadChanges(ctx, drive, &p->schedule);
 
   // the drive block's own checks, e.g. the speed loop's period a whole number of

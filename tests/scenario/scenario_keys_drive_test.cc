@@ -31,6 +31,7 @@ drive:
   speed_loop: {rate_Hz: 2000, natural_frequency_radps: 125.66370614359172, damping_ratio: 1,
                design_payload_kg: 1000, setpoint_weight: 0.5, max_acceleration_mps2: 5,
                tension_feedforward: true}
+  electrical_step: precomputed
   changes: []
 )");
   EXPECT_TRUE(s.drive == DriveParams{});
@@ -67,6 +68,7 @@ drive:
     setpoint_weight: 1
     max_acceleration_mps2: 3
     tension_feedforward: false
+  electrical_step: closed_form
   changes:
     - {at_s: 10, R_s_ohm: 0.25}
     - {at_s: 20.5, L_d_H: 1.1e-3, L_q_H: 1.3e-3}
@@ -80,6 +82,7 @@ drive:
   want.inverter = InverterParams{600, 80};
   want.current_loop = CurrentLoopParams{8000, 4, 5000};
   want.speed_loop = SpeedLoopParams{1000, 100, 0.8, 0, 1, 3, false};
+  want.electrical_step = ElectricalStep::kClosedForm;
   PmsmChange first;
   first.at_s = 10;
   first.R_s_ohm = 0.25;
@@ -120,6 +123,11 @@ TEST(ScenarioKeysDriveTest, KeyLevelRangesAndTypes) {
             "case.yaml:2:39: drive.current_loop.substeps_per_period: must be in [1, 1000], got 0");
   EXPECT_EQ(OnlyError("drive:\n  speed_loop: {damping_ratio: .nan}\n"),
             "case.yaml:2:31: drive.speed_loop.damping_ratio: must be finite and > 0, got .nan");
+  EXPECT_EQ(OnlyError("drive:\n  electrical_step: closed-form\n"),
+            "case.yaml:2:20: drive.electrical_step: must be one of precomputed, closed_form; got \"closed-form\" "
+            "(did you mean closed_form?)");
+  EXPECT_EQ(OnlyError("drive:\n  electrical_step: 2\n"),
+            "case.yaml:2:20: drive.electrical_step: must be one of precomputed, closed_form; got \"2\"");
 }
 
 TEST(ScenarioKeysDriveTest, UnknownKeysSuggestTheFieldName) {
