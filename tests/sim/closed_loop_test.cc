@@ -2,6 +2,9 @@
 // paper's Case 1, scored by Formula (41) against the passive run of the same sea.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
@@ -13,6 +16,7 @@
 #include "scenario/scenario_loader.h"
 #include "sim/compare.h"
 #include "sim/run.h"
+#include "sim/winch_loop.h"
 
 namespace heavesim {
 namespace {
@@ -99,6 +103,104 @@ TEST(ClosedLoopTest, UserPluginThroughTheScenarioPath) {
   const auto j = RunAndRead(Case1({"control.controller=none", "control.plugin=" + plugin, "duration_s=30"}), "plugin");
   EXPECT_EQ(j["compensation"]["winch"], "ideal-winch");
   EXPECT_GT(j["compensation"]["ce_percent"].get<double>(), 90.0);
+}
+
+// The drive's peaks over every physics step of a run, from the built-in winch's telemetry.
+class DrivePeaks : public RunObserver {
+ public:
+  void OnStep(const Model&, const Data& data) override {
+    WinchLoop* loop = data.winch.get();
+    if (!loop) return;
+    if (i_d_ < 0) {
+      const auto& names = loop->telemetry_names();
+      const auto at = [&](const char* n) { return static_cast<int>(std::find(names.begin(), names.end(), n) - names.begin()); };
+      i_d_ = at("i_d_A"), i_q_ = at("i_q_A"), u_d_ = at("u_d_V"), u_q_ = at("u_q_V");
+    }
+    const std::vector<double>& t = loop->Telemetry();
+    i_d_max = std::max(i_d_max, std::abs(t[i_d_]));
+    i_q_max = std::max(i_q_max, std::abs(t[i_q_]));
+    u_max = std::max(u_max, std::hypot(t[u_d_], t[u_q_]));
+  }
+  double i_d_max = 0.0, i_q_max = 0.0, u_max = 0.0;
+
+ private:
+  int i_d_ = -1, i_q_ = -1, u_d_ = -1, u_q_ = -1;
+};
+
+struct DriveRun {
+  double ce_percent = 0.0;
+  DrivePeaks peaks;
+};
+
+DriveRun RunWithPeaks(const Scenario& s, const std::shared_ptr<const PassiveRun>& passive, const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("heavesim_closed_loop_" + name);
+  fs::remove_all(dir);
+  DriveRun r;
+  RunOptions options;
+  options.out_dir = dir.string();
+  options.observer = &r.peaks;
+  options.passive = passive;
+  options.write_timeseries = false;
+  const RunResult result = RunScenario(s, options);
+  EXPECT_EQ(result.exit_code, 0) << name;
+  r.ce_percent = result.summary["compensation"]["ce_percent"].get<double>();
+  fs::remove_all(dir);
+  return r;
+}
+
+// a / b - 1 for RecordProperty, in the %.2e that shows 1e-9 (std::to_string would not)
+std::string Relative(double a, double b) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.2e", a / b - 1.0);
+  return text;
+}
+
+TEST(ClosedLoopTest, PrecomputedElectricalStepGivesTheReferenceRun) {
+  // issue 13's acceptance test of the cheaper electrical step: the shipped Case 1 with
+  // MPTP (|W| <= 1 m/s binds, so the drive works near its limits), 20 s, once with the
+  // reference step (drive.electrical_step=closed_form) and once with the precomputed
+  // one. Oracle: the reference run. Tolerance: the issue's 0.1 % on CE and on the peaks
+  // of |i_q|, |i_d| and |u| over every physics step. The two steps agree to round-off
+  // per sub-step (tests/drive/pmsm_test.cc), so the runs differ far less than that.
+  const Scenario reference = Case1({"duration_s=20", "drive.electrical_step=closed_form"});
+  const Scenario fast = Case1({"duration_s=20", "drive.electrical_step=precomputed"});
+  ASSERT_EQ(reference.control.controller.kind, ControllerKind::kMptp);
+  const auto passive = RecordPassiveRun(reference);
+  const DriveRun ref = RunWithPeaks(reference, passive, "step_reference");
+  const DriveRun got = RunWithPeaks(fast, passive, "step_precomputed");
+  ASSERT_GT(ref.peaks.i_q_max, 20.0);  // the load hangs on i_q: the run drove the motor
+  ASSERT_GT(ref.peaks.i_d_max, 0.0);
+  EXPECT_NEAR(got.ce_percent, ref.ce_percent, 1e-3 * ref.ce_percent);
+  EXPECT_NEAR(got.peaks.i_q_max, ref.peaks.i_q_max, 1e-3 * ref.peaks.i_q_max);
+  EXPECT_NEAR(got.peaks.i_d_max, ref.peaks.i_d_max, 1e-3 * ref.peaks.i_d_max);
+  EXPECT_NEAR(got.peaks.u_max, ref.peaks.u_max, 1e-3 * ref.peaks.u_max);
+  RecordProperty("ce_relative", Relative(got.ce_percent, ref.ce_percent));
+  RecordProperty("i_d_peak_relative", Relative(got.peaks.i_d_max, ref.peaks.i_d_max));
+}
+
+TEST(ClosedLoopTest, OneElectricalStepPerPwmPeriodGivesTheReferenceRun) {
+  // The bigger step of issue 13: h = the PWM period (drive.current_loop.
+  // substeps_per_period=1), still the exact ZOH step of the held voltage, now with w_e
+  // frozen over 100 us instead of 50 us. Oracle: the reference run (closed-form step,
+  // two sub-steps per period), the shipped Case 1 with MPTP for 20 s. Tolerance: the
+  // issue's 0.1 % on CE and the peaks of |i_q|, |i_d|, |u| (docs/benchmarks.md gives
+  // what a 60 s run measures: ~1e-4 on the peak |u|, less on the rest).
+  const Scenario reference = Case1({"duration_s=20", "drive.electrical_step=closed_form"});
+  const Scenario fast = Case1({"duration_s=20", "drive.current_loop.substeps_per_period=1"});
+  ASSERT_EQ(reference.drive.current_loop.substeps_per_period, 2);
+  const auto passive = RecordPassiveRun(reference);
+  const DriveRun ref = RunWithPeaks(reference, passive, "pwm_reference");
+  const DriveRun got = RunWithPeaks(fast, passive, "pwm_one_step");
+  ASSERT_GT(ref.peaks.i_q_max, 20.0);
+  ASSERT_GT(ref.peaks.i_d_max, 0.0);
+  EXPECT_NEAR(got.ce_percent, ref.ce_percent, 1e-3 * ref.ce_percent);
+  EXPECT_NEAR(got.peaks.i_q_max, ref.peaks.i_q_max, 1e-3 * ref.peaks.i_q_max);
+  EXPECT_NEAR(got.peaks.i_d_max, ref.peaks.i_d_max, 1e-3 * ref.peaks.i_d_max);
+  EXPECT_NEAR(got.peaks.u_max, ref.peaks.u_max, 1e-3 * ref.peaks.u_max);
+  RecordProperty("ce_relative", Relative(got.ce_percent, ref.ce_percent));
+  RecordProperty("i_q_peak_relative", Relative(got.peaks.i_q_max, ref.peaks.i_q_max));
+  RecordProperty("i_d_peak_relative", Relative(got.peaks.i_d_max, ref.peaks.i_d_max));
+  RecordProperty("u_peak_relative", Relative(got.peaks.u_max, ref.peaks.u_max));
 }
 
 TEST(ClosedLoopTest, CompareGivesTheSameBytesOnOneOrTwoWorkers) {
