@@ -22,6 +22,11 @@ target_link_libraries(bench_closed_loop PRIVATE heavesim_sim)
 target_compile_definitions(bench_closed_loop PRIVATE HEAVESIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
 
+# the drive's electrical step: reference against precomputed, and Drive::Step per
+# control period (docs/benchmarks.md, "The drive's electrical step")
+add_executable(bench_drive bench_drive.cc)
+target_link_libraries(bench_drive PRIVATE heavesim_drive benchmark::benchmark)
+
 # compute time per control step: exact MPTP against PSO-MPTP (and the baselines)
 add_executable(bench_control bench_control.cc)
 target_link_libraries(bench_control PRIVATE heavesim_closed_loop benchmark::benchmark)
