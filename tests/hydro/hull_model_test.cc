@@ -15,6 +15,11 @@ constexpr double kRho = 1025.0, kG = 9.81;
 
 HullParams Box() {
   HullParams p;  // 40 x 16 x 5, 2 m panels, draft 2 m by default
+  // the ratio model, as `hull.database: none` loads it (the coefficients checked here)
+  p.database = HullDatabaseSource::kNone;
+  p.heave_damping_ratio = kRatioModelHeaveDamping;
+  p.roll_damping_ratio = kRatioModelRollDamping;
+  p.pitch_damping_ratio = kRatioModelPitchDamping;
   return p;
 }
 
@@ -69,11 +74,11 @@ TEST(HullModel, DampingAndMooringCoefficients) {
   const HullParams p = Box();
   const HullModel h = BuildHullModel(p, kRho, kG);
   EXPECT_NEAR(h.heave_damping_Nspm,
-              2 * 0.10 * std::sqrt(h.heave_stiffness_Npm * (h.mass_kg + h.added_mass_kg.z())),
+              2 * kRatioModelHeaveDamping * std::sqrt(h.heave_stiffness_Npm * (h.mass_kg + h.added_mass_kg.z())),
               1e-9 * h.heave_damping_Nspm);
   EXPECT_NEAR(
       h.roll_damping_Nmsprad,
-      2 * 0.05 *
+      2 * kRatioModelRollDamping *
           std::sqrt(h.roll_stiffness_Nmprad * (h.inertia_kgm2.x() + h.added_inertia_kgm2.x())),
       1e-9 * h.roll_damping_Nmsprad);
   const double m_eff = h.mass_kg + 0.5 * (h.added_mass_kg.x() + h.added_mass_kg.y());

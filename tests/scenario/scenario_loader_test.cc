@@ -366,7 +366,8 @@ TEST(ScenarioLoaderTest, OperatorEqualsSeesEveryBlockField) {
       {"hull: {initial: {roll_deg: 2}}\n", hull},
       {"hull: {initial: {pitch_deg: 1}}\n", hull},
       {"hull: {cog_m: [0, 0, 4]}\n", hull},
-      {"hull: {added_mass: {yaw: 0.4}}\n", hull},
+      {"hull: {database: none}\n", hull},
+      {"hull: {radiation_memory_s: 30}\n", hull},
       {"crane: {boom_tip_m: [0, 12, 33]}\n", crane},
       {"payload: {size_m: [2, 2, 3]}\n", payload},
       {"rope: {max_stretch_fraction: 0.1}\n", rope},
@@ -391,6 +392,9 @@ TEST(ScenarioLoaderTest, OperatorEqualsSeesEveryBlockField) {
     EXPECT_FALSE(row.same(changed, defaults)) << row.yaml;
     EXPECT_TRUE(row.same(changed, changed)) << row.yaml;
   }
+  // the ratio keys against the ratio model's defaults (they need hull.database: none)
+  EXPECT_FALSE(MustLoad("hull: {database: none}\n").hull ==
+               MustLoad("hull: {database: none, added_mass: {yaw: 0.4}}\n").hull);
 }
 
 }  // namespace

@@ -46,6 +46,7 @@ TEST(SimulationTest, BoxFloatsAtRestAtItsEquilibriumDraft) {
 TEST(SimulationTest, HeaveNaturalPeriodOfTheFreeHull) {
   Scenario s = StillWater();
   s.hull.initial_heave_m = 0.2;
+  s.hull.database = HullDatabaseSource::kNone;  // the ratio model's constant added mass: an exact period
   s.hull.heave_damping_ratio = 0.0;
   Simulation sim(s);
   const double rest_z = sim.rest_pose().position_m.z();
