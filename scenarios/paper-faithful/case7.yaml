@@ -3,17 +3,17 @@
 # It extends the strict case and changes only what scenarios/README.md ("The paper's
 # comparison read faithfully") lists: Formula (37)'s limits bound the deviation
 # W~ = W - W_r (Formulas 22, 36), and the drive is sized by the rule of "Sizing the
-# drive" for the largest need of the eight cases (Cases 1 and 4: 2.02 m/s, 613 V).
+# drive" for the largest need of the eight cases (Cases 1 and 4: 2.28 m/s, 677 V).
 extends: ../paper/case7.yaml
 
 control:
   limits: deviation
 
-# 1.2 x 613 V = 736 V of |u_dq| needs V_dc >= 736 x sqrt(3) = 1274 V; 1300 V gives
-# margins of 1.22 on voltage and 1.28 on speed (heavesim size)
+# 1.2 x 677 V = 812 V of |u_dq| needs V_dc >= 812 x sqrt(3) = 1406 V; 1410 V gives
+# margins of 1.20 on voltage and 1.25 on speed (heavesim size)
 drive:
   inverter:
-    dc_bus_V: 1300
+    dc_bus_V: 1410
 
 # the paper's load: a point mass under gravity alone (the 1 t in a 1 m cube of the
 # defaults, no buoyancy, added mass, drag or slamming), not the strict cases' steel module
