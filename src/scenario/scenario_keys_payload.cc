@@ -2,6 +2,7 @@
 // the load itself (engine/load_hydro.h) and how its lift is judged (sim/lift_metrics.h).
 #include <cstdio>
 #include <limits>
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -17,7 +18,19 @@ void ReadSeaChanges(ReadContext& ctx, MapView& sea, SeaParams* p) {
   const YNode* list = sea.Find("changes");
   static const char* const kItemKeys[] = {"at_s", "heading_deg", "amplitude_m", "period_s"};
   for (const char* k : kItemKeys) ctx.NoteKnown(path + "[]." + k);
+  std::optional<double> previous_at_s;
   const auto read_item = [&](MapView& m, const YNode& item, const std::string& item_path, SeaChange& c) {
+    // one cross-fade at a time (sea/wave_field.h): the previous one must have ended
+    const YNode* at = m.Find("at_s");
+    if (at && !ctx.HadError(m.KeyPath("at_s")) && previous_at_s &&
+        c.at_s < *previous_at_s + p->change_ramp_s) {
+      char msg[160];
+      std::snprintf(msg, sizeof msg,
+                    "must be at least sea.change_ramp_s = %g s after the previous change's %g s, got %g",
+                    p->change_ramp_s, *previous_at_s, c.at_s);
+      ctx.Error(at->pos, m.KeyPath("at_s"), msg);
+    }
+    previous_at_s = c.at_s;
     const YNode* heading = m.Number("heading_deg", &c.heading_deg, Range::Closed(-360, 360));
     const YNode* amplitude = m.Number("amplitude_m", &c.amplitude_m, Range::Positive());
     const YNode* period = m.Number("period_s", &c.period_s, Range::Positive());
@@ -61,6 +74,7 @@ void ReadSea(ReadContext& ctx, MapView& sea, SeaParams* p) {
   sea.Number("ramp_s", &p->ramp_s, Range::NonNegative());
   sea.Number("water_density_kgpm3", &p->water_density_kgpm3, Range::Positive());
   sea.Number("gravity_mps2", &p->gravity_mps2, Range::Positive());
+  sea.Number("change_ramp_s", &p->change_ramp_s, Range::NonNegative());
   ReadSeaChanges(ctx, sea, p);
   // the seabed (engine/seabed_contact.h)
   sea.Number("depth_m", &p->depth_m, Range::Positive());

@@ -46,13 +46,17 @@ struct SeaParams {
   // both
   double heading_deg = 45.0;    // direction the waves travel to, from world +x, counter-clockwise
   double ramp_s = 10.0;         // raised-cosine build-up of the wave amplitudes
+  // each scheduled change cross-fades the old components into the new over this time
+  // (raised cosine, wave_field.h); 0: an abrupt switch at at_s. Changes must be at least
+  // this far apart
+  double change_ramp_s = 10.0;
   double water_density_kgpm3 = 1025.0;
   double gravity_mps2 = 9.81;
   std::vector<SeaChange> changes;
-  // the seabed at z = -depth_m under the still-water line; unset: open water all the way
-  // down. The waves stay deep-water (k = w^2 / g, Formula 1) whatever the depth: their
-  // kinematics are off by under 0.4 % where depth > half the wavelength (k h > pi); the
-  // seabed only stops the load (engine/seabed_contact.h)
+  // the seabed at z = -depth_m under the still-water line: it stops the load
+  // (engine/seabed_contact.h) and the waves feel it, w^2 = g k tanh(k h) with the
+  // cosh / sinh profiles of pressure and velocity (sea/dispersion.h). Unset: deep water
+  // all the way down (k = w^2 / g, Formula 1; e^{k z} profiles) and no seabed
   std::optional<double> depth_m;
   double seabed_stiffness_Npm = 1.0e7;    // penalty contact: what the load lands on
   double seabed_damping_ratio = 1.0;      // of the contact oscillator (critical: no bounce)

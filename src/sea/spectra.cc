@@ -2,9 +2,12 @@
 // the components of an irregular sea.
 #include "sea/spectra.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
+
+#include "sea/dispersion.h"
 
 namespace heavesim {
 
@@ -71,35 +74,63 @@ std::vector<WaveComponent> DiscretiseSpectrum(const SeaParams& params, std::uint
   const double w_lo = kBandLowOverPeak * wp;
   const double dw = (kBandHighOverPeak - kBandLowOverPeak) * wp / n;
 
-  // one frequency per equal bin, jittered inside it: equal spacing would make the sea
-  // repeat every 2 pi / dw (a few minutes), jitter breaks that. Draws: n jitters first,
-  // then one phase per (frequency, direction) in that order.
+  // each equal bin of width dw is cut into one sub-bin per direction, and each
+  // (frequency, direction) component gets its own frequency, jittered inside its sub-bin:
+  // had the directions of a bin shared one frequency, they would add coherently at a
+  // point and a point record would not have the Hs it claims (4 std from 0.82 to 1.37 Hs
+  // over seeds for the shipped jonswap_hs2). Equal spacing would make the sea repeat
+  // every 2 pi / dw, the jitter breaks that. Which direction takes which sub-bin is a
+  // random permutation per bin, so direction and frequency stay uncorrelated.
+  // Draws: n m jitters, then n m phases, then (m > 1 only) m - 1 per bin for the
+  // permutations; with one direction this is the long-crested sea of old, draw for draw.
+  const std::vector<DirectionBin> bins = Cos2sSpreading(params.spreading_s, params.directions);
+  const int m = static_cast<int>(bins.size());
   RandomStream rng = SeaGenerator(seed);
-  std::vector<double> omega(n), amp(n);
+  std::vector<double> jitter(static_cast<std::size_t>(n) * m), phase(jitter.size());
+  for (double& u : jitter) u = rng.Unit();
+  for (double& ph : phase) ph = 2.0 * kPi * rng.Unit();
+  std::vector<int> sub_bin(jitter.size());
+  for (int i = 0; i < n; ++i) {
+    int* perm = &sub_bin[static_cast<std::size_t>(i) * m];
+    for (int j = 0; j < m; ++j) perm[j] = j;
+    for (int j = m - 1; j > 0; --j) {  // Fisher-Yates from our own uniform draws (portable)
+      const int r = std::min(j, static_cast<int>(rng.Unit() * (j + 1)));
+      std::swap(perm[j], perm[r]);
+    }
+  }
+
+  // the energy of bin i, E_i = dw sum_j w_j S(w_ij) (the density at the bin's own
+  // frequencies), split over the directions by their weights: a_ij^2 / 2 = E_i w_j
+  std::vector<double> omega(jitter.size()), band_amp(n);
   double m0 = 0.0;
   for (int i = 0; i < n; ++i) {
-    omega[i] = w_lo + (i + rng.Unit()) * dw;
-    const double s = jonswap ? JonswapDensity(omega[i], params.hs_m, params.tp_s, params.gamma)
-                             : PiersonMoskowitzDensity(omega[i], params.hs_m, params.tp_s);
-    amp[i] = std::sqrt(2.0 * s * dw);
-    m0 += 0.5 * amp[i] * amp[i];
+    double density = 0.0;
+    for (int j = 0; j < m; ++j) {
+      const std::size_t ij = static_cast<std::size_t>(i) * m + j;
+      omega[ij] = m == 1 ? w_lo + (i + jitter[ij]) * dw
+                         : w_lo + (i + (sub_bin[ij] + jitter[ij]) / m) * dw;
+      const double s = jonswap ? JonswapDensity(omega[ij], params.hs_m, params.tp_s, params.gamma)
+                               : PiersonMoskowitzDensity(omega[ij], params.hs_m, params.tp_s);
+      density += bins[j].weight * s;
+    }
+    band_amp[i] = std::sqrt(2.0 * density * dw);  // a_i^2 / 2 = E_i
+    m0 += 0.5 * band_amp[i] * band_amp[i];
   }
   // exact normalisation over the components: 4 sqrt(m0) = Hs
   const double scale = params.hs_m / (4.0 * std::sqrt(m0));
-  for (double& a : amp) a *= scale;
 
-  // split each frequency over the direction bins, a_ij = a_i sqrt(w_j): energy is kept
-  const std::vector<DirectionBin> bins = Cos2sSpreading(params.spreading_s, params.directions);
   std::vector<WaveComponent> out;
-  out.reserve(static_cast<std::size_t>(n) * bins.size());
+  out.reserve(jitter.size());
   for (int i = 0; i < n; ++i) {
-    for (const DirectionBin& b : bins) {
+    const double amp = band_amp[i] * scale;
+    for (int j = 0; j < m; ++j) {
+      const std::size_t ij = static_cast<std::size_t>(i) * m + j;
       WaveComponent c;
-      c.amplitude_m = amp[i] * std::sqrt(b.weight);
-      c.omega_rad_s = omega[i];
-      c.wavenumber_rad_m = omega[i] * omega[i] / params.gravity_mps2;  // deep water
-      c.direction_rad = heading_rad + b.offset_rad;
-      c.phase_rad = 2.0 * kPi * rng.Unit();
+      c.amplitude_m = amp * std::sqrt(bins[j].weight);
+      c.omega_rad_s = omega[ij];
+      c.wavenumber_rad_m = Wavenumber(omega[ij], params.gravity_mps2, params.depth_m);
+      c.direction_rad = heading_rad + bins[j].offset_rad;
+      c.phase_rad = phase[ij];
       out.push_back(c);
     }
   }

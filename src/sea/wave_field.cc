@@ -1,5 +1,6 @@
-// Linear deep-water waves: regular (paper Formula 1) and irregular (spectra.cc), the
-// scheduled changes as epochs, and the evaluation of elevation, pressure and velocity.
+// Linear waves, deep water or finite depth: regular (paper Formula 1) and irregular
+// (spectra.cc), the scheduled changes as cross-faded epochs, and the evaluation of
+// elevation, pressure and velocity.
 #include "sea/wave_field.h"
 
 #include <algorithm>
@@ -22,14 +23,14 @@ double OmegaFromPeriod(double period_s, FrequencyReading reading) {
 }
 
 WaveComponent RegularComponent(double amplitude_m, double period_s, FrequencyReading reading,
-                               double heading_rad, double g) {
+                               double heading_rad, double g, std::optional<double> depth_m) {
   if (!(period_s > 0.0)) {
     throw std::invalid_argument("sea.period_s: must be > 0, got " + std::to_string(period_s));
   }
   WaveComponent c;
   c.amplitude_m = amplitude_m;
   c.omega_rad_s = OmegaFromPeriod(period_s, reading);
-  c.wavenumber_rad_m = c.omega_rad_s * c.omega_rad_s / g;  // Formula (1): k = w^2 / g
+  c.wavenumber_rad_m = Wavenumber(c.omega_rad_s, g, depth_m);  // deep: Formula (1)'s w^2 / g
   c.direction_rad = heading_rad;
   c.phase_rad = 0.0;
   return c;
@@ -55,15 +56,18 @@ RegularWaveFromWind PaperFormula1(double wind_speed_mps) {
 
 WaveField WaveField::FromParams(const SeaParams& params, std::uint64_t seed) {
   if (!(params.water_density_kgpm3 > 0.0) || !(params.gravity_mps2 > 0.0) ||
-      !(params.ramp_s >= 0.0)) {
+      !(params.ramp_s >= 0.0) || !(params.change_ramp_s >= 0.0) ||
+      (params.depth_m && !(*params.depth_m > 0.0))) {
     throw std::invalid_argument(
-        "sea: water_density_kgpm3 and gravity_mps2 must be > 0 and "
-        "ramp_s >= 0");
+        "sea: water_density_kgpm3, gravity_mps2 and depth_m must be > 0 and "
+        "ramp_s, change_ramp_s >= 0");
   }
   WaveField f;
   f.rho_ = params.water_density_kgpm3;
   f.g_ = params.gravity_mps2;
   f.ramp_s_ = params.ramp_s;
+  f.change_ramp_s_ = params.change_ramp_s;
+  f.depth_m_ = params.depth_m;
 
   // the first epoch: the sea from t = -inf
   const bool regular = params.model == SeaModel::kRegular;
@@ -75,7 +79,8 @@ WaveField WaveField::FromParams(const SeaParams& params, std::uint64_t seed) {
   first.heading_rad = DegToRad(params.heading_deg);
   if (regular) {
     first.components = {
-        RegularComponent(amplitude_m, period_s, params.frequency_reading, first.heading_rad, f.g_)};
+        RegularComponent(amplitude_m, period_s, params.frequency_reading, first.heading_rad, f.g_,
+                         f.depth_m_)};
   } else {
     first.components = sea_internal::DiscretiseSpectrum(params, seed, first.heading_rad);
   }
@@ -86,6 +91,11 @@ WaveField WaveField::FromParams(const SeaParams& params, std::uint64_t seed) {
   std::stable_sort(changes.begin(), changes.end(),
                    [](const SeaChange& a, const SeaChange& b) { return a.at_s < b.at_s; });
   for (const SeaChange& ch : changes) {
+    // one cross-fade at a time: a change must wait for the previous one's to end
+    if (f.epochs_.size() > 1 && ch.at_s < f.epochs_.back().start_s + f.change_ramp_s_) {
+      throw std::invalid_argument("sea.changes: the change at " + std::to_string(ch.at_s) +
+                                  " s starts before the previous one's change_ramp_s has ended");
+    }
     Epoch e = f.epochs_.back();
     e.start_s = ch.at_s;
     if (ch.heading_deg) {
@@ -105,7 +115,8 @@ WaveField WaveField::FromParams(const SeaParams& params, std::uint64_t seed) {
       if (ch.period_s) period_s = *ch.period_s;
       const WaveComponent old = e.components.front();
       WaveComponent c =
-          RegularComponent(amplitude_m, period_s, params.frequency_reading, e.heading_rad, f.g_);
+          RegularComponent(amplitude_m, period_s, params.frequency_reading, e.heading_rad, f.g_,
+                           f.depth_m_);
       // keep the phase at the origin continuous across a change of frequency:
       // -w_new t0 + ph_new = -w_old t0 + ph_old
       c.phase_rad = WrapPhase(old.phase_rad + (c.omega_rad_s - old.omega_rad_s) * ch.at_s);
@@ -118,11 +129,13 @@ WaveField WaveField::FromParams(const SeaParams& params, std::uint64_t seed) {
 }
 
 WaveField WaveField::FromComponents(std::vector<WaveComponent> components, double rho_kgpm3,
-                                    double g_mps2, double ramp_s) {
+                                    double g_mps2, double ramp_s,
+                                    std::optional<double> depth_m) {
   WaveField f;
   f.rho_ = rho_kgpm3;
   f.g_ = g_mps2;
   f.ramp_s_ = ramp_s;
+  f.depth_m_ = depth_m;
   Epoch e;
   e.start_s = -std::numeric_limits<double>::infinity();
   e.heading_rad = components.empty() ? 0.0 : components.front().direction_rad;
@@ -140,9 +153,24 @@ void WaveField::Finish() {
     e.cached.clear();
     for (const WaveComponent& c : e.components) {
       sum += std::abs(c.amplitude_m);
-      e.cached.push_back({c.wavenumber_rad_m * std::cos(c.direction_rad),
-                          c.wavenumber_rad_m * std::sin(c.direction_rad), c.wavenumber_rad_m,
-                          rho_ * g_ * c.amplitude_m, c.omega_rad_s, c.phase_rad});
+      Cached cc{c.wavenumber_rad_m * std::cos(c.direction_rad),
+                c.wavenumber_rad_m * std::sin(c.direction_rad),
+                c.wavenumber_rad_m,
+                rho_ * g_ * c.amplitude_m,
+                c.omega_rad_s,
+                c.phase_rad,
+                true,
+                0.0,
+                1.0,
+                1.0};
+      if (depth_m_ && c.wavenumber_rad_m * *depth_m_ < kDeepWaterKh) {
+        const double kh = c.wavenumber_rad_m * *depth_m_;
+        cc.deep = false;
+        cc.q = std::exp(-2.0 * kh);
+        cc.inv_1pq = 1.0 / (1.0 + cc.q);
+        cc.inv_1mq = -1.0 / std::expm1(-2.0 * kh);  // 1 / (1 - q), accurate in shallow water
+      }
+      e.cached.push_back(cc);
     }
     max_elevation_m_ = std::max(max_elevation_m_, sum);
   }
@@ -170,18 +198,64 @@ double WaveField::RampFactor(double t_s) const {
   return 0.5 * (1.0 - std::cos(kPi * t_s / ramp_s_));
 }
 
+int WaveField::ActiveEpochs(double t_s, const Epoch* epoch[2], double weight[2]) const {
+  const double ramp = RampFactor(t_s);
+  if (ramp == 0.0 || epochs_.empty()) return 0;
+  std::size_t i = epochs_.size() - 1;
+  while (i > 0 && epochs_[i].start_s > t_s) --i;
+  const double into = t_s - epochs_[i].start_s;
+  if (i > 0 && into < change_ramp_s_) {
+    // cross-fade: the same raised cosine as the start-up ramp, from the old set to the new
+    const double r = 0.5 * (1.0 - std::cos(kPi * into / change_ramp_s_));
+    epoch[0] = &epochs_[i - 1];
+    weight[0] = ramp * (1.0 - r);
+    epoch[1] = &epochs_[i];
+    weight[1] = ramp * r;
+    return 2;
+  }
+  epoch[0] = &epochs_[i];
+  weight[0] = ramp;
+  return 1;
+}
+
+int WaveField::SetsAt(double t_s, WeightedSet out[2]) const {
+  const Epoch* epoch[2];
+  double weight[2];
+  const int n = ActiveEpochs(t_s, epoch, weight);
+  for (int s = 0; s < n; ++s)
+    out[s] = {&epoch[s]->components, epoch[s]->heading_rad, weight[s],
+              static_cast<int>(epoch[s] - epochs_.data())};
+  return n;
+}
+
 double WaveField::MaxElevationBound() const { return max_elevation_m_; }
 
-double WaveField::Elevation(double x_m, double y_m, double t_s) const {
-  const double ramp = RampFactor(t_s);
-  double eta = 0.0;
-  const Epoch& e = EpochAt(t_s);
+WaveField::Profile WaveField::ProfileAt(const Cached& c, double z_m) const {
+  // finite depth (dispersion.h): z already held in [-h, 0]
+  const double e = std::exp(c.k * z_m);
+  const double image = c.q / e;  // the seabed's mirror image of the decaying part
+  return {(e + image) * c.inv_1pq, (e + image) * c.inv_1mq, (e - image) * c.inv_1mq};
+}
+
+double WaveField::EpochElevation(const Epoch& e, double x_m, double y_m, double t_s) const {
+  double sum = 0.0;
   for (std::size_t i = 0; i < e.components.size(); ++i) {
     const Cached& c = e.cached[i];
-    eta += e.components[i].amplitude_m *
+    sum += e.components[i].amplitude_m *
            std::cos(c.kx * x_m + c.ky * y_m + WrapPhase(c.phase - c.omega * t_s));
   }
-  return ramp * eta;
+  return sum;
+}
+
+double WaveField::Elevation(double x_m, double y_m, double t_s) const {
+  // before the start: 0 times the sum, so the zero's sign is as it always was (a -0
+  // prints as "-0" in the output rows)
+  if (RampFactor(t_s) == 0.0) return 0.0 * EpochElevation(EpochAt(t_s), x_m, y_m, t_s);
+  double eta = 0.0;
+  ForEachEpoch(t_s, [&](const Epoch& e, double weight) {
+    eta += weight * EpochElevation(e, x_m, y_m, t_s);
+  });
+  return eta;
 }
 
 double WaveField::DynamicPressure(const Vec3& point_m, double t_s) const {
@@ -191,16 +265,18 @@ double WaveField::DynamicPressure(const Vec3& point_m, double t_s) const {
 double WaveField::Pressure(const Vec3& p, double t_s) const {
   // same operations in the same order as PressureAt, so both give identical numbers
   double out = -rho_ * g_ * p.z();
-  const double ramp = RampFactor(t_s);
-  if (ramp == 0.0) return out;
-  for (const Cached& c : EpochAt(t_s).cached) {
-    const double amp = ramp * c.amp_rho_g;
-    const double tphase = WrapPhase(c.phase - c.omega * t_s);
-    // constant stretching: e^{k z} is held at 1 above still water, where the linear
-    // decay would grow without bound and put a crest's pressure far above the crest
-    const double decay = p.z() < 0.0 ? std::exp(c.k * p.z()) : 1.0;
-    out += amp * decay * std::cos(c.kx * p.x() + c.ky * p.y() + tphase);
-  }
+  const double zc = depth_m_ ? std::clamp(p.z(), -*depth_m_, 0.0) : 0.0;
+  ForEachEpoch(t_s, [&](const Epoch& e, double weight) {
+    for (const Cached& c : e.cached) {
+      const double amp = weight * c.amp_rho_g;
+      const double tphase = WrapPhase(c.phase - c.omega * t_s);
+      // constant stretching: e^{k z} is held at 1 above still water, where the linear
+      // decay would grow without bound and put a crest's pressure far above the crest
+      const double decay =
+          c.deep ? (p.z() < 0.0 ? std::exp(c.k * p.z()) : 1.0) : ProfileAt(c, zc).pressure;
+      out += amp * decay * std::cos(c.kx * p.x() + c.ky * p.y() + tphase);
+    }
+  });
   return out;
 }
 
@@ -211,61 +287,91 @@ void WaveField::PressureAt(const std::vector<Vec3>& points_m, double t_s,
   out.resize(n);
   const double rho_g = rho_ * g_;
   for (std::size_t j = 0; j < n; ++j) out[j] = -rho_g * points_m[j].z();
-  const double ramp = RampFactor(t_s);
-  if (ramp == 0.0) return;
 
   // components outside, points inside: the time phase and the amplitude are formed once
-  // per component and call; per point there is one cos and (below z = 0) one exp
-  for (const Cached& c : EpochAt(t_s).cached) {
-    const double amp = ramp * c.amp_rho_g;
-    if (amp == 0.0) continue;
-    const double tphase = WrapPhase(c.phase - c.omega * t_s);
-    const double kx = c.kx, ky = c.ky, k = c.k;
-    for (std::size_t j = 0; j < n; ++j) {
-      const Vec3& p = points_m[j];
-      const double decay = p.z() < 0.0 ? std::exp(k * p.z()) : 1.0;
-      out[j] += amp * decay * std::cos(kx * p.x() + ky * p.y() + tphase);
+  // per component and call; per point there is one cos and (below z = 0) one exp, and at
+  // finite depth one division more
+  const double h = depth_m_.value_or(0.0);
+  ForEachEpoch(t_s, [&](const Epoch& e, double weight) {
+    for (const Cached& c : e.cached) {
+      const double amp = weight * c.amp_rho_g;
+      if (amp == 0.0) continue;
+      const double tphase = WrapPhase(c.phase - c.omega * t_s);
+      const double kx = c.kx, ky = c.ky, k = c.k;
+      if (c.deep) {
+        for (std::size_t j = 0; j < n; ++j) {
+          const Vec3& p = points_m[j];
+          const double decay = p.z() < 0.0 ? std::exp(k * p.z()) : 1.0;
+          out[j] += amp * decay * std::cos(kx * p.x() + ky * p.y() + tphase);
+        }
+      } else {
+        for (std::size_t j = 0; j < n; ++j) {
+          const Vec3& p = points_m[j];
+          const double decay = ProfileAt(c, std::clamp(p.z(), -h, 0.0)).pressure;
+          out[j] += amp * decay * std::cos(kx * p.x() + ky * p.y() + tphase);
+        }
+      }
     }
-  }
+  });
 }
 
 Vec3 WaveField::ParticleVelocity(const Vec3& p, double t_s) const {
-  // deep water: u_h = a w e^{kz} cos(th) along the direction, w = a w e^{kz} sin(th)
-  const double ramp = RampFactor(t_s);
+  // deep water: u_h = a w e^{kz} cos(th) along the direction, w = a w e^{kz} sin(th);
+  // finite depth: the hyperbolic profiles of dispersion.h
   Vec3 v = Vec3::Zero();
-  if (ramp == 0.0) return v;
-  const Epoch& e = EpochAt(t_s);
-  for (std::size_t i = 0; i < e.components.size(); ++i) {
-    const WaveComponent& wc = e.components[i];
-    const Cached& c = e.cached[i];
-    const double th = c.kx * p.x() + c.ky * p.y() + WrapPhase(c.phase - c.omega * t_s);
-    const double decay = p.z() < 0.0 ? std::exp(c.k * p.z()) : 1.0;
-    const double s = ramp * wc.amplitude_m * wc.omega_rad_s * decay;
-    const double horizontal = s * std::cos(th);
-    v += Vec3(horizontal * std::cos(wc.direction_rad), horizontal * std::sin(wc.direction_rad),
-              s * std::sin(th));
-  }
+  const double zc = depth_m_ ? std::clamp(p.z(), -*depth_m_, 0.0) : 0.0;
+  ForEachEpoch(t_s, [&](const Epoch& e, double weight) {
+    for (std::size_t i = 0; i < e.components.size(); ++i) {
+      const WaveComponent& wc = e.components[i];
+      const Cached& c = e.cached[i];
+      const double th = c.kx * p.x() + c.ky * p.y() + WrapPhase(c.phase - c.omega * t_s);
+      double horizontal, vertical;
+      if (c.deep) {
+        const double decay = p.z() < 0.0 ? std::exp(c.k * p.z()) : 1.0;
+        const double s = weight * wc.amplitude_m * wc.omega_rad_s * decay;
+        horizontal = s * std::cos(th);
+        vertical = s * std::sin(th);
+      } else {
+        const Profile pr = ProfileAt(c, zc);
+        const double s = weight * wc.amplitude_m * wc.omega_rad_s;
+        horizontal = s * pr.horizontal * std::cos(th);
+        vertical = s * pr.vertical * std::sin(th);
+      }
+      v += Vec3(horizontal * std::cos(wc.direction_rad), horizontal * std::sin(wc.direction_rad),
+                vertical);
+    }
+  });
   return v;
 }
 
 WaveField::Kinematics WaveField::KinematicsAt(const Vec3& p, double t_s) const {
-  // as Elevation and ParticleVelocity; du/dt = a w^2 e^{kz} (sin th along the direction, -cos th up)
+  // as Elevation and ParticleVelocity; du/dt = a w^2 P(z) (sin th along the direction,
+  // -cos th up) with P the horizontal and vertical profiles
   Kinematics out;
-  const double ramp = RampFactor(t_s);
-  if (ramp == 0.0) return out;
-  const Epoch& e = EpochAt(t_s);
-  for (std::size_t i = 0; i < e.components.size(); ++i) {
-    const WaveComponent& wc = e.components[i];
-    const Cached& c = e.cached[i];
-    const double th = c.kx * p.x() + c.ky * p.y() + WrapPhase(c.phase - c.omega * t_s);
-    const double cos_th = std::cos(th), sin_th = std::sin(th);
-    out.elevation_m += ramp * wc.amplitude_m * cos_th;
-    const double decay = p.z() < 0.0 ? std::exp(c.k * p.z()) : 1.0;
-    const double s = ramp * wc.amplitude_m * wc.omega_rad_s * decay;
-    const Vec3 along(std::cos(wc.direction_rad), std::sin(wc.direction_rad), 0.0);
-    out.velocity_mps += s * cos_th * along + Vec3(0.0, 0.0, s * sin_th);
-    out.acceleration_mps2 += s * wc.omega_rad_s * (sin_th * along - Vec3(0.0, 0.0, cos_th));
-  }
+  const double zc = depth_m_ ? std::clamp(p.z(), -*depth_m_, 0.0) : 0.0;
+  ForEachEpoch(t_s, [&](const Epoch& e, double weight) {
+    for (std::size_t i = 0; i < e.components.size(); ++i) {
+      const WaveComponent& wc = e.components[i];
+      const Cached& c = e.cached[i];
+      const double th = c.kx * p.x() + c.ky * p.y() + WrapPhase(c.phase - c.omega * t_s);
+      const double cos_th = std::cos(th), sin_th = std::sin(th);
+      out.elevation_m += weight * wc.amplitude_m * cos_th;
+      const Vec3 along(std::cos(wc.direction_rad), std::sin(wc.direction_rad), 0.0);
+      if (c.deep) {
+        const double decay = p.z() < 0.0 ? std::exp(c.k * p.z()) : 1.0;
+        const double s = weight * wc.amplitude_m * wc.omega_rad_s * decay;
+        out.velocity_mps += s * cos_th * along + Vec3(0.0, 0.0, s * sin_th);
+        out.acceleration_mps2 += s * wc.omega_rad_s * (sin_th * along - Vec3(0.0, 0.0, cos_th));
+      } else {
+        const Profile pr = ProfileAt(c, zc);
+        const double s = weight * wc.amplitude_m * wc.omega_rad_s;
+        const double sh = s * pr.horizontal, sv = s * pr.vertical;
+        out.velocity_mps += sh * cos_th * along + Vec3(0.0, 0.0, sv * sin_th);
+        out.acceleration_mps2 +=
+            wc.omega_rad_s * (sh * sin_th * along - Vec3(0.0, 0.0, sv * cos_th));
+      }
+    }
+  });
   return out;
 }
 

@@ -1,16 +1,28 @@
-// WaveField: linear (Airy) deep-water waves as a sum of components.
+// WaveField: linear (Airy) waves as a sum of components, deep water or over a flat seabed.
 //   elevation   eta(x, y, t) = sum a_i cos(k_i (x cos th_i + y sin th_i) - w_i t + ph_i)
-//   pressure    p = rho g (-z) + rho g sum a_i e^{k_i min(z, 0)} cos(...)   (z up, 0 = still water)
-// The dynamic part is held constant above z = 0 (constant stretching), so the total
-// pressure is ~0 at the free surface to first order; callers clip p at 0 to find the
-// wetted surface. Regular seas come from the paper's Formula (1) or from amplitude and
-// period; irregular seas from JONSWAP / Pierson-Moskowitz spectra with seeded phases.
+//   pressure    p = rho g (-z) + rho g sum a_i P_i(z) cos(...)   (z up, 0 = still water)
+// with P_i = e^{k_i z} in deep water (sea.depth_m unset, k = w^2 / g) and
+// cosh(k_i (z + h)) / cosh(k_i h) at depth h (w^2 = g k tanh(k h); dispersion.h). The
+// profiles are held at their z = 0 values above still water (constant stretching), so
+// the total pressure is ~0 at the free surface to first order; callers clip p at 0 to
+// find the wetted surface. Below the seabed they are held at z = -h.
+// Regular seas come from the paper's Formula (1) or from amplitude and period; irregular
+// seas from JONSWAP / Pierson-Moskowitz spectra with seeded phases, one frequency per
+// (frequency, direction) component (spectra.cc), so a point record has the Hs it claims.
+// A scheduled change (sea.changes) cross-fades the old components into the new ones over
+// sea.change_ramp_s with a raised cosine: field = (1 - r) old + r new, r = (1 - cos(pi
+// (t - at_s) / change_ramp_s)) / 2, so the elevation and its rate are continuous; from
+// at_s + change_ramp_s on the field is the new components' alone. Where the old and new
+// fields are uncorrelated (away from the origin after a heading change) the variance
+// dips to half at mid-ramp.
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "common/types.h"
+#include "sea/dispersion.h"
 #include "sea/sea_params.h"
 
 namespace heavesim {
@@ -59,8 +71,11 @@ class WaveField {
   /// FrequencyReading applies to the regular sea (Formula 1); spectra use w = 2 pi / T.
   static WaveField FromParams(const SeaParams& params, std::uint64_t seed);
   /// A field of given components (tests).
+  /// Deep water unless `depth_m` is given (then the components' wavenumbers must satisfy
+  /// w^2 = g k tanh(k h); Wavenumber() gives them).
   static WaveField FromComponents(std::vector<WaveComponent> components, double rho_kgpm3 = 1025.0,
-                                  double g_mps2 = 9.81, double ramp_s = 0.0);
+                                  double g_mps2 = 9.81, double ramp_s = 0.0,
+                                  std::optional<double> depth_m = std::nullopt);
 
   double Elevation(double x_m, double y_m, double t_s) const;
   /// Total (hydrostatic + dynamic) pressure at a world point, not clipped, Pa.
@@ -72,7 +87,7 @@ class WaveField {
 
   /// Elevation over (x, y) and the particle velocity and local acceleration du/dt at the
   /// point, in one pass over the components (held constant above z = 0; the ramp's own
-  /// rate is left out of du/dt: it is ~a w / ramp_s, small beside a w^2).
+  /// rate and the cross-fade's are left out of du/dt: ~a w / ramp_s, small beside a w^2).
   struct Kinematics {
     double elevation_m = 0.0;
     Vec3 velocity_mps = Vec3::Zero();
@@ -84,21 +99,49 @@ class WaveField {
   /// the pressure integration). `out` is resized to points.size().
   void PressureAt(const std::vector<Vec3>& points_m, double t_s, std::vector<double>& out) const;
 
-  /// Components in force at time t (after scheduled changes), without the ramp.
+  /// Components of the last change started by time t (the new ones during its
+  /// cross-fade), without the ramps.
   const std::vector<WaveComponent>& ComponentsAt(double t_s) const;
-  /// Mean heading in force at time t (after scheduled changes), rad from world +x.
+  /// Mean heading of the last change started by time t, rad from world +x.
   double HeadingAt(double t_s) const;
+  /// The start-up ramp (sea.ramp_s) alone.
   double RampFactor(double t_s) const;
+
+  /// One set of components in the field at t with its weight (the start-up ramp times
+  /// the cross-fade); the field is the weighted sum of the sets.
+  struct WeightedSet {
+    const std::vector<WaveComponent>* components = nullptr;
+    double heading_rad = 0.0;
+    double weight = 0.0;
+    int epoch = 0;  // which of the field's sets (EpochComponents), for per-set caches
+  };
+  /// The sets in the field at t: none while the start-up ramp is 0, two (old first)
+  /// during a change's cross-fade, else one. Returns how many of `out` it filled.
+  int SetsAt(double t_s, WeightedSet out[2]) const;
+  /// Every set the field has, in time order: the first sea and one per scheduled change
+  /// (what a consumer precomputes per sea state, e.g. hydro/cummins.h).
+  int EpochCount() const { return static_cast<int>(epochs_.size()); }
+  const std::vector<WaveComponent>& EpochComponents(int epoch) const { return epochs_[epoch].components; }
+  /// Water depth of the waves' dispersion and profiles; unset: deep water.
+  const std::optional<double>& depth_m() const { return depth_m_; }
   /// Sum of amplitudes: a bound on |eta| (lets callers skip dry points cheaply).
   double MaxElevationBound() const;
   double water_density_kgpm3() const { return rho_; }
   double gravity_mps2() const { return g_; }
 
  private:
-  // per-component constants of the hot path, kept next to the components
+  // per-component constants of the hot path, kept next to the components; at finite
+  // depth q = e^{-2 k h} and the profiles' denominators 1 / (1 + q), 1 / (1 - q)
   struct Cached {
     double kx, ky, k, amp_rho_g, omega, phase;
+    bool deep;  // e^{k z} profiles: no depth, or k h >= kDeepWaterKh
+    double q, inv_1pq, inv_1mq;
   };
+  // the profiles of one component at height z (z <= 0 and >= -h already applied)
+  struct Profile {
+    double pressure, horizontal, vertical;  // P(z), U(z) / (a w), W(z) / (a w)
+  };
+  Profile ProfileAt(const Cached& c, double z_m) const;
   struct Epoch {
     double start_s;
     double heading_rad = 0.0;
@@ -107,10 +150,22 @@ class WaveField {
   };
   void Finish();  // fills the caches and the elevation bound
   const Epoch& EpochAt(double t_s) const;
+  double EpochElevation(const Epoch& e, double x_m, double y_m, double t_s) const;  // unweighted
+  // the epochs in the field at t and their weights (SetsAt)
+  int ActiveEpochs(double t_s, const Epoch* epoch[2], double weight[2]) const;
+  template <typename F>
+  void ForEachEpoch(double t_s, F&& body) const {
+    const Epoch* epoch[2];
+    double weight[2];
+    const int n = ActiveEpochs(t_s, epoch, weight);
+    for (int s = 0; s < n; ++s) body(*epoch[s], weight[s]);
+  }
   std::vector<Epoch> epochs_;  // sorted by start, first starts at -inf
   double rho_ = 1025.0;
   double g_ = 9.81;
   double ramp_s_ = 0.0;
+  double change_ramp_s_ = 0.0;
+  std::optional<double> depth_m_;
   double max_elevation_m_ = 0.0;
 };
 

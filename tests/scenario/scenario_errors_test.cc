@@ -138,6 +138,15 @@ TEST(ScenarioErrorsTest, SeaChangesNeedATimeInOrder) {
   EXPECT_EQ(
       OnlyError("sea:\n  changes:\n    - {at_s: 30, heading_deg: 60}\n    - {at_s: 20, heading_deg: 45}\n"),
       "case.yaml:4:14: sea.changes[1].at_s: must be > 30 (changes are in time order), got 20");
+  // one cross-fade at a time (sea/wave_field.h): the previous change's must have ended
+  EXPECT_EQ(
+      OnlyError("sea:\n  changes:\n    - {at_s: 30, heading_deg: 60}\n    - {at_s: 35, heading_deg: 45}\n"),
+      "case.yaml:4:14: sea.changes[1].at_s: must be at least sea.change_ramp_s = 10 s after the previous "
+      "change's 30 s, got 35");
+  EXPECT_TRUE(LoadScenarioFromString("sea:\n  change_ramp_s: 5\n  changes:\n    - {at_s: 30, heading_deg: 60}\n"
+                                     "    - {at_s: 35, heading_deg: 45}\n",
+                                     "case.yaml")
+                  .ok());
   EXPECT_EQ(OnlyError("sea:\n  changes:\n    - {at_s: -1, heading_deg: 60}\n"),
             "case.yaml:3:14: sea.changes[0].at_s: must be >= 0, got -1");
   EXPECT_EQ(OnlyError("sea:\n  changes:\n    - {at_s: 3}\n"),

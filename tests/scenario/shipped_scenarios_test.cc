@@ -134,6 +134,11 @@ TEST(ShippedScenariosTest, JonswapSea) {
   EXPECT_EQ(s.sea.spreading_s, 10);
   EXPECT_EQ(s.sea.directions, 8);
   EXPECT_EQ(s.duration_s, 300);
+  // the rest of the sea that tests/sea/spectra_test.cc's JonswapHs2() copies (its point
+  // record checks are of this sea): the heading, the default ramp, deep water
+  EXPECT_EQ(s.sea.heading_deg, 45);
+  EXPECT_EQ(s.sea.ramp_s, 10);
+  EXPECT_FALSE(s.sea.depth_m.has_value());
 }
 
 TEST(ShippedScenariosTest, ReadmeDocumentsEveryKey) {
