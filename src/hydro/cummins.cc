@@ -1,5 +1,6 @@
 #include "hydro/cummins.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -53,26 +54,28 @@ WaveExcitation::WaveExcitation(const HydroDatabase& database, DatabaseExcitation
                                const Pose& rest)
     : db_(database), part_(part), waves_(waves), reference_m_(rest.position_m), rest_yaw_rad_(YawOf(rest.orientation)) {
   if (part_ == DatabaseExcitation::kNone) return;
-  // every sea state the field has, made once here (the epochs start at their change times)
+  // every sea state the field has, made once here: the first and one per scheduled change
+  Eigen::Index most = 0;
+  for (int e = 0; e < waves_.EpochCount(); ++e) {
+    states_.push_back(MakeState(waves_.EpochComponents(e)));
+    most = std::max(most, states_.back().omega.size());
+  }
+  cos_.resize(most);
+  sin_.resize(most);
   const double w_lo = db_.omega_rad_s.front(), w_hi = db_.omega_rad_s.back();
-  StateAt(0.0);
   for (const WaveComponent& c : waves_.ComponentsAt(0.0))
     if (c.omega_rad_s < w_lo * (1 - 1e-9) || c.omega_rad_s > w_hi * (1 + 1e-9)) ++outside_;
 }
 
-const WaveExcitation::SeaState& WaveExcitation::StateAt(double t_s) const {
-  const std::vector<WaveComponent>* comps = &waves_.ComponentsAt(t_s);
-  for (const SeaState& s : states_)
-    if (s.components == comps) return s;
-  // a sea state not met before: its coefficients c_i, heading frame at rest
+WaveExcitation::SeaState WaveExcitation::MakeState(const std::vector<WaveComponent>& comps) const {
+  // the coefficients c_i of one sea state, heading frame at rest
   SeaState s;
-  s.components = comps;
-  const int n = static_cast<int>(comps->size());
+  const int n = static_cast<int>(comps.size());
   s.omega.resize(n);
   s.re.resize(6, n);
   s.im.resize(6, n);
   for (int i = 0; i < n; ++i) {
-    const WaveComponent& c = (*comps)[i];
+    const WaveComponent& c = comps[i];
     const double heading = c.direction_rad - rest_yaw_rad_;
     Vec6c x = ExcitationAt(db_, c.omega_rad_s, heading);
     if (part_ == DatabaseExcitation::kDiffraction) x -= ExcitationAt(db_, c.omega_rad_s, heading, true);
@@ -85,25 +88,27 @@ const WaveExcitation::SeaState& WaveExcitation::StateAt(double t_s) const {
     s.re.col(i) = coefficient.real();
     s.im.col(i) = coefficient.imag();
   }
-  states_.push_back(std::move(s));
-  return states_.back();
+  return s;
 }
 
 Vec6 WaveExcitation::At(double t_s) const {
   if (part_ == DatabaseExcitation::kNone) return Vec6::Zero();
-  const double ramp = waves_.RampFactor(t_s);
-  if (ramp == 0.0) return Vec6::Zero();
-  const SeaState& s = StateAt(t_s);
-  const Eigen::Index n = s.omega.size();
-  cos_.resize(n);
-  sin_.resize(n);
-  for (Eigen::Index i = 0; i < n; ++i) {
-    const double phase = s.omega(i) * t_s;
-    cos_(i) = std::cos(phase);
-    sin_(i) = std::sin(phase);
+  // the field's sets at t with their weights (none before the start-up ramp begins)
+  WaveField::WeightedSet sets[2];
+  const int n_sets = waves_.SetsAt(t_s, sets);
+  Vec6 total = Vec6::Zero();
+  for (int k = 0; k < n_sets; ++k) {
+    const SeaState& s = states_[sets[k].epoch];
+    const Eigen::Index n = s.omega.size();
+    for (Eigen::Index i = 0; i < n; ++i) {
+      const double phase = s.omega(i) * t_s;
+      cos_(i) = std::cos(phase);
+      sin_(i) = std::sin(phase);
+    }
+    // Re{c e^{i w t}} = Re c cos(w t) - Im c sin(w t)
+    total += sets[k].weight * (s.re * cos_.head(n) - s.im * sin_.head(n));
   }
-  // Re{c e^{i w t}} = Re c cos(w t) - Im c sin(w t)
-  return ramp * (s.re * cos_ - s.im * sin_);
+  return total;
 }
 
 CumminsForces::CumminsForces(const HullDatabaseModel& model, const WaveField& waves, const Pose& rest)

@@ -5,7 +5,11 @@
 // of the database's terms at each hydro update:
 //   radiation memory  -mu(t) on the hull's velocity (radiation_memory.h)
 //   excitation        sum_i Re{c_i e^{i w_i t}}, c_i = a_i X(w_i, beta_i) e^{-i (k_i . x_ref + ph_i)}
-//                     precomputed per component of each sea state (the WaveField epoch):
+//                     precomputed per component of each sea state (the WaveField epoch)
+//                     and summed with the field's weights (SetsAt: two states while a
+//                     change cross-fades); k_i is the field's, finite depth included,
+//                     but X is the database's, at the depth it was computed for (the
+//                     strip theory: deep water; a BEM file: its own):
 //                     the total X for the linear model, the diffraction part X - X_FK
 //                     where the pressure integral already gives Froude-Krylov, none for
 //                     the paper's forces (their own FK closed form)
@@ -48,8 +52,9 @@ struct HullDatabaseModel {
 HullDatabaseModel MakeHullDatabaseModel(const HydroDatabase& database, const HullModel& hull,
                                         HullForceModel forces, double dt_s, double window_s);
 
-/// Excitation in the heading frame, surge..yaw, from the components in force at t
-/// (ramp included). The coefficients are made once per sea state.
+/// Excitation in the heading frame, surge..yaw, from the components in the field at t
+/// (start-up ramp and cross-fade included). The coefficients are made once per sea state,
+/// all of them in the constructor, so At allocates nothing after its first call.
 class WaveExcitation {
  public:
   WaveExcitation(const HydroDatabase& database, DatabaseExcitation part, const WaveField& waves,
@@ -61,18 +66,17 @@ class WaveExcitation {
 
  private:
   struct SeaState {
-    const std::vector<WaveComponent>* components = nullptr;
     Eigen::VectorXd omega;
     Eigen::Matrix<double, 6, Eigen::Dynamic> re, im;  // c_i per column
   };
-  const SeaState& StateAt(double t_s) const;
+  SeaState MakeState(const std::vector<WaveComponent>& components) const;
   const HydroDatabase& db_;
   DatabaseExcitation part_;
   const WaveField& waves_;
   Vec3 reference_m_;   // the CoG at rest, world
   double rest_yaw_rad_ = 0.0;
   int outside_ = 0;
-  mutable std::vector<SeaState> states_;  // one per sea state met so far
+  std::vector<SeaState> states_;  // one per WaveField epoch (EpochComponents)
   mutable Eigen::VectorXd cos_, sin_;
 };
 

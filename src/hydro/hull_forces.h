@@ -103,10 +103,14 @@ class PaperHullForces final : public HullForceModelBase {
   Wrench Compute(const Pose& cog_pose, double t_s) const override;
   /// Only the wave part (Formulas 2 and 3) in the hull's heading frame (x along the
   /// hull's yaw, z up), moments about the CoG at its equilibrium height.
-  /// heading_rel_rad: the mean wave heading relative to the hull's x axis (each component
-  /// keeps its offset from the mean); at_m: world position of the box's waterplane centre,
+  /// heading_rel_rad: the mean wave heading (WaveField::HeadingAt) relative to the hull's x
+  /// axis (each component keeps its offset from its set's mean; during a change's
+  /// cross-fade the old set's mean is offset from the new one's, and each set is weighted
+  /// as in WaveField::SetsAt); at_m: world position of the box's waterplane centre,
   /// whose horizontal position references the wave phase (cos w_n t there is the
-  /// elevation's phase).
+  /// elevation's phase). At finite depth (sea.depth_m) the formulas take each component's
+  /// finite-depth k but keep their deep-water decay e^{k z} (paper_forces.cc says by how
+  /// much that is off).
   Wrench WaveWrench(double heading_rel_rad, double t_s, const Vec3& at_m) const;
 
  private:

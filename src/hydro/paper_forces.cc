@@ -30,6 +30,16 @@
 // F_z carries an extra k d and uses B in both sincs; F_x, F_y use e^{-kd} d (thin draft)
 // for Z0; F_y's sinc uses B for L and lacks the d; the printed moments keep only parts of
 // these (the bottom's pitch term with e^{-kd} d, and so on) and their point is not stated.
+//
+// Finite depth (sea.depth_m): the forms above are deep-water ones. They are evaluated
+// with each component's own k, the root of w^2 = g k tanh(k h) (sea/dispersion.h), so the
+// wavelength, hence the phases along the hull and the sincs, are right; the decay e^{kz}
+// over the draft is kept. The finite-depth profile is cosh(k (z + h)) / cosh(k h) =
+// e^{kz} (1 + e^{-2k(z+h)}) / (1 + e^{-2kh}), so the pressure on the walls and bottom is
+// underestimated by at most the factor at the keel, (1 + e^{-2k(h-d)}) / (1 + e^{-2kh}):
+// 1.0 % for T = 8 s under a 2 m draft at h = 25 m (k h = 1.68), 0.2 % at h = 40 m; it
+// grows as e^{-2kh} in shallow water. The pressure integration (hull.forces: pressure)
+// uses the finite-depth profile itself.
 #include <cmath>
 
 #include "hydro/hull_forces.h"
@@ -114,31 +124,38 @@ PaperHullForces::PaperHullForces(const HullModel& hull, const WaveField& waves,
 
 Wrench PaperHullForces::WaveWrench(double heading_rel_rad, double t_s, const Vec3& at_m) const {
   Wrench total;
-  const double ramp = waves_.RampFactor(t_s);
-  if (ramp == 0.0) return total;
   const double rho_g = waves_.water_density_kgpm3() * waves_.gravity_mps2();
-  const double mean_heading = waves_.HeadingAt(t_s);
   // the CoG from O, heading frame, at the equilibrium (the formulas are linear about it)
   const Vec3 cog_from_o(-centre_from_cog_m_.x(), -centre_from_cog_m_.y(),
                         hull_.equilibrium_cog_z_m);
-  // an irregular sea: the formulas per component, summed (they are linear in a)
-  for (const WaveComponent& wc : waves_.ComponentsAt(t_s)) {
-    BoxComponent c;
-    c.rho_g_a = rho_g * ramp * wc.amplitude_m;
-    c.k = wc.wavenumber_rad_m;
-    c.phi = heading_rel_rad + (wc.direction_rad - mean_heading);
-    c.chi = c.k * (at_m.x() * std::cos(wc.direction_rad) + at_m.y() * std::sin(wc.direction_rad)) -
-            wc.omega_rad_s * t_s + wc.phase_rad;
-    c.d = hull_.equilibrium_draft_m;
-    c.L = hull_.length_m;
-    c.B = hull_.beam_m;
-    if (c.rho_g_a == 0.0 || c.k <= 0.0) continue;
-    if (reading_ == PaperForceReading::kLiteral) {
-      total += LiteralAsPrinted(c);  // the print names no point; taken as about the CoG
-    } else {
-      Wrench w = CorrectedAboutO(c);
-      w.moment_Nm -= cog_from_o.cross(w.force_N);
-      total += w;
+  // the sets of components in the field (two while a change cross-fades), each weighted
+  WaveField::WeightedSet sets[2];
+  const int n_sets = waves_.SetsAt(t_s, sets);
+  const double latest_heading = waves_.HeadingAt(t_s);
+  for (int s = 0; s < n_sets; ++s) {
+    // heading_rel_rad is of the latest set's mean heading; an older set's is offset from it
+    const double mean_heading = sets[s].heading_rad;
+    const double set_rel_rad = heading_rel_rad + (mean_heading - latest_heading);
+    // an irregular sea: the formulas per component, summed (they are linear in a); the
+    // closed forms are deep-water (e^{-k d}), with the component's own k (see the top)
+    for (const WaveComponent& wc : *sets[s].components) {
+      BoxComponent c;
+      c.rho_g_a = rho_g * sets[s].weight * wc.amplitude_m;
+      c.k = wc.wavenumber_rad_m;
+      c.phi = set_rel_rad + (wc.direction_rad - mean_heading);
+      c.chi = c.k * (at_m.x() * std::cos(wc.direction_rad) + at_m.y() * std::sin(wc.direction_rad)) -
+              wc.omega_rad_s * t_s + wc.phase_rad;
+      c.d = hull_.equilibrium_draft_m;
+      c.L = hull_.length_m;
+      c.B = hull_.beam_m;
+      if (c.rho_g_a == 0.0 || c.k <= 0.0) continue;
+      if (reading_ == PaperForceReading::kLiteral) {
+        total += LiteralAsPrinted(c);  // the print names no point; taken as about the CoG
+      } else {
+        Wrench w = CorrectedAboutO(c);
+        w.moment_Nm -= cog_from_o.cross(w.force_N);
+        total += w;
+      }
     }
   }
   return total;

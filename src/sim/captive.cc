@@ -110,6 +110,8 @@ CaptiveResult RunCaptiveTest(const Scenario& scenario, const std::string& out_di
                                               : "sqrt(2) x standard deviation after the ramp";
   summary["amplitudes"] = amplitudes;
   if (omega > 0 && hull.length_m > 0) {
+    // the box's closed form is deep-water in its decay (hydro/paper_forces.cc says what
+    // that is at finite depth); k is the component's own
     const auto& wave = components.front();
     const double heading = wave.direction_rad;  // hull at rest is aligned with world x
     result.closed_form_heave_amplitude_N = BoxHeaveForceAmplitude(

@@ -87,6 +87,44 @@ TEST(WaveExcitation, PhaseIsTheElevationsAtTheReferencePoint) {
   EXPECT_EQ(diffraction.At(3.0).norm(), 0.0);
 }
 
+// oracle, as above: a heave X = r (real) at every frequency and heading makes the heave
+// excitation r times the field's elevation at the reference point, whatever the field
+// holds; here it holds scheduled changes that cross-fade (sea/wave_field.h): a spread
+// JONSWAP sea turning 45 -> 80 deg at 30 s, and a regular sea changing amplitude and
+// period at 20 s, through their 10 s ramps and after, at finite depth (25 m: the
+// excitation's phases take the field's wavenumbers). Tolerance 1e-9 r: rounding of sums
+// of up to 512 terms of order r
+TEST(WaveExcitation, FollowsTheFieldThroughAChangesCrossFade) {
+  const HullModel hull = Box();
+  HydroDatabase db = testing_db::BoxDatabase(hull).db;
+  const double r = 1e6;
+  for (auto* table : {&db.excitation, &db.froude_krylov})
+    for (auto& row : *table)
+      for (Vec6c& x : row) {
+        x.setZero();
+        x(2) = r;
+      }
+  SeaParams irregular;
+  irregular.model = SeaModel::kJonswap;
+  irregular.spreading_s = 10.0;
+  irregular.directions = 8;
+  irregular.depth_m = 25.0;
+  irregular.changes.push_back(SeaChange{30.0, 80.0, std::nullopt, std::nullopt});
+  SeaParams regular;
+  regular.model = SeaModel::kRegular;
+  regular.depth_m = 25.0;
+  regular.changes.push_back(SeaChange{20.0, std::nullopt, 0.8, 5.0});
+  Pose rest;
+  rest.position_m = Vec3(14.0, -6.0, 1.0);
+  for (const SeaParams& p : {irregular, regular}) {
+    const WaveField waves = WaveField::FromParams(p, 4);
+    const double at = p.changes.front().at_s;
+    const WaveExcitation x(db, DatabaseExcitation::kTotal, waves, rest);
+    for (double t = at - 3.0; t < at + 14.0; t += 0.23)
+      EXPECT_NEAR(x.At(t)(2), r * waves.Elevation(14.0, -6.0, t), 1e-9 * r) << "t " << t;
+  }
+}
+
 TEST(HullDatabaseModel, PressureForcesNeedTheFroudeKrylovPart) {
   const HullModel hull = Box();
   HydroDatabase db = testing_db::BoxDatabase(hull).db;

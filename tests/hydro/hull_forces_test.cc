@@ -148,6 +148,39 @@ TEST(PaperHullForces, CorrectedMatchesPressureIntegration) {
   }
 }
 
+// oracle: superposition. The closed forms are linear in the wave, so through a change's
+// cross-fade the paper model's wave wrench is (1 - r) that of the old components alone
+// plus r that of the new (r the raised cosine of sea/wave_field.h: 0.5 at mid-ramp, 0.0955
+// at 1 s in); each set keeps its own directions (Case 7's 45 -> 60 deg, spread JONSWAP).
+// Tolerance 1e-9 of the force and moment scales: rounding of sums of 512 terms
+TEST(PaperHullForces, FollowTheCrossFadeOfAChange) {
+  const HullModel h = BuildHullModel(HullParams{}, kRho, kG);
+  SeaParams p;
+  p.model = SeaModel::kJonswap;
+  p.spreading_s = 10.0;
+  p.directions = 8;
+  p.ramp_s = 0.0;
+  p.changes.push_back(SeaChange{30.0, 60.0, std::nullopt, std::nullopt});
+  const WaveField sea = WaveField::FromParams(p, 2);
+  const WaveField old_set = WaveField::FromComponents(sea.ComponentsAt(29.0), kRho, kG);
+  const WaveField new_set = WaveField::FromComponents(sea.ComponentsAt(30.0), kRho, kG);
+  const PaperHullForces both(h, sea, PaperForceReading::kCorrected);
+  const PaperHullForces before(h, old_set, PaperForceReading::kCorrected);
+  const PaperHullForces after(h, new_set, PaperForceReading::kCorrected);
+  Pose pose = EquilibriumPose(h);
+  pose.orientation = Quat(Eigen::AngleAxisd(0.3, Vec3::UnitZ()));  // a yawed hull
+  const double f_scale = kRho * kG * 2.0 * 40 * 16, m_scale = f_scale * 40;
+  for (double t : {31.0, 35.0, 39.0}) {
+    const double r = 0.5 * (1.0 - std::cos(kPi * (t - 30.0) / 10.0));
+    const Wrench w = both.Compute(pose, t), w0 = before.Compute(pose, t), w1 = after.Compute(pose, t);
+    // the hydrostatics is the same in all three: (1 - r) + r of it is itself
+    EXPECT_NEAR((w.force_N - ((1 - r) * w0.force_N + r * w1.force_N)).norm(), 0.0, 1e-9 * f_scale) << t;
+    EXPECT_NEAR((w.moment_Nm - ((1 - r) * w0.moment_Nm + r * w1.moment_Nm)).norm(), 0.0, 1e-9 * m_scale) << t;
+    // and it is neither set alone
+    EXPECT_GT((w.force_N - w1.force_N).norm(), 1e-6 * f_scale) << t;
+  }
+}
+
 // oracle: the paper model's hydrostatics by definition: m g at rest, -K33 dz, -K44 roll,
 // -K55 pitch (exact for the linear model)
 TEST(PaperHullForces, LinearHydrostatics) {
