@@ -77,8 +77,9 @@ std::vector<WaveComponent> DiscretiseSpectrum(const SeaParams& params, std::uint
   // each equal bin of width dw is cut into one sub-bin per direction, and each
   // (frequency, direction) component gets its own frequency, jittered inside its sub-bin:
   // had the directions of a bin shared one frequency, they would add coherently at a
-  // point and a point record would not have the Hs it claims (4 std from 0.82 to 1.37 Hs
-  // over seeds for the shipped jonswap_hs2). Equal spacing would make the sea repeat
+  // point and a point record would not have the Hs it claims (for the shipped
+  // jonswap_hs2, a 3 h record at the origin was up to 20 % off Hs over seeds 1 to 6;
+  // tests/sea/spectra_test.cc, PointRecord). Equal spacing would make the sea repeat
   // every 2 pi / dw, the jitter breaks that. Which direction takes which sub-bin is a
   // random permutation per bin, so direction and frequency stay uncorrelated.
   // Draws: n m jitters, then n m phases, then (m > 1 only) m - 1 per bin for the

@@ -105,6 +105,44 @@ TEST(RegularSea, ElevationAndPressureMatchClosedForm) {
   EXPECT_NEAR(f.Elevation(0, 0, 2.0), a * std::cos(w * 2.0), 1e-12);
 }
 
+// oracle: the deep-water default is the field of old where nothing changed: the sea of
+// scenarios/paper/case1.yaml (Formula 1 at 8 m/s, heading 45 deg, the 10 s ramp, no
+// depth, no changes) evaluated as the code before finite depth and the cross-fade did,
+// written out here (ramp times the sum; e^{kz} below still water, 1 above; the phase
+// wrapped to [-pi, pi]), compared exactly: the same operations in the same order. (Case
+// 1's timeseries.csv is byte for byte the one of the build before, docs/sea.md.)
+TEST(RegularSea, DeepWaterDefaultIsTheFieldOfOld) {
+  SeaParams p;  // the defaults are Case 1's sea
+  ASSERT_EQ(p.model, SeaModel::kRegular);
+  ASSERT_FALSE(p.depth_m.has_value());
+  const WaveField f = WaveField::FromParams(p, 1);
+  const WaveComponent c = f.ComponentsAt(0.0).front();
+  EXPECT_EQ(c.wavenumber_rad_m, c.omega_rad_s * c.omega_rad_s / kG);
+  const double kx = c.wavenumber_rad_m * std::cos(c.direction_rad), ky = c.wavenumber_rad_m * std::sin(c.direction_rad);
+  for (double t : {0.0, 3.7, 25.0, 1234.5}) {
+    const double ramp = t >= 10.0 ? 1.0 : t <= 0.0 ? 0.0 : 0.5 * (1.0 - std::cos(kPi * t / 10.0));
+    for (const Vec3& x : {Vec3(12, -4, -3), Vec3(0, 0, 0.5), Vec3(-30, 8, -12)}) {
+      const double th = kx * x.x() + ky * x.y() + std::remainder(c.phase_rad - c.omega_rad_s * t, 2.0 * kPi);
+      double eta = 0.0;
+      eta += c.amplitude_m * std::cos(th);
+      EXPECT_EQ(f.Elevation(x.x(), x.y(), t), ramp * eta) << t;
+      const double decay = x.z() < 0.0 ? std::exp(c.wavenumber_rad_m * x.z()) : 1.0;
+      if (ramp == 0.0) continue;  // still water: no velocity, hydrostatic pressure only
+      double pressure = -kRho * kG * x.z();
+      pressure += ramp * (kRho * kG * c.amplitude_m) * decay * std::cos(th);
+      EXPECT_EQ(f.Pressure(x, t), pressure) << t;
+      const double s = ramp * c.amplitude_m * c.omega_rad_s * decay;
+      const Vec3 along(std::cos(c.direction_rad), std::sin(c.direction_rad), 0.0);
+      Vec3 velocity = Vec3::Zero(), acceleration = Vec3::Zero();
+      velocity += s * std::cos(th) * along + Vec3(0.0, 0.0, s * std::sin(th));
+      acceleration += s * c.omega_rad_s * (std::sin(th) * along - Vec3(0.0, 0.0, std::cos(th)));
+      const WaveField::Kinematics k = f.KinematicsAt(x, t);
+      EXPECT_EQ(k.velocity_mps, velocity) << t;
+      EXPECT_EQ(k.acceleration_mps2, acceleration) << t;
+    }
+  }
+}
+
 // oracle: the batch path is the single-point path (same operations, same order): exact
 TEST(RegularSea, PressureAtEqualsPressure) {
   SeaParams p;
