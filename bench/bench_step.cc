@@ -35,6 +35,35 @@ static void BM_HullForces(benchmark::State& state) {
 }
 BENCHMARK(BM_HullForces);
 
+// the hot loop of the pressure integration alone: the sea of scenarios/irregular/
+// jonswap_hs2.yaml (64 bins x 8 directions = 512 components) at 1000 points over and under
+// a 40 x 16 m waterplane; arg 0: deep water (the default), 1: sea.depth_m = 25 (every
+// component on the finite-depth profiles), 2: sea.depth_m = 3000 (k h >= 37 for all: the
+// deep-water path behind the depth check)
+static void BM_WavePressureAt(benchmark::State& state) {
+  SeaParams p;
+  p.model = SeaModel::kJonswap;
+  p.hs_m = 2.0;
+  p.tp_s = 8.0;
+  p.spreading_s = 10.0;
+  p.directions = 8;
+  if (state.range(0) == 1) p.depth_m = 25.0;
+  if (state.range(0) == 2) p.depth_m = 3000.0;
+  const WaveField waves = WaveField::FromParams(p, 1);
+  std::vector<Vec3> points;
+  for (int i = 0; i < 1000; ++i)
+    points.emplace_back(-20.0 + 0.04 * i, -8.0 + 0.016 * ((i * 37) % 1000), -2.5 + 0.003 * ((i * 11) % 1000));
+  std::vector<double> out;
+  double t = 20.0;
+  for (auto _ : state) {
+    waves.PressureAt(points, t, out);
+    benchmark::DoNotOptimize(out.data());
+    t += 0.02;
+  }
+  state.SetLabel(state.range(0) == 0 ? "deep water" : state.range(0) == 1 ? "depth 25 m" : "depth 3000 m");
+}
+BENCHMARK(BM_WavePressureAt)->Arg(0)->Arg(1)->Arg(2);
+
 }  // namespace heavesim::bench
 
 BENCHMARK_MAIN();
