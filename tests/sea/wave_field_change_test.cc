@@ -158,8 +158,8 @@ TEST(ChangeRamp, PeriodChangeOfARegularSea) {
 // switch jumps (0.29 rad of phase at the bow) and exceeds that bound a hundredfold.
 // The ramp starts at at_s exactly: up to and at at_s the field is the old one bit for bit
 // (weights 1 and 0). The pressure cross-fades like the elevation (half and half at
-// mid-ramp, 1e-9 of rho g: rounding of sums of ~1e4 Pa), and the batch path is the
-// single-point path there too (exact).
+// mid-ramp, 1e-9 of rho g: rounding of sums of ~1e4 Pa), so do the kinematics, and the
+// batch path is the single-point path there too (exact).
 TEST(ChangeRamp, RateIsContinuousAndTheRampStartsAtAtS) {
   SeaParams p = RegularSea();
   p.changes.push_back(SeaChange{30.0, 60.0, std::nullopt, std::nullopt});
@@ -194,6 +194,12 @@ TEST(ChangeRamp, RateIsContinuousAndTheRampStartsAtAtS) {
   const Vec3 pt(x, 3.0, -2.0);
   EXPECT_NEAR(f.Pressure(pt, 35.0), 0.5 * old_set.Pressure(pt, 35.0) + 0.5 * new_set.Pressure(pt, 35.0),
               1e-9 * kRho * kG);
+  // and so do the kinematics the load's wave forces read (1e-12 m/s, m/s^2: rounding)
+  const WaveField::Kinematics mid = f.KinematicsAt(pt, 35.0), k0 = old_set.KinematicsAt(pt, 35.0),
+                              k1 = new_set.KinematicsAt(pt, 35.0);
+  EXPECT_NEAR((mid.velocity_mps - 0.5 * (k0.velocity_mps + k1.velocity_mps)).norm(), 0.0, 1e-12);
+  EXPECT_NEAR((mid.acceleration_mps2 - 0.5 * (k0.acceleration_mps2 + k1.acceleration_mps2)).norm(), 0.0, 1e-12);
+  EXPECT_EQ(mid.velocity_mps, f.ParticleVelocity(pt, 35.0));
   const std::vector<Vec3> pts = {pt, Vec3(-15.0, 4.0, -1.0), Vec3(3.0, -8.0, 0.5)};
   std::vector<double> out;
   for (double t : {31.0, 35.0, 39.9}) {
