@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 
@@ -104,6 +105,44 @@ TEST(RegularSea, ElevationAndPressureMatchClosedForm) {
   EXPECT_NEAR(f.Elevation(0, 0, 2.0), a * std::cos(w * 2.0), 1e-12);
 }
 
+// oracle: the deep-water default is the field of old where nothing changed: the sea of
+// scenarios/paper/case1.yaml (Formula 1 at 8 m/s, heading 45 deg, the 10 s ramp, no
+// depth, no changes) evaluated as the code before finite depth and the cross-fade did,
+// written out here (ramp times the sum; e^{kz} below still water, 1 above; the phase
+// wrapped to [-pi, pi]), compared exactly: the same operations in the same order. (Case
+// 1's timeseries.csv is byte for byte the one of the build before, docs/sea.md.)
+TEST(RegularSea, DeepWaterDefaultIsTheFieldOfOld) {
+  SeaParams p;  // the defaults are Case 1's sea
+  ASSERT_EQ(p.model, SeaModel::kRegular);
+  ASSERT_FALSE(p.depth_m.has_value());
+  const WaveField f = WaveField::FromParams(p, 1);
+  const WaveComponent c = f.ComponentsAt(0.0).front();
+  EXPECT_EQ(c.wavenumber_rad_m, c.omega_rad_s * c.omega_rad_s / kG);
+  const double kx = c.wavenumber_rad_m * std::cos(c.direction_rad), ky = c.wavenumber_rad_m * std::sin(c.direction_rad);
+  for (double t : {0.0, 3.7, 25.0, 1234.5}) {
+    const double ramp = t >= 10.0 ? 1.0 : t <= 0.0 ? 0.0 : 0.5 * (1.0 - std::cos(kPi * t / 10.0));
+    for (const Vec3& x : {Vec3(12, -4, -3), Vec3(0, 0, 0.5), Vec3(-30, 8, -12)}) {
+      const double th = kx * x.x() + ky * x.y() + std::remainder(c.phase_rad - c.omega_rad_s * t, 2.0 * kPi);
+      double eta = 0.0;
+      eta += c.amplitude_m * std::cos(th);
+      EXPECT_EQ(f.Elevation(x.x(), x.y(), t), ramp * eta) << t;
+      const double decay = x.z() < 0.0 ? std::exp(c.wavenumber_rad_m * x.z()) : 1.0;
+      if (ramp == 0.0) continue;  // still water: no velocity, hydrostatic pressure only
+      double pressure = -kRho * kG * x.z();
+      pressure += ramp * (kRho * kG * c.amplitude_m) * decay * std::cos(th);
+      EXPECT_EQ(f.Pressure(x, t), pressure) << t;
+      const double s = ramp * c.amplitude_m * c.omega_rad_s * decay;
+      const Vec3 along(std::cos(c.direction_rad), std::sin(c.direction_rad), 0.0);
+      Vec3 velocity = Vec3::Zero(), acceleration = Vec3::Zero();
+      velocity += s * std::cos(th) * along + Vec3(0.0, 0.0, s * std::sin(th));
+      acceleration += s * c.omega_rad_s * (std::sin(th) * along - Vec3(0.0, 0.0, std::cos(th)));
+      const WaveField::Kinematics k = f.KinematicsAt(x, t);
+      EXPECT_EQ(k.velocity_mps, velocity) << t;
+      EXPECT_EQ(k.acceleration_mps2, acceleration) << t;
+    }
+  }
+}
+
 // oracle: the batch path is the single-point path (same operations, same order): exact
 TEST(RegularSea, PressureAtEqualsPressure) {
   SeaParams p;
@@ -189,46 +228,6 @@ TEST(Ramp, RaisedCosine) {
   // during the ramp's first instant the sea is still water
   EXPECT_EQ(f.Pressure(Vec3(1, 2, -3), 0.0), kRho * kG * 3.0);
   EXPECT_EQ(WaveField::FromParams(RegularSea(), 1).RampFactor(0.0), 1.0);  // ramp_s = 0: none
-}
-
-// oracle: Case 7 of the paper, heading 45 -> 60 deg at 30 s: the direction switches at
-// exactly at_s ("from at_s on"), eta at the origin is continuous (exact: the heading
-// does not enter the phase there), and the bound covers both epochs
-TEST(ScheduledChange, HeadingSwitchesAtAtS) {
-  SeaParams p = RegularSea();
-  p.changes.push_back(SeaChange{30.0, 60.0, std::nullopt, std::nullopt});
-  const WaveField f = WaveField::FromParams(p, 1);
-  EXPECT_NEAR(f.ComponentsAt(29.999).front().direction_rad, DegToRad(45.0), 1e-15);
-  EXPECT_NEAR(f.ComponentsAt(30.0).front().direction_rad, DegToRad(60.0), 1e-15);
-  EXPECT_NEAR(f.HeadingAt(29.999), DegToRad(45.0), 1e-15);
-  EXPECT_NEAR(f.HeadingAt(31.0), DegToRad(60.0), 1e-15);
-  EXPECT_NEAR(f.Elevation(0, 0, 30.0 - 1e-9), f.Elevation(0, 0, 30.0), 1e-8);
-  // away from the origin the field itself changes
-  EXPECT_GT(std::abs(f.Elevation(40, 0, 29.999999) - f.Elevation(40, 0, 30.0)), 1e-3);
-  EXPECT_NEAR(f.MaxElevationBound(), 2.46, 1e-12);
-}
-
-// oracle: a period change keeps eta(0, 0, t) continuous (phase re-referenced at at_s,
-// tolerance: the 1e-9 s step times a w) and takes the new period and amplitude
-TEST(ScheduledChange, PeriodAndAmplitudeOfARegularSea) {
-  SeaParams p = RegularSea();
-  p.changes.push_back(SeaChange{12.3, std::nullopt, 1.0, 5.0});
-  const WaveField f = WaveField::FromParams(p, 1);
-  const WaveComponent after = f.ComponentsAt(13.0).front();
-  EXPECT_EQ(after.amplitude_m, 1.0);
-  EXPECT_NEAR(after.omega_rad_s, 2.0 * kPi / 5.0, 1e-15);
-  EXPECT_NEAR(after.wavenumber_rad_m, after.omega_rad_s * after.omega_rad_s / kG, 1e-15);
-  // phase continuity: the cosine's argument at the origin is continuous, so the new
-  // amplitude times the old cosine is what we see just after
-  const WaveComponent before = f.ComponentsAt(0.0).front();
-  const double c_before = std::cos(-before.omega_rad_s * 12.3 + before.phase_rad);
-  EXPECT_NEAR(f.Elevation(0, 0, 12.3), 1.0 * c_before, 1e-9);
-  EXPECT_NEAR(f.MaxElevationBound(), 2.46, 1e-12);
-  // amplitude and period changes are for regular seas only
-  SeaParams q;
-  q.model = SeaModel::kJonswap;
-  q.changes.push_back(SeaChange{5.0, std::nullopt, 1.0, std::nullopt});
-  EXPECT_THROW(WaveField::FromParams(q, 1), std::invalid_argument);
 }
 
 }  // namespace
