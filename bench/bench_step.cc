@@ -5,8 +5,9 @@
 
 namespace heavesim::bench {
 
+// a day of simulated time, the loader's longest: more steps than any benchmark takes
 static void BM_FullStep(benchmark::State& state) {
-  Simulation sim(LoadCase1(1e6));
+  Simulation sim(LoadCase1(86400.0));
   for (int i = 0; i < 12000; ++i) sim.Step();  // past the wave ramp
   for (auto _ : state) sim.Step();
   state.SetLabel("sea + hydro + engine, Case 1");
@@ -14,14 +15,14 @@ static void BM_FullStep(benchmark::State& state) {
 BENCHMARK(BM_FullStep);
 
 static void BM_BareWorldStep(benchmark::State& state) {
-  BareWorld world(LoadCase1(1e6));
+  BareWorld world(LoadCase1(86400.0));
   for (auto _ : state) world.Step();
   state.SetLabel("Bullet only, same bodies");
 }
 BENCHMARK(BM_BareWorldStep);
 
 static void BM_HullForces(benchmark::State& state) {
-  const Scenario s = LoadCase1(1e6);
+  const Scenario s = LoadCase1(86400.0);
   const WaveField waves = WaveField::FromParams(s.sea, s.seed);
   const HullModel hull = BuildHullModel(s.hull, s.sea.water_density_kgpm3, s.sea.gravity_mps2);
   const auto forces = MakeHullForces(s.hull, hull, waves);
