@@ -181,11 +181,13 @@ void Engine::Step() {
   if (m.winch) {
     m.winch->SetTarget(m.winch_length_m, m.winch_rate_mps);
   } else {
-    // OrcaFlex-style winch law: tension = max(0, EA/l (q - l) + c (q_dot - l_dot))
+    // OrcaFlex-style winch law: tension = max(0, EA/l (|q| - l) + c (|q|' - l_dot)), on
+    // either side of the boom tip (q < 0: a slack load flung over it)
+    const double side = q < 0.0 ? -1.0 : 1.0;
     const double stiffness = m.def.rope_axial_stiffness_N / l;
     const double damping = 2.0 * m.def.rope_axial_damping_ratio * std::sqrt(stiffness * m.def.payload_mass_kg);
-    elastic_tension = std::max(0.0, stiffness * (q - l) + damping * (q_dot - l_dot));
-    mb.addJointTorque(kLoadLink, -elastic_tension);
+    elastic_tension = std::max(0.0, stiffness * (side * q - l) + damping * (side * q_dot - l_dot));
+    mb.addJointTorque(kLoadLink, -side * elastic_tension);
     if (m.drum) m.drum->addJointTorque(kDrumLink, elastic_tension);
   }
   // the drive's force and the gearbox's viscous friction (explicit: b dt / M ~ 1e-4)
@@ -237,8 +239,9 @@ void Engine::ReadState() {
   state_.load_twist.angular_rad_s = rope_orientation * FromBt(omega[1 + kLoadLink]);
   state_.load_twist.linear_mps = rope_orientation * FromBt(vel[1 + kLoadLink]);
 
-  state_.rope_length_m = q;
-  state_.rope_rate_mps = mb.getJointVel(kLoadLink);
+  // the rope's length is the distance, whichever side of the tip the load is on
+  state_.rope_length_m = std::abs(q);
+  state_.rope_rate_mps = (q < 0.0 ? -1.0 : 1.0) * mb.getJointVel(kLoadLink);
   state_.winch_length_m = m.paid_out_m();
   state_.winch_rate_mps = m.paid_out_rate_mps();
   state_.rope_tension_N = m.last_tension_N;

@@ -44,22 +44,28 @@ void WinchConstraint::createConstraintRows(btMultiBodyConstraintArray& rows,
   if (m_numDofsFinalized != m_jacSizeBoth) return;
 
   const btScalar q = m_bodyA->getJointPosMultiDof(m_linkA)[0];
+  // the rope holds the load at a distance |q| <= l on either side of the boom tip: a slack
+  // load flung over the tip (q < 0 along the joint's axis) is caught at q = -l, the row
+  // then acting on -q
+  const btScalar side = q < 0 ? btScalar(-1) : btScalar(1);
+  jacobianA(0)[6 + m_bodyA->getLink(m_linkA).m_dofOffset] = side;
   // the drum's motion is in the row's relative velocity; a kinematic winch's is the target
   const btScalar length = has_drum() ? m_bodyB->getJointPosMultiDof(m_linkB)[0] : length_m_;
   const btScalar rate = has_drum() ? btScalar(0) : rate_mps_;
-  const btScalar gap = length - q;  // > 0: slack
+  const btScalar gap = length - side * q;  // > 0: slack
   const btScalar correction = gap > 0 ? gap / info.m_timeStep : erp_ * gap / info.m_timeStep;
   const btScalar target_rate = rate + correction;
 
   btMultiBodySolverConstraint& row = rows.expandNonInitializing();
   const btVector3 zero(0, 0, 0);
-  // a pull shortens q (and pays the drum out): only negative impulses along +q are allowed
+  // a pull shortens |q| (and pays the drum out): only negative impulses along the row
   fillMultiBodyConstraint(row, data, jacobianA(0), jacobianB(0), zero, zero, zero, zero,
                           /*posError=*/0, info, -m_maxAppliedImpulse, 0, false, 1, false, target_rate);
   row.m_orgConstraint = this;
   row.m_orgDofIndex = 0;
   const btMultibodyLink& link = m_bodyA->getLink(m_linkA);
-  const btVector3 axis_world = quatRotate(link.m_cachedWorldTransform.getRotation(), link.m_axes[0].m_bottomVec);
+  const btVector3 axis_world =
+      side * quatRotate(link.m_cachedWorldTransform.getRotation(), link.m_axes[0].m_bottomVec);
   row.m_contactNormal1 = axis_world;
   row.m_contactNormal2 = -axis_world;
   row.m_relpos1CrossNormal.setZero();

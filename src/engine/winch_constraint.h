@@ -6,10 +6,11 @@
 
 namespace heavesim::engine_detail {
 
-/// Keeps the prismatic joint coordinate q (distance boom tip -> load) at or below the
-/// paid-out length l with a speculative, pull-only velocity row on q_dot - l_dot:
-///   target = (l - q) / dt          while slack (q < l): catches exactly at l
-///   target = erp (l - q) / dt      while taut: Baumgarte drift correction
+/// Keeps the prismatic joint coordinate q (boom tip -> load along the joint's axis) within
+/// |q| <= l of the paid-out length with a speculative, pull-only velocity row on
+/// |q|' - l_dot (q < 0 when a slack load has been flung over the tip):
+///   target = (l - |q|) / dt        while slack (|q| < l): catches exactly at l
+///   target = erp (l - |q|) / dt    while taut: Baumgarte drift correction
 /// with the impulse limited to [-max, 0] (a rope pulls, it never pushes).
 ///
 /// l is either kinematic (SetTarget: the winch holds a commanded length and rate) or the

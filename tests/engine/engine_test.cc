@@ -144,5 +144,32 @@ TEST(EngineTest, RopeGoesSlackWhenPaidOutFasterThanFreeFall) {
   EXPECT_NEAR(engine.state().rope_length_m - 25.0, 0.5 * kG * 0.101 * 0.101, 2e-3);
 }
 
+// A slack load flung over the boom tip: released at rest 5 m straight above it, it falls
+// through the tip and the rope must catch it 5 m below, after a free fall of 10 m
+// (t = sqrt(2 x 10 / g) = 1.43 s), then hold it there. Oracle: the geometry; 5 mm is the
+// Baumgarte correction's residual after the catch (the rigid rope), and the static stretch
+// m g l / EA plus the same for the elastic one.
+void ExpectCaughtBelowTheTip(EngineDef def) {
+  Engine engine(def);
+  const double tip_z = engine.state().boom_tip_m.z();
+  while (engine.state().time_s < 1.3) engine.Step();
+  EXPECT_TRUE(engine.state().rope_slack);  // still falling freely
+  while (engine.state().time_s < 8.0) engine.Step();
+  const auto& s = engine.state();
+  const double stretch = def.rope_axial_stiffness_N > 0 ? def.payload_mass_kg * kG * 5.0 / def.rope_axial_stiffness_N : 0.0;
+  EXPECT_NEAR(s.rope_length_m, 5.0 + stretch, 5e-3);
+  EXPECT_NEAR((s.load.position_m - s.boom_tip_m).norm(), 5.0 + stretch, 5e-3);
+  EXPECT_LT(s.load.position_m.z(), tip_z - 4.9);  // below the tip, not falling on
+  EXPECT_GT(s.rope_tension_N, 0.0);
+}
+
+TEST(EngineTest, ALoadFlungOverTheTipIsCaughtOnTheOtherSide) {
+  ExpectCaughtBelowTheTip(FixedCraneDef(5.0, 180.0));
+  EngineDef elastic = FixedCraneDef(5.0, 180.0);
+  elastic.rope_axial_stiffness_N = 1.0e8;
+  elastic.rope_axial_damping_ratio = 0.5;
+  ExpectCaughtBelowTheTip(elastic);
+}
+
 }  // namespace
 }  // namespace heavesim
