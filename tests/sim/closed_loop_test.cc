@@ -155,6 +155,14 @@ std::string Relative(double a, double b) {
   return text;
 }
 
+// the issue's 0.1 % on CE and on the peaks of |i_q|, |i_d| and |u|
+void ExpectWithinTheIssuesTolerance(const DriveRun& got, const DriveRun& ref) {
+  EXPECT_NEAR(got.ce_percent, ref.ce_percent, 1e-3 * ref.ce_percent);
+  EXPECT_NEAR(got.peaks.i_q_max, ref.peaks.i_q_max, 1e-3 * ref.peaks.i_q_max);
+  EXPECT_NEAR(got.peaks.i_d_max, ref.peaks.i_d_max, 1e-3 * ref.peaks.i_d_max);
+  EXPECT_NEAR(got.peaks.u_max, ref.peaks.u_max, 1e-3 * ref.peaks.u_max);
+}
+
 TEST(ClosedLoopTest, PrecomputedElectricalStepGivesTheReferenceRun) {
   // issue 13's acceptance test of the cheaper electrical step: the shipped Case 1 with
   // MPTP (|W| <= 1 m/s binds, so the drive works near its limits), 20 s, once with the
@@ -170,10 +178,7 @@ TEST(ClosedLoopTest, PrecomputedElectricalStepGivesTheReferenceRun) {
   const DriveRun got = RunWithPeaks(fast, passive, "step_precomputed");
   ASSERT_GT(ref.peaks.i_q_max, 20.0);  // the load hangs on i_q: the run drove the motor
   ASSERT_GT(ref.peaks.i_d_max, 0.0);
-  EXPECT_NEAR(got.ce_percent, ref.ce_percent, 1e-3 * ref.ce_percent);
-  EXPECT_NEAR(got.peaks.i_q_max, ref.peaks.i_q_max, 1e-3 * ref.peaks.i_q_max);
-  EXPECT_NEAR(got.peaks.i_d_max, ref.peaks.i_d_max, 1e-3 * ref.peaks.i_d_max);
-  EXPECT_NEAR(got.peaks.u_max, ref.peaks.u_max, 1e-3 * ref.peaks.u_max);
+  ExpectWithinTheIssuesTolerance(got, ref);
   RecordProperty("ce_relative", Relative(got.ce_percent, ref.ce_percent));
   RecordProperty("i_d_peak_relative", Relative(got.peaks.i_d_max, ref.peaks.i_d_max));
 }
@@ -193,10 +198,7 @@ TEST(ClosedLoopTest, OneElectricalStepPerPwmPeriodGivesTheReferenceRun) {
   const DriveRun got = RunWithPeaks(fast, passive, "pwm_one_step");
   ASSERT_GT(ref.peaks.i_q_max, 20.0);
   ASSERT_GT(ref.peaks.i_d_max, 0.0);
-  EXPECT_NEAR(got.ce_percent, ref.ce_percent, 1e-3 * ref.ce_percent);
-  EXPECT_NEAR(got.peaks.i_q_max, ref.peaks.i_q_max, 1e-3 * ref.peaks.i_q_max);
-  EXPECT_NEAR(got.peaks.i_d_max, ref.peaks.i_d_max, 1e-3 * ref.peaks.i_d_max);
-  EXPECT_NEAR(got.peaks.u_max, ref.peaks.u_max, 1e-3 * ref.peaks.u_max);
+  ExpectWithinTheIssuesTolerance(got, ref);
   RecordProperty("ce_relative", Relative(got.ce_percent, ref.ce_percent));
   RecordProperty("i_q_peak_relative", Relative(got.peaks.i_q_max, ref.peaks.i_q_max));
   RecordProperty("i_d_peak_relative", Relative(got.peaks.i_d_max, ref.peaks.i_d_max));
