@@ -9,20 +9,15 @@
 #include <cmath>
 #include <vector>
 
+#include "regular_sea.h"
+
 namespace heavesim {
 namespace {
 
 constexpr double kRho = 1025.0;
 constexpr double kG = 9.81;
 
-// as in wave_field_test.cc: the paper's literal use of Formula (1)'s a as the amplitude
-SeaParams RegularSea() {
-  SeaParams p;
-  p.model = SeaModel::kRegular;
-  p.ramp_s = 0.0;
-  p.formula1_a = Formula1Reading::kAmplitude;
-  return p;
-}
+using testing_sea::RegularSea;
 
 // oracle: Case 7 of the paper, heading 45 -> 60 deg at 30 s, with change_ramp_s = 0: the
 // direction switches at exactly at_s ("from at_s on"), eta at the origin is continuous (exact: the heading

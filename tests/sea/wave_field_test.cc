@@ -8,6 +8,8 @@
 #include <cmath>
 #include <iostream>
 
+#include "regular_sea.h"
+
 namespace heavesim {
 namespace {
 
@@ -15,15 +17,7 @@ namespace {
 constexpr double kRho = 1025.0;
 constexpr double kG = 9.81;
 
-// the paper's literal use of Formula (1)'s a as the amplitude keeps the numbers below
-// those in docs/paper-notes.md; the default reading (a = height) is tested on its own
-SeaParams RegularSea() {
-  SeaParams p;
-  p.model = SeaModel::kRegular;
-  p.ramp_s = 0.0;
-  p.formula1_a = Formula1Reading::kAmplitude;
-  return p;
-}
+using testing_sea::RegularSea;
 
 // oracle: a is the wave height by default (the paper's definition, sea state 4), so
 // the amplitude is a / 2 = 1.23 m at 8 m/s
