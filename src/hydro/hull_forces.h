@@ -35,6 +35,8 @@ struct HullModel {
   double heave_damping_Nspm = 0.0;
   double roll_damping_Nmsprad = 0.0;
   double pitch_damping_Nmsprad = 0.0;
+  // quadratic roll damping M = -B_q |p| p on the body roll rate p, N m s^2/rad^2
+  double roll_eddy_damping_Nms2 = 0.0;
   // soft mooring: stiffness and damping in surge/sway (N/m, N s/m) and yaw (N m/rad, N m s/rad)
   double mooring_stiffness_Npm = 0.0;
   double mooring_damping_Nspm = 0.0;
@@ -137,7 +139,7 @@ class LinearHullForces final : public HullForceModelBase {
   double g_;
 };
 
-/// Linear radiation damping (heave, roll, pitch) and the soft mooring (surge, sway,
+/// Linear radiation damping (heave, roll, pitch), the quadratic roll eddy damping and the soft mooring (surge, sway,
 /// yaw, about the equilibrium pose `rest`), about the CoG, world frame. Cheap: the
 /// engine loop evaluates it every physics step.
 Wrench DampingAndMooring(const HullModel& hull, const Pose& cog_pose, const Twist& cog_twist,

@@ -7,6 +7,7 @@
 
 #include "hydro/hull_forces.h"
 #include "hydro/pressure_integration.h"
+#include "hydro/roll_damping.h"
 
 namespace heavesim {
 namespace {
@@ -152,6 +153,8 @@ HullModel BuildHullModel(const HullParams& params, double rho_kgpm3, double g_mp
         "too high?)");
   }
 
+  if (params.roll_eddy_damping == RollEddyDamping::kIkedaBarge)
+    hull.roll_eddy_damping_Nms2 = EddyRollDampingQuadratic(mesh, waterline, cog.z(), rho_kgpm3);
   SetDampingAndMooring(params, hull);
   return hull;
 }
@@ -176,7 +179,8 @@ Wrench DampingAndMooring(const HullModel& hull, const Pose& cog_pose, const Twis
   // rates (the stiffness and inertia they derive from are body-axis quantities)
   w.force_N.z() = -hull.heave_damping_Nspm * cog_twist.linear_mps.z();
   const Vec3 omega_body = R.transpose() * cog_twist.angular_rad_s;
-  w.moment_Nm = R * Vec3(-hull.roll_damping_Nmsprad * omega_body.x(),
+  const double roll_rate = omega_body.x();
+  w.moment_Nm = R * Vec3(-(hull.roll_damping_Nmsprad + hull.roll_eddy_damping_Nms2 * std::abs(roll_rate)) * roll_rate,
                          -hull.pitch_damping_Nmsprad * omega_body.y(), 0.0);
   // mooring: horizontal spring-damper to the rest position, world axes
   const Vec3 offset = cog_pose.position_m - rest.position_m;

@@ -17,6 +17,10 @@ enum class HullForceModel { kPressure, kLinear, kPaper };
 /// Where the hull's frequency-domain coefficients come from (hydro/hydro_database.h).
 enum class HullDatabaseSource { kNone, kStripTheory, kFile };
 
+/// Viscous roll damping on top of the linear ratios: the eddies shed at the bilges by
+/// Ikeda's sharp-cornered barge formula (hydro/roll_damping.h), or none.
+enum class RollEddyDamping { kNone, kIkedaBarge };
+
 /// Which reading of the paper's Formulas (2) and (3) the `paper` force model uses.
 enum class PaperForceReading { kCorrected, kLiteral };
 
@@ -59,6 +63,10 @@ struct HullParams {
   double heave_damping_ratio = 0.0;
   double roll_damping_ratio = 0.0;
   double pitch_damping_ratio = 0.0;
+  // quadratic roll damping from bilge eddies, which potential flow leaves out: on with a
+  // database by default; with database none the loader turns it off unless given (the
+  // ratio model's roll ratio stands for all of its roll damping)
+  RollEddyDamping roll_eddy_damping = RollEddyDamping::kIkedaBarge;
   // soft mooring (surge, sway, yaw) so second-order drift stays bounded
   double mooring_period_s = 60.0;
   double mooring_damping_ratio = 0.3;

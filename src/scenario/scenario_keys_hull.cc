@@ -87,6 +87,7 @@ void CheckDatabaseKeys(ReadContext& ctx, const YNode* forces, HullParams* p) {
     if (!ctx.Given("hull.damping.heave")) p->heave_damping_ratio = kRatioModelHeaveDamping;
     if (!ctx.Given("hull.damping.roll")) p->roll_damping_ratio = kRatioModelRollDamping;
     if (!ctx.Given("hull.damping.pitch")) p->pitch_damping_ratio = kRatioModelPitchDamping;
+    if (!ctx.Given("hull.damping.roll_eddy")) p->roll_eddy_damping = RollEddyDamping::kNone;
     return;
   }
   if (const YNode* added = ctx.Given("hull.added_mass"))
@@ -138,6 +139,8 @@ void ReadHull(ReadContext& ctx, MapView& hull, const SeaParams& sea, HullParams*
     damping.Number("heave", &p->heave_damping_ratio, Range::NonNegative());
     damping.Number("roll", &p->roll_damping_ratio, Range::NonNegative());
     damping.Number("pitch", &p->pitch_damping_ratio, Range::NonNegative());
+    damping.Enum("roll_eddy", &p->roll_eddy_damping,
+                 {{"ikeda_barge", RollEddyDamping::kIkedaBarge}, {"none", RollEddyDamping::kNone}});
   }
   {
     MapView mooring = hull.Section("mooring");

@@ -99,7 +99,8 @@ nlohmann::ordered_json Summary(const Model& model, const Data& data, const RunOu
       {"equilibrium_draft_m", hull.equilibrium_draft_m},
       {"heave_natural_period_s", 2 * kPi * std::sqrt((hull.mass_kg + hull.added_mass_kg.z()) / hull.heave_stiffness_Npm)},
       {"roll_natural_period_s", 2 * kPi * std::sqrt((hull.inertia_kgm2.x() + hull.added_inertia_kgm2.x()) / hull.roll_stiffness_Nmprad)},
-      {"pitch_natural_period_s", 2 * kPi * std::sqrt((hull.inertia_kgm2.y() + hull.added_inertia_kgm2.y()) / hull.pitch_stiffness_Nmprad)}};
+      {"pitch_natural_period_s", 2 * kPi * std::sqrt((hull.inertia_kgm2.y() + hull.added_inertia_kgm2.y()) / hull.pitch_stiffness_Nmprad)},
+      {"roll_eddy_damping_Nms2", hull.roll_eddy_damping_Nms2}};
   if (const HullDatabaseModel* db = model.hull_database.get()) {
     // Cummins' equation: the database and what its radiation realisation reproduces of it
     // (hydro/radiation_memory.h FitErrorOf), and the A(inf) coupling the engine leaves out

@@ -20,6 +20,7 @@ HullParams Box() {
   p.heave_damping_ratio = kRatioModelHeaveDamping;
   p.roll_damping_ratio = kRatioModelRollDamping;
   p.pitch_damping_ratio = kRatioModelPitchDamping;
+  p.roll_eddy_damping = RollEddyDamping::kNone;
   return p;
 }
 

@@ -40,6 +40,18 @@ TEST(ScenarioKeysHullDatabaseTest, ADatabaseTakesTheRatiosDampingOnlyWhereGiven)
   EXPECT_EQ(v.hull.heave_damping_ratio, 0.0);
 }
 
+// the bilge eddies that potential flow leaves out are on with a database; the ratio
+// model's roll ratio stands for all of its roll damping, so none turns them off unless given
+TEST(ScenarioKeysHullDatabaseTest, RollEddyDampingIsOnWithADatabaseAndOffWithTheRatios) {
+  EXPECT_EQ(MustLoad("seed: 1\n").hull.roll_eddy_damping, RollEddyDamping::kIkedaBarge);
+  EXPECT_EQ(MustLoad("hull:\n  database: none\n").hull.roll_eddy_damping, RollEddyDamping::kNone);
+  EXPECT_EQ(MustLoad("hull:\n  database: none\n  damping:\n    roll_eddy: ikeda_barge\n").hull.roll_eddy_damping,
+            RollEddyDamping::kIkedaBarge);
+  EXPECT_EQ(MustLoad("hull:\n  damping:\n    roll_eddy: none\n").hull.roll_eddy_damping, RollEddyDamping::kNone);
+  EXPECT_EQ(OnlyError("hull:\n  damping:\n    roll_eddy: bilge\n"),
+            "case.yaml:3:16: hull.damping.roll_eddy: must be one of ikeda_barge, none; got \"bilge\"");
+}
+
 TEST(ScenarioKeysHullDatabaseTest, ErrorsNameTheKeyAndThePlace) {
   EXPECT_EQ(OnlyError("hull:\n  database: none\n  forces: linear\n"),
             "case.yaml:3:11: hull.forces: linear needs a hydrodynamic database: give hull.database");

@@ -30,6 +30,8 @@ Scenario LinearHull() {
   s.hull.forces = HullForceModel::kLinear;
   // what the loader does with a database: no ratio damping unless given
   s.hull.heave_damping_ratio = s.hull.roll_damping_ratio = s.hull.pitch_damping_ratio = 0.0;
+  // the frequency-domain oracles below are linear: no quadratic roll damping
+  s.hull.roll_eddy_damping = RollEddyDamping::kNone;
   return s;
 }
 
