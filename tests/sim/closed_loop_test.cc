@@ -57,7 +57,7 @@ TEST(ClosedLoopTest, FaithfulCase1CompensatesWithEveryController) {
   // The reference then never asks for more than the drive gives, and every controller
   // must remove nearly all of the load's heave; the host measures |W~| <= 1 m/s for the
   // MPTPs and the speed cap for all. Floors, not the measured values (README.md's
-  // faithful table: 98.4-99.7 %): 98 % is std(d) <= 2 cm of std(h) = 1.03 m.
+  // faithful table: 98.98-99.7 %): 98 % is std(d) <= 1.5 cm of std(h) = 0.75 m.
   for (const char* controller : {"pi", "adrc", "mptp", "pso-mptp", "mpc"}) {
     const auto j = RunAndRead(Case1({std::string("control.controller=") + controller}, "paper-faithful"),
                               std::string("faithful_") + controller);
