@@ -3,9 +3,11 @@
 //   Case 1 engine-only (control.controller=none), 120 s: the ratio model
 //     (hull.database: none), then the default strip theory (the memory and the
 //     diffraction part added to the pressure integration)
-//   scenarios/irregular/jonswap_hs2.yaml (MPTP, 300 s, 512 wave components): hull.forces
-//     pressure with the ratio model, then hull.forces linear with the strip theory (no
-//     pressure integration: the hydro update is the sum over the components)
+//   scenarios/irregular/jonswap_hs2.yaml (300 s, 512 wave components) with MPTP and its
+//     oracle (so with the passive pre-run): hull.forces pressure with the ratio model, then
+//     hull.forces linear with the strip theory (no pressure integration: the hydro update
+//     is the sum over the components); and the linear one engine-only, as shipped
+//     (the scenario names no controller)
 // The run is RunScenario, as `heavesim run` does it (pre-run, CSV and summary written;
 // the strip theory's database from the disk cache after the first run).
 #include <chrono>
@@ -68,11 +70,14 @@ int main() {
   Report("case1 engine-only, pressure + strip theory (memory, diffraction)", 120, t_db);
   std::printf("  speed with the strip theory / with the ratio model: %.2f\n", t_ratio / t_db);
 
-  const Scenario jonswap = Load("scenarios/irregular/jonswap_hs2.yaml", {"hull.database=none"});
-  const Scenario jonswap_linear = Load("scenarios/irregular/jonswap_hs2.yaml", {"hull.forces=linear"});
-  const double t_p = Timed(jonswap), t_l = Timed(jonswap_linear);
+  const Scenario jonswap = Load("scenarios/irregular/jonswap_hs2.yaml", {"hull.database=none", "control.controller=mptp"});
+  const Scenario jonswap_linear =
+      Load("scenarios/irregular/jonswap_hs2.yaml", {"hull.forces=linear", "control.controller=mptp"});
+  const Scenario jonswap_linear_bare = Load("scenarios/irregular/jonswap_hs2.yaml", {"hull.forces=linear"});
+  const double t_p = Timed(jonswap), t_l = Timed(jonswap_linear), t_b = Timed(jonswap_linear_bare);
   Report("jonswap_hs2 (mptp), pressure, ratio model", jonswap.duration_s, t_p);
   Report("jonswap_hs2 (mptp), linear + strip theory", jonswap_linear.duration_s, t_l);
   std::printf("  speed of linear / of pressure: %.1f\n", t_p / t_l);
+  Report("jonswap_hs2 engine-only, linear + strip theory", jonswap_linear_bare.duration_s, t_b);
   return 0;
 }

@@ -51,17 +51,16 @@ HullDatabaseModel MakeHullDatabaseModel(const HydroDatabase& database, const Hul
 }
 
 WaveExcitation::WaveExcitation(const HydroDatabase& database, DatabaseExcitation part, const WaveField& waves,
-                               const Pose& rest)
-    : db_(database), part_(part), waves_(waves), reference_m_(rest.position_m), rest_yaw_rad_(YawOf(rest.orientation)) {
+                               const Pose& rest, double update_interval_s)
+    : db_(database),
+      part_(part),
+      waves_(waves),
+      reference_m_(rest.position_m),
+      rest_yaw_rad_(YawOf(rest.orientation)),
+      interval_s_(update_interval_s) {
   if (part_ == DatabaseExcitation::kNone) return;
   // every sea state the field has, made once here: the first and one per scheduled change
-  Eigen::Index most = 0;
-  for (int e = 0; e < waves_.EpochCount(); ++e) {
-    states_.push_back(MakeState(waves_.EpochComponents(e)));
-    most = std::max(most, states_.back().omega.size());
-  }
-  cos_.resize(most);
-  sin_.resize(most);
+  for (int e = 0; e < waves_.EpochCount(); ++e) states_.push_back(MakeState(waves_.EpochComponents(e)));
   const double w_lo = db_.omega_rad_s.front(), w_hi = db_.omega_rad_s.back();
   for (const WaveComponent& c : waves_.ComponentsAt(0.0))
     if (c.omega_rad_s < w_lo * (1 - 1e-9) || c.omega_rad_s > w_hi * (1 + 1e-9)) ++outside_;
@@ -88,7 +87,29 @@ WaveExcitation::SeaState WaveExcitation::MakeState(const std::vector<WaveCompone
     s.re.col(i) = coefficient.real();
     s.im.col(i) = coefficient.imag();
   }
+  s.step_cos = (s.omega * interval_s_).array().cos();
+  s.step_sin = (s.omega * interval_s_).array().sin();
+  s.cos.resize(n);
+  s.sin.resize(n);
   return s;
+}
+
+void WaveExcitation::AdvanceTo(const SeaState& s, long n) const {
+  if (s.update == n) return;
+  if (s.update != n - 1 || n % kReseedUpdates == 0) {
+    // from the seed at the last multiple of kReseedUpdates, exact there
+    const long seed = n - n % kReseedUpdates;
+    const Eigen::ArrayXd phase = s.omega.array() * (static_cast<double>(seed) * interval_s_);
+    s.cos = phase.cos();
+    s.sin = phase.sin();
+    s.update = seed;
+  }
+  while (s.update < n) {
+    const Eigen::ArrayXd c = s.cos * s.step_cos - s.sin * s.step_sin;
+    s.sin = s.sin * s.step_cos + s.cos * s.step_sin;
+    s.cos = c;
+    ++s.update;
+  }
 }
 
 Vec6 WaveExcitation::At(double t_s) const {
@@ -96,23 +117,30 @@ Vec6 WaveExcitation::At(double t_s) const {
   // the field's sets at t with their weights (none before the start-up ramp begins)
   WaveField::WeightedSet sets[2];
   const int n_sets = waves_.SetsAt(t_s, sets);
+  // on the update grid (to round-off in t) the recurrence, else the phases exactly
+  const double updates = interval_s_ > 0.0 ? t_s / interval_s_ : -1.0;
+  const long n = std::llround(updates);
+  const bool on_grid = interval_s_ > 0.0 && t_s >= 0.0 && std::abs(updates - static_cast<double>(n)) < 1e-6;
   Vec6 total = Vec6::Zero();
   for (int k = 0; k < n_sets; ++k) {
     const SeaState& s = states_[sets[k].epoch];
-    const Eigen::Index n = s.omega.size();
-    for (Eigen::Index i = 0; i < n; ++i) {
-      const double phase = s.omega(i) * t_s;
-      cos_(i) = std::cos(phase);
-      sin_(i) = std::sin(phase);
+    if (on_grid) {
+      AdvanceTo(s, n);
+    } else {
+      s.cos = (s.omega.array() * t_s).cos();
+      s.sin = (s.omega.array() * t_s).sin();
+      s.update = -2;  // not a grid state: the next grid call reseeds
     }
     // Re{c e^{i w t}} = Re c cos(w t) - Im c sin(w t)
-    total += sets[k].weight * (s.re * cos_.head(n) - s.im * sin_.head(n));
+    total += sets[k].weight * (s.re * s.cos.matrix() - s.im * s.sin.matrix());
   }
   return total;
 }
 
 CumminsForces::CumminsForces(const HullDatabaseModel& model, const WaveField& waves, const Pose& rest)
-    : model_(model), memory_(model.kernel), excitation_(model.database, model.excitation, waves, rest) {}
+    : model_(model),
+      memory_(model.kernel),
+      excitation_(model.database, model.excitation, waves, rest, model.kernel.dt_s) {}
 
 Wrench CumminsForces::Update(const Pose& cog_pose, const Twist& cog_twist, double t_s) {
   // the heading frame: the database's axes for small roll and pitch

@@ -57,27 +57,44 @@ HullDatabaseModel MakeHullDatabaseModel(const HydroDatabase& database, const Hul
 /// all of them in the constructor, so At allocates nothing after its first call.
 class WaveExcitation {
  public:
+  /// update_interval_s: the interval of the calls At makes cheap (the hydro rate's); 0:
+  /// every call evaluates its phases exactly.
   WaveExcitation(const HydroDatabase& database, DatabaseExcitation part, const WaveField& waves,
-                 const Pose& rest);
+                 const Pose& rest, double update_interval_s = 0.0);
+  /// The excitation at t. At t = n h (h the update interval) the phases e^{i w t} come
+  /// from a recurrence: exact at every multiple of kReseedUpdates updates, then rotated
+  /// by e^{i w h} once per update, so that a component costs a complex product, not a
+  /// sine and cosine. The state at n is a function of n alone (the same products from the
+  /// same seed whichever n came before), so runs stay deterministic and a resumed run
+  /// matches an uninterrupted one bit for bit.
   Vec6 At(double t_s) const;
   /// Components of the first sea state outside the database's frequencies (ExcitationAt
   /// holds the end values there).
   int components_outside() const { return outside_; }
+  /// Updates between exact evaluations of the phases: the recurrence's rounding grows
+  /// ~1e-16 per product, so 1000 of them stay near 1e-13 of the amplitude.
+  static constexpr long kReseedUpdates = 1000;
 
  private:
   struct SeaState {
     Eigen::VectorXd omega;
     Eigen::Matrix<double, 6, Eigen::Dynamic> re, im;  // c_i per column
+    Eigen::ArrayXd step_cos, step_sin;                 // e^{i w h}
+    // e^{i w n h} for the last update n (-1: none yet)
+    mutable Eigen::ArrayXd cos, sin;
+    mutable long update = -1;
   };
   SeaState MakeState(const std::vector<WaveComponent>& components) const;
+  // e^{i w t} of state s at update n, by the recurrence
+  void AdvanceTo(const SeaState& s, long n) const;
   const HydroDatabase& db_;
   DatabaseExcitation part_;
   const WaveField& waves_;
   Vec3 reference_m_;   // the CoG at rest, world
   double rest_yaw_rad_ = 0.0;
+  double interval_s_ = 0.0;
   int outside_ = 0;
   std::vector<SeaState> states_;  // one per WaveField epoch (EpochComponents)
-  mutable Eigen::VectorXd cos_, sin_;
 };
 
 /// The database's terms of Cummins' equation for one run: its state is the radiation

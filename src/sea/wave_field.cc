@@ -14,8 +14,13 @@
 namespace heavesim {
 namespace {
 
-// phase wrapped to [-pi, pi] so cos() sees small arguments even late in a long run
-double WrapPhase(double x) { return std::remainder(x, 2.0 * kPi); }
+// phase wrapped to about [-pi, pi] so cos() sees small arguments even late in a long run.
+// x - 2 pi round(x / 2 pi) rather than std::remainder, which is exact but costs as much
+// as the cosine itself; the product's rounding is ~1e-16 |x|, 1e-10 rad after a day
+double WrapPhase(double x) {
+  constexpr double kTurn = 2.0 * kPi, kPerTurn = 1.0 / (2.0 * kPi);
+  return x - kTurn * std::nearbyint(x * kPerTurn);
+}
 
 // omega from the period under the chosen reading of the text after Formula (1)
 double OmegaFromPeriod(double period_s, FrequencyReading reading) {

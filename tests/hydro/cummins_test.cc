@@ -125,6 +125,44 @@ TEST(WaveExcitation, FollowsTheFieldThroughAChangesCrossFade) {
   }
 }
 
+// The recurrence on the update grid against the phases evaluated exactly (an excitation
+// made without an update interval), over 5000 updates of 20 ms through a heading change's
+// cross-fade of a spread sea (512 components). Tolerance 1e-9 of the largest force: the
+// recurrence's rounding stays near 1e-13 of each term between its reseeds (every 1000
+// updates), the sum's near 1e-12. Then a second excitation asked first at update 3456,
+// as a resumed run asks, gives the first's value there bit for bit.
+TEST(WaveExcitation, TheRecurrenceOnTheUpdateGridIsTheExactPhaseAndAFunctionOfTimeAlone) {
+  const HullModel hull = Box();
+  const HydroDatabase db = testing_db::BoxDatabase(hull).db;
+  SeaParams p;
+  p.model = SeaModel::kJonswap;
+  p.spreading_s = 10.0;
+  p.directions = 8;
+  p.changes.push_back(SeaChange{40.0, 80.0, std::nullopt, std::nullopt});
+  const WaveField waves = WaveField::FromParams(p, 3);
+  Pose rest;
+  rest.position_m = Vec3(0.0, 0.0, 3.0);
+  const double h = 0.02;
+  const WaveExcitation fast(db, DatabaseExcitation::kTotal, waves, rest, h);
+  const WaveExcitation exact(db, DatabaseExcitation::kTotal, waves, rest);
+  double worst = 0.0, largest = 0.0;
+  Vec6 at_3456 = Vec6::Zero();
+  for (long n = 0; n <= 5000; ++n) {
+    const double t = static_cast<double>(n) * h;
+    const Vec6 f = fast.At(t), e = exact.At(t);
+    worst = std::max(worst, (f - e).cwiseAbs().maxCoeff());
+    largest = std::max(largest, e.cwiseAbs().maxCoeff());
+    if (n == 3456) at_3456 = f;
+  }
+  ASSERT_GT(largest, 1e5);  // the sea excites the barge: the comparison means something
+  EXPECT_LT(worst, 1e-9 * largest);
+  const WaveExcitation resumed(db, DatabaseExcitation::kTotal, waves, rest, h);
+  const Vec6 again = resumed.At(3456 * h);
+  for (int i = 0; i < 6; ++i) EXPECT_EQ(again(i), at_3456(i)) << "dof " << i;
+  // off the grid it evaluates exactly
+  EXPECT_NEAR(fast.At(12.345)(2), exact.At(12.345)(2), 1e-9 * largest);
+}
+
 TEST(HullDatabaseModel, PressureForcesNeedTheFroudeKrylovPart) {
   const HullModel hull = Box();
   HydroDatabase db = testing_db::BoxDatabase(hull).db;

@@ -103,8 +103,10 @@ TEST(RegularSea, ElevationAndPressureMatchClosedForm) {
 // scenarios/paper/case1.yaml (Formula 1 at 8 m/s, heading 45 deg, the 10 s ramp, no
 // depth, no changes) evaluated as the code before finite depth and the cross-fade did,
 // written out here (ramp times the sum; e^{kz} below still water, 1 above; the phase
-// wrapped to [-pi, pi]), compared exactly: the same operations in the same order. (Case
-// 1's timeseries.csv is byte for byte the one of the build before, docs/sea.md.)
+// wrapped to [-pi, pi] by the exact std::remainder). The field wraps with a rounded
+// product instead (sea/wave_field.cc WrapPhase), ~1e-16 of the phase: 1e-13 of each
+// quantity's scale bounds it with room; anything the finite-depth code changed would be
+// far larger.
 TEST(RegularSea, DeepWaterDefaultIsTheFieldOfOld) {
   SeaParams p;  // the defaults are Case 1's sea
   ASSERT_EQ(p.model, SeaModel::kRegular);
@@ -119,20 +121,21 @@ TEST(RegularSea, DeepWaterDefaultIsTheFieldOfOld) {
       const double th = kx * x.x() + ky * x.y() + std::remainder(c.phase_rad - c.omega_rad_s * t, 2.0 * kPi);
       double eta = 0.0;
       eta += c.amplitude_m * std::cos(th);
-      EXPECT_EQ(f.Elevation(x.x(), x.y(), t), ramp * eta) << t;
+      EXPECT_NEAR(f.Elevation(x.x(), x.y(), t), ramp * eta, 1e-13 * c.amplitude_m) << t;
       const double decay = x.z() < 0.0 ? std::exp(c.wavenumber_rad_m * x.z()) : 1.0;
       if (ramp == 0.0) continue;  // still water: no velocity, hydrostatic pressure only
       double pressure = -kRho * kG * x.z();
       pressure += ramp * (kRho * kG * c.amplitude_m) * decay * std::cos(th);
-      EXPECT_EQ(f.Pressure(x, t), pressure) << t;
+      EXPECT_NEAR(f.Pressure(x, t), pressure, 1e-13 * kRho * kG * (c.amplitude_m + std::abs(x.z()))) << t;
       const double s = ramp * c.amplitude_m * c.omega_rad_s * decay;
       const Vec3 along(std::cos(c.direction_rad), std::sin(c.direction_rad), 0.0);
       Vec3 velocity = Vec3::Zero(), acceleration = Vec3::Zero();
       velocity += s * std::cos(th) * along + Vec3(0.0, 0.0, s * std::sin(th));
       acceleration += s * c.omega_rad_s * (std::sin(th) * along - Vec3(0.0, 0.0, std::cos(th)));
       const WaveField::Kinematics k = f.KinematicsAt(x, t);
-      EXPECT_EQ(k.velocity_mps, velocity) << t;
-      EXPECT_EQ(k.acceleration_mps2, acceleration) << t;
+      EXPECT_LT((k.velocity_mps - velocity).norm(), 1e-13 * c.amplitude_m * c.omega_rad_s) << t;
+      EXPECT_LT((k.acceleration_mps2 - acceleration).norm(),
+                1e-13 * c.amplitude_m * c.omega_rad_s * c.omega_rad_s) << t;
     }
   }
 }
