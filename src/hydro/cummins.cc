@@ -104,11 +104,13 @@ void WaveExcitation::AdvanceTo(const SeaState& s, long n) const {
     s.sin = phase.sin();
     s.update = seed;
   }
-  while (s.update < n) {
-    const Eigen::ArrayXd c = s.cos * s.step_cos - s.sin * s.step_sin;
-    s.sin = s.sin * s.step_cos + s.cos * s.step_sin;
-    s.cos = c;
-    ++s.update;
+  const Eigen::Index count = s.omega.size();
+  for (; s.update < n; ++s.update) {
+    for (Eigen::Index i = 0; i < count; ++i) {
+      const double c = s.cos(i) * s.step_cos(i) - s.sin(i) * s.step_sin(i);
+      s.sin(i) = s.sin(i) * s.step_cos(i) + s.cos(i) * s.step_sin(i);
+      s.cos(i) = c;
+    }
   }
 }
 
