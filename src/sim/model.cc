@@ -76,6 +76,8 @@ EngineDef MakeEngineDef(const Scenario& s, const HullModel& hull, const Pose& hu
 class PassiveRun::Recorder final : public RunObserver {
  public:
   Recorder(PassiveRun& out, long duration_steps) : out_(out), duration_steps_(duration_steps) {}
+  // the pre-run's own output statistics go unread: no wave elevation for them either
+  SampleParts sample_parts() const override { return SampleParts::kWithoutWaves; }
   void OnStep(const Model& model, const Data& data) override {
     // a driven run that ended first does not wait for the rest of its pre-run
     if (out_.cancel_.load(std::memory_order_relaxed)) throw Cancelled();
@@ -86,7 +88,8 @@ class PassiveRun::Recorder final : public RunObserver {
     const bool control = RateTable::Due(k, model.rates.control_every);
     const bool output = k <= duration_steps_ && RateTable::Due(k, model.rates.output_every);
     if (!control && !output) return;
-    const SimSample s = Sample(model, data);
+    // the record takes the reference, h and the boom tip: not the waves' elevation
+    const SimSample s = Sample(model, data, SampleParts::kWithoutWaves);
     if (output) {
       out_.stats_.load_error_m.Add(s.load_error_m);
       out_.stats_.load_error_by_window_m[CeWindow(s.time_s)].Add(s.load_error_m);

@@ -105,13 +105,14 @@ void Step(const Model& model, Data& data) {
   engine.Step();
 }
 
-SimSample Sample(const Model& model, const Data& data) {
+SimSample Sample(const Model& model, const Data& data, SampleParts parts) {
   SimSample out;
   const EngineState& s = data.engine_state();
   out.time_s = s.time_s;
   out.engine = s;
   out.swing = SwingAnglesFromRope(s.load.position_m - s.boom_tip_m);
-  out.wave_elevation_m = model.waves.Elevation(s.hull_cog.position_m.x(), s.hull_cog.position_m.y(), s.time_s);
+  if (parts == SampleParts::kAll)
+    out.wave_elevation_m = model.waves.Elevation(s.hull_cog.position_m.x(), s.hull_cog.position_m.y(), s.time_s);
   out.load_heave_m = s.load.position_m.z() - data.load_z0_m;
   out.boom_tip_heave_m = s.boom_tip_m.z() - data.tip_z0_m;
   out.hull_heave_m = s.hull_cog.position_m.z() - model.rest_pose.position_m.z();
@@ -128,8 +129,9 @@ SimSample Sample(const Model& model, const Data& data) {
 
 RunOutcome Run(const Model& model, Data& data, RunObserver* observer, long stop_step) {
   if (stop_step < 0) stop_step = model.rates.total_steps;
+  const SampleParts parts = observer ? observer->sample_parts() : SampleParts::kAll;
   auto output = [&] {
-    const SimSample s = Sample(model, data);
+    const SimSample s = Sample(model, data, parts);
     AccumulateOutput(model, data, s);
     if (observer) observer->OnOutput(model, data, s);
   };

@@ -18,8 +18,12 @@ namespace heavesim {
 /// winch plugin asks to stop.
 void Step(const Model& model, Data& data);
 
-/// The sample of the data's present state.
-SimSample Sample(const Model& model, const Data& data);
+/// Which parts of a sample the caller reads: everything, or all but the wave elevation at
+/// the hull (a sum over every wave component, which the passive pre-run's record needs not).
+enum class SampleParts { kAll, kWithoutWaves };
+
+/// The sample of the data's present state (kWithoutWaves: wave_elevation_m left 0).
+SimSample Sample(const Model& model, const Data& data, SampleParts parts = SampleParts::kAll);
 
 /// What a command watches of a run. Both are called after the step's fault check.
 class RunObserver {
@@ -30,6 +34,9 @@ class RunObserver {
   /// At every output step (k % rates.output_every == 0, k = 0 included), and once more
   /// with the state that tripped a fault.
   virtual void OnOutput(const Model&, const Data&, const SimSample&) {}
+  /// What of each output row's sample the observer (and whoever reads the Data's output
+  /// statistics after the run) needs.
+  virtual SampleParts sample_parts() const { return SampleParts::kAll; }
 };
 
 struct RunOutcome {
