@@ -72,7 +72,16 @@ endfunction()
 # defaults); tests/common/include_rules_test.cc checks every #include against the table
 # of allowed block dependencies, which these DEPS follow.
 heavesim_block(sea)
-heavesim_block(hydro DEPS heavesim_sea PRIVATE_DEPS assimp::assimp HDF5::HDF5)
+# SLEEF's vector exp and cos for the pressure sums (sea/pressure_sum.h,
+# hydro/separable_pressure.h); their AVX2 files are compiled for AVX2 + FMA and called
+# only on CPUs that have them
+pkg_check_modules(SLEEF REQUIRED IMPORTED_TARGET sleef)
+target_link_libraries(heavesim_sea PRIVATE PkgConfig::SLEEF)
+set_source_files_properties(${CMAKE_SOURCE_DIR}/src/sea/pressure_sum_avx2.cc TARGET_DIRECTORY heavesim_sea
+                            PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma" SKIP_PRECOMPILE_HEADERS ON)
+heavesim_block(hydro DEPS heavesim_sea PRIVATE_DEPS assimp::assimp HDF5::HDF5 PkgConfig::SLEEF)
+set_source_files_properties(${CMAKE_SOURCE_DIR}/src/hydro/separable_pressure_avx2.cc TARGET_DIRECTORY heavesim_hydro
+                            PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma" SKIP_PRECOMPILE_HEADERS ON)
 # the engine block is the only one that sees Bullet's headers (PRIVATE link)
 heavesim_block(engine PRIVATE_DEPS PkgConfig::BULLET)
 heavesim_block(pendulum)

@@ -36,6 +36,28 @@ static void BM_HullForces(benchmark::State& state) {
 }
 BENCHMARK(BM_HullForces);
 
+// the pressure integration in the sea of scenarios/irregular/jonswap_hs2.yaml (512
+// components) on the default box hull, heeled and pitched a little; arg 0: the pressures
+// from the body-axis tables (the default on this mesh), 1: the field per vertex
+static void BM_HullForcesJonswap(benchmark::State& state) {
+  ScenarioLoad load = LoadScenario(std::string(HEAVESIM_SOURCE_DIR) + "/scenarios/irregular/jonswap_hs2.yaml", {});
+  if (!load.ok()) std::exit(2);
+  const Scenario& s = *load.scenario;
+  const WaveField waves = WaveField::FromParams(s.sea, s.seed);
+  const HullModel hull = BuildHullModel(s.hull, s.sea.water_density_kgpm3, s.sea.gravity_mps2);
+  const PressureHullForces forces(hull, waves, state.range(0) == 0);
+  Pose pose = EquilibriumPose(hull);
+  pose.orientation = Quat(Eigen::AngleAxisd(0.03, Vec3(1, 0.5, 0).normalized()));
+  double t = 20.0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(forces.Compute(pose, t));
+    t += 0.02;
+  }
+  state.SetLabel(state.range(0) == 0 ? "jonswap_hs2, body-axis tables" : "jonswap_hs2, field per vertex");
+  state.counters["points"] = forces.last_pressure_points();
+}
+BENCHMARK(BM_HullForcesJonswap)->Arg(0)->Arg(1);
+
 // the hot loop of the pressure integration alone: the sea of scenarios/irregular/
 // jonswap_hs2.yaml (64 bins x 8 directions = 512 components) at 1000 points over and under
 // a 40 x 16 m waterplane; arg 0: deep water (the default), 1: sea.depth_m = 25 (every

@@ -13,7 +13,7 @@ tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 build() {  # src build out
   g++ -std=c++20 -O3 -DNDEBUG -I"$1/src" -I/usr/include/eigen3 "$here/support/pressure_at_timing.cc" \
-    "$2/libheavesim_sea.a" -o "$3"
+    "$2/libheavesim_sea.a" -lsleef -o "$3"
 }
 build "$1" "$2" "$tmp/old"
 build "$3" "$4" "$tmp/new"

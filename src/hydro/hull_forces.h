@@ -75,15 +75,23 @@ std::unique_ptr<HullForceModelBase> MakeHullForces(const HullParams& params, con
 /// instance must not be used by two threads at once (make one per thread).
 class PressureHullForces final : public HullForceModelBase {
  public:
-  PressureHullForces(const HullModel& hull, const WaveField& waves);
+  /// allow_axis_tables false: always the field's per-vertex evaluation (benchmarks, tests).
+  PressureHullForces(const HullModel& hull, const WaveField& waves, bool allow_axis_tables = true);
   Wrench Compute(const Pose& cog_pose, double t_s) const override;
   /// Area of the wetted surface in the last Compute, m^2 (diagnostics).
   double last_wetted_area_m2() const { return last_wetted_area_m2_; }
   /// Pressure evaluations (distinct vertices) and triangles integrated in the last Compute.
   int last_pressure_points() const { return static_cast<int>(points_.size()); }
   int last_active_triangles() const { return static_cast<int>(active_.size()); }
+  /// Whether the vertex pressures come from the body-axis tables (separable_pressure.h):
+  /// meshes with few distinct coordinates per axis, as the box hulls; else the wave
+  /// field's own evaluation per vertex.
+  bool uses_axis_tables() const { return axis_tables_; }
 
  private:
+  // the dynamic pressure of the points of this call by the body-axis tables
+  void TablePressures(const Pose& cog_pose, double t_s) const;
+
   const HullModel& hull_;
   const WaveField& waves_;
   std::vector<double> areas_;                 // per triangle, m^2
@@ -96,6 +104,37 @@ class PressureHullForces final : public HullForceModelBase {
   mutable std::vector<Vec3> points_;          // world positions to evaluate
   mutable std::vector<double> point_pressure_;
   mutable double last_wetted_area_m2_ = 0.0;
+  // the body-axis tables (separable_pressure.h): slot 0 is the body axis with the most
+  // distinct coordinates, slots 1 and 2 the others, paired; per slot its coordinates
+  bool axis_tables_ = false;
+  int slot_axis_[3] = {0, 1, 2};
+  std::vector<double> slot_coord_[3];
+  double slot_step_[3] = {0.0, 0.0, 0.0};  // evenly spaced slots' spacing, else 0
+  std::vector<int> pairs_;         // (slot-1 index, slot-2 index) per pair
+  std::vector<int> vertex_index_;  // (slot-0 index, pair) per vertex
+  std::vector<int> vertex_order_;  // by pair, then slot-0 index: neighbours share table rows
+  mutable std::vector<int> point_of_vertex_;  // this call's point of a stamped vertex
+  // per wave set (WaveField::EpochComponents): the components' k cos(dir), k sin(dir)
+  std::vector<std::vector<double>> epoch_kx_, epoch_ky_;
+  std::vector<std::vector<double>> epoch_q_;  // e^{-2 k h} at finite depth, 0 in deep water
+  // per call: per component the rates and the three sets' bases, the sets' tables, and
+  // the points above and below still water
+  mutable std::vector<double> rate_re_[3], rate_im_[3], base_re_[3], base_im_[3];
+  mutable std::vector<double> amp_, q_, phase_, kcz_, sin_, cos_, exp_kcz_, table_scratch_;
+  struct SetTables {
+    std::vector<double> re[3], im[3], pair_re, pair_im;
+  };
+  mutable SetTables tables_[3];
+  struct PointSet {
+    std::vector<int> index;  // 2 per point: slot-0 index, pair in `pairs`
+    std::vector<int> point;  // into points_
+    std::vector<double> sum;
+    std::vector<int> pairs;  // the pairs (as pairs_) these points use, in first-use order
+    std::vector<unsigned> pair_stamp;  // per pair of pairs_: the call that added it
+    std::vector<int> pair_slot;        // ... and its place in `pairs`
+  };
+  mutable PointSet above_points_, below_points_;
+  mutable std::vector<int> direct_point_;  // under the seabed: the field's own evaluation
 };
 
 /// The paper's Formulas (2) and (3) plus linear hydrostatics about the equilibrium.

@@ -9,18 +9,11 @@
 #include <stdexcept>
 #include <string>
 
+#include "sea/pressure_sum.h"
 #include "sea/spectra.h"
 
 namespace heavesim {
 namespace {
-
-// phase wrapped to about [-pi, pi] so cos() sees small arguments even late in a long run.
-// x - 2 pi round(x / 2 pi) rather than std::remainder, which is exact but costs as much
-// as the cosine itself; the product's rounding is ~1e-16 |x|, 1e-10 rad after a day
-double WrapPhase(double x) {
-  constexpr double kTurn = 2.0 * kPi, kPerTurn = 1.0 / (2.0 * kPi);
-  return x - kTurn * std::nearbyint(x * kPerTurn);
-}
 
 // omega from the period under the chosen reading of the text after Formula (1)
 double OmegaFromPeriod(double period_s, FrequencyReading reading) {
@@ -150,6 +143,43 @@ WaveField WaveField::FromComponents(std::vector<WaveComponent> components, doubl
   return f;
 }
 
+WaveField::PressureLayout WaveField::BuildPressureLayout(const std::vector<Cached>& cached,
+                                                        bool finite_depth) {
+  PressureLayout l;
+  l.finite_depth = finite_depth;
+  for (const Cached& c : cached) {
+    if (c.deep == finite_depth) continue;
+    // components of one frequency share their wavenumber exactly (spectra.cc), and with
+    // it the vertical profile
+    const auto found = std::find(l.k.begin(), l.k.end(), c.k);
+    l.k_index.push_back(static_cast<int>(found - l.k.begin()));
+    if (found == l.k.end()) {
+      l.k.push_back(c.k);
+      l.q.push_back(c.q);
+      l.inv_1pq.push_back(c.inv_1pq);
+    }
+    l.kx.push_back(c.kx);
+    l.ky.push_back(c.ky);
+    l.amp_rho_g.push_back(c.amp_rho_g);
+    l.omega.push_back(c.omega);
+    l.phase.push_back(c.phase);
+  }
+  if (l.kx.empty()) return l;
+  // inert padding: amplitude 0 on wavenumber 0 (profile 1)
+  const auto padded = [](std::size_t m) {
+    return (m + sea_internal::kPressureSumPad - 1) / sea_internal::kPressureSumPad *
+           sea_internal::kPressureSumPad;
+  };
+  l.count = padded(l.kx.size());
+  l.k_count = padded(l.k.size());
+  for (auto* v : {&l.kx, &l.ky, &l.amp_rho_g, &l.omega, &l.phase}) v->resize(l.count, 0.0);
+  l.k_index.resize(l.count, 0);
+  l.k.resize(l.k_count, 0.0);
+  l.q.resize(l.k_count, 0.0);
+  l.inv_1pq.resize(l.k_count, 1.0);
+  return l;
+}
+
 void WaveField::Finish() {
   // the bound on |eta| covers every epoch, so callers can use it without a time
   max_elevation_m_ = 0.0;
@@ -177,13 +207,15 @@ void WaveField::Finish() {
       }
       e.cached.push_back(cc);
     }
+    e.deep_pressure = BuildPressureLayout(e.cached, false);
+    e.finite_pressure = BuildPressureLayout(e.cached, true);
     max_elevation_m_ = std::max(max_elevation_m_, sum);
   }
 }
 
 const WaveField::Epoch& WaveField::EpochAt(double t_s) const {
   // last epoch that has started; there are only a few, the first starts at -inf
-  static const Epoch kStillWater{-std::numeric_limits<double>::infinity(), 0.0, {}, {}};
+  static const Epoch kStillWater{-std::numeric_limits<double>::infinity(), 0.0, {}, {}, {}, {}};
   if (epochs_.empty()) return kStillWater;  // a default-constructed field
   std::size_t i = epochs_.size() - 1;
   while (i > 0 && epochs_[i].start_s > t_s) --i;
@@ -268,54 +300,53 @@ double WaveField::DynamicPressure(const Vec3& point_m, double t_s) const {
 }
 
 double WaveField::Pressure(const Vec3& p, double t_s) const {
-  // same operations in the same order as PressureAt, so both give identical numbers
   double out = -rho_ * g_ * p.z();
-  const double zc = depth_m_ ? std::clamp(p.z(), -*depth_m_, 0.0) : 0.0;
-  ForEachEpoch(t_s, [&](const Epoch& e, double weight) {
-    for (const Cached& c : e.cached) {
-      const double amp = weight * c.amp_rho_g;
-      const double tphase = WrapPhase(c.phase - c.omega * t_s);
-      // constant stretching: e^{k z} is held at 1 above still water, where the linear
-      // decay would grow without bound and put a crest's pressure far above the crest
-      const double decay =
-          c.deep ? (p.z() < 0.0 ? std::exp(c.k * p.z()) : 1.0) : ProfileAt(c, zc).pressure;
-      out += amp * decay * std::cos(c.kx * p.x() + c.ky * p.y() + tphase);
-    }
-  });
+  AddDynamicPressure(p.data(), 1, t_s, &out);
   return out;
 }
 
 void WaveField::PressureAt(const std::vector<Vec3>& points_m, double t_s,
                            std::vector<double>& out) const {
   // hydrostatic part first; resize allocates only when the point count grows
+  static_assert(sizeof(Vec3) == 3 * sizeof(double), "points are read as x, y, z triples");
   const std::size_t n = points_m.size();
   out.resize(n);
   const double rho_g = rho_ * g_;
   for (std::size_t j = 0; j < n; ++j) out[j] = -rho_g * points_m[j].z();
+  if (n > 0) AddDynamicPressure(points_m.front().data(), n, t_s, out.data());
+}
 
-  // components outside, points inside: the time phase and the amplitude are formed once
-  // per component and call; per point there is one cos and (below z = 0) one exp, and at
-  // finite depth one division more
-  const double h = depth_m_.value_or(0.0);
+void WaveField::AddDynamicPressure(const double* xyz, std::size_t n, double t_s, double* out) const {
+  // the time phases and weighted amplitudes once per call, then the sum over components
+  // per point (pressure_sum.h); per-thread scratch, since a field is shared by the runs of
+  // a process (the passive pre-run on its own thread)
+  thread_local std::vector<double> amp, phase, profile;
   ForEachEpoch(t_s, [&](const Epoch& e, double weight) {
-    for (const Cached& c : e.cached) {
-      const double amp = weight * c.amp_rho_g;
-      if (amp == 0.0) continue;
-      const double tphase = WrapPhase(c.phase - c.omega * t_s);
-      const double kx = c.kx, ky = c.ky, k = c.k;
-      if (c.deep) {
-        for (std::size_t j = 0; j < n; ++j) {
-          const Vec3& p = points_m[j];
-          const double decay = p.z() < 0.0 ? std::exp(k * p.z()) : 1.0;
-          out[j] += amp * decay * std::cos(kx * p.x() + ky * p.y() + tphase);
-        }
-      } else {
-        for (std::size_t j = 0; j < n; ++j) {
-          const Vec3& p = points_m[j];
-          const double decay = ProfileAt(c, std::clamp(p.z(), -h, 0.0)).pressure;
-          out[j] += amp * decay * std::cos(kx * p.x() + ky * p.y() + tphase);
-        }
+    for (const PressureLayout* layout : {&e.deep_pressure, &e.finite_pressure}) {
+      const PressureLayout& l = *layout;
+      if (l.count == 0) continue;
+      amp.resize(l.count);
+      phase.resize(l.count);
+      profile.resize(l.k_count);
+      for (std::size_t c = 0; c < l.count; ++c) {
+        amp[c] = weight * l.amp_rho_g[c];
+        phase[c] = WrapPhase(l.phase[c] - l.omega[c] * t_s);
       }
+      sea_internal::PressureTerms terms;
+      terms.kx = l.kx.data();
+      terms.ky = l.ky.data();
+      terms.amp = amp.data();
+      terms.phase = phase.data();
+      terms.k_index = l.k_index.data();
+      terms.count = l.count;
+      terms.k = l.k.data();
+      terms.q = l.q.data();
+      terms.inv_1pq = l.inv_1pq.data();
+      terms.k_count = l.k_count;
+      terms.finite_depth = l.finite_depth;
+      terms.depth_m = depth_m_.value_or(0.0);
+      terms.profile_scratch = profile.data();
+      sea_internal::AddPressureSum(terms, xyz, n, out);
     }
   });
 }

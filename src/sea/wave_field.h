@@ -17,6 +17,7 @@
 // dips to half at mid-ramp.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <optional>
 #include <vector>
@@ -64,6 +65,14 @@ struct DirectionBin {
   double weight = 1.0;  // fraction of the frequency component's energy (a^2)
 };
 std::vector<DirectionBin> Cos2sSpreading(double s, int directions);
+
+/// A phase wrapped to about [-pi, pi], so that cos() sees small arguments even late in a
+/// long run: x - 2 pi round(x / 2 pi) rather than std::remainder, which is exact but costs
+/// as much as the cosine itself; the product's rounding is ~1e-16 |x|, 1e-10 rad after a day.
+inline double WrapPhase(double x_rad) {
+  constexpr double kTurn = 2.0 * kPi, kPerTurn = 1.0 / (2.0 * kPi);
+  return x_rad - kTurn * std::nearbyint(x_rad * kPerTurn);
+}
 
 class WaveField {
  public:
@@ -142,13 +151,27 @@ class WaveField {
     double pressure, horizontal, vertical;  // P(z), U(z) / (a w), W(z) / (a w)
   };
   Profile ProfileAt(const Cached& c, double z_m) const;
+  // the components in the layout of the pressure sum (pressure_sum.h): one for those on
+  // deep-water profiles, one for those on finite-depth ones
+  struct PressureLayout {
+    std::vector<double> kx, ky, amp_rho_g, omega, phase;  // per component, padded
+    std::vector<int> k_index;
+    std::vector<double> k, q, inv_1pq;  // per distinct wavenumber, padded
+    std::size_t count = 0, k_count = 0;  // padded sizes
+    bool finite_depth = false;
+  };
   struct Epoch {
     double start_s;
     double heading_rad = 0.0;
     std::vector<WaveComponent> components;
     std::vector<Cached> cached;
+    PressureLayout deep_pressure, finite_pressure;
   };
+  // adds the dynamic pressure at n points (x, y, z triples) to out: the one code path of
+  // Pressure and PressureAt, so both give identical numbers
+  void AddDynamicPressure(const double* xyz, std::size_t n, double t_s, double* out) const;
   void Finish();  // fills the caches and the elevation bound
+  static PressureLayout BuildPressureLayout(const std::vector<Cached>& cached, bool finite_depth);
   const Epoch& EpochAt(double t_s) const;
   double EpochElevation(const Epoch& e, double x_m, double y_m, double t_s) const;  // unweighted
   // the epochs in the field at t and their weights (SetsAt)

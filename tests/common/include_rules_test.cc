@@ -81,6 +81,8 @@ const std::vector<ExternalRule> kExternal = {
     {"hdf5_hl.h", {"hydro"}},
     {"H5", {"hydro"}},  // H5public.h, H5Cpp.h, ...
     {"pybind11/", {"python"}},
+    {"sleef.h", {"sea", "hydro"}},      // the vector exp and cos of the pressure sums
+    {"immintrin.h", {"sea", "hydro"}},  // (sea/pressure_sum_avx2.cc, hydro/separable_*)
 };
 
 struct Include {
@@ -136,11 +138,12 @@ std::string Check(const Include& inc, const std::set<std::string>& blocks) {
     if (inc.name.rfind(r.prefix, 0) == 0 && !r.blocks.count(block))
       return "<" + inc.name + "> may only be included in " + *r.blocks.begin();
   if (block == "sea" && inc.angled) {
-    // the lowest physics block: the standard library and Eigen only
+    // the lowest physics block: the standard library, Eigen and SLEEF only
     const bool standard = inc.name.find('/') == std::string::npos &&
                           inc.name.find('.') == std::string::npos;
-    if (!standard && inc.name.rfind("Eigen/", 0) != 0)
-      return "src/sea includes only common/, the standard library and Eigen, not <" +
+    const bool simd = inc.name == "sleef.h" || inc.name == "immintrin.h";
+    if (!standard && !simd && inc.name.rfind("Eigen/", 0) != 0)
+      return "src/sea includes only common/, the standard library, Eigen and SLEEF, not <" +
              inc.name + ">";
   }
   const size_t slash = inc.name.find('/');

@@ -207,7 +207,9 @@ TEST(PaperHullForces, LinearHydrostatics) {
 }
 
 // oracle: skipping the triangles above max |eta| changes nothing: the same integral
-// over every triangle with the pressure at every vertex is bit-identical
+// over every triangle with the pressure at every vertex. Equal within 1e-11 of the
+// weight, not bit for bit: the box hull takes its pressures from the body-axis tables,
+// equal to the field's per-vertex evaluation to round-off (separable_pressure_test.cc)
 TEST(PressureHullForces, DrySkipIsExact) {
   const HullModel h = BuildHullModel(HullParams{}, kRho, kG);
   const WaveField sea = WaveField::FromParams(Regular(2.46, 45.0), 1);
@@ -227,8 +229,8 @@ TEST(PressureHullForces, DrySkipIsExact) {
     const std::vector<double> areas = hydro_internal::TriangleAreas(h.mesh_body);
     const auto all = hydro_internal::IntegratePositivePressure(h.mesh_body.triangles, nullptr,
                                                                r.data(), p.data(), areas.data());
-    EXPECT_EQ(w.force_N, all.force_N);
-    EXPECT_EQ(w.moment_Nm, all.moment_Nm);
+    EXPECT_NEAR((w.force_N - all.force_N).norm(), 0.0, 1e-11 * h.mass_kg * kG);
+    EXPECT_NEAR((w.moment_Nm - all.moment_Nm).norm(), 0.0, 1e-11 * h.mass_kg * kG * h.length_m);
     EXPECT_LT(forces.last_active_triangles(), static_cast<int>(h.mesh_body.triangles.size()));
   }
 }

@@ -14,19 +14,14 @@
 #include "../hydro/synthetic_database.h"
 #include "hydro/frequency_response.h"
 #include "sim/simulation.h"
+#include "still_water_barge.h"
 
 namespace heavesim {
 namespace {
 
-// the default barge in still water, the load 10 kg on a centreline boom (its effect on
-// the hull's mass and moments is ~1e-5 of the hull's), hull.forces linear
+// the still-water barge, hull.forces linear
 Scenario LinearHull() {
-  Scenario s;
-  s.name = "cummins";
-  s.sea.amplitude_m = 0.0;
-  s.sea.ramp_s = 0.0;
-  s.crane.boom_tip_m = Vec3(0.0, 0.0, 34.0);
-  s.payload.mass_kg = 10.0;
+  Scenario s = StillWaterBarge("cummins");
   s.hull.forces = HullForceModel::kLinear;
   // what the loader does with a database: no ratio damping unless given
   s.hull.heave_damping_ratio = s.hull.roll_damping_ratio = s.hull.pitch_damping_ratio = 0.0;

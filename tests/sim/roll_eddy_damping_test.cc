@@ -7,6 +7,7 @@
 #include <cstdio>
 
 #include "sim/simulation.h"
+#include "still_water_barge.h"
 
 namespace heavesim {
 namespace {
@@ -16,16 +17,11 @@ double RollOf(const Quat& q) {
   return std::atan2(R(2, 1), R(2, 2));
 }
 
-// the default barge in still water with linear hydrostatics (the paper force model, no
-// waves), the ratio model's added inertia and no linear roll damping, so that roll is the
-// one-DOF equation above; the load is 10 kg on a centreline boom (~1e-5 of the hull)
+// the still-water barge with linear hydrostatics (the paper force model, no waves), the
+// ratio model's added inertia and no linear roll damping, so that roll is the one-DOF
+// equation above
 Scenario RollDecay(double initial_roll_deg) {
-  Scenario s;
-  s.name = "roll_eddy";
-  s.sea.amplitude_m = 0.0;
-  s.sea.ramp_s = 0.0;
-  s.crane.boom_tip_m = Vec3(0.0, 0.0, 34.0);
-  s.payload.mass_kg = 10.0;
+  Scenario s = StillWaterBarge("roll_eddy");
   s.hull.database = HullDatabaseSource::kNone;
   s.hull.forces = HullForceModel::kPaper;
   s.hull.roll_damping_ratio = 0.0;
