@@ -87,6 +87,24 @@ static void BM_WavePressureAt(benchmark::State& state) {
 }
 BENCHMARK(BM_WavePressureAt)->Arg(0)->Arg(1)->Arg(2);
 
+// the elevation at one point in the same sea: what every output row evaluates at the hull
+static void BM_WaveElevation(benchmark::State& state) {
+  SeaParams p;
+  p.model = SeaModel::kJonswap;
+  p.hs_m = 2.0;
+  p.tp_s = 8.0;
+  p.spreading_s = 10.0;
+  p.directions = 8;
+  const WaveField waves = WaveField::FromParams(p, 1);
+  double t = 20.0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(waves.Elevation(1.5, -2.0, t));
+    t += 0.02;
+  }
+  state.SetLabel("512 components, one point");
+}
+BENCHMARK(BM_WaveElevation);
+
 }  // namespace heavesim::bench
 
 BENCHMARK_MAIN();

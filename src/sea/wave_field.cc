@@ -144,23 +144,27 @@ WaveField WaveField::FromComponents(std::vector<WaveComponent> components, doubl
 }
 
 WaveField::PressureLayout WaveField::BuildPressureLayout(const std::vector<Cached>& cached,
-                                                        bool finite_depth) {
+                                                        const std::vector<WaveComponent>& components,
+                                                        LayoutKind kind) {
   PressureLayout l;
-  l.finite_depth = finite_depth;
-  for (const Cached& c : cached) {
-    if (c.deep == finite_depth) continue;
+  l.finite_depth = kind == LayoutKind::kFiniteDepthPressure;
+  for (std::size_t i = 0; i < cached.size(); ++i) {
+    const Cached& c = cached[i];
+    if (kind != LayoutKind::kElevation && c.deep == l.finite_depth) continue;
     // components of one frequency share their wavenumber exactly (spectra.cc), and with
-    // it the vertical profile
-    const auto found = std::find(l.k.begin(), l.k.end(), c.k);
+    // it the vertical profile; the elevation is the pressure sum with the profile 1 (one
+    // wavenumber 0) and the amplitude in m
+    const double k = kind == LayoutKind::kElevation ? 0.0 : c.k;
+    const auto found = std::find(l.k.begin(), l.k.end(), k);
     l.k_index.push_back(static_cast<int>(found - l.k.begin()));
     if (found == l.k.end()) {
-      l.k.push_back(c.k);
-      l.q.push_back(c.q);
-      l.inv_1pq.push_back(c.inv_1pq);
+      l.k.push_back(k);
+      l.q.push_back(kind == LayoutKind::kElevation ? 0.0 : c.q);
+      l.inv_1pq.push_back(kind == LayoutKind::kElevation ? 1.0 : c.inv_1pq);
     }
     l.kx.push_back(c.kx);
     l.ky.push_back(c.ky);
-    l.amp_rho_g.push_back(c.amp_rho_g);
+    l.amp.push_back(kind == LayoutKind::kElevation ? components[i].amplitude_m : c.amp_rho_g);
     l.omega.push_back(c.omega);
     l.phase.push_back(c.phase);
   }
@@ -172,7 +176,7 @@ WaveField::PressureLayout WaveField::BuildPressureLayout(const std::vector<Cache
   };
   l.count = padded(l.kx.size());
   l.k_count = padded(l.k.size());
-  for (auto* v : {&l.kx, &l.ky, &l.amp_rho_g, &l.omega, &l.phase}) v->resize(l.count, 0.0);
+  for (auto* v : {&l.kx, &l.ky, &l.amp, &l.omega, &l.phase}) v->resize(l.count, 0.0);
   l.k_index.resize(l.count, 0);
   l.k.resize(l.k_count, 0.0);
   l.q.resize(l.k_count, 0.0);
@@ -207,15 +211,16 @@ void WaveField::Finish() {
       }
       e.cached.push_back(cc);
     }
-    e.deep_pressure = BuildPressureLayout(e.cached, false);
-    e.finite_pressure = BuildPressureLayout(e.cached, true);
+    e.deep_pressure = BuildPressureLayout(e.cached, e.components, LayoutKind::kDeepPressure);
+    e.finite_pressure = BuildPressureLayout(e.cached, e.components, LayoutKind::kFiniteDepthPressure);
+    e.elevation = BuildPressureLayout(e.cached, e.components, LayoutKind::kElevation);
     max_elevation_m_ = std::max(max_elevation_m_, sum);
   }
 }
 
 const WaveField::Epoch& WaveField::EpochAt(double t_s) const {
   // last epoch that has started; there are only a few, the first starts at -inf
-  static const Epoch kStillWater{-std::numeric_limits<double>::infinity(), 0.0, {}, {}, {}, {}};
+  static const Epoch kStillWater{-std::numeric_limits<double>::infinity(), 0.0, {}, {}, {}, {}, {}};
   if (epochs_.empty()) return kStillWater;  // a default-constructed field
   std::size_t i = epochs_.size() - 1;
   while (i > 0 && epochs_[i].start_s > t_s) --i;
@@ -275,12 +280,10 @@ WaveField::Profile WaveField::ProfileAt(const Cached& c, double z_m) const {
 }
 
 double WaveField::EpochElevation(const Epoch& e, double x_m, double y_m, double t_s) const {
+  // the pressure sum's kernel at z = 0 with the profile 1 and the amplitudes in m
+  const double xyz[3] = {x_m, y_m, 0.0};
   double sum = 0.0;
-  for (std::size_t i = 0; i < e.components.size(); ++i) {
-    const Cached& c = e.cached[i];
-    sum += e.components[i].amplitude_m *
-           std::cos(c.kx * x_m + c.ky * y_m + WrapPhase(c.phase - c.omega * t_s));
-  }
+  AddLayoutSum(e.elevation, 1.0, xyz, 1, t_s, &sum);
   return sum;
 }
 
@@ -317,38 +320,41 @@ void WaveField::PressureAt(const std::vector<Vec3>& points_m, double t_s,
 }
 
 void WaveField::AddDynamicPressure(const double* xyz, std::size_t n, double t_s, double* out) const {
+  ForEachEpoch(t_s, [&](const Epoch& e, double weight) {
+    AddLayoutSum(e.deep_pressure, weight, xyz, n, t_s, out);
+    AddLayoutSum(e.finite_pressure, weight, xyz, n, t_s, out);
+  });
+}
+
+void WaveField::AddLayoutSum(const PressureLayout& l, double weight, const double* xyz, std::size_t n,
+                             double t_s, double* out) const {
   // the time phases and weighted amplitudes once per call, then the sum over components
   // per point (pressure_sum.h); per-thread scratch, since a field is shared by the runs of
   // a process (the passive pre-run on its own thread)
+  if (l.count == 0) return;
   thread_local std::vector<double> amp, phase, profile;
-  ForEachEpoch(t_s, [&](const Epoch& e, double weight) {
-    for (const PressureLayout* layout : {&e.deep_pressure, &e.finite_pressure}) {
-      const PressureLayout& l = *layout;
-      if (l.count == 0) continue;
-      amp.resize(l.count);
-      phase.resize(l.count);
-      profile.resize(l.k_count);
-      for (std::size_t c = 0; c < l.count; ++c) {
-        amp[c] = weight * l.amp_rho_g[c];
-        phase[c] = WrapPhase(l.phase[c] - l.omega[c] * t_s);
-      }
-      sea_internal::PressureTerms terms;
-      terms.kx = l.kx.data();
-      terms.ky = l.ky.data();
-      terms.amp = amp.data();
-      terms.phase = phase.data();
-      terms.k_index = l.k_index.data();
-      terms.count = l.count;
-      terms.k = l.k.data();
-      terms.q = l.q.data();
-      terms.inv_1pq = l.inv_1pq.data();
-      terms.k_count = l.k_count;
-      terms.finite_depth = l.finite_depth;
-      terms.depth_m = depth_m_.value_or(0.0);
-      terms.profile_scratch = profile.data();
-      sea_internal::AddPressureSum(terms, xyz, n, out);
-    }
-  });
+  amp.resize(l.count);
+  phase.resize(l.count);
+  profile.resize(l.k_count);
+  for (std::size_t c = 0; c < l.count; ++c) {
+    amp[c] = weight * l.amp[c];
+    phase[c] = WrapPhase(l.phase[c] - l.omega[c] * t_s);
+  }
+  sea_internal::PressureTerms terms;
+  terms.kx = l.kx.data();
+  terms.ky = l.ky.data();
+  terms.amp = amp.data();
+  terms.phase = phase.data();
+  terms.k_index = l.k_index.data();
+  terms.count = l.count;
+  terms.k = l.k.data();
+  terms.q = l.q.data();
+  terms.inv_1pq = l.inv_1pq.data();
+  terms.k_count = l.k_count;
+  terms.finite_depth = l.finite_depth;
+  terms.depth_m = depth_m_.value_or(0.0);
+  terms.profile_scratch = profile.data();
+  sea_internal::AddPressureSum(terms, xyz, n, out);
 }
 
 Vec3 WaveField::ParticleVelocity(const Vec3& p, double t_s) const {

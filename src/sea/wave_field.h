@@ -152,9 +152,12 @@ class WaveField {
   };
   Profile ProfileAt(const Cached& c, double z_m) const;
   // the components in the layout of the pressure sum (pressure_sum.h): one for those on
-  // deep-water profiles, one for those on finite-depth ones
+  // deep-water profiles, one for those on finite-depth ones, and every component for the
+  // elevation (the same sum at z = 0 with the profile 1)
+  enum class LayoutKind { kDeepPressure, kFiniteDepthPressure, kElevation };
   struct PressureLayout {
-    std::vector<double> kx, ky, amp_rho_g, omega, phase;  // per component, padded
+    std::vector<double> kx, ky, omega, phase;  // per component, padded
+    std::vector<double> amp;                   // rho g a (Pa), or a (m) for the elevation
     std::vector<int> k_index;
     std::vector<double> k, q, inv_1pq;  // per distinct wavenumber, padded
     std::size_t count = 0, k_count = 0;  // padded sizes
@@ -165,13 +168,18 @@ class WaveField {
     double heading_rad = 0.0;
     std::vector<WaveComponent> components;
     std::vector<Cached> cached;
-    PressureLayout deep_pressure, finite_pressure;
+    PressureLayout deep_pressure, finite_pressure, elevation;
   };
   // adds the dynamic pressure at n points (x, y, z triples) to out: the one code path of
   // Pressure and PressureAt, so both give identical numbers
   void AddDynamicPressure(const double* xyz, std::size_t n, double t_s, double* out) const;
+  // adds one layout's sum, its amplitudes times `weight`
+  void AddLayoutSum(const PressureLayout& layout, double weight, const double* xyz, std::size_t n,
+                    double t_s, double* out) const;
   void Finish();  // fills the caches and the elevation bound
-  static PressureLayout BuildPressureLayout(const std::vector<Cached>& cached, bool finite_depth);
+  static PressureLayout BuildPressureLayout(const std::vector<Cached>& cached,
+                                            const std::vector<WaveComponent>& components,
+                                            LayoutKind kind);
   const Epoch& EpochAt(double t_s) const;
   double EpochElevation(const Epoch& e, double x_m, double y_m, double t_s) const;  // unweighted
   // the epochs in the field at t and their weights (SetsAt)
