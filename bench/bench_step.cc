@@ -63,13 +63,18 @@ BENCHMARK(BM_HullForcesJonswap)->Arg(0)->Arg(1);
 // a 40 x 16 m waterplane; arg 0: deep water (the default), 1: sea.depth_m = 25 (every
 // component on the finite-depth profiles), 2: sea.depth_m = 3000 (k h >= 37 for all: the
 // deep-water path behind the depth check)
-static void BM_WavePressureAt(benchmark::State& state) {
+static SeaParams JonswapHs2Sea() {
   SeaParams p;
   p.model = SeaModel::kJonswap;
   p.hs_m = 2.0;
   p.tp_s = 8.0;
   p.spreading_s = 10.0;
   p.directions = 8;
+  return p;
+}
+
+static void BM_WavePressureAt(benchmark::State& state) {
+  SeaParams p = JonswapHs2Sea();
   if (state.range(0) == 1) p.depth_m = 25.0;
   if (state.range(0) == 2) p.depth_m = 3000.0;
   const WaveField waves = WaveField::FromParams(p, 1);
@@ -89,13 +94,7 @@ BENCHMARK(BM_WavePressureAt)->Arg(0)->Arg(1)->Arg(2);
 
 // the elevation at one point in the same sea: what every output row evaluates at the hull
 static void BM_WaveElevation(benchmark::State& state) {
-  SeaParams p;
-  p.model = SeaModel::kJonswap;
-  p.hs_m = 2.0;
-  p.tp_s = 8.0;
-  p.spreading_s = 10.0;
-  p.directions = 8;
-  const WaveField waves = WaveField::FromParams(p, 1);
+  const WaveField waves = WaveField::FromParams(JonswapHs2Sea(), 1);
   double t = 20.0;
   for (auto _ : state) {
     benchmark::DoNotOptimize(waves.Elevation(1.5, -2.0, t));
