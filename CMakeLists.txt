@@ -77,11 +77,12 @@ heavesim_block(sea)
 # only on CPUs that have them
 pkg_check_modules(SLEEF REQUIRED IMPORTED_TARGET sleef)
 target_link_libraries(heavesim_sea PRIVATE PkgConfig::SLEEF)
-set_source_files_properties(${CMAKE_SOURCE_DIR}/src/sea/pressure_sum_avx2.cc TARGET_DIRECTORY heavesim_sea
+# the convention: a src/<block>/*_avx2.cc file is such a kernel (tests/fuzz/CMakeLists.txt
+# follows it too)
+file(GLOB HEAVESIM_AVX2_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/*/*_avx2.cc)
+set_source_files_properties(${HEAVESIM_AVX2_SOURCES}
                             PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma" SKIP_PRECOMPILE_HEADERS ON)
 heavesim_block(hydro DEPS heavesim_sea PRIVATE_DEPS assimp::assimp HDF5::HDF5 PkgConfig::SLEEF)
-set_source_files_properties(${CMAKE_SOURCE_DIR}/src/hydro/separable_pressure_avx2.cc TARGET_DIRECTORY heavesim_hydro
-                            PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma" SKIP_PRECOMPILE_HEADERS ON)
 # the engine block is the only one that sees Bullet's headers (PRIVATE link)
 heavesim_block(engine PRIVATE_DEPS PkgConfig::BULLET)
 heavesim_block(pendulum)

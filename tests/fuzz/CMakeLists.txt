@@ -29,6 +29,8 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(assimp REQUIRED)
 find_package(HDF5 REQUIRED COMPONENTS C)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(SLEEF REQUIRED IMPORTED_TARGET sleef)
 
 get_filename_component(HEAVESIM_ROOT ${CMAKE_CURRENT_SOURCE_DIR}/../.. ABSOLUTE)
 set(blocks scenario drive control predict hydro sea)
@@ -37,6 +39,11 @@ foreach(block ${blocks})
   file(GLOB block_sources CONFIGURE_DEPENDS ${HEAVESIM_ROOT}/src/${block}/*.cc)
   list(APPEND sources ${block_sources})
 endforeach()
+
+# as in the main build: the *_avx2.cc kernels are compiled for AVX2 + FMA (and called only
+# on CPUs that have them)
+file(GLOB avx2_sources CONFIGURE_DEPENDS ${HEAVESIM_ROOT}/src/*/*_avx2.cc)
+set_source_files_properties(${avx2_sources} PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma")
 
 # UB is an error, not a warning: the fuzzer must stop on it to report it
 set(HEAVESIM_FUZZ_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=all
@@ -47,7 +54,7 @@ add_library(heavesim_fuzz_blocks STATIC ${sources})
 target_include_directories(heavesim_fuzz_blocks PUBLIC ${HEAVESIM_ROOT}/src)
 target_compile_options(heavesim_fuzz_blocks PUBLIC ${HEAVESIM_FUZZ_FLAGS}
                        PRIVATE -fsanitize=fuzzer-no-link)
-target_link_libraries(heavesim_fuzz_blocks PUBLIC Eigen3::Eigen yaml-cpp assimp::assimp HDF5::HDF5)
+target_link_libraries(heavesim_fuzz_blocks PUBLIC Eigen3::Eigen yaml-cpp assimp::assimp HDF5::HDF5 PkgConfig::SLEEF)
 
 add_executable(scenario_fuzzer scenario_fuzzer.cc)
 target_compile_options(scenario_fuzzer PRIVATE -fsanitize=fuzzer)
