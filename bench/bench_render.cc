@@ -3,7 +3,8 @@
 // Prints frames per second and the ratio of clip length to wall time (target: >= 2).
 //
 //   bench_render [--frames N] [--size WxH] [--fps F] [--camera NAME] [--msaa S]
-//                [--out FILE.mp4] [--encode 0|1] [--preset X264_PRESET] [--components N] [--sea-threads T]
+//                [--out FILE.mp4] [--encode 0|1] [--preset X264_PRESET] [--components N] [--sea-cells C]
+//                [--sea-threads T]
 //                [--png FILE.png --at SECONDS]   (one still instead of a clip)
 #include <algorithm>
 #include <chrono>
@@ -117,6 +118,8 @@ int main(int argc, char** argv) {
       settings.camera = value;
     } else if (key == "--msaa") {
       number(value, &settings.msaa_samples);
+    } else if (key == "--sea-cells") {
+      number(value, &settings.sea_cells);
     } else if (key == "--sea-threads") {
       number(value, &settings.sea_threads);
     } else if (key == "--out") {
@@ -159,7 +162,7 @@ int main(int argc, char** argv) {
       const auto a = std::chrono::steady_clock::now();
       renderer.Draw(MakeScene(t), sea_at(t));
       const auto b = std::chrono::steady_clock::now();
-      if (encode) video.AddFrame(renderer.rgb().data());
+      if (encode) video.AddFrameRgba(renderer.rgba().data());
       const auto c = std::chrono::steady_clock::now();
       render_s += std::chrono::duration<double>(b - a).count();
       encode_s += std::chrono::duration<double>(c - b).count();
@@ -167,8 +170,11 @@ int main(int argc, char** argv) {
     video.Close();
     const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     const double clip_s = frames / settings.fps;
-    std::printf("bench_render: %d frames %dx%d, %d triangles, msaa %d, camera %s, x264 %s, sea of %d components\n",
-                frames, settings.width_px, settings.height_px, renderer.triangle_count(), settings.msaa_samples,
+    std::printf(
+        "bench_render: %d frames %dx%d, %d triangles (%d drawn in the last), msaa %d, camera %s, x264 %s, sea of %d "
+        "components\n",
+        frames, settings.width_px, settings.height_px, renderer.triangle_count(), renderer.drawn_triangle_count(),
+        settings.msaa_samples,
                 settings.camera.c_str(), preset.c_str(), kComponentCount);
     std::printf("  render %.1f ms/frame, encode %.1f ms/frame, total %.2f s\n", 1e3 * render_s / frames,
                 1e3 * encode_s / frames, wall_s);

@@ -43,11 +43,12 @@ struct FrameRenderer::Impl {
   Context context;
   RenderSettings settings;
   int w = 0, h = 0;
-  // OSMesa's colour buffer, top row first (OSMESA_Y_UP = 0; OSMesa's default is bottom-up).
-  // RGBA: llvmpipe draws garbage into an OSMESA_RGB buffer (Mesa 22.3), so one copy
-  // drops the alpha after glFinish
+  // OSMesa's colour buffer, top row first (OSMESA_Y_UP = 0; OSMesa's default is bottom-up),
+  // the finished frame with its overlay. RGBA: llvmpipe draws garbage into an OSMESA_RGB
+  // buffer (Mesa 22.3). The video takes it as it is; rgb() drops the alpha when asked.
   std::vector<uint8_t> osmesa_rgba;
-  std::vector<uint8_t> rgb;  // the finished frame, top row first
+  std::vector<uint8_t> rgb;  // the frame without alpha, made by rgb() once per frame
+  bool rgb_current = false;
   GLuint fbo = 0, colour_rb = 0, depth_rb = 0, sky_vao = 0;
   GLuint mesh_program = 0, sea_program = 0, sky_program = 0;
   int samples = 0;
@@ -129,6 +130,8 @@ FrameRenderer::FrameRenderer(const RenderSettings& settings) : impl_(std::make_u
             settings.sea_threads >= 1 && settings.sea_threads <= 16,
         "the sea grid needs 2..1000 cells, a radius > 0 and 1..16 threads, got " + std::to_string(settings.sea_cells) +
             ", " + std::to_string(settings.sea_radius_m) + " m and " + std::to_string(settings.sea_threads));
+  Check(std::isfinite(settings.sea_height_bound_m),
+        "sea_height_bound_m must be a number, got " + std::to_string(settings.sea_height_bound_m));
   r.w = settings.width_px;
   r.h = settings.height_px;
 
@@ -191,7 +194,8 @@ FrameRenderer::FrameRenderer(const RenderSettings& settings) : impl_(std::make_u
   const std::size_t vertices = hull.vertices.size() + pedestal.vertices.size() + boom.vertices.size() +
                                hook.vertices.size() + payload.vertices.size() + 5 * cylinder.vertices.size();
   r.mesh_triangles = static_cast<int>(vertices / 3);
-  r.sea = std::make_unique<SeaGrid>(settings.sea_cells, settings.sea_radius_m, settings.sea_threads);
+  r.sea = std::make_unique<SeaGrid>(settings.sea_cells, settings.sea_radius_m, settings.sea_threads,
+                                    settings.sea_height_bound_m);
 }
 
 FrameRenderer::~FrameRenderer() = default;
@@ -208,23 +212,7 @@ void FrameRenderer::Draw(const SceneSnapshot& scene, const SeaSurface& sea) {
   glDisable(GL_CULL_FACE);
   glClear(GL_DEPTH_BUFFER_BIT);
 
-  // the sky: a view ray per pixel, no depth
-  const Eigen::Vector3f forward = UnitOr(camera.target_m - camera.eye_m);
-  const Eigen::Vector3f right = UnitOr(forward.cross(camera.up));
-  const Eigen::Vector3f up = right.cross(forward);
-  const float tan_half = std::tan(camera.fov_y_rad / 2);
-  glDisable(GL_DEPTH_TEST);
-  glDepthMask(GL_FALSE);
-  glUseProgram(r.sky_program);
-  glUniform3f(glGetUniformLocation(r.sky_program, "u_forward"), forward.x(), forward.y(), forward.z());
-  glUniform3f(glGetUniformLocation(r.sky_program, "u_right"), right.x(), right.y(), right.z());
-  glUniform3f(glGetUniformLocation(r.sky_program, "u_up"), up.x(), up.y(), up.z());
-  glUniform2f(glGetUniformLocation(r.sky_program, "u_tan_half"), tan_half * aspect, tan_half);
-  glBindVertexArray(r.sky_vao);
-  glDrawArrays(GL_TRIANGLES, 0, 3);
-  glBindVertexArray(0);
-
-  // the lit meshes, then the sea (drawn last: the hull hides part of it)
+  // the lit meshes, then the sea (the hull hides part of it), then the sky where neither is
   glEnable(GL_DEPTH_TEST);
   glDepthMask(GL_TRUE);
   r.SetLighting(r.mesh_program, camera);
@@ -240,9 +228,29 @@ void FrameRenderer::Draw(const SceneSnapshot& scene, const SeaSurface& sea) {
     r.SetModel(p.model);
     r.MeshOf(p.part).Draw();
   }
-  r.sea->Update(sea, scene.hull_position_m.x, scene.hull_position_m.y);
+  r.sea->Update(sea, scene.hull_position_m.x, scene.hull_position_m.y, r.view_proj);
   r.SetLighting(r.sea_program, camera);
   r.sea->Draw();
+
+  // the sky last, on the far plane behind everything: llvmpipe tests depth before it
+  // shades, so only the pixels the sky shows run its shader (drawn first, it shaded the
+  // whole frame and the sea painted over half of it)
+  const Eigen::Vector3f forward = UnitOr(camera.target_m - camera.eye_m);
+  const Eigen::Vector3f right = UnitOr(forward.cross(camera.up));
+  const Eigen::Vector3f up = right.cross(forward);
+  const float tan_half = std::tan(camera.fov_y_rad / 2);
+  glDepthFunc(GL_LEQUAL);
+  glDepthMask(GL_FALSE);
+  glUseProgram(r.sky_program);
+  glUniform3f(glGetUniformLocation(r.sky_program, "u_forward"), forward.x(), forward.y(), forward.z());
+  glUniform3f(glGetUniformLocation(r.sky_program, "u_right"), right.x(), right.y(), right.z());
+  glUniform3f(glGetUniformLocation(r.sky_program, "u_up"), up.x(), up.y(), up.z());
+  glUniform2f(glGetUniformLocation(r.sky_program, "u_tan_half"), tan_half * aspect, tan_half);
+  glBindVertexArray(r.sky_vao);
+  glDrawArrays(GL_TRIANGLES, 0, 3);
+  glBindVertexArray(0);
+  glDepthMask(GL_TRUE);
+  glDepthFunc(GL_LESS);
 
   // the submerged part once more, where the sea hides it (depth greater than the sea's),
   // blended over the surface: the load is seen entering the water
@@ -273,21 +281,34 @@ void FrameRenderer::Draw(const SceneSnapshot& scene, const SeaSurface& sea) {
   }
   glFinish();
 
-  // RGBA to RGB, rows already top-down
-  const uint8_t* src = r.osmesa_rgba.data();
-  uint8_t* dst = r.rgb.data();
-  for (std::size_t k = 0, pixels = std::size_t(r.w) * r.h; k < pixels; ++k, src += 4, dst += 3)
-    dst[0] = src[0], dst[1] = src[1], dst[2] = src[2];
-  if (r.settings.overlay) DrawOverlay(r.rgb, r.w, r.h, scene);
+  // every pixel is drawn each frame (the sky fills what the rest leaves), so the overlay
+  // can go into OSMesa's buffer: the next frame paints over it
+  if (r.settings.overlay) DrawOverlay(r.osmesa_rgba, r.w, r.h, scene);
+  r.rgb_current = false;
 }
 
-const std::vector<uint8_t>& FrameRenderer::rgb() const { return impl_->rgb; }
+const std::vector<uint8_t>& FrameRenderer::rgba() const { return impl_->osmesa_rgba; }
+
+const std::vector<uint8_t>& FrameRenderer::rgb() const {
+  Impl& r = *impl_;
+  if (!r.rgb_current) {
+    const uint8_t* src = r.osmesa_rgba.data();
+    uint8_t* dst = r.rgb.data();
+    for (std::size_t k = 0, pixels = std::size_t(r.w) * r.h; k < pixels; ++k, src += 4, dst += 3)
+      dst[0] = src[0], dst[1] = src[1], dst[2] = src[2];
+    r.rgb_current = true;
+  }
+  return r.rgb;
+}
 int FrameRenderer::width() const { return impl_->w; }
 int FrameRenderer::height() const { return impl_->h; }
 int FrameRenderer::triangle_count() const { return impl_->mesh_triangles + impl_->sea->triangle_count(); }
+int FrameRenderer::drawn_triangle_count() const {
+  return impl_->mesh_triangles + impl_->sea->drawn_triangle_count();
+}
 
 bool FrameRenderer::WritePng(const std::string& path, std::string* error) const {
-  return WriteRgbPng(path, impl_->rgb.data(), impl_->w, impl_->h, error);
+  return WriteRgbPng(path, rgb().data(), impl_->w, impl_->h, error);
 }
 
 bool FrameRenderer::Project(const Vec3d& world_m, double* x_px, double* y_px) const {

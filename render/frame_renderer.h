@@ -4,7 +4,7 @@
 //
 //   FrameRenderer r(settings);          // context, framebuffers, meshes
 //   r.Draw(snapshot, sea);              // one frame
-//   encoder.AddFrame(r.rgb().data());   // width * height * 3 bytes, top row first
+//   encoder.AddFrameRgba(r.rgba().data());  // width * height * 4 bytes, top row first
 #pragma once
 
 #include <cstdint>
@@ -29,7 +29,11 @@ class FrameRenderer {
   /// Renders one frame; the sea callback is called once per sea-grid vertex.
   void Draw(const SceneSnapshot& scene, const SeaSurface& sea);
 
-  /// The last frame, RGB, top row first, width * height * 3 bytes.
+  /// The last frame, RGBA, top row first, width * height * 4 bytes: as the renderer
+  /// leaves it, no copy (the alpha is what blending left: not an image's alpha).
+  const std::vector<uint8_t>& rgba() const;
+  /// The last frame, RGB, top row first, width * height * 3 bytes (made on the first call
+  /// after a Draw).
   const std::vector<uint8_t>& rgb() const;
   int width() const;
   int height() const;
@@ -41,8 +45,10 @@ class FrameRenderer {
   /// top row). False if the point is behind the camera.
   bool Project(const Vec3d& world_m, double* x_px, double* y_px) const;
 
-  /// Triangles drawn per frame (sea + meshes), for the benchmark.
+  /// Triangles of the scene (sea grid + meshes), and those the last frame drew (the sea
+  /// cells out of view are left out), for the benchmark.
   int triangle_count() const;
+  int drawn_triangle_count() const;
 
  private:
   struct Impl;

@@ -61,6 +61,11 @@ constexpr uint8_t kFont[95][7] = {
 };
 // clang-format on
 
+// RGB or RGBA, from the buffer's size
+std::size_t BytesPerPixel(const std::vector<uint8_t>& pixels, int width, int height) {
+  return pixels.size() / (static_cast<std::size_t>(width) * height);
+}
+
 std::string Format(const char* fmt, double v) {
   char b[64];
   std::snprintf(b, sizeof b, fmt, v);
@@ -71,8 +76,9 @@ std::string Format(const char* fmt, double v) {
 
 int TextWidthPx(const std::string& text, int scale) { return static_cast<int>(text.size()) * 6 * scale; }
 
-void DrawText(std::vector<uint8_t>& rgb, int width, int height, int x, int y, int scale, const std::string& text,
+void DrawText(std::vector<uint8_t>& pixels, int width, int height, int x, int y, int scale, const std::string& text,
               Rgb8 colour) {
+  const std::size_t bytes = BytesPerPixel(pixels, width, height);
   for (std::size_t i = 0; i < text.size(); ++i) {
     const unsigned char ch = static_cast<unsigned char>(text[i]);
     const uint8_t* glyph = kFont[(ch >= 32 && ch <= 126) ? ch - 32 : '?' - 32];
@@ -85,19 +91,20 @@ void DrawText(std::vector<uint8_t>& rgb, int width, int height, int x, int y, in
           for (int dx = 0; dx < scale; ++dx) {
             const int px = gx + col * scale + dx, py = y + row * scale + dy;
             if (px < 0 || py < 0 || px >= width || py >= height) continue;
-            uint8_t* p = &rgb[(static_cast<std::size_t>(py) * width + px) * 3];
+            uint8_t* p = &pixels[(static_cast<std::size_t>(py) * width + px) * bytes];
             p[0] = colour.r, p[1] = colour.g, p[2] = colour.b;
           }
       }
   }
 }
 
-void ShadeRect(std::vector<uint8_t>& rgb, int width, int height, int x, int y, int w, int h, float alpha) {
+void ShadeRect(std::vector<uint8_t>& pixels, int width, int height, int x, int y, int w, int h, float alpha) {
+  const std::size_t bytes = BytesPerPixel(pixels, width, height);
   const int x0 = std::max(0, x), y0 = std::max(0, y), x1 = std::min(width, x + w), y1 = std::min(height, y + h);
   const float keep = 1.0f - alpha;
   for (int py = y0; py < y1; ++py)
     for (int px = x0; px < x1; ++px) {
-      uint8_t* p = &rgb[(static_cast<std::size_t>(py) * width + px) * 3];
+      uint8_t* p = &pixels[(static_cast<std::size_t>(py) * width + px) * bytes];
       for (int c = 0; c < 3; ++c) p[c] = static_cast<uint8_t>(p[c] * keep);
     }
 }
@@ -111,15 +118,15 @@ std::vector<std::string> OverlayLines(const SceneSnapshot& scene) {
   return lines;
 }
 
-void DrawOverlay(std::vector<uint8_t>& rgb, int width, int height, const SceneSnapshot& scene) {
+void DrawOverlay(std::vector<uint8_t>& pixels, int width, int height, const SceneSnapshot& scene) {
   const int scale = std::max(1, (height + 180) / 360);  // 2 at 540 and 720 rows, 3 at 1080
   const int margin = 6 * scale, line_h = 10 * scale;
   const std::vector<std::string> lines = OverlayLines(scene);
   int text_w = 0;
   for (const auto& l : lines) text_w = std::max(text_w, TextWidthPx(l, scale));
-  ShadeRect(rgb, width, height, margin / 2, margin / 2, text_w + margin, line_h * int(lines.size()) + margin, 0.55f);
+  ShadeRect(pixels, width, height, margin / 2, margin / 2, text_w + margin, line_h * int(lines.size()) + margin, 0.55f);
   for (std::size_t i = 0; i < lines.size(); ++i)
-    DrawText(rgb, width, height, margin, margin + int(i) * line_h, scale, lines[i], Rgb8{255, 255, 255});
+    DrawText(pixels, width, height, margin, margin + int(i) * line_h, scale, lines[i], Rgb8{255, 255, 255});
 }
 
 }  // namespace heavesim::render

@@ -1,4 +1,4 @@
-// The text overlay (time, rope length, compensation error), drawn into the finished RGB
+// The text overlay (time, rope length, compensation error), drawn into the finished RGB(A)
 // frame on the CPU with a built-in 5x7 bitmap font. Why not GL text: no Debian-packaged
 // GL text library works in an OSMesa core-profile context without a window system
 // (FTGL and GLUT's bitmap fonts need the legacy fixed-function pipeline), and a few
@@ -21,17 +21,17 @@ struct Rgb8 {
 int TextWidthPx(const std::string& text, int scale);
 
 /// Draws ASCII text (32..126; others as '?') with its top-left corner at (x, y) into a
-/// top-down RGB buffer; pixels outside the frame are clipped.
-void DrawText(std::vector<uint8_t>& rgb, int width, int height, int x, int y, int scale, const std::string& text,
+/// top-down RGB or RGBA buffer (told apart by its size); pixels outside the frame are clipped.
+void DrawText(std::vector<uint8_t>& pixels, int width, int height, int x, int y, int scale, const std::string& text,
               Rgb8 colour);
 
 /// Darkens a rectangle (alpha 0..1 of black) behind the text so it reads on sky and sea.
-void ShadeRect(std::vector<uint8_t>& rgb, int width, int height, int x, int y, int w, int h, float alpha);
+void ShadeRect(std::vector<uint8_t>& pixels, int width, int height, int x, int y, int w, int h, float alpha);
 
 /// The lines the overlay shows for a snapshot, e.g. "t = 12.34 s".
 std::vector<std::string> OverlayLines(const SceneSnapshot& scene);
 
 /// Draws OverlayLines in the top-left corner, scaled with the frame height.
-void DrawOverlay(std::vector<uint8_t>& rgb, int width, int height, const SceneSnapshot& scene);
+void DrawOverlay(std::vector<uint8_t>& pixels, int width, int height, const SceneSnapshot& scene);
 
 }  // namespace heavesim::render

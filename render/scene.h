@@ -54,6 +54,8 @@ struct RenderSettings {
   int sea_threads = 1;          // threads calling SeaSurface at once; > 1 only for a thread-safe
                                 // callback (WaveField::Elevation is const: 2 is safe with it)
   double sea_radius_m = 400.0;  // half-width of the sea grid (spacing 2.5 m at the centre, grows outwards)
+  double sea_height_bound_m = 30.0;  // |eta| stays below it: the sea is sampled and drawn only where
+                                     // the camera can see it (a higher sea draws every cell); 0 = always all
   double haze_distance_m = 320.0;  // fog; 0 = none
   bool overlay = true;          // time, rope length, compensation error in the corner
 };

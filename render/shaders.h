@@ -117,7 +117,7 @@ out vec3 v_ray;
 void main() {
   vec2 p = vec2(float((gl_VertexID << 1) & 2), float(gl_VertexID & 2)) * 2.0 - 1.0;
   v_ray = u_forward + p.x * u_tan_half.x * u_right + p.y * u_tan_half.y * u_up;
-  gl_Position = vec4(p, 0.0, 1.0);
+  gl_Position = vec4(p, 1.0, 1.0);  // on the far plane: depth 1, where nothing was drawn
 }
 )";
 

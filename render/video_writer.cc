@@ -17,6 +17,7 @@ extern "C" {
 #include <mutex>
 #include <stdexcept>
 #include <thread>
+#include <type_traits>
 #include <vector>
 
 namespace heavesim::render {
@@ -91,6 +92,42 @@ struct VideoWriter::Impl {
     frame->pts = next_pts++;
     Ok(avcodec_send_frame(codec, frame), "encoding " + path);
     Drain();
+  }
+
+  // copies an RGB (3 bytes a pixel) or RGBA (4) frame into the queue
+  void Queue(const uint8_t* rgb, int bytes_per_pixel) {
+    Impl& v = *this;
+    if (v.closed) throw std::logic_error("video: AddFrame after Close on " + v.path);
+    std::vector<uint8_t> buffer;
+    {
+      // wait for room (the encoder is at most kMaxQueued frames behind)
+      std::unique_lock<std::mutex> lock(v.mutex);
+      v.changed.wait(lock, [&] { return v.queue.size() < Impl::kMaxQueued || v.error; });
+      if (v.error) std::rethrow_exception(v.error);
+      if (!v.spare.empty()) {
+        buffer = std::move(v.spare.back());
+        v.spare.pop_back();
+      }
+    }
+    // the copy swaps R and B on the way: swscale's BGR24 -> yuv420p path is its fast
+    // special case (about 4x faster than RGB24 through the general scaler, FFmpeg 5.1)
+    const std::size_t pixels = static_cast<std::size_t>(v.w) * v.h;
+    buffer.resize(3 * pixels);
+    uint8_t* dst = buffer.data();
+    auto swap = [&](auto stride) {  // the stride as a constant, so the loop vectorises
+      for (std::size_t k = 0; k < pixels; ++k, dst += 3, rgb += decltype(stride)::value)
+        dst[0] = rgb[2], dst[1] = rgb[1], dst[2] = rgb[0];
+    };
+    if (bytes_per_pixel == 4)
+      swap(std::integral_constant<int, 4>{});
+    else
+      swap(std::integral_constant<int, 3>{});
+    {
+      std::lock_guard<std::mutex> lock(v.mutex);
+      v.queue.push_back(std::move(buffer));
+      ++v.frames_added;
+    }
+    v.changed.notify_all();
   }
 
   void Work() {
@@ -198,33 +235,8 @@ VideoWriter::~VideoWriter() {
   }
 }
 
-void VideoWriter::AddFrame(const uint8_t* rgb) {
-  Impl& v = *impl_;
-  if (v.closed) throw std::logic_error("video: AddFrame after Close on " + v.path);
-  std::vector<uint8_t> buffer;
-  {
-    // wait for room (the encoder is at most kMaxQueued frames behind)
-    std::unique_lock<std::mutex> lock(v.mutex);
-    v.changed.wait(lock, [&] { return v.queue.size() < Impl::kMaxQueued || v.error; });
-    if (v.error) std::rethrow_exception(v.error);
-    if (!v.spare.empty()) {
-      buffer = std::move(v.spare.back());
-      v.spare.pop_back();
-    }
-  }
-  // the copy swaps R and B on the way: swscale's BGR24 -> yuv420p path is its fast
-  // special case (about 4x faster than RGB24 through the general scaler, FFmpeg 5.1)
-  const std::size_t bytes = static_cast<std::size_t>(v.w) * v.h * 3;
-  buffer.resize(bytes);
-  uint8_t* dst = buffer.data();
-  for (std::size_t k = 0; k < bytes; k += 3) dst[k] = rgb[k + 2], dst[k + 1] = rgb[k + 1], dst[k + 2] = rgb[k];
-  {
-    std::lock_guard<std::mutex> lock(v.mutex);
-    v.queue.push_back(std::move(buffer));
-    ++v.frames_added;
-  }
-  v.changed.notify_all();
-}
+void VideoWriter::AddFrame(const uint8_t* rgb) { impl_->Queue(rgb, 3); }
+void VideoWriter::AddFrameRgba(const uint8_t* rgba) { impl_->Queue(rgba, 4); }
 
 void VideoWriter::Close() {
   Impl& v = *impl_;

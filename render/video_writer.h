@@ -2,7 +2,7 @@
 // RGB -> yuv420p), no shelling out. No FFmpeg header leaks out of this interface.
 //
 //   VideoWriter video("run.mp4", 1280, 720, 30.0);
-//   for (...) video.AddFrame(renderer.rgb().data());
+//   for (...) video.AddFrameRgba(renderer.rgba().data());
 //   video.Close();  // flushes the encoder and writes the trailer (the destructor does too)
 #pragma once
 
@@ -29,6 +29,8 @@ class VideoWriter {
   /// caller may reuse its buffer at once). An encoder thread converts and encodes it;
   /// AddFrame waits when that thread is 3 frames behind, and rethrows its errors.
   void AddFrame(const uint8_t* rgb);
+  /// The same from width * height * 4 bytes of RGBA (the alpha is ignored).
+  void AddFrameRgba(const uint8_t* rgba);
   /// Encodes what is queued, flushes the encoder and writes the trailer; further frames
   /// are an error. Throws std::runtime_error with FFmpeg's message on failure.
   void Close();

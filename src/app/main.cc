@@ -143,6 +143,12 @@ int main(int argc, char** argv) {
     cmd->add_option("--camera", render_request.camera, "side | overview | follow-load (default side)");
     cmd->add_option("--from", render_request.from_s, "start time, s");
     cmd->add_option("--to", render_request.to_s, "end time, s (default: the end)");
+    cmd->add_option("--preset", render_request.x264_preset,
+                    "libx264 speed preset (default veryfast; ultrafast renders faster, files ~3x larger)")
+        ->check(CLI::IsMember({"ultrafast", "superfast", "veryfast", "faster", "fast", "medium", "slow", "slower",
+                               "veryslow"}));
+    cmd->add_option("--crf", render_request.crf, "libx264 quality, 0 (lossless) to 51 (default 23)")
+        ->check(CLI::Range(0, 51));
   };
   add_render_options(run);
   CLI::App* render_cmd = app.add_subcommand("render", "render a saved run to an H.264 MP4 (or PNG frames)");

@@ -38,7 +38,9 @@ struct Staging {
   double slack_threshold_N = 0.0;  // the scenario's slack criterion (lift.*), for the overlay
 };
 
-Staging Stage(const Scenario& s, const RenderRequest& r) {
+// sea_height_bound_m: a bound on |eta| (WaveField::MaxElevationBound), so that the renderer
+// samples and draws only the sea in view
+Staging Stage(const Scenario& s, const RenderRequest& r, double sea_height_bound_m) {
   Staging out;
   const HullModel hull = BuildHullModel(s.hull, s.sea.water_density_kgpm3, s.sea.gravity_mps2);
   out.settings.width_px = r.width_px;
@@ -49,6 +51,7 @@ Staging Stage(const Scenario& s, const RenderRequest& r) {
   out.settings.payload_size_m = V(PayloadBoundingBox(s.payload));  // a cylinder or sphere is drawn as its box
   out.settings.hull_box_m = {s.hull.length_m, s.hull.beam_m, s.hull.depth_m};
   out.settings.sea_threads = 2;  // WaveField::Elevation is const and thread-safe
+  out.settings.sea_height_bound_m = sea_height_bound_m;
   out.cog_in_mesh = V(hull.cog_in_hull_m);
   out.crane_base = render::CraneBaseOnDeck(V(s.crane.boom_tip_m), hull.length_m, hull.beam_m, s.hull.depth_m);
   const double g = s.sea.gravity_mps2;
@@ -92,12 +95,13 @@ class FrameSink {
     if (!r.frames_dir.empty()) {
       fs::create_directories(r.frames_dir);
     } else {
-      video_ = std::make_unique<render::VideoWriter>(r.out_path, r.width_px, r.height_px, r.fps);
+      video_ = std::make_unique<render::VideoWriter>(r.out_path, r.width_px, r.height_px, r.fps, r.x264_preset,
+                                                     r.crf);
     }
   }
   void Add(const render::FrameRenderer& renderer) {
     if (video_) {
-      video_->AddFrame(renderer.rgb().data());
+      video_->AddFrameRgba(renderer.rgba().data());
     } else {
       char name[32];
       std::snprintf(name, sizeof name, "frame_%05ld.png", count_);
@@ -153,7 +157,7 @@ int RenderRunDirectory(const std::string& run_dir, const RenderRequest& request)
   }
   const Scenario& s = *load.scenario;
   const WaveField waves = WaveField::FromParams(s.sea, s.seed);
-  const Staging st = Stage(s, request);
+  const Staging st = Stage(s, request, waves.MaxElevationBound());
   render::FrameRenderer renderer(st.settings);
   FrameSink sink(request);
 
@@ -190,7 +194,10 @@ int RenderRunDirectory(const std::string& run_dir, const RenderRequest& request)
 
 struct LiveRender::Impl {
   Impl(const Scenario& s, const RenderRequest& r)
-      : request(r), staging(Stage(s, r)), renderer(staging.settings), sink(r) {}
+      : request(r),
+        staging(Stage(s, r, WaveField::FromParams(s.sea, s.seed).MaxElevationBound())),
+        renderer(staging.settings),
+        sink(r) {}
   RenderRequest request;
   Staging staging;
   render::FrameRenderer renderer;

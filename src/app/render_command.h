@@ -20,6 +20,8 @@ struct RenderRequest {
   std::string camera = "side";
   double from_s = 0.0;
   double to_s = -1.0;      // < 0: to the end
+  std::string x264_preset = "veryfast";
+  int crf = 23;
 };
 
 /// Parses "1280x720"; false on anything else.

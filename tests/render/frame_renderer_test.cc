@@ -158,6 +158,39 @@ TEST(FrameRenderer, FrameIsNotBlankAndRepeats) {
   EXPECT_EQ(first, parallel.rgb());
 }
 
+TEST(FrameRenderer, SeaCellsOutOfViewAreLeftOutWithoutChangingAPixel) {
+  // the swell is 0.8 m high: with that bound the cells out of view are neither sampled nor
+  // drawn; with 0 every cell is; with a bound below the swell the renderer notices and
+  // draws every cell. All three must give the same bytes, from every camera.
+  for (const char* camera : {"side", "overview", "follow-load"}) {
+    RenderSettings all = Small(camera), culled = Small(camera), too_low = Small(camera);
+    all.sea_height_bound_m = 0.0;
+    culled.sea_height_bound_m = 0.8;
+    too_low.sea_height_bound_m = 0.1;
+    FrameRenderer a(all), c(culled), t(too_low);
+    a.Draw(KnownPose(), SwellSea);
+    c.Draw(KnownPose(), SwellSea);
+    t.Draw(KnownPose(), SwellSea);
+    EXPECT_EQ(a.rgb(), c.rgb()) << camera;
+    EXPECT_EQ(a.rgb(), t.rgb()) << camera;
+    EXPECT_EQ(a.drawn_triangle_count(), a.triangle_count()) << camera;
+    EXPECT_EQ(t.drawn_triangle_count(), t.triangle_count()) << camera;
+    EXPECT_LT(c.drawn_triangle_count(), c.triangle_count()) << camera;
+  }
+}
+
+TEST(FrameRenderer, RgbaIsTheRgbFrameWithAlpha) {
+  FrameRenderer renderer(Small("side"));
+  renderer.Draw(KnownPose(), SwellSea);
+  const std::vector<uint8_t>& rgba = renderer.rgba();
+  const std::vector<uint8_t>& rgb = renderer.rgb();
+  ASSERT_EQ(rgba.size(), 480u * 270u * 4u);
+  std::size_t differ = 0;
+  for (std::size_t k = 0; k < 480u * 270u; ++k)
+    for (int c = 0; c < 3; ++c) differ += rgba[4 * k + c] != rgb[3 * k + c];
+  EXPECT_EQ(differ, 0u);
+}
+
 TEST(FrameRenderer, OverlayWritesWhiteTextTopLeft) {
   RenderSettings settings = Small("side");
   FrameRenderer with(settings);

@@ -51,32 +51,38 @@ TEST(VideoWriter, TwoSecondsAt30FpsIsSixtyH264Frames) {
   std::filesystem::remove(path);
 }
 
-TEST(VideoWriter, KeepsTheColours) {
-  // left half the load's orange, right half sky blue: the first frame decodes to them
+TEST(VideoWriter, KeepsTheColoursFromRgbAndRgba) {
+  // left half the load's orange, right half sky blue: the first frame decodes to them,
+  // whether it came as RGB or as RGBA (whose alpha the writer must skip)
   const int w = 128, h = 64;
-  std::vector<uint8_t> rgb(w * h * 3);
+  std::vector<uint8_t> rgb(w * h * 3), rgba(w * h * 4);
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x) {
       uint8_t* p = &rgb[(y * w + x) * 3];
       const bool left = x < w / 2;
       p[0] = left ? 240 : 110, p[1] = left ? 100 : 160, p[2] = left ? 10 : 230;
+      uint8_t* q = &rgba[(y * w + x) * 4];
+      q[0] = p[0], q[1] = p[1], q[2] = p[2], q[3] = 17;
     }
-  const auto path = std::filesystem::temp_directory_path() / "heavesim_video_colour_test.mp4";
-  {
-    VideoWriter video(path.string(), w, h, 30.0);
-    for (int k = 0; k < 10; ++k) video.AddFrame(rgb.data());
-    video.Close();
+  for (const bool with_alpha : {false, true}) {
+    const auto path = std::filesystem::temp_directory_path() / "heavesim_video_colour_test.mp4";
+    {
+      VideoWriter video(path.string(), w, h, 30.0);
+      for (int k = 0; k < 10; ++k) with_alpha ? video.AddFrameRgba(rgba.data()) : video.AddFrame(rgb.data());
+      video.Close();
+    }
+    int dw = 0, dh = 0;
+    const std::vector<uint8_t> back = DecodeFirstFrameRgb(path.string(), &dw, &dh);
+    ASSERT_EQ(dw, w);
+    ASSERT_EQ(dh, h);
+    for (const int x : {w / 4, 3 * w / 4}) {
+      const uint8_t* want = &rgb[(h / 2 * w + x) * 3];
+      const uint8_t* got = &back[(h / 2 * w + x) * 3];
+      for (int c = 0; c < 3; ++c)
+        EXPECT_NEAR(got[c], want[c], 8) << "x " << x << " channel " << c << (with_alpha ? " (RGBA)" : " (RGB)");
+    }
+    std::filesystem::remove(path);
   }
-  int dw = 0, dh = 0;
-  const std::vector<uint8_t> back = DecodeFirstFrameRgb(path.string(), &dw, &dh);
-  ASSERT_EQ(dw, w);
-  ASSERT_EQ(dh, h);
-  for (const int x : {w / 4, 3 * w / 4}) {
-    const uint8_t* want = &rgb[(h / 2 * w + x) * 3];
-    const uint8_t* got = &back[(h / 2 * w + x) * 3];
-    for (int c = 0; c < 3; ++c) EXPECT_NEAR(got[c], want[c], 8) << "x " << x << " channel " << c;
-  }
-  std::filesystem::remove(path);
 }
 
 TEST(VideoWriter, RejectsOddSizesAndBadPaths) {
