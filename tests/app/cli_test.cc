@@ -108,6 +108,27 @@ TEST(CliTest, RunWritesTimeseriesAndSummary) {
   fs::remove_all(dir);
 }
 
+TEST(CliTest, RenderTakesTheEncodersPresetAndQuality) {
+  // the same frames at two libx264 settings: both files are written, and CRF 40 (coarser)
+  // makes the smaller one; an unknown preset is refused before anything is written
+  const fs::path dir = TempDir("render");
+  ASSERT_EQ(Heavesim("run " + Scenario("scenarios/paper/case1.yaml") + " --set duration_s=2 --out " +
+                     (dir / "run").string())
+                .exit_code,
+            0);
+  const std::string base = "render " + (dir / "run").string() + " --size 320x180 --preset ultrafast --out ";
+  const auto fine = Heavesim(base + (dir / "fine.mp4").string() + " --crf 10");
+  const auto coarse = Heavesim(base + (dir / "coarse.mp4").string() + " --crf 40");
+  ASSERT_EQ(fine.exit_code, 0) << fine.output;
+  ASSERT_EQ(coarse.exit_code, 0) << coarse.output;
+  EXPECT_GT(fs::file_size(dir / "fine.mp4"), fs::file_size(dir / "coarse.mp4"));
+  const auto bad = Heavesim("render " + (dir / "run").string() + " --preset warp --out " + (dir / "bad.mp4").string());
+  EXPECT_NE(bad.exit_code, 0);
+  EXPECT_NE(bad.output.find("--preset"), std::string::npos) << bad.output;
+  EXPECT_FALSE(fs::exists(dir / "bad.mp4"));
+  fs::remove_all(dir);
+}
+
 TEST(CliTest, TwoRunsGiveIdenticalBytes) {
   const fs::path dir = TempDir("det");
   const std::string base = "run " + Scenario("scenarios/paper/case2.yaml") + " --set duration_s=5 --out ";

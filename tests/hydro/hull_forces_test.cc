@@ -10,6 +10,7 @@
 #include <iostream>
 
 #include "hydro/pressure_integration.h"
+#include "field_pressure_integral.h"
 
 namespace heavesim {
 namespace {
@@ -219,16 +220,7 @@ TEST(PressureHullForces, DrySkipIsExact) {
   pose.orientation = Quat(Eigen::AngleAxisd(0.05, Vec3(1, 2, 0.5).normalized()));
   for (double t : {0.0, 2.0, 5.5}) {
     const Wrench w = forces.Compute(pose, t);
-    std::vector<Vec3> r, x;
-    for (const Vec3& v : h.mesh_body.vertices_m) {
-      r.push_back(pose.orientation.toRotationMatrix() * v);
-      x.push_back(r.back() + pose.position_m);
-    }
-    std::vector<double> p;
-    sea.PressureAt(x, t, p);
-    const std::vector<double> areas = hydro_internal::TriangleAreas(h.mesh_body);
-    const auto all = hydro_internal::IntegratePositivePressure(h.mesh_body.triangles, nullptr,
-                                                               r.data(), p.data(), areas.data());
+    const auto all = testing::FieldPressureIntegral(h, sea, pose, t);
     EXPECT_NEAR((w.force_N - all.force_N).norm(), 0.0, 1e-11 * h.mass_kg * kG);
     EXPECT_NEAR((w.moment_Nm - all.moment_Nm).norm(), 0.0, 1e-11 * h.mass_kg * kG * h.length_m);
     EXPECT_LT(forces.last_active_triangles(), static_cast<int>(h.mesh_body.triangles.size()));

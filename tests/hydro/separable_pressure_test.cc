@@ -13,6 +13,7 @@
 #include "common/cpu_features.h"
 #include "hydro/hull_forces.h"
 #include "hydro/pressure_integration.h"
+#include "field_pressure_integral.h"
 
 namespace heavesim {
 namespace {
@@ -174,7 +175,6 @@ void ExpectTablesMatchTheField(const SeaParams& sea_params, const std::vector<do
   const WaveField sea = WaveField::FromParams(sea_params, 3);
   const PressureHullForces forces(h, sea);
   ASSERT_TRUE(forces.uses_axis_tables());
-  const std::vector<double> areas = hydro_internal::TriangleAreas(h.mesh_body);
   const double weight_N = h.mass_kg * kG;
   int pose_index = 0;
   for (double t : times) {
@@ -184,15 +184,7 @@ void ExpectTablesMatchTheField(const SeaParams& sea_params, const std::vector<do
       pose.orientation = Quat(Eigen::AngleAxisd(0.08, axis.normalized()));
       ++pose_index;
       const Wrench w = forces.Compute(pose, t);
-      std::vector<Vec3> r, x;
-      for (const Vec3& v : h.mesh_body.vertices_m) {
-        r.push_back(pose.orientation.toRotationMatrix() * v);
-        x.push_back(r.back() + pose.position_m);
-      }
-      std::vector<double> p;
-      sea.PressureAt(x, t, p);
-      const auto all = hydro_internal::IntegratePositivePressure(h.mesh_body.triangles, nullptr,
-                                                                 r.data(), p.data(), areas.data());
+      const auto all = testing::FieldPressureIntegral(h, sea, pose, t);
       EXPECT_NEAR((w.force_N - all.force_N).norm(), 0.0, 1e-11 * weight_N) << t;
       EXPECT_NEAR((w.moment_Nm - all.moment_Nm).norm(), 0.0, 1e-11 * weight_N * h.length_m) << t;
     }
