@@ -6,32 +6,17 @@
 # old / new, and whether a frame from each build is byte-identical.
 # Usage: bench/renders_before_after.sh OLD_HEAVESIM NEW_HEAVESIM [N]   (N default 3)
 set -euo pipefail
-[ $# -ge 2 ] || { echo "usage: $0 OLD_HEAVESIM NEW_HEAVESIM [N]" >&2; exit 2; }
-cd "$(dirname "$0")/.."
-old=$1 new=$2 n=${3:-3}
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
+. "$(dirname "$0")/before_after.sh"
+
+# render_case BIN WHICH RUN_DIR
+render_case() { "$1" render "$3" --out "$tmp/$2.mp4" > /dev/null 2>&1; }
 
 # row LABEL CLIP_S SCENARIO
 row() {
   local label=$1 clip=$2 scenario=$3
   local run="$tmp/run_$(basename "$scenario" .yaml)"
   "$new" run "$scenario" --set duration_s="$clip" --out "$run" --force > /dev/null 2>&1
-  local best_old="" best_new="" t0 t1 w
-  for _ in $(seq "$n"); do
-    for which in old new; do
-      local bin=$old; [ "$which" = new ] && bin=$new
-      t0=$(date +%s.%N)
-      "$bin" render "$run" --out "$tmp/$which.mp4" > /dev/null 2>&1
-      t1=$(date +%s.%N)
-      w=$(echo "$t1 - $t0" | bc -l)
-      if [ "$which" = old ]; then
-        if [ -z "$best_old" ] || [ "$(echo "$w < $best_old" | bc -l)" = 1 ]; then best_old=$w; fi
-      else
-        if [ -z "$best_new" ] || [ "$(echo "$w < $best_new" | bc -l)" = 1 ]; then best_new=$w; fi
-      fi
-    done
-  done
+  best_of_both render_case "$run"
   # one frame, a third of the way in, from each build
   local at
   at=$(echo "$clip / 3" | bc -l)

@@ -6,31 +6,20 @@
 # ratio old / new, and the two summaries' CE, so that a speed-up shows what it changed.
 # Usage: bench/runs_before_after.sh OLD_HEAVESIM NEW_HEAVESIM [N]   (N default 3)
 set -euo pipefail
-[ $# -ge 2 ] || { echo "usage: $0 OLD_HEAVESIM NEW_HEAVESIM [N]" >&2; exit 2; }
-cd "$(dirname "$0")/.."
-old=$1 new=$2 n=${3:-3}
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
+. "$(dirname "$0")/before_after.sh"
+
+# run_case BIN WHICH DURATION_S SCENARIO [--set k=v ...]
+run_case() {
+  local bin=$1 which=$2 duration=$3 scenario=$4
+  shift 4
+  "$bin" run "$scenario" --set duration_s="$duration" "$@" --out "$tmp/$which" --force > /dev/null 2>&1
+}
 
 # row LABEL DURATION_S SCENARIO [--set k=v ...]
 row() {
   local label=$1 duration=$2 scenario=$3
   shift 3
-  local best_old="" best_new="" t0 t1 w
-  for _ in $(seq "$n"); do
-    for which in old new; do
-      local bin=$old; [ "$which" = new ] && bin=$new
-      t0=$(date +%s.%N)
-      "$bin" run "$scenario" --set duration_s="$duration" "$@" --out "$tmp/$which" --force > /dev/null 2>&1
-      t1=$(date +%s.%N)
-      w=$(echo "$t1 - $t0" | bc -l)
-      if [ "$which" = old ]; then
-        if [ -z "$best_old" ] || [ "$(echo "$w < $best_old" | bc -l)" = 1 ]; then best_old=$w; fi
-      else
-        if [ -z "$best_new" ] || [ "$(echo "$w < $best_new" | bc -l)" = 1 ]; then best_new=$w; fi
-      fi
-    done
-  done
+  best_of_both run_case "$duration" "$scenario" "$@"
   local ce_old ce_new
   ce_old=$( (grep -o '"ce_percent": *[-0-9.e+]*' "$tmp/old/summary.json" || true) | head -1 | sed 's/.*: *//')
   ce_new=$( (grep -o '"ce_percent": *[-0-9.e+]*' "$tmp/new/summary.json" || true) | head -1 | sed 's/.*: *//')
