@@ -2,8 +2,9 @@
 # (R_s 4 -> 5 ohm, L_d = L_q 0.07 -> 0.08 mH).
 # It extends the strict case and changes only what scenarios/README.md ("The paper's
 # comparison read faithfully") lists: Formula (37)'s limits bound the deviation
-# W~ = W - W_r (Formulas 22, 36), and the drive is sized by the rule of "Sizing the
-# drive" for the largest need of the eight cases (Cases 1 and 4: 2.28 m/s, 677 V).
+# W~ = W - W_r (Formulas 22, 36), the drive is sized by the rule of "Sizing the
+# drive" for the largest need of the eight cases (Cases 1 and 4: 2.28 m/s, 677 V),
+# and the oracle's future is the compensated run's own.
 extends: ../paper/case8.yaml
 
 control:
@@ -20,3 +21,8 @@ drive:
 payload:
   size_m: [1, 1, 1]
   hydrodynamics: false
+
+# the oracle knows the future of the compensated run, not of the passive one: under
+# compensation the rope's length changes and the swing with it (predict.oracle_record)
+predict:
+  oracle_record: closed_loop

@@ -1,10 +1,10 @@
 // Prediction of the reference over the horizon: the winch's reference is the rope
 // length that keeps the load at its set-point, l_ref(t) (metres). The controller
 // needs l_ref(k), l_ref(k+1), ..., l_ref(k+Np) at the control period T.
-//   oracle: the future known exactly, as the paper assumes: recorded from a passive
-//           pre-run of the same seeded sea; anchored on today's measurement (the
-//           preview starts at what the sensors measure) and shifted by a smoothed offset
-//           further ahead
+//   oracle: the future known exactly, as the paper assumes: recorded from a pre-run of
+//           the same seeded sea (passive, or closed-loop: see OracleRecord); anchored on
+//           today's measurement (the preview starts at what the sensors measure) and
+//           shifted by a smoothed offset further ahead
 //   ar:     causal; an autoregressive model of the measured reference fitted online by
 //           recursive least squares with forgetting, iterated Np steps ahead
 //   harmonic: causal; a Kalman filter on a level with a rate plus a bank of oscillators
@@ -21,12 +21,25 @@ namespace heavesim {
 
 enum class PredictorKind { kOracle, kAutoregressive, kHarmonic };
 
+/// Which pre-run the oracle reads the future from.
+///   passive: the winch holding its pay-out profile, as the paper's one-way simulation
+///            computes its reference.
+///   closed_loop: the compensated run itself, by fixed-point iteration: pass 1 runs the
+///            closed loop on the passive record, pass n on the record of pass n - 1.
+///            Under compensation the rope's length changes with the heave, which drives
+///            the pendulum parametrically, so the swing (and the swing's part of the
+///            reference) departs from the passive one; only the closed loop's own record
+///            is the future the run will meet (sim/oracle_record.h).
+enum class OracleRecord { kPassive, kClosedLoop };
+
 struct PredictorParams {
   PredictorKind kind = PredictorKind::kOracle;
   int ar_order = 8;              // AR model order (past samples used)
   double ar_forgetting = 0.999;  // RLS forgetting factor per sample
   int ar_decimation = 5;         // fit the AR model on every n-th control sample
   double oracle_offset_s = 1.0;  // the oracle's offset filter and anchor decay, s
+  OracleRecord oracle_record = OracleRecord::kPassive;
+  int oracle_iterations = 2;     // closed_loop: closed-loop pre-runs, each on the last one's record
   // the harmonic predictor's wave model (harmonic_predictor.cc says where each comes from)
   int harmonic_count = 24;               // oscillators in the bank
   double harmonic_min_radps = 0.25;      // lowest oscillator frequency, rad/s
@@ -53,8 +66,8 @@ class ReferencePredictor {
   virtual void LoadState(StateReader& in) = 0;
 };
 
-/// The passive pre-run's reference at t = i * period, read while it may still be being
-/// recorded on another thread (sim/model.h PassiveRun).
+/// A pre-run's reference at t = i * period, read while it may still be being recorded
+/// on another thread (sim/model.h PassiveRun).
 class RecordedReference {
  public:
   virtual ~RecordedReference() = default;

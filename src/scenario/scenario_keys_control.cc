@@ -222,6 +222,9 @@ void ReadPredict(ReadContext& ctx, MapView& predict, double control_period_s, Pr
   predict.Number("ar_forgetting", &p->ar_forgetting, Range{0.0, 1.0, true, false});
   predict.Integer("ar_decimation", &p->ar_decimation, 1, 1000);
   predict.Number("oracle_offset_s", &p->oracle_offset_s, Range::Positive());
+  predict.Enum("oracle_record", &p->oracle_record,
+               {{"passive", OracleRecord::kPassive}, {"closed_loop", OracleRecord::kClosedLoop}});
+  predict.Integer("oracle_iterations", &p->oracle_iterations, 1, 10);
   predict.Integer("harmonic_count", &p->harmonic_count, 1, 100);
   predict.Number("harmonic_min_radps", &p->harmonic_min_radps, Range::Positive());
   predict.Number("harmonic_max_radps", &p->harmonic_max_radps, Range::Positive());

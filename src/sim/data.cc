@@ -35,7 +35,8 @@ Data::Data(const Model& model)
     const PassiveRun* passive = model.passive.get();
     const double reference_std_m =
         passive && model.scenario.sensors.noise_fraction > 0.0 ? passive->record().reference_std_m : 0.0;
-    winch = std::make_unique<WinchLoop>(model.scenario, passive, reference_std_m, rope, model.rates);
+    const RecordedReference* oracle_record = model.oracle_record ? model.oracle_record.get() : passive;
+    winch = std::make_unique<WinchLoop>(model.scenario, oracle_record, reference_std_m, rope, model.rates);
     if (winch->drum()) def.drum = *winch->drum();
   }
   engine = std::make_unique<Engine>(def);

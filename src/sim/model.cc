@@ -217,7 +217,16 @@ std::shared_ptr<const Model> CompileModel(const Scenario& scenario, const Compil
     m->passive = options.passive ? options.passive
                                  : RecordPassiveRun(scenario, options.concurrent_passive && SecondCoreAvailable(),
                                                     options.hydro_database);
+  const PredictorParams& predict = scenario.predict;
+  if (m->driven && predict.kind == PredictorKind::kOracle && predict.oracle_record == OracleRecord::kClosedLoop)
+    m->oracle_record = RecordClosedLoopOracle(*m, predict.oracle_iterations, &m->oracle_report);
   return m;
+}
+
+long PreRunStopStep(const Model& model) {
+  const long horizon_steps =
+      static_cast<long>(PreviewHorizon(model.scenario.control.controller) + 1) * model.rates.control_every;
+  return model.rates.total_steps + horizon_steps;
 }
 
 std::shared_ptr<const PassiveRun> RecordPassiveRun(const Scenario& scenario, bool concurrent,
@@ -226,11 +235,7 @@ std::shared_ptr<const PassiveRun> RecordPassiveRun(const Scenario& scenario, boo
   passive.force_passive = true;
   passive.hydro_database = std::move(hydro_database);
   auto model = CompileModel(scenario, passive);
-  // one prediction horizon past the end: the preview near the end is the real future,
-  // and a run cut short sees what the same run taken further sees
-  const long horizon_steps =
-      static_cast<long>(PreviewHorizon(scenario.control.controller) + 1) * model->rates.control_every;
-  const long stop_step = model->rates.total_steps + horizon_steps;
+  const long stop_step = PreRunStopStep(*model);
   std::shared_ptr<PassiveRun> out(new PassiveRun(stop_step / model->rates.control_every + 1));
   // the thread reads only `model` (its own) and writes only *out, which joins it
   auto record = [model, stop_step, run = out.get()] {

@@ -22,6 +22,7 @@
 #include "sea/wave_field.h"
 #include "sim/fault_monitor.h"
 #include "sim/metrics.h"
+#include "sim/oracle_record.h"
 #include "sim/recorder.h"
 #include "sim/winch_loop.h"
 
@@ -95,6 +96,10 @@ struct Model {
   bool driven = false;       // a drive or a plugin moves the winch (else: pay-out profile)
   double stretch_factor = 1; // 1 + m g / EA: unstretched length per geometric length
   std::shared_ptr<const PassiveRun> passive;  // driven runs only
+  // predict.oracle_record: closed_loop: the record the oracle reads instead of the
+  // passive one (sim/oracle_record.h) and how it was found; null otherwise
+  std::shared_ptr<const RecordedReference> oracle_record;
+  OracleRecordReport oracle_report;
   // hull.database: the coefficients about the CoG, the radiation kernel and its fit
   // error (hydro/cummins.h); null without a database
   std::shared_ptr<const HullDatabaseModel> hull_database;
@@ -114,6 +119,11 @@ struct CompileOptions {
   // build theirs in code); null: the scenario's
   std::shared_ptr<const HydroDatabase> hydro_database;
 };
+
+/// The step a pre-run stops at: one prediction horizon past the end, so that the preview
+/// near the end is the real future and a run cut short sees what the same run taken
+/// further sees.
+long PreRunStopStep(const Model& model);
 
 /// The engine's definition of a scenario's bodies with the hull at `hull_pose`.
 EngineDef MakeEngineDef(const Scenario& s, const HullModel& hull, const Pose& hull_pose);

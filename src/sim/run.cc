@@ -40,6 +40,21 @@ long PeakRssKb() {
   return usage.ru_maxrss;  // kB on Linux
 }
 
+// which pre-run the oracle read its future from (predict.oracle_record)
+nlohmann::ordered_json OracleJson(const Model& model) {
+  nlohmann::ordered_json o;
+  if (!model.oracle_record) {
+    o["record"] = "passive";
+    return o;
+  }
+  const OracleRecordReport& r = model.oracle_report;
+  o["record"] = "closed_loop";
+  o["iterations"] = r.iterations;
+  o["record_change_rms_m"] = r.record_change_rms_m;
+  if (!r.faults.empty()) o["pass_faults"] = r.faults;
+  return o;
+}
+
 // The run command's observer: the CSV rows, the progress bar, the checkpoint, and
 // whatever the caller watches.
 class RunWriter final : public RunObserver {
@@ -140,6 +155,7 @@ nlohmann::ordered_json Summary(const Model& model, const Data& data, const RunOu
     c["controller"] = control.mode == WinchMode::kBuiltin ? ControllerKindName(control.controller.kind) : "plugin";
     c["predictor"] = loop->predictor_name();
     c["preview_rms_error_m"] = loop->preview_rms_error_m();
+    if (scenario.predict.kind == PredictorKind::kOracle) c["oracle"] = OracleJson(model);
     c["ce_percent"] = CompensationEfficiency(std_d, std_h);
     c["ce_paper_literal_percent"] = CompensationEfficiency(std_d, std_h_ship);
     c["ce_by_window"] = WindowedCeJson(st.load_error_by_window_m, passive.load_error_by_window_m, scenario.duration_s);

@@ -210,6 +210,19 @@ predict: {mode: harmonic, harmonic_count: 12, harmonic_min_radps: 0.3, harmonic_
             "case.yaml:2:21: predict.harmonic_noise_m: must be > 0, got 0");
 }
 
+TEST(ScenarioKeysControlTest, OracleRecordKeysReachTheirFields) {
+  const Scenario s = MustLoad("predict: {oracle_record: closed_loop, oracle_iterations: 4}\n");
+  PredictorParams want;
+  want.oracle_record = OracleRecord::kClosedLoop;
+  want.oracle_iterations = 4;
+  EXPECT_TRUE(s.predict == want);
+  EXPECT_EQ(OnlyError("predict:\n  oracle_record: closed\n"),
+            "case.yaml:2:18: predict.oracle_record: must be one of passive, closed_loop; got \"closed\" "
+            "(did you mean closed_loop?)");
+  EXPECT_EQ(OnlyError("predict:\n  oracle_iterations: 0\n"),
+            "case.yaml:2:22: predict.oracle_iterations: must be in [1, 10], got 0");
+}
+
 TEST(ScenarioKeysControlTest, PluginPathIsRelativeToTheFileThatWritesIt) {
   ScratchDir dir;
   const std::string lib = dir.Write("plugins/libmine.so", "not really a library\n");

@@ -382,6 +382,8 @@ TEST(ScenarioLoaderTest, OperatorEqualsSeesEveryBlockField) {
       {"control: {increment_max_mps: 0.4}\n", control},
       {"predict: {ar_decimation: 4}\n", predict},
       {"predict: {oracle_offset_s: 2}\n", predict},
+      {"predict: {oracle_record: closed_loop}\n", predict},
+      {"predict: {oracle_iterations: 3}\n", predict},
       {"predict: {mode: harmonic}\n", predict},
       {"predict: {harmonic_coherence_s: 60}\n", predict},
       {"sensors: {delay_changes: [{at_s: 10, delay_s: 0.1}]}\n", sensors},

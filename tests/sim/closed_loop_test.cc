@@ -53,18 +53,20 @@ TEST(ClosedLoopTest, MptpWithOracleCompensatesAFeasibleCase1) {
 }
 
 TEST(ClosedLoopTest, FaithfulCase1CompensatesWithEveryController) {
-  // the faithful reading (scenarios/README.md): limits on W~, a drive sized by the rule.
-  // The reference then never asks for more than the drive gives, and every controller
-  // must remove nearly all of the load's heave; the host measures |W~| <= 1 m/s for the
-  // MPTPs and the speed cap for all. Floors, not the measured values (README.md's
-  // faithful table: 98.98-99.7 %): 98 % is std(d) <= 1.5 cm of std(h) = 0.75 m.
+  // the faithful reading (scenarios/README.md): limits on W~, a drive sized by the rule,
+  // the oracle reading the compensated run's future. The reference then never asks for
+  // more than the drive gives, and every controller must remove nearly all of the load's
+  // heave; the host measures |W~| <= 1 m/s for the MPTPs and the speed cap for all.
+  // A floor, not the measured values (README.md's faithful table: 99.2-99.98 %): 99 % is
+  // std(d) <= 7.5 mm of std(h) = 0.75 m.
   for (const char* controller : {"pi", "adrc", "mptp", "pso-mptp", "mpc"}) {
     const auto j = RunAndRead(Case1({std::string("control.controller=") + controller}, "paper-faithful"),
                               std::string("faithful_") + controller);
     const auto& c = j["compensation"];
     EXPECT_EQ(c["predictor"], "oracle");
     EXPECT_EQ(c["limits"]["on"], "deviation");
-    EXPECT_GT(c["ce_percent"].get<double>(), 98.0) << controller;
+    EXPECT_EQ(c["oracle"]["record"], "closed_loop");
+    EXPECT_GE(c["ce_percent"].get<double>(), 99.0) << controller;
     EXPECT_EQ(c["limits"]["W_cap_violations"].get<long>(), 0) << controller;
     EXPECT_EQ(c["limits"]["W_violations"].get<long>(), 0) << controller;
     EXPECT_EQ(c["limits"]["dW_violations"].get<long>(), 0) << controller;
