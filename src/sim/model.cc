@@ -9,6 +9,7 @@
 #include "hydro/bem_import.h"
 #include "hydro/static_balance.h"
 #include "hydro/database_cache.h"
+#include "sim/oracle_record.h"
 #include "sim/step.h"
 
 namespace heavesim {
@@ -71,98 +72,6 @@ EngineDef MakeEngineDef(const Scenario& s, const HullModel& hull, const Pose& hu
   return def;
 }
 
-// The passive pre-run's observer: the reference at every control tick, h at every
-// output row of the run's duration.
-class PassiveRun::Recorder final : public RunObserver {
- public:
-  Recorder(PassiveRun& out, long duration_steps) : out_(out), duration_steps_(duration_steps) {}
-  // the pre-run's own output statistics go unread: no wave elevation for them either
-  SampleParts sample_parts() const override { return SampleParts::kWithoutWaves; }
-  void OnStep(const Model& model, const Data& data) override {
-    // a driven run that ended first does not wait for the rest of its pre-run
-    if (out_.cancel_.load(std::memory_order_relaxed)) throw Cancelled();
-    Take(model, data);
-  }
-  void Take(const Model& model, const Data& data) {
-    const long k = data.step();
-    const bool control = RateTable::Due(k, model.rates.control_every);
-    const bool output = k <= duration_steps_ && RateTable::Due(k, model.rates.output_every);
-    if (!control && !output) return;
-    // the record takes the reference, h and the boom tip: not the waves' elevation
-    const SimSample s = Sample(model, data, SampleParts::kWithoutWaves);
-    if (output) {
-      out_.stats_.load_error_m.Add(s.load_error_m);
-      out_.stats_.load_error_by_window_m[CeWindow(s.time_s)].Add(s.load_error_m);
-      out_.stats_.boom_tip_heave_m.Add(s.boom_tip_heave_m);
-    }
-    if (control) {
-      if (k <= duration_steps_) reference_.Add(s.reference_m);
-      out_.Publish(s.reference_m);
-    }
-  }
-  void Finish() { out_.record_.reference_std_m = reference_.stddev(); }
-  struct Cancelled {};
-
- private:
-  PassiveRun& out_;
-  long duration_steps_;
-  RunningStats reference_;
-};
-
-PassiveRun::PassiveRun(long capacity) : reference_(static_cast<std::size_t>(capacity)) {}
-
-PassiveRun::~PassiveRun() {
-  cancel_.store(true, std::memory_order_relaxed);
-  if (thread_.joinable()) thread_.join();
-}
-
-void PassiveRun::Publish(double reference_m) {
-  const long n = published_.load(std::memory_order_relaxed);
-  if (n >= static_cast<long>(reference_.size())) throw std::logic_error("passive pre-run: more control ticks than planned");
-  reference_[static_cast<std::size_t>(n)] = reference_m;
-  published_.store(n + 1, std::memory_order_release);
-  published_.notify_all();
-}
-
-void PassiveRun::Finish(std::exception_ptr error) {
-  const long n = published_.load(std::memory_order_relaxed);
-  record_.reference_m.assign(reference_.begin(), reference_.begin() + n);
-  error_ = error;
-  published_.store(n | kDoneBit, std::memory_order_release);
-  published_.notify_all();
-}
-
-double PassiveRun::At(long i) const {
-  long p = published_.load(std::memory_order_acquire);
-  while (i >= (p & ~kDoneBit) && !(p & kDoneBit)) {
-    published_.wait(p, std::memory_order_acquire);
-    p = published_.load(std::memory_order_acquire);
-  }
-  const long n = p & ~kDoneBit;
-  return n > 0 ? reference_[static_cast<std::size_t>(std::min(i, n - 1))] : 0.0;
-}
-
-void PassiveRun::WaitForEnd() const {
-  long p = published_.load(std::memory_order_acquire);
-  while (!(p & kDoneBit)) {
-    published_.wait(p, std::memory_order_acquire);
-    p = published_.load(std::memory_order_acquire);
-  }
-  if (error_) std::rethrow_exception(error_);
-}
-
-bool PassiveRun::done() const { return published_.load(std::memory_order_acquire) & kDoneBit; }
-
-const PassiveRecord& PassiveRun::record() const {
-  WaitForEnd();
-  return record_;
-}
-
-const PassiveStats& PassiveRun::stats() const {
-  WaitForEnd();
-  return stats_;
-}
-
 bool SecondCoreAvailable() {
   cpu_set_t cpus;
   CPU_ZERO(&cpus);
@@ -218,8 +127,11 @@ std::shared_ptr<const Model> CompileModel(const Scenario& scenario, const Compil
                                  : RecordPassiveRun(scenario, options.concurrent_passive && SecondCoreAvailable(),
                                                     options.hydro_database);
   const PredictorParams& predict = scenario.predict;
-  if (m->driven && predict.kind == PredictorKind::kOracle && predict.oracle_record == OracleRecord::kClosedLoop)
-    m->oracle_record = RecordClosedLoopOracle(*m, predict.oracle_iterations, &m->oracle_report);
+  if (m->driven && predict.kind == PredictorKind::kOracle && predict.oracle_record == OracleRecord::kClosedLoop) {
+    m->oracle_passes = RecordOraclePasses(*m, predict.oracle_iterations,
+                                          options.concurrent_passive && SecondCoreAvailable());
+    m->oracle_record = m->oracle_passes.back();
+  }
   return m;
 }
 
@@ -227,38 +139,6 @@ long PreRunStopStep(const Model& model) {
   const long horizon_steps =
       static_cast<long>(PreviewHorizon(model.scenario.control.controller) + 1) * model.rates.control_every;
   return model.rates.total_steps + horizon_steps;
-}
-
-std::shared_ptr<const PassiveRun> RecordPassiveRun(const Scenario& scenario, bool concurrent,
-                                                   std::shared_ptr<const HydroDatabase> hydro_database) {
-  CompileOptions passive;
-  passive.force_passive = true;
-  passive.hydro_database = std::move(hydro_database);
-  auto model = CompileModel(scenario, passive);
-  const long stop_step = PreRunStopStep(*model);
-  std::shared_ptr<PassiveRun> out(new PassiveRun(stop_step / model->rates.control_every + 1));
-  // the thread reads only `model` (its own) and writes only *out, which joins it
-  auto record = [model, stop_step, run = out.get()] {
-    std::exception_ptr error;
-    try {
-      Data data(*model);
-      PassiveRun::Recorder recorder(*run, model->rates.total_steps);
-      recorder.Take(*model, data);
-      Run(*model, data, &recorder, stop_step);
-      recorder.Finish();
-    } catch (const PassiveRun::Recorder::Cancelled&) {
-    } catch (...) {
-      error = std::current_exception();
-    }
-    run->Finish(error);
-  };
-  if (concurrent) {
-    out->thread_ = std::thread(record);
-  } else {
-    record();
-    if (out->error_) std::rethrow_exception(out->error_);
-  }
-  return out;
 }
 
 }  // namespace heavesim

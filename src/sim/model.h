@@ -22,7 +22,7 @@
 #include "sea/wave_field.h"
 #include "sim/fault_monitor.h"
 #include "sim/metrics.h"
-#include "sim/oracle_record.h"
+#include "sim/pre_run.h"
 #include "sim/recorder.h"
 #include "sim/winch_loop.h"
 
@@ -45,45 +45,6 @@ struct RateTable {
 /// The rate table of a scenario (the loader has checked the ratios are whole).
 RateTable MakeRateTable(const Scenario& s);
 
-/// What the passive pre-run of a driven scenario gives the driven run: the reference
-/// record the oracle previews (control ticks from 0 to the end plus one horizon, so
-/// that a run cut short and one run to the end see the same preview) and the
-/// statistics of h over the run's duration.
-/// It may be recorded on a thread of its own while the driven run goes on (a second
-/// core does the pre-run instead of the driven run waiting for it): At() waits for a
-/// reference not yet recorded, record() and stats() wait for the end. Every value read
-/// is the one a pre-run made beforehand gives, whatever the threads' timing.
-class PassiveRun final : public RecordedReference {
- public:
-  PassiveRun(const PassiveRun&) = delete;
-  PassiveRun& operator=(const PassiveRun&) = delete;
-  ~PassiveRun() override;  // stops a pre-run still going and joins its thread
-
-  double At(long i) const override;
-  const PassiveRecord& record() const;  // the whole record
-  const PassiveStats& stats() const;
-  /// Whether the pre-run has ended (record() and stats() would not wait).
-  bool done() const;
-
- private:
-  class Recorder;  // the pre-run's observer (model.cc)
-  friend std::shared_ptr<const PassiveRun> RecordPassiveRun(const Scenario& scenario, bool concurrent,
-                                                            std::shared_ptr<const HydroDatabase> hydro_database);
-  explicit PassiveRun(long capacity);
-  void Publish(double reference_m);  // the next control tick's reference
-  void Finish(std::exception_ptr error);
-  void WaitForEnd() const;
-
-  static constexpr long kDoneBit = 1L << 62;
-  std::vector<double> reference_;            // sized once: readers never see it move
-  std::atomic<long> published_{0};           // references written | kDoneBit at the end
-  std::atomic<bool> cancel_{false};
-  std::exception_ptr error_;                 // what ended a pre-run that threw
-  PassiveRecord record_;                     // filled at the end
-  PassiveStats stats_;
-  std::thread thread_;
-};
-
 struct Model {
   Scenario scenario;         // the definition it was compiled from
   RateTable rates;
@@ -96,10 +57,11 @@ struct Model {
   bool driven = false;       // a drive or a plugin moves the winch (else: pay-out profile)
   double stretch_factor = 1; // 1 + m g / EA: unstretched length per geometric length
   std::shared_ptr<const PassiveRun> passive;  // driven runs only
-  // predict.oracle_record: closed_loop: the record the oracle reads instead of the
-  // passive one (sim/oracle_record.h) and how it was found; null otherwise
+  // predict.oracle_record: closed_loop: the closed-loop passes (sim/oracle_record.h),
+  // each on the record before it, and the last, which the oracle reads instead of the
+  // passive record; empty and null otherwise
+  std::vector<std::shared_ptr<const PreRunRecord>> oracle_passes;
   std::shared_ptr<const RecordedReference> oracle_record;
-  OracleRecordReport oracle_report;
   // hull.database: the coefficients about the CoG, the radiation kernel and its fit
   // error (hydro/cummins.h); null without a database
   std::shared_ptr<const HullDatabaseModel> hull_database;
@@ -110,7 +72,8 @@ struct CompileOptions {
   // a passive pre-run already made for this scenario's sea, hull, rope and seed (compare
   // shares one between controllers); null: CompileModel makes it
   std::shared_ptr<const PassiveRun> passive;
-  // record a pre-run CompileModel makes on a second core, when there is one
+  // record the pre-runs CompileModel makes on threads of their own, when there is a
+  // second core (the passive one, and the oracle's closed-loop passes)
   bool concurrent_passive = true;
   // start the hull at its still-water equilibrium without the load's heel (the captive
   // test) instead of the static balance with the load hanging
@@ -132,12 +95,6 @@ EngineDef MakeEngineDef(const Scenario& s, const HullModel& hull, const Pose& hu
 /// cannot be read or used.
 std::shared_ptr<const Model> CompileModel(const Scenario& scenario, const CompileOptions& options = {});
 
-/// The passive pre-run of a scenario (the same sea, hull and seed, the winch following
-/// only the pay-out profile), run with the same Step as every other run: on a thread of
-/// its own when `concurrent` (it returns at once), else here.
-/// `hydro_database`: CompileOptions::hydro_database of the driven run, if any.
-std::shared_ptr<const PassiveRun> RecordPassiveRun(const Scenario& scenario, bool concurrent = false,
-                                                   std::shared_ptr<const HydroDatabase> hydro_database = nullptr);
 /// Whether this process may use a second core: more than one CPU in its affinity mask
 /// (a Slurm task or `taskset` with one CPU gets false).
 bool SecondCoreAvailable();

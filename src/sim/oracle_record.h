@@ -22,34 +22,31 @@
 #include <string>
 #include <vector>
 
-#include "predict/predictor.h"
+#include "sim/pre_run.h"
 
 namespace heavesim {
 
 struct Model;
 
-/// A finished record: r(min(i, n - 1)).
-class RecordedVector final : public RecordedReference {
- public:
-  explicit RecordedVector(std::vector<double> values);
-  double At(long i) const override;
-  const std::vector<double>& values() const { return values_; }
-
- private:
-  std::vector<double> values_;
-};
-
 struct OracleRecordReport {
   int iterations = 0;
   // rms of r_n - r_{n-1} over the run's control ticks, n = 1..iterations
   std::vector<double> record_change_rms_m;
-  // a pass that stopped on a fault: its record holds its last value from there
+  // a pass that stopped before its end: "pass n: why" (its record holds its last value
+  // from there)
   std::vector<std::string> faults;
 };
 
-/// r_N of a compiled driven model whose passive pre-run is set (Model::passive); it
-/// ignores Model::oracle_record. Throws what a pass's run throws.
-std::shared_ptr<const RecordedVector> RecordClosedLoopOracle(const Model& model, int iterations,
-                                                             OracleRecordReport* report);
+/// The passes r_1 .. r_N of a compiled driven model whose passive pre-run is set
+/// (Model::passive): pass n runs a copy of `model` whose oracle reads r_{n-1}. With
+/// `concurrent`, each pass runs on a thread of its own beside the one before it, one
+/// horizon behind it (each reads what the one before has published), and beside the
+/// driven run that reads r_N: on two cores the N + 2 runs take about (N + 2) / 2 runs'
+/// time instead of N + 2. The records are the same numbers either way.
+std::vector<std::shared_ptr<const PreRunRecord>> RecordOraclePasses(const Model& model, int iterations,
+                                                                    bool concurrent);
+
+/// What the passes of `model` found (waits for their ends).
+OracleRecordReport ReportOraclePasses(const Model& model);
 
 }  // namespace heavesim

@@ -11,6 +11,7 @@
 #include "sim/fault_monitor.h"
 #include "sim/lift_summary.h"
 #include "sim/metrics.h"
+#include "sim/oracle_record.h"
 #include "sim/recorder.h"
 #include "sim/run_columns.h"
 #include "sim/sizing.h"
@@ -47,7 +48,7 @@ nlohmann::ordered_json OracleJson(const Model& model) {
     o["record"] = "passive";
     return o;
   }
-  const OracleRecordReport& r = model.oracle_report;
+  const OracleRecordReport r = ReportOraclePasses(model);
   o["record"] = "closed_loop";
   o["iterations"] = r.iterations;
   o["record_change_rms_m"] = r.record_change_rms_m;

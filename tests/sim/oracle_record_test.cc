@@ -11,6 +11,7 @@
 
 #include "scenario/scenario_loader.h"
 #include "sim/model.h"
+#include "sim/oracle_record.h"
 #include "sim/step.h"
 
 namespace heavesim {
@@ -50,7 +51,7 @@ TEST(OracleRecordTest, ThePassesConvergeOnTheRunsOwnFuture) {
     ASSERT_EQ(s.predict.oracle_record, OracleRecord::kClosedLoop);  // as the faithful case ships
     const auto model = CompileModel(s);
     ASSERT_TRUE(model->oracle_record);
-    const OracleRecordReport& r = model->oracle_report;
+    const OracleRecordReport r = ReportOraclePasses(*model);
     ASSERT_EQ(r.iterations, 3);
     ASSERT_EQ(r.record_change_rms_m.size(), 3u);
     EXPECT_TRUE(r.faults.empty());
@@ -72,19 +73,46 @@ TEST(OracleRecordTest, ThePassesConvergeOnTheRunsOwnFuture) {
   }
 }
 
-TEST(OracleRecordTest, TheRecordIsTheSameEveryTimeAndOnlyWhenAsked) {
-  const Scenario s = FaithfulCase1(10.0, {"control.controller=mptp"});
-  const auto a = CompileModel(s);
-  const auto b = CompileModel(s);
-  const auto& ra = dynamic_cast<const RecordedVector&>(*a->oracle_record).values();
-  const auto& rb = dynamic_cast<const RecordedVector&>(*b->oracle_record).values();
-  EXPECT_EQ(ra, rb);
-  EXPECT_EQ(a->oracle_report.record_change_rms_m, b->oracle_report.record_change_rms_m);
+std::vector<double> Values(const RecordedReference& r, long n) {
+  std::vector<double> v;
+  for (long i = 0; i < n; ++i) v.push_back(r.At(i));
+  return v;
+}
+
+TEST(OracleRecordTest, ThePassesOnThreadsAreTheSerialPasses) {
+  // each pass reads the one before while it is being written: the numbers must be the
+  // ones of passes made one after the other, whatever the threads' timing
+  for (const char* controller : {"mptp", "pi"}) {
+    const Scenario s = FaithfulCase1(10.0, {std::string("control.controller=") + controller});
+    CompileOptions serial_options;
+    serial_options.concurrent_passive = false;
+    const auto serial = CompileModel(s, serial_options);
+    const auto concurrent = CompileModel(s);
+    const long n = static_cast<long>(serial->passive->record().reference_m.size());
+    ASSERT_EQ(serial->oracle_passes.size(), 2u);  // the default predict.oracle_iterations
+    ASSERT_EQ(concurrent->oracle_passes.size(), 2u);
+    for (std::size_t p = 0; p < 2; ++p)
+      EXPECT_EQ(Values(*concurrent->oracle_passes[p], n + 3), Values(*serial->oracle_passes[p], n + 3))
+          << controller << " pass " << p + 1;
+    EXPECT_EQ(ReportOraclePasses(*concurrent).record_change_rms_m, ReportOraclePasses(*serial).record_change_rms_m);
+    // and the driven run that reads the last pass as it comes
+    Data a(*serial), b(*concurrent);
+    Ticks ta, tb;
+    heavesim::Run(*serial, a, &ta);
+    heavesim::Run(*concurrent, b, &tb);
+    EXPECT_EQ(ta.reference_m, tb.reference_m) << controller;
+  }
+}
+
+TEST(OracleRecordTest, ARecordOnlyWhenAskedFor) {
   // one value per control tick to one horizon past the end, as the passive record
-  EXPECT_EQ(ra.size(), a->passive->record().reference_m.size());
+  const auto model = CompileModel(FaithfulCase1(5.0, {"control.controller=mptp"}));
+  const long n = static_cast<long>(model->passive->record().reference_m.size());
+  EXPECT_NE(model->oracle_record->At(n - 1), model->oracle_record->At(n - 2));
+  EXPECT_TRUE(model->oracle_passes.back()->stopped_by().empty());
   // the passive record when asked for, and no record for a causal predictor
-  EXPECT_FALSE(CompileModel(FaithfulCase1(10.0, {"predict.oracle_record=passive"}))->oracle_record);
-  EXPECT_FALSE(CompileModel(FaithfulCase1(10.0, {"predict.mode=ar"}))->oracle_record);
+  EXPECT_FALSE(CompileModel(FaithfulCase1(5.0, {"predict.oracle_record=passive"}))->oracle_record);
+  EXPECT_FALSE(CompileModel(FaithfulCase1(5.0, {"predict.mode=ar"}))->oracle_record);
 }
 
 }  // namespace

@@ -1,0 +1,175 @@
+#include "sim/pre_run.h"
+
+#include <stdexcept>
+#include <utility>
+
+#include "sim/data.h"
+#include "sim/model.h"
+#include "sim/step.h"
+
+namespace heavesim {
+
+// The pre-run's observer: the reference at every control tick; for the passive pre-run,
+// h at every output row of the run's duration too.
+class PreRunRecord::Recorder final : public RunObserver {
+ public:
+  Recorder(PreRunRecord& out, PassiveRun* passive, long duration_steps)
+      : out_(out), passive_(passive), duration_steps_(duration_steps) {}
+  // the pre-run's own output statistics go unread: no wave elevation for them either
+  SampleParts sample_parts() const override { return SampleParts::kWithoutWaves; }
+  void OnStep(const Model& model, const Data& data) override {
+    // a reader that ended first does not wait for the rest of its pre-run
+    if (out_.cancel_.load(std::memory_order_relaxed)) throw Cancelled();
+    Take(model, data);
+  }
+  void Take(const Model& model, const Data& data) {
+    const long k = data.step();
+    const bool control = RateTable::Due(k, model.rates.control_every);
+    const bool output = passive_ && k <= duration_steps_ && RateTable::Due(k, model.rates.output_every);
+    if (!control && !output) return;
+    // the record takes the reference, h and the boom tip: not the waves' elevation
+    const SimSample s = Sample(model, data, SampleParts::kWithoutWaves);
+    if (output) {
+      PassiveStats& stats = passive_->stats_;
+      stats.load_error_m.Add(s.load_error_m);
+      stats.load_error_by_window_m[CeWindow(s.time_s)].Add(s.load_error_m);
+      stats.boom_tip_heave_m.Add(s.boom_tip_heave_m);
+    }
+    if (control) {
+      if (k <= duration_steps_) reference_.Add(s.reference_m);
+      out_.Publish(s.reference_m);
+    }
+  }
+  void Finish() {
+    if (passive_) passive_->record_.reference_std_m = reference_.stddev();
+  }
+  struct Cancelled {};
+
+ private:
+  PreRunRecord& out_;
+  PassiveRun* passive_;
+  long duration_steps_;
+  RunningStats reference_;
+};
+
+PreRunRecord::PreRunRecord(long capacity) : reference_(static_cast<std::size_t>(capacity)) {}
+
+PreRunRecord::~PreRunRecord() {
+  cancel_.store(true, std::memory_order_relaxed);
+  if (thread_.joinable()) thread_.join();
+}
+
+void PreRunRecord::Publish(double reference_m) {
+  const long n = published_.load(std::memory_order_relaxed);
+  if (n >= static_cast<long>(reference_.size())) throw std::logic_error("pre-run: more control ticks than planned");
+  reference_[static_cast<std::size_t>(n)] = reference_m;
+  published_.store(n + 1, std::memory_order_release);
+  published_.notify_all();
+}
+
+void PreRunRecord::Finish(std::exception_ptr error, std::string stopped_by) {
+  const long n = published_.load(std::memory_order_relaxed);
+  OnFinish(n);
+  error_ = error;
+  stopped_by_ = std::move(stopped_by);
+  published_.store(n | kDoneBit, std::memory_order_release);
+  published_.notify_all();
+}
+
+double PreRunRecord::At(long i) const {
+  long p = published_.load(std::memory_order_acquire);
+  while (i >= (p & ~kDoneBit) && !(p & kDoneBit)) {
+    published_.wait(p, std::memory_order_acquire);
+    p = published_.load(std::memory_order_acquire);
+  }
+  const long n = p & ~kDoneBit;
+  return n > 0 ? reference_[static_cast<std::size_t>(std::min(std::max(i, 0L), n - 1))] : 0.0;
+}
+
+void PreRunRecord::WaitForEnd() const {
+  long p = published_.load(std::memory_order_acquire);
+  while (!(p & kDoneBit)) {
+    published_.wait(p, std::memory_order_acquire);
+    p = published_.load(std::memory_order_acquire);
+  }
+  if (error_) std::rethrow_exception(error_);
+}
+
+bool PreRunRecord::done() const { return published_.load(std::memory_order_acquire) & kDoneBit; }
+
+const std::string& PreRunRecord::stopped_by() const {
+  long p = published_.load(std::memory_order_acquire);
+  while (!(p & kDoneBit)) {
+    published_.wait(p, std::memory_order_acquire);
+    p = published_.load(std::memory_order_acquire);
+  }
+  return stopped_by_;
+}
+
+void PreRunRecord::Start(std::shared_ptr<const Model> model, PreRunRecord* out, PassiveRun* passive,
+                         bool concurrent) {
+  const long stop_step = PreRunStopStep(*model);
+  // the thread reads only `model` (its own) and writes only *out, which joins it
+  auto record = [model, stop_step, out, passive] {
+    std::exception_ptr error;
+    std::string stopped_by;
+    try {
+      Data data(*model);
+      Recorder recorder(*out, passive, model->rates.total_steps);
+      recorder.Take(*model, data);
+      const RunOutcome outcome = Run(*model, data, &recorder, stop_step);
+      if (outcome.faulted) stopped_by = outcome.reason;
+      recorder.Finish();
+    } catch (const Recorder::Cancelled&) {
+    } catch (const std::exception& e) {
+      error = std::current_exception();
+      stopped_by = e.what();
+    } catch (...) {
+      error = std::current_exception();
+      stopped_by = "unknown error";
+    }
+    out->Finish(error, std::move(stopped_by));
+  };
+  if (concurrent) {
+    out->thread_ = std::thread(record);
+  } else {
+    record();
+    if (out->error_) std::rethrow_exception(out->error_);
+  }
+}
+
+std::shared_ptr<const PreRunRecord> RecordPreRun(std::shared_ptr<const Model> model, bool concurrent) {
+  const long ticks = PreRunStopStep(*model) / model->rates.control_every + 1;
+  std::shared_ptr<PreRunRecord> out(new PreRunRecord(ticks));
+  PreRunRecord::Start(std::move(model), out.get(), nullptr, concurrent);
+  return out;
+}
+
+void PassiveRun::OnFinish(long n) {
+  const std::vector<double>& r = published();
+  record_.reference_m.assign(r.begin(), r.begin() + n);
+}
+
+const PassiveRecord& PassiveRun::record() const {
+  WaitForEnd();
+  return record_;
+}
+
+const PassiveStats& PassiveRun::stats() const {
+  WaitForEnd();
+  return stats_;
+}
+
+std::shared_ptr<const PassiveRun> RecordPassiveRun(const Scenario& scenario, bool concurrent,
+                                                   std::shared_ptr<const HydroDatabase> hydro_database) {
+  CompileOptions passive;
+  passive.force_passive = true;
+  passive.hydro_database = std::move(hydro_database);
+  std::shared_ptr<const Model> model = CompileModel(scenario, passive);
+  const long ticks = PreRunStopStep(*model) / model->rates.control_every + 1;
+  std::shared_ptr<PassiveRun> out(new PassiveRun(ticks));
+  PreRunRecord::Start(std::move(model), out.get(), out.get(), concurrent);
+  return out;
+}
+
+}  // namespace heavesim
