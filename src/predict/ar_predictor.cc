@@ -14,13 +14,20 @@
 // but scale a wave of 7.6 s at 20 Hz down by 2 sin(w T_d / 2) = 0.04 while scaling
 // white measurement noise up by sqrt(2), so least squares sees mostly noise. The
 // mean-removed series keeps the measurement's signal-to-noise ratio. Measured, 7.57 s
-// wave, 0.2 s ahead, RMS error / amplitude for noise 0 / 1 / 2 / 5 % of it: mean-removed
-// 0.05 / 1.4 / 2.8 / 6.8 %, differences 0.02 / 3.0 / 4.1 / 7.0 %. The mean filter is
-// linear with pole lambda, so z of a level plus sinusoids is exactly an AR process of
-// order 2 per sinusoid + 1: p = 8 covers three waves.
-// Why decimate: at 100 Hz one wave period is 760 samples and an AR(8) would see only
-// 8 / 760 of it (poles crowd at z = 1, badly conditioned); at 20 Hz the same 8 samples
-// span 0.4 s. No anti-alias filter: the wave band is below 1 Hz, far from 10 Hz.
+// wave, 0.2 s ahead, RMS error / amplitude for noise 0 / 1 / 2 / 5 % of it (p = 8,
+// D = 5): mean-removed 0.05 / 1.4 / 2.8 / 6.8 %, differences 0.02 / 3.0 / 4.1 / 7.0 %.
+// Why p = 16: the mean filter is linear with pole lambda, so z of a level plus
+// sinusoids is exactly an AR process of order 2 per sinusoid + 1. The reference of a
+// compensated crane in a regular sea is not one sinusoid: the spectrum of the faithful
+// Case 1's reference (mpc, 240 s) has seven lines above 1e-5 of its variance, the wave
+// w = 0.84 rad/s, its harmonics 2w and 3w from the hull's response and the projection,
+// and the swing's w - w_p, w + w_p, 2 w_p (w_p = 0.63 rad/s) and a slow drift. 2 x 7 + 1
+// = 15 needs p = 16. (p = 8 covered three lines: Case 1 then gave 99.69 % with the mpc,
+// p = 16 gives 99.83 %.)
+// Why D = 2: at 100 Hz one wave period is 760 samples and the p samples would see only
+// p / 760 of it (poles crowd at z = 1, badly conditioned). D is the smallest decimation
+// whose p samples span the preview: p D T >= Np T, 16 x 2 x 10 ms = 0.32 s against the
+// mpc's 0.3 s. No anti-alias filter: the wave band is below 1 Hz, far from 25 Hz.
 // Departure from textbook RLS: forgetting is applied only while trace(P) stays below
 // its initial value. A sinusoid excites 3 of the p directions (2, and 1 for the mean
 // filter's transient); in the other p - 3 the plain update divides P by lambda every
@@ -54,7 +61,7 @@ class ArPredictor final : public ReferencePredictor {
         work_(p_),
         trace_max_(kInitialCovariance * p_) {
     // the model runs on step indices; the period only maps t to k
-    grid_.resize(64);  // room for a 300-step horizon at D = 5; grows once if needed
+    grid_.resize(160);  // room for a 300-step horizon at D = 2; grows once if needed
   }
 
   void Observe(double t_s, double measured_reference_m) override {

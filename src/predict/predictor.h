@@ -9,6 +9,8 @@
 //           recursive least squares with forgetting, iterated Np steps ahead
 //   harmonic: causal; a Kalman filter on a level with a rate plus a bank of oscillators
 //           over the wave band, propagated Np steps ahead
+//   combined: causal; ar and harmonic side by side, their previews weighted by the
+//           inverse of each one's recent prediction error (src/predict/combined_predictor.cc)
 #pragma once
 
 #include <memory>
@@ -19,7 +21,7 @@
 
 namespace heavesim {
 
-enum class PredictorKind { kOracle, kAutoregressive, kHarmonic };
+enum class PredictorKind { kOracle, kAutoregressive, kHarmonic, kCombined };
 
 /// Which pre-run the oracle reads the future from.
 ///   passive: the winch holding its pay-out profile, as the paper's one-way simulation
@@ -34,9 +36,9 @@ enum class OracleRecord { kPassive, kClosedLoop };
 
 struct PredictorParams {
   PredictorKind kind = PredictorKind::kOracle;
-  int ar_order = 8;              // AR model order (past samples used)
+  int ar_order = 16;             // AR model order (past samples used)
   double ar_forgetting = 0.999;  // RLS forgetting factor per sample
-  int ar_decimation = 5;         // fit the AR model on every n-th control sample
+  int ar_decimation = 2;         // fit the AR model on every n-th control sample
   double oracle_offset_s = 1.0;  // the oracle's offset filter and anchor decay, s
   OracleRecord oracle_record = OracleRecord::kPassive;
   int oracle_iterations = 2;     // closed_loop: closed-loop pre-runs, each on the last one's record
@@ -48,6 +50,8 @@ struct PredictorParams {
   double harmonic_coherence_s = 30.0;    // an amplitude changes by its own size in this time, s
   double harmonic_noise_m = 0.05;        // measurement noise standard deviation, m
   double harmonic_level_rate_mps = 0.2;  // the level's rate changes by this per coherence time
+  // combined: the memory of the prediction errors that weigh ar against harmonic
+  double combined_memory_s = 10.0;
 
   bool operator==(const PredictorParams&) const = default;
 };
@@ -87,5 +91,9 @@ std::unique_ptr<ReferencePredictor> MakeArPredictor(const PredictorParams& param
 /// Throws std::invalid_argument naming the parameter and its value.
 std::unique_ptr<ReferencePredictor> MakeHarmonicPredictor(const PredictorParams& params,
                                                           double period_s);
+/// `horizon`: the previews scored, in periods (the longest the controller reads).
+/// Throws std::invalid_argument naming the parameter and its value.
+std::unique_ptr<ReferencePredictor> MakeCombinedPredictor(const PredictorParams& params, double period_s,
+                                                          int horizon);
 
 }  // namespace heavesim

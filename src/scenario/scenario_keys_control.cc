@@ -217,7 +217,8 @@ void ReadPredict(ReadContext& ctx, MapView& predict, double control_period_s, Pr
   predict.Enum("mode", &p->kind,
                {{"oracle", PredictorKind::kOracle},
                 {"ar", PredictorKind::kAutoregressive},
-                {"harmonic", PredictorKind::kHarmonic}});
+                {"harmonic", PredictorKind::kHarmonic},
+                {"combined", PredictorKind::kCombined}});
   predict.Integer("ar_order", &p->ar_order, 1, 64);
   predict.Number("ar_forgetting", &p->ar_forgetting, Range{0.0, 1.0, true, false});
   predict.Integer("ar_decimation", &p->ar_decimation, 1, 1000);
@@ -232,6 +233,7 @@ void ReadPredict(ReadContext& ctx, MapView& predict, double control_period_s, Pr
   predict.Number("harmonic_coherence_s", &p->harmonic_coherence_s, Range::Positive());
   predict.Number("harmonic_noise_m", &p->harmonic_noise_m, Range::Positive());
   predict.Number("harmonic_level_rate_mps", &p->harmonic_level_rate_mps, Range::Positive());
+  predict.Number("combined_memory_s", &p->combined_memory_s, Range::Positive());
   // the oscillator bank as the predictor will check it, reported here at its key
   CheckOrder(ctx, "predict.harmonic_min_radps", p->harmonic_min_radps, "predict.harmonic_max_radps",
              p->harmonic_max_radps, false);

@@ -82,6 +82,8 @@ WinchLoop::WinchLoop(const Scenario& s, const RecordedReference* recorded, doubl
     predictor_ = MakeOraclePredictor(recorded, s.control.period_s, s.predict.oracle_offset_s);
   } else if (s.predict.kind == PredictorKind::kHarmonic) {
     predictor_ = MakeHarmonicPredictor(s.predict, s.control.period_s);
+  } else if (s.predict.kind == PredictorKind::kCombined) {
+    predictor_ = MakeCombinedPredictor(s.predict, s.control.period_s, PreviewHorizon(s.control.controller));
   } else {
     predictor_ = MakeArPredictor(s.predict, s.control.period_s);
   }

@@ -93,12 +93,17 @@ TEST(CheckpointTest, TheSameRunSavesTheSameBytes) {
 
 TEST(CheckpointTest, EveryControllerAndTheCausalPredictorResumeExactly) {
   // PSO-MPTP carries a random stream, ADRC an observer, PI an integrator, the AR
-  // predictor its RLS fit, Case 4 noisy sensors: all must come back bit for bit
+  // predictor its RLS fit, the combined one both parts and its scores, Case 4 noisy
+  // sensors: all must come back bit for bit
   for (const char* c : {"pi", "adrc", "pso-mptp"}) {
     const Pair p = RunBothWays(std::string("case4_") + c, Scenario("scenarios/paper/case4.yaml"),
                                std::string(" --set control.controller=") + c + " --set predict.mode=ar", 4.0);
     ExpectSecondHalfIdentical(p);
   }
+  // the combined predictor: both parts, its ring of previews, its scores and its fade
+  const Pair p = RunBothWays("case4_mpc_combined", Scenario("scenarios/paper-faithful/case4.yaml"),
+                             " --set control.controller=mpc --set predict.mode=combined", 4.0);
+  ExpectSecondHalfIdentical(p);
 }
 
 TEST(CheckpointTest, UserPluginWithSaveStateResumes) {

@@ -76,7 +76,7 @@ TEST(ArPredictorTest, BeatsHoldingTheLastValueUnderMeasurementNoise) {
   // oracle: the hold predictor's error on the same noisy data (the "no model" baseline:
   // 0.2 s of wave, 2 A sin(w 0.1 s) / sqrt 2 = 0.12 A, plus the noise). With noise of
   // 5 % of the amplitude the model passes about its own noise level into the
-  // prediction (measured 0.52 x hold); the bound 0.75 x hold leaves room for the seed.
+  // prediction (measured 0.44 x hold at the default p = 16, D = 2; 0.52 at p = 8, D = 5); the bound 0.75 x hold leaves room for the seed.
   const double noise = 0.05 * 1.2;
   const double ar = RmsAheadError(OneWave, 300.0, noise);
   const double hold = RmsAheadError(OneWave, 300.0, noise, true);
@@ -86,9 +86,10 @@ TEST(ArPredictorTest, BeatsHoldingTheLastValueUnderMeasurementNoise) {
 
 TEST(ArPredictorTest, StaysAccurateOverTwelveHours) {
   // oracle: the sinusoid at t + 0.2 s, 1 % of the amplitude, over the last minute of a
-  // 12 h run. A pure sinusoid excites 3 of the 8 directions of P; without the trace
-  // guard the other 5 grow by 1 / 0.999 per decimated sample, pass 1e29 after 50 min
-  // and overflow near 10 h, after which the prediction is NaN.
+  // 12 h run. A pure sinusoid excites 3 of the p directions of P; without the trace
+  // guard the others grow by 1 / 0.999 per decimated sample (at D = 5: past 1e29 after
+  // 50 min, overflowing near 10 h; sooner at the default D = 2), after which the
+  // prediction is NaN.
   auto pred = MakeArPredictor(PredictorParams{}, kT);
   std::vector<double> out(kAhead + 1);
   const long end = 12L * 3600 * 100;
@@ -108,19 +109,22 @@ TEST(ArPredictorTest, StaysAccurateOverTwelveHours) {
 }
 
 TEST(ArPredictorTest, HoldsTheLastValueUntilTheModelHasSeenOrderPlusOneSamples) {
-  // oracle: the definition. Order 8, decimation 5: samples at k = 0, 5, .., so the 9th
-  // arrives at k = 40; before it every value of the horizon is the last measurement.
-  auto pred = MakeArPredictor(PredictorParams{}, kT);
+  // oracle: the definition. Order p, decimation D (16 and 2 by default): samples at
+  // k = 0, D, .., so the (p + 1)-th arrives at k = p D; before it every value of the
+  // horizon is the last measurement.
+  const PredictorParams params;
+  const int first = params.ar_order * params.ar_decimation;
+  auto pred = MakeArPredictor(params, kT);
   EXPECT_STREQ(pred->name(), "ar");
   std::vector<double> out(31);
-  for (int k = 0; k < 40; ++k) {
+  for (int k = 0; k < first; ++k) {
     pred->Observe(k * kT, OneWave(k * kT));
     pred->Predict(30, out.data());
     for (double v : out) ASSERT_EQ(v, OneWave(k * kT)) << "k = " << k;
   }
-  pred->Observe(40 * kT, OneWave(40 * kT));
+  pred->Observe(first * kT, OneWave(first * kT));
   pred->Predict(30, out.data());
-  EXPECT_EQ(out[0], OneWave(40 * kT));  // the horizon starts at the measurement
+  EXPECT_EQ(out[0], OneWave(first * kT));  // the horizon starts at the measurement
   EXPECT_NE(out[30], out[0]);
 }
 

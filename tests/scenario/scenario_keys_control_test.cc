@@ -251,7 +251,7 @@ TEST(ScenarioKeysControlTest, BadControllerNameSuggestsTheClosest) {
   EXPECT_EQ(OnlyError("control:\n  period: 0.01\n"),
             "case.yaml:2:3: control.period: unknown key; did you mean \"control.period_s\"?");
   EXPECT_EQ(OnlyError("predict:\n  mode: AR\n"),
-            "case.yaml:2:9: predict.mode: must be one of oracle, ar, harmonic; got \"AR\" (did you mean ar?)");
+            "case.yaml:2:9: predict.mode: must be one of oracle, ar, harmonic, combined; got \"AR\" (did you mean ar?)");
 }
 
 TEST(ScenarioKeysControlTest, PeriodMustBeAWholeNumberOfPhysicsSteps) {

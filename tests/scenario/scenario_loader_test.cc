@@ -386,6 +386,8 @@ TEST(ScenarioLoaderTest, OperatorEqualsSeesEveryBlockField) {
       {"predict: {oracle_iterations: 3}\n", predict},
       {"predict: {mode: harmonic}\n", predict},
       {"predict: {harmonic_coherence_s: 60}\n", predict},
+      {"predict: {mode: combined}\n", predict},
+      {"predict: {combined_memory_s: 5}\n", predict},
       {"sensors: {delay_changes: [{at_s: 10, delay_s: 0.1}]}\n", sensors},
       {"sensors: {dropouts: [{from_s: 1, to_s: 2}]}\n", sensors},
   };
