@@ -23,6 +23,7 @@ void ActiveSetQp::Setup(int n, int m, const QpSettings& settings) {
   mu_.setZero(n);
   dep_v_.setZero(n);
   dep_t_.setZero(n);
+  basis_.setZero(n, n);
   y_box_.setZero(n);
   y_rows_.setZero(m);
   active_.assign(n, 0);
@@ -99,7 +100,36 @@ bool ActiveSetQp::DependsOnWorkingSet(int c) {
   return dep_v_.norm() <= 1e-9 * size;
 }
 
-const SolveInfo& ActiveSetQp::Solve(const Eigen::VectorXd& x_start) {
+void ActiveSetQp::StartFromActive() {
+  // Gram-Schmidt on the normals taken so far (twice, for orthogonality to rounding): a
+  // normal left with less than 1e-9 of its length outside their span depends on them
+  const double inf = std::numeric_limits<double>::infinity();
+  for (int c = 0; c < n_ + m_ && working_ < n_; ++c) {
+    const double ax = Dot(c, x_);
+    const double lo = c < n_ ? data_.x_lower(c) : data_.row_lower(c - n_);
+    const double hi = c < n_ ? data_.x_upper(c) : data_.row_upper(c - n_);
+    // a box bound holds exactly (the start was clipped onto it); a row to rounding
+    const double tol = c < n_ ? 0.0 : 1e-12 * (1.0 + std::abs(ax));
+    int side = 0;
+    if (lo > -inf && ax - lo <= tol) side = +1;
+    else if (hi < inf && hi - ax <= tol) side = -1;
+    if (side == 0) continue;
+    for (int j = 0; j < n_; ++j) dep_v_(j) = c < n_ ? (j == c ? 1.0 : 0.0) : data_.A(c - n_, j);
+    const double size = dep_v_.norm();
+    for (int pass = 0; pass < 2; ++pass) {
+      for (int t = 0; t < working_; ++t) dep_v_ -= basis_.col(t).dot(dep_v_) * basis_.col(t);
+    }
+    const double rest = dep_v_.norm();
+    if (rest <= 1e-9 * size) continue;
+    basis_.col(working_) = dep_v_ / rest;
+    active_[working_] = c;
+    side_[working_] = side;
+    in_set_[c] = 1;
+    ++working_;
+  }
+}
+
+const SolveInfo& ActiveSetQp::Solve(const Eigen::VectorXd& x_start, bool hot) {
   const auto t0 = std::chrono::steady_clock::now();
   info_ = SolveInfo{};
   y_box_.setZero();
@@ -125,6 +155,7 @@ const SolveInfo& ActiveSetQp::Solve(const Eigen::VectorXd& x_start) {
   }
   h_llt_.compute(data_.H);
   if (h_llt_.info() != Eigen::Success) return finish(kSolveNonConvex);
+  if (hot) StartFromActive();
 
   const int max_it = settings_.max_iterations > 0 ? settings_.max_iterations : 10 * (n_ + m_) + 10;
   const double inf = std::numeric_limits<double>::infinity();

@@ -31,7 +31,13 @@ class ActiveSetQp {
 
   /// Solves from a feasible start (projected onto the box first; the rows must hold
   /// within 1e-9 relative, else kSolveInfeasibleStart). Allocates nothing.
-  const SolveInfo& Solve(const Eigen::VectorXd& x_start);
+  /// `hot`: the working set starts with the constraints that hold with equality at the
+  /// start (a linearly independent subset, in index order) instead of empty. From the
+  /// last period's solution shifted by one move, that is most of the new working set,
+  /// and the solve takes a few iterations instead of one per active constraint
+  /// (Nocedal & Wright, section 16.5, on warm starts of active-set methods). Either start
+  /// reaches the same optimum (the QP is strictly convex), to rounding.
+  const SolveInfo& Solve(const Eigen::VectorXd& x_start, bool hot = false);
 
   const Eigen::VectorXd& x() const { return x_; }
   const Eigen::VectorXd& y_box() const { return y_box_; }
@@ -48,6 +54,8 @@ class ActiveSetQp {
   // true if constraint c's normal lies in the span of the working set's (then it cannot
   // block the step: a'p is rounding); uses the factors of the last SolveEqualityStep
   bool DependsOnWorkingSet(int c);
+  // the hot start's working set: the constraints with equality at x_, independent
+  void StartFromActive();
 
   QpSettings settings_;
   QpData data_;
@@ -56,6 +64,7 @@ class ActiveSetQp {
   Eigen::MatrixXd V_, M_;    // L^-1 A_w', and A_w H^-1 A_w' (factorised in place)
   Eigen::VectorXd x_, q_, p_, h_, mu_, y_box_, y_rows_;
   Eigen::VectorXd dep_v_, dep_t_;  // DependsOnWorkingSet's buffers (n)
+  Eigen::MatrixXd basis_;          // StartFromActive's orthonormal normals (n x n)
   std::vector<int> active_;  // working set: constraint index ...
   std::vector<int> side_;    // ... and its side: +1 lower bound, -1 upper bound
   std::vector<char> in_set_; // n + m flags

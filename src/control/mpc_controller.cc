@@ -16,6 +16,7 @@ MpcController::MpcController(const MpcParams& params, const ControlLimits& limit
   qp_.Setup(nc, nc - 1, settings);
   start_.setZero(nc);
   scratch_.setZero(nc);
+  plan_.setZero(nc);
 }
 
 PositionControlOutput MpcController::Step(const PositionControlInput& in) {
@@ -39,7 +40,13 @@ PositionControlOutput MpcController::Step(const PositionControlInput& in) {
   problem_.Build(step, lim, qp_.data());
 
   double dw = 0.0;
-  SolveInfo info = SolveFirstMove(qp_, start_, scratch_, &dw);
+  SolveInfo info = SolveFirstMove(qp_, start_, scratch_, &dw, has_plan_ ? &plan_ : nullptr);
+  has_plan_ = info.status > 0 && plan_.size() > 1;
+  if (has_plan_) {
+    const Eigen::VectorXd& x = qp_.x();
+    for (Eigen::Index l = 0; l + 1 < plan_.size(); ++l) plan_(l) = x(l + 1);
+    plan_(plan_.size() - 1) = 0.0;
+  }
   const double w = LimitCommand(w_prev + dw, w_prev, lim);
   info.solve_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return memory_.Commit(w, in, info);

@@ -19,12 +19,23 @@ namespace heavesim {
 class MpcController final : public PositionController {
  public:
   MpcController(const MpcParams& params, const ControlLimits& limits, const QpSettings& settings = {});
-  void Reset() override { memory_ = CommandMemory{}; }
+  void Reset() override {
+    memory_ = CommandMemory{};
+    has_plan_ = false;
+  }
   PositionControlOutput Step(const PositionControlInput& in) override;
   const char* name() const override { return "mpc"; }
   const ActiveSetQp& solver() const { return qp_; }
-  void SaveState(StateWriter& out) const override { memory_.Save(out); }
-  void LoadState(StateReader& in) override { memory_.Load(in); }
+  void SaveState(StateWriter& out) const override {
+    memory_.Save(out);
+    out.Put(has_plan_);
+    out.PutMatrix(plan_);
+  }
+  void LoadState(StateReader& in) override {
+    memory_.Load(in);
+    in.Get(has_plan_);
+    in.GetMatrix(plan_);
+  }
 
  private:
   MpcParams params_;
@@ -32,6 +43,11 @@ class MpcController final : public PositionController {
   MpcProblem problem_;
   ActiveSetQp qp_;
   Eigen::VectorXd start_, scratch_;
+  // the last period's solution one move on: the next solve's hot start
+  // (speed_bounds.h SolveFirstMove), so that the active set is not rebuilt from empty
+  // each period where the limits bind
+  Eigen::VectorXd plan_;
+  bool has_plan_ = false;
   CommandMemory memory_;
 };
 

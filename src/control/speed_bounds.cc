@@ -70,10 +70,10 @@ void WriteSpeedBounds(const SpeedBoundsStep& st, const ControlLimits& lim, QpDat
   }
 }
 
-void FeasibleStart(const QpData& qp, Eigen::VectorXd& x, Eigen::VectorXd& scratch) {
+void FeasibleStart(const QpData& qp, Eigen::VectorXd& x, Eigen::VectorXd& scratch, const Eigen::VectorXd* guess) {
   // backward: F_j, the sums S_j from which rows j+1.. can still be met,
   // F_j = row_j n (F_{j+1} - box_{j+1}) (row 0 is dW_0's box); held in x (lower) and
-  // scratch (upper). Forward: each move the nearest to 0 that lands in F_j.
+  // scratch (upper). Forward: each move the nearest to its guess (to 0) that lands in F_j.
   const int n = qp.variables();
   for (int j = n - 1; j >= 0; --j) {
     double lo = j == 0 ? qp.x_lower(0) : qp.row_lower(j - 1);
@@ -88,22 +88,24 @@ void FeasibleStart(const QpData& qp, Eigen::VectorXd& x, Eigen::VectorXd& scratc
   double sum = 0.0;
   for (int l = 0; l < n; ++l) {
     const double lo = std::max(x(l) - sum, qp.x_lower(l)), hi = std::min(scratch(l) - sum, qp.x_upper(l));
-    const double move = std::clamp(0.0, lo, std::max(lo, hi));
+    const double move = std::clamp(guess ? (*guess)(l) : 0.0, lo, std::max(lo, hi));
     x(l) = move;
     sum += move;
   }
 }
 
-SolveInfo SolveFirstMove(ActiveSetQp& solver, Eigen::VectorXd& start, Eigen::VectorXd& scratch, double* first_move) {
+SolveInfo SolveFirstMove(ActiveSetQp& solver, Eigen::VectorXd& start, Eigen::VectorXd& scratch, double* first_move,
+                         const Eigen::VectorXd* guess) {
   SolveInfo info;
   *first_move = 0.0;
-  if (solver.data().variables() == 1) {
+  const int n = solver.data().variables();
+  if (n == 1) {
     *first_move = SolveScalarQp(solver.data());
     info.cost = solver.data().Objective(first_move);
     return info;
   }
-  FeasibleStart(solver.data(), start, scratch);
-  info = solver.Solve(start);
+  FeasibleStart(solver.data(), start, scratch, guess);
+  info = solver.Solve(start, guess != nullptr);
   if (info.status > 0) *first_move = solver.x()(0);
   return info;
 }

@@ -28,13 +28,18 @@ struct SpeedBoundsStep {
 void WriteSpeedBounds(const SpeedBoundsStep& step, const ControlLimits& limits, QpData& qp);
 
 /// A start inside the box and the rows of WriteSpeedBounds (for the active-set solver):
-/// the moves nearest 0 from which every later row can still be met. x and scratch have
-/// Nc entries. Allocates nothing.
-void FeasibleStart(const QpData& qp, Eigen::VectorXd& x, Eigen::VectorXd& scratch);
+/// the moves nearest `guess` (nearest 0 without one) from which every later row can
+/// still be met. x and scratch have Nc entries; guess, when given, too. Allocates nothing.
+void FeasibleStart(const QpData& qp, Eigen::VectorXd& x, Eigen::VectorXd& scratch,
+                   const Eigen::VectorXd* guess = nullptr);
 
 /// The exact first move dW_0 of the QP in solver.data(): the clipped parabola for
 /// Nc = 1, the active set from FeasibleStart otherwise (its iterate is feasible even at
 /// the iteration cap). On a failed solve *first_move is 0: W(k-1) is held.
-SolveInfo SolveFirstMove(ActiveSetQp& solver, Eigen::VectorXd& start, Eigen::VectorXd& scratch, double* first_move);
+/// `guess` (Nc moves, not aliasing start or scratch): start from the feasible moves
+/// nearest it, with the working set hot (ActiveSetQp::Solve); null: the cold start
+/// nearest 0.
+SolveInfo SolveFirstMove(ActiveSetQp& solver, Eigen::VectorXd& start, Eigen::VectorXd& scratch, double* first_move,
+                         const Eigen::VectorXd* guess = nullptr);
 
 }  // namespace heavesim

@@ -102,6 +102,44 @@ TEST(ActiveSetQp, KktOfGenericDenseProblems) {
   }
 }
 
+// the hot start from the cold start's minimiser: it must stop there (KKT again, the
+// same x to 1e-9), and mostly at once, its working set being the minimiser's
+TEST(ActiveSetQp, HotStartAtTheMinimiserStaysThere) {
+  RandomStream rng = RandomStream::FromKey(23);
+  int trials_with_active = 0, hot_iterations = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    const int n = 3 + trial % 4, m = 1 + trial % 6;
+    ActiveSetQp solver;
+    solver.Setup(n, m);
+    QpData& d = solver.data();
+    Eigen::MatrixXd f(n, n);
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < n; ++j) f(i, j) = rng.Uniform(-1, 1);
+    d.H = f * f.transpose() + 0.1 * Eigen::MatrixXd::Identity(n, n);
+    for (int i = 0; i < n; ++i) {
+      d.g(i) = rng.Uniform(-3, 3);
+      d.x_lower(i) = -rng.Uniform(0.05, 1);
+      d.x_upper(i) = rng.Uniform(0.05, 1);
+    }
+    for (int r = 0; r < m; ++r) {
+      for (int j = 0; j < n; ++j) d.A(r, j) = rng.Uniform(-1, 1);
+      d.row_lower(r) = -rng.Uniform(0.01, 1);
+      d.row_upper(r) = rng.Uniform(0.01, 1);
+    }
+    ASSERT_EQ(solver.Solve(Eigen::VectorXd::Zero(n)).status, kSolveSolved);
+    const Eigen::VectorXd cold = solver.x();
+    trials_with_active += solver.active_count() > 0;
+    ASSERT_EQ(solver.Solve(cold, true).status, kSolveSolved) << trial;
+    ExpectKkt(solver);
+    EXPECT_LE((solver.x() - cold).cwiseAbs().maxCoeff(), 1e-9) << trial;
+    hot_iterations += solver.info().iterations;
+  }
+  EXPECT_GT(trials_with_active, 200);  // not vacuous
+  // one iteration where the minimiser's active constraints are independent and none is
+  // weakly active; a few more where one must be dropped again
+  EXPECT_LT(hot_iterations, 2 * 300);
+}
+
 TEST(ActiveSetQp, ReportsBadProblems) {
   ActiveSetQp solver;
   solver.Setup(2, 1);

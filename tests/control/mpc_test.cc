@@ -6,8 +6,11 @@
 #include <cmath>
 #include <vector>
 
+#include "control/active_set_qp.h"
+#include "control/mpc_controller.h"
 #include "control/mpc_problem.h"
 #include "control/position_controller.h"
+#include "control/speed_bounds.h"
 #include "control_test_util.h"
 
 namespace heavesim {
@@ -117,6 +120,53 @@ TEST(Mpc, ModellingTheLagTracksBetterThanTheMptp) {
   RecordProperty("mpc_rms_rad", std::to_string(mpc));
   EXPECT_GT(mptp, 1e-3);
   EXPECT_GT(mpc_blind, mpc * 100.0) << "blind " << mpc_blind << " mpc " << mpc;
+}
+
+TEST(Mpc, HotStartGivesTheColdStartsCommandsInFewerIterations) {
+  // oracle: each period's QP, as the controller built it, solved again from the cold
+  // start (the moves nearest 0, an empty working set): the QP is strictly convex, so
+  // both starts must find its one minimiser (1e-9 rad/s on moves of order 0.01). The
+  // sine needs 0.83 rad/s and the limits allow 0.5 rad/s and 0.02 rad/s per period, so
+  // the speed rows and the increment box bind on most periods; there the hot start
+  // (the last plan one move on) must take fewer than half the cold start's iterations
+  // (measured: 3,106 against 31,017 over the 1000 periods).
+  ControllerParams p = DefaultControllerParams(ControllerKind::kMpc, 0.01, 125.66);
+  p.limits.speed_max_rad_s = 0.5;
+  p.limits.increment_max_rad_s = 0.02;
+  auto controller = MakeController(p);
+  const auto* mpc = dynamic_cast<const MpcController*>(controller.get());
+  ASSERT_NE(mpc, nullptr);
+  const int nc = p.mpc.control_horizon;
+  ActiveSetQp cold;
+  cold.Setup(nc, nc - 1);
+  Eigen::VectorXd start(nc), scratch(nc);
+  LaggedPlant plant{0.008, 1.0};
+  std::vector<double> ref(31);
+  long hot_iterations = 0, cold_iterations = 0;
+  int binding = 0;
+  for (int k = 0; k < 1000; ++k) {
+    for (int i = 0; i <= 30; ++i) ref[i] = std::sin(0.83 * 0.01 * (k + i));
+    PositionControlInput in;
+    in.motor_angle_rad = plant.theta;
+    in.motor_speed_rad_s = plant.omega;
+    in.reference_rad = ref.data();
+    in.reference_count = 31;
+    const double w = controller->Step(in).speed_command_rad_s;
+    const ActiveSetQp& hot = mpc->solver();
+    ASSERT_EQ(hot.info().status, kSolveSolved) << k;
+    cold.data() = hot.data();
+    FeasibleStart(cold.data(), start, scratch);
+    ASSERT_EQ(cold.Solve(start).status, kSolveSolved) << k;
+    ASSERT_NEAR(hot.x()(0), cold.x()(0), 1e-9) << "period " << k;
+    hot_iterations += hot.info().iterations;
+    cold_iterations += cold.info().iterations;
+    binding += cold.active_count() > 0;
+    plant.Hold(w, 0.01);
+  }
+  EXPECT_GT(binding, 500);
+  EXPECT_LT(hot_iterations, cold_iterations / 2) << "hot " << hot_iterations << " cold " << cold_iterations;
+  RecordProperty("hot_iterations", std::to_string(hot_iterations));
+  RecordProperty("cold_iterations", std::to_string(cold_iterations));
 }
 
 }  // namespace

@@ -32,7 +32,7 @@ const char* const kTelemetry[] = {
     "solve_iterations",
 };
 constexpr int kTelemetryCount = sizeof(kTelemetry) / sizeof(kTelemetry[0]);
-constexpr std::uint32_t kStateFormat = 3;  // 2: DriveState has the step's mean torque; 3: saturated flag
+constexpr std::uint32_t kStateFormat = 4;  // 2: DriveState has the step's mean torque; 3: saturated flag; 4: the mpc's last plan
 
 struct Builtin {
   std::optional<Drive> drive;
