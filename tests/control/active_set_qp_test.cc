@@ -72,6 +72,23 @@ TEST(ActiveSetQp, KktOfMptpProblemsNc3To5) {
 }
 
 // a generic dense QP: random SPD H, dense A with bounds around a feasible start 0
+void FillRandomDenseQp(RandomStream& rng, int n, int m, QpData& d) {
+  Eigen::MatrixXd f(n, n);
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) f(i, j) = rng.Uniform(-1, 1);
+  d.H = f * f.transpose() + 0.1 * Eigen::MatrixXd::Identity(n, n);
+  for (int i = 0; i < n; ++i) {
+    d.g(i) = rng.Uniform(-3, 3);
+    d.x_lower(i) = -rng.Uniform(0.05, 1);
+    d.x_upper(i) = rng.Uniform(0.05, 1);
+  }
+  for (int r = 0; r < m; ++r) {
+    for (int j = 0; j < n; ++j) d.A(r, j) = rng.Uniform(-1, 1);
+    d.row_lower(r) = -rng.Uniform(0.01, 1);
+    d.row_upper(r) = rng.Uniform(0.01, 1);
+  }
+}
+
 TEST(ActiveSetQp, KktOfGenericDenseProblems) {
   RandomStream rng = RandomStream::FromKey(22);
   for (int trial = 0; trial < 300; ++trial) {
@@ -79,20 +96,7 @@ TEST(ActiveSetQp, KktOfGenericDenseProblems) {
     ActiveSetQp solver;
     solver.Setup(n, m);
     QpData& d = solver.data();
-    Eigen::MatrixXd f(n, n);
-    for (int i = 0; i < n; ++i)
-      for (int j = 0; j < n; ++j) f(i, j) = rng.Uniform(-1, 1);
-    d.H = f * f.transpose() + 0.1 * Eigen::MatrixXd::Identity(n, n);
-    for (int i = 0; i < n; ++i) {
-      d.g(i) = rng.Uniform(-3, 3);
-      d.x_lower(i) = -rng.Uniform(0.05, 1);
-      d.x_upper(i) = rng.Uniform(0.05, 1);
-    }
-    for (int r = 0; r < m; ++r) {
-      for (int j = 0; j < n; ++j) d.A(r, j) = rng.Uniform(-1, 1);
-      d.row_lower(r) = -rng.Uniform(0.01, 1);
-      d.row_upper(r) = rng.Uniform(0.01, 1);
-    }
+    FillRandomDenseQp(rng, n, m, d);
     ASSERT_EQ(solver.Solve(Eigen::VectorXd::Zero(n)).status, kSolveSolved);
     ExpectKkt(solver);
     // and no better than the unconstrained minimiser, no worse than the start
@@ -112,20 +116,7 @@ TEST(ActiveSetQp, HotStartAtTheMinimiserStaysThere) {
     ActiveSetQp solver;
     solver.Setup(n, m);
     QpData& d = solver.data();
-    Eigen::MatrixXd f(n, n);
-    for (int i = 0; i < n; ++i)
-      for (int j = 0; j < n; ++j) f(i, j) = rng.Uniform(-1, 1);
-    d.H = f * f.transpose() + 0.1 * Eigen::MatrixXd::Identity(n, n);
-    for (int i = 0; i < n; ++i) {
-      d.g(i) = rng.Uniform(-3, 3);
-      d.x_lower(i) = -rng.Uniform(0.05, 1);
-      d.x_upper(i) = rng.Uniform(0.05, 1);
-    }
-    for (int r = 0; r < m; ++r) {
-      for (int j = 0; j < n; ++j) d.A(r, j) = rng.Uniform(-1, 1);
-      d.row_lower(r) = -rng.Uniform(0.01, 1);
-      d.row_upper(r) = rng.Uniform(0.01, 1);
-    }
+    FillRandomDenseQp(rng, n, m, d);
     ASSERT_EQ(solver.Solve(Eigen::VectorXd::Zero(n)).status, kSolveSolved);
     const Eigen::VectorXd cold = solver.x();
     trials_with_active += solver.active_count() > 0;
