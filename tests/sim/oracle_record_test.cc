@@ -104,6 +104,20 @@ TEST(OracleRecordTest, ThePassesOnThreadsAreTheSerialPasses) {
   }
 }
 
+TEST(OracleRecordTest, ARunThatEndsFirstStopsItsPasses) {
+  if (!SecondCoreAvailable()) GTEST_SKIP() << "one CPU: the passes are made beforehand";
+  // 10-minute passes take seconds each, and each waits on the one before; dropping the
+  // model after 50 steps must stop all of them, the last first, without a thread
+  // outliving the record it writes or reads (the sanitizer build checks the memory)
+  const Scenario s = FaithfulCase1(600.0, {"control.controller=mptp"});
+  for (int i = 0; i < 2; ++i) {
+    const auto model = CompileModel(s);
+    Data data(*model);
+    for (int k = 0; k < 50; ++k) Step(*model, data);
+    EXPECT_FALSE(model->oracle_passes.back()->done());
+  }
+}
+
 TEST(OracleRecordTest, ARecordOnlyWhenAskedFor) {
   // one value per control tick to one horizon past the end, as the passive record
   const auto model = CompileModel(FaithfulCase1(5.0, {"control.controller=mptp"}));
