@@ -93,13 +93,7 @@ class CombinedPredictor final : public ReferencePredictor {
   void SaveState(StateWriter& out) const override {
     for (const auto& p : parts_) p->SaveState(out);
     for (const auto& ring : previews_) out.PutVector(ring);
-    out.Put(cost_[0]);
-    out.Put(cost_[1]);
-    out.Put(ticks_);
-    out.Put(current_);
-    out.Put(scored_once_);
-    out.Put(ar_chosen_);
-    out.Put(w_ar_);
+    Scalars(*this, [&](const auto& v) { out.Put(v); });
   }
   void LoadState(StateReader& in) override {
     for (auto& p : parts_) p->LoadState(in);
@@ -108,16 +102,21 @@ class CombinedPredictor final : public ReferencePredictor {
       in.GetVector(ring);
       if (ring.size() != size) throw StateError("combined predictor: checkpoint horizon differs from the scenario's");
     }
-    in.Get(cost_[0]);
-    in.Get(cost_[1]);
-    in.Get(ticks_);
-    in.Get(current_);
-    in.Get(scored_once_);
-    in.Get(ar_chosen_);
-    in.Get(w_ar_);
+    Scalars(*this, [&](auto& v) { in.Get(v); });
   }
 
  private:
+  // the scalar state, in the checkpoint's order, for SaveState (const) and LoadState
+  template <class Self, class F>
+  static void Scalars(Self& self, F&& f) {
+    f(self.cost_[0]);
+    f(self.cost_[1]);
+    f(self.ticks_);
+    f(self.current_);
+    f(self.scored_once_);
+    f(self.ar_chosen_);
+    f(self.w_ar_);
+  }
   // predictor i's preview made at tick k, H + 1 values (a ring of the last H + 1 ticks)
   double* Preview(int i, long k) {
     return previews_[i].data() + static_cast<std::size_t>(k % (horizon_ + 1)) * (horizon_ + 1);

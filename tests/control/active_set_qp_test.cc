@@ -89,14 +89,19 @@ void FillRandomDenseQp(RandomStream& rng, int n, int m, QpData& d) {
   }
 }
 
+// a solver of n variables and m rows set up with such a QP
+const QpData& SetUpRandomDenseQp(RandomStream& rng, int n, int m, ActiveSetQp& solver) {
+  solver.Setup(n, m);
+  FillRandomDenseQp(rng, n, m, solver.data());
+  return solver.data();
+}
+
 TEST(ActiveSetQp, KktOfGenericDenseProblems) {
   RandomStream rng = RandomStream::FromKey(22);
   for (int trial = 0; trial < 300; ++trial) {
     const int n = 3 + trial % 4, m = 1 + trial % 6;
     ActiveSetQp solver;
-    solver.Setup(n, m);
-    QpData& d = solver.data();
-    FillRandomDenseQp(rng, n, m, d);
+    const QpData& d = SetUpRandomDenseQp(rng, n, m, solver);
     ASSERT_EQ(solver.Solve(Eigen::VectorXd::Zero(n)).status, kSolveSolved);
     ExpectKkt(solver);
     // and no better than the unconstrained minimiser, no worse than the start
@@ -114,9 +119,7 @@ TEST(ActiveSetQp, HotStartAtTheMinimiserStaysThere) {
   for (int trial = 0; trial < 300; ++trial) {
     const int n = 3 + trial % 4, m = 1 + trial % 6;
     ActiveSetQp solver;
-    solver.Setup(n, m);
-    QpData& d = solver.data();
-    FillRandomDenseQp(rng, n, m, d);
+    SetUpRandomDenseQp(rng, n, m, solver);
     ASSERT_EQ(solver.Solve(Eigen::VectorXd::Zero(n)).status, kSolveSolved);
     const Eigen::VectorXd cold = solver.x();
     trials_with_active += solver.active_count() > 0;

@@ -2,13 +2,17 @@
 // signal with optional Gaussian measurement noise, and the signals.
 #pragma once
 
+#include <gtest/gtest.h>
+
 #include <cmath>
+#include <cstring>
 #include <functional>
 #include <memory>
 #include <numbers>
 #include <random>
 #include <vector>
 
+#include "common/state_archive.h"
 #include "predict/predictor.h"
 
 namespace heavesim {
@@ -23,8 +27,9 @@ using Factory = std::function<std::unique_ptr<ReferencePredictor>()>;
 
 // RMS of (prediction kAhead steps ahead - truth) over [warm-up, end); `noise` (standard
 // deviation, m) is added to the measurement only, Gaussian from mt19937_64 (bit
-// specified) and Box-Muller, so both predictors see the same samples
-inline double RmsAheadError(const Factory& make, const Signal& y, double end_s, double noise) {
+// specified) and Box-Muller, so both predictors see the same samples. `hold`: the
+// measurement now as the guess instead (the "no model" baseline on the same samples).
+inline double RmsAheadError(const Factory& make, const Signal& y, double end_s, double noise, bool hold = false) {
   auto pred = make();
   std::mt19937_64 gen(5);
   std::vector<double> out(kAhead + 1);
@@ -37,7 +42,8 @@ inline double RmsAheadError(const Factory& make, const Signal& y, double end_s, 
     pred->Observe(t, y(t) + noise * w);
     pred->Predict(kAhead, out.data());
     if (t < kWarmUp_s) continue;
-    const double e = out[kAhead] - y((k + kAhead) * kT);
+    const double guess = hold ? y(t) + noise * w : out[kAhead];
+    const double e = guess - y((k + kAhead) * kT);
     sum2 += e * e;
     ++n;
   }
@@ -76,6 +82,44 @@ struct Irregular {
     return y;
   }
 };
+
+// oracle: bit equality: two predictors fed the same series (TwoWaves with a little
+// deterministic noise, 60 s) agree over `horizon`; a third, loaded at k = 3000 from the
+// first one's SaveState, agrees with it from then on. *first and *last: the first
+// predictor and its last preview, for checks after the series.
+inline void ExpectDeterministicAndRestores(const Factory& make, int horizon,
+                                           std::unique_ptr<ReferencePredictor>* first = nullptr,
+                                           std::vector<double>* last = nullptr) {
+  auto a = make();
+  auto b = make();
+  const std::size_t n = static_cast<std::size_t>(horizon) + 1;
+  std::vector<double> oa(n), ob(n), oc(n);
+  std::unique_ptr<ReferencePredictor> c;
+  for (int k = 0; k < 6000; ++k) {
+    const double y = TwoWaves(k * kT) + 0.01 * std::sin(37.0 * k);
+    a->Observe(k * kT, y);
+    b->Observe(k * kT, y);
+    a->Predict(horizon, oa.data());
+    b->Predict(horizon, ob.data());
+    ASSERT_EQ(std::memcmp(oa.data(), ob.data(), n * sizeof(double)), 0) << k;
+    if (k == 3000) {
+      StateWriter w;
+      a->SaveState(w);
+      c = make();
+      StateReader r(w.bytes());
+      c->LoadState(r);
+      EXPECT_TRUE(r.AtEnd());
+    } else if (c) {
+      c->Observe(k * kT, y);
+    }
+    if (c) {
+      c->Predict(horizon, oc.data());
+      ASSERT_EQ(std::memcmp(oa.data(), oc.data(), n * sizeof(double)), 0) << k;
+    }
+  }
+  if (first) *first = std::move(a);
+  if (last) *last = std::move(oa);
+}
 
 }  // namespace testing_predict
 }  // namespace heavesim

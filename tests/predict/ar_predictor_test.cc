@@ -10,55 +10,28 @@
 #include <stdexcept>
 #include <vector>
 
+#include "ahead_error.h"
 #include "alloc_counter.h"
 #include "predict/predictor.h"
 
 namespace heavesim {
 namespace {
 
-constexpr double kT = 0.01;     // control period: 100 Hz
-constexpr int kAhead = 20;      // 0.2 s
-constexpr double kWarmUp_s = 30.0;
+using namespace testing_predict;
 
 // a rope-length-like reference: a level of tens of metres under a heave of a metre
 double OneWave(double t) {
   return 25.0 + 1.2 * std::sin(2 * std::numbers::pi * t / 7.57 + 0.3);
 }
-double TwoWaves(double t) {
-  return 25.0 + 1.0 * std::sin(2 * std::numbers::pi * t / 7.57 + 0.3) +
-         0.6 * std::sin(2 * std::numbers::pi * t / 5.1 + 1.9);
-}
 
-// RMS of (prediction kAhead steps ahead - truth) over [warm-up, end); `noise` is added
-// to the measurement only
-double RmsAheadError(const std::function<double(double)>& y, double end_s, double noise = 0.0,
-                     bool hold = false) {
-  auto pred = MakeArPredictor(PredictorParams{}, kT);
-  std::mt19937_64 gen(5);
-  std::vector<double> out(kAhead + 1);
-  double sum2 = 0.0;
-  int n = 0;
-  for (int k = 0; k * kT < end_s; ++k) {
-    const double t = k * kT;
-    const double u1 = ((gen() >> 11) + 1) * 0x1.0p-53, u2 = (gen() >> 11) * 0x1.0p-53;
-    const double w = std::sqrt(-2 * std::log(u1)) * std::cos(2 * std::numbers::pi * u2);
-    pred->Observe(t, y(t) + noise * w);
-    pred->Predict(kAhead, out.data());
-    if (t < kWarmUp_s) continue;
-    const double guess = hold ? y(t) + noise * w : out[kAhead];
-    const double e = guess - y((k + kAhead) * kT);
-    sum2 += e * e;
-    ++n;
-  }
-  return std::sqrt(sum2 / n);
-}
+std::unique_ptr<ReferencePredictor> Ar() { return MakeArPredictor(PredictorParams{}, kT); }
 
 TEST(ArPredictorTest, PredictsASinusoidAFifthOfASecondAhead) {
   // oracle: the sinusoid itself at t + 0.2 s; tolerance 1 % of the amplitude (RMS over
   // 30..120 s). Why achievable: a sampled sinusoid minus its running mean is exactly an
   // AR(3) sequence, so RLS finds an exact model; what remains is the linear
   // interpolation between 20 Hz points, at most (0.05 s)^2 / 8 w^2 A = 2e-4 A.
-  const double rms = RmsAheadError(OneWave, 120.0);
+  const double rms = RmsAheadError(Ar, OneWave, 120.0, 0.0);
   EXPECT_LT(rms, 0.01 * 1.2);
   std::printf("[ info ] one wave: RMS error %.2e of the amplitude\n", rms / 1.2);
 }
@@ -67,7 +40,7 @@ TEST(ArPredictorTest, PredictsTwoSinusoidsAFifthOfASecondAhead) {
   // oracle: the sum itself at t + 0.2 s; tolerance 3 % of the larger amplitude (1.0 m;
   // the peak of the sum is 1.6 m). An exact AR(5) exists; the margin covers the slower
   // convergence of RLS with two frequencies to separate.
-  const double rms = RmsAheadError(TwoWaves, 120.0);
+  const double rms = RmsAheadError(Ar, TwoWaves, 120.0, 0.0);
   EXPECT_LT(rms, 0.03 * 1.0);
   std::printf("[ info ] two waves: RMS error %.2e of the larger amplitude\n", rms);
 }
@@ -78,8 +51,8 @@ TEST(ArPredictorTest, BeatsHoldingTheLastValueUnderMeasurementNoise) {
   // 5 % of the amplitude the model passes about its own noise level into the
   // prediction (measured 0.44 x hold at the default p = 16, D = 2; 0.52 at p = 8, D = 5); the bound 0.75 x hold leaves room for the seed.
   const double noise = 0.05 * 1.2;
-  const double ar = RmsAheadError(OneWave, 300.0, noise);
-  const double hold = RmsAheadError(OneWave, 300.0, noise, true);
+  const double ar = RmsAheadError(Ar, OneWave, 300.0, noise);
+  const double hold = RmsAheadError(Ar, OneWave, 300.0, noise, true);
   EXPECT_LT(ar, 0.75 * hold);
   std::printf("[ info ] 5 %% noise: AR %.3f m, hold %.3f m RMS\n", ar, hold);
 }

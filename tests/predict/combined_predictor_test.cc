@@ -50,33 +50,12 @@ TEST(CombinedPredictorTest, PredictsLikeItsBetterPartOnCleanAndOnNoisySignals) {
 TEST(CombinedPredictorTest, IsDeterministicAndRestoresItsState) {
   // oracle: bit equality: two predictors fed the same series agree; a third, loaded at
   // k = 3000 from the first one's SaveState, agrees with it from then on
-  auto a = Combined();
-  auto b = Combined();
-  EXPECT_STREQ(a->name(), "combined");
-  std::vector<double> oa(kHorizon + 1), ob(kHorizon + 1), oc(kHorizon + 1);
-  std::unique_ptr<ReferencePredictor> c;
-  for (int k = 0; k < 6000; ++k) {
-    const double y = TwoWaves(k * kT) + 0.01 * std::sin(37.0 * k);
-    a->Observe(k * kT, y);
-    b->Observe(k * kT, y);
-    a->Predict(kHorizon, oa.data());
-    b->Predict(kHorizon, ob.data());
-    ASSERT_EQ(std::memcmp(oa.data(), ob.data(), oa.size() * sizeof(double)), 0) << k;
-    if (k == 3000) {
-      StateWriter w;
-      a->SaveState(w);
-      c = Combined();
-      StateReader r(w.bytes());
-      c->LoadState(r);
-      EXPECT_TRUE(r.AtEnd());
-    } else if (c) {
-      c->Observe(k * kT, y);
-    }
-    if (c) {
-      c->Predict(kHorizon, oc.data());
-      ASSERT_EQ(std::memcmp(oa.data(), oc.data(), oa.size() * sizeof(double)), 0) << k;
-    }
-  }
+  EXPECT_STREQ(Combined()->name(), "combined");
+  std::unique_ptr<ReferencePredictor> a;
+  std::vector<double> oa;
+  ExpectDeterministicAndRestores(Combined, kHorizon, &a, &oa);
+  ASSERT_FALSE(HasFatalFailure());
+  ASSERT_TRUE(a);
   // a longer horizon than the one scored is predicted afresh from both parts
   std::vector<double> longer(2 * kHorizon + 1);
   a->Predict(2 * kHorizon, longer.data());

@@ -79,33 +79,8 @@ TEST(HarmonicPredictorTest, BeatsArOnAnIrregularSeaWithNoise) {
 TEST(HarmonicPredictorTest, IsDeterministicAndRestoresItsState) {
   // oracle: bit equality: two predictors fed the same series agree; a third, loaded at
   // k = 3000 from the first one's SaveState, agrees with it from then on
-  auto a = Harmonic();
-  auto b = Harmonic();
-  EXPECT_STREQ(a->name(), "harmonic");
-  std::vector<double> oa(301), ob(301), oc(301);
-  std::unique_ptr<ReferencePredictor> c;
-  for (int k = 0; k < 6000; ++k) {
-    const double y = TwoWaves(k * kT) + 0.01 * std::sin(37.0 * k);
-    a->Observe(k * kT, y);
-    b->Observe(k * kT, y);
-    a->Predict(300, oa.data());
-    b->Predict(300, ob.data());
-    ASSERT_EQ(std::memcmp(oa.data(), ob.data(), oa.size() * sizeof(double)), 0) << k;
-    if (k == 3000) {
-      StateWriter w;
-      a->SaveState(w);
-      c = Harmonic();
-      StateReader r(w.bytes());
-      c->LoadState(r);
-      EXPECT_TRUE(r.AtEnd());
-    } else if (c) {
-      c->Observe(k * kT, y);
-    }
-    if (c) {
-      c->Predict(300, oc.data());
-      ASSERT_EQ(std::memcmp(oa.data(), oc.data(), oa.size() * sizeof(double)), 0) << k;
-    }
-  }
+  EXPECT_STREQ(Harmonic()->name(), "harmonic");
+  ExpectDeterministicAndRestores(Harmonic, 300);
 }
 
 TEST(HarmonicPredictorTest, ObserveAndPredictDoNotAllocateInSteadyState) {
