@@ -120,9 +120,20 @@ add_subdirectory(render)
 heavesim_block(plot PRIVATE_DEPS nlohmann_json::nlohmann_json)
 
 file(GLOB HEAVESIM_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/app/*.cc)
+list(FILTER HEAVESIM_APP_SOURCES EXCLUDE REGEX "/render_command\\.cc$")
 add_executable(heavesim ${HEAVESIM_APP_SOURCES})
-target_link_libraries(heavesim PRIVATE heavesim_sim heavesim_campaign heavesim_render heavesim_plot)
-add_dependencies(heavesim ideal_winch)
+target_link_libraries(heavesim PRIVATE heavesim_sim heavesim_campaign heavesim_plot ${CMAKE_DL_LIBS})
+add_dependencies(heavesim ideal_winch heavesim_render_commands)
+
+# `heavesim render` and `run --render` in a module beside the program, loaded by them alone
+# (src/app/render_command.h says why). Self-contained: the blocks are linked in again, their
+# symbols kept local (--exclude-libs), and only the entry point is exported.
+add_library(heavesim_render_commands MODULE src/app/render_command.cc src/app/progress.cc)
+target_link_libraries(heavesim_render_commands PRIVATE heavesim_sim heavesim_render heavesim_plot)
+target_link_options(heavesim_render_commands PRIVATE -Wl,--exclude-libs,ALL -Wl,-z,defs)
+set_target_properties(heavesim_render_commands PROPERTIES
+  PREFIX "" OUTPUT_NAME heavesim-render LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}
+  CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 if(TARGET CLI11::CLI11)
   target_link_libraries(heavesim PRIVATE CLI11::CLI11)
   heavesim_pch(heavesim HEADERS ${HEAVESIM_PCH_LIBRARY} <CLI/CLI.hpp>)

@@ -1,29 +1,15 @@
 #include "app/campaign_command.h"
 
-#include <unistd.h>
-
 #include <chrono>
-#include <climits>
 #include <cstdio>
 #include <iostream>
 
 #include "app/progress.h"
+#include "app/this_program.h"
 #include "campaign/campaign.h"
 #include "campaign/case_run.h"
 
 namespace heavesim {
-
-namespace {
-
-// the cases run this very program, wherever it was started from
-std::string ThisProgram() {
-  char buf[PATH_MAX];
-  const ssize_t n = readlink("/proc/self/exe", buf, sizeof buf - 1);
-  if (n <= 0) return "heavesim";
-  return std::string(buf, static_cast<std::size_t>(n));
-}
-
-}  // namespace
 
 int RunCampaignCommand(const CampaignRequest& request) {
   const auto start = std::chrono::steady_clock::now();
@@ -33,7 +19,7 @@ int RunCampaignCommand(const CampaignRequest& request) {
   options.executor = request.executor;
   options.jobs = request.jobs;
   options.chunk = request.chunk;
-  options.heavesim_exe = ThisProgram();
+  options.heavesim_exe = ThisProgramPath();  // the cases run this very program
   options.sbatch_args = request.sbatch_args;
   options.progress = [&](int done, int total) { bar.Update(done, total); };
   std::vector<Diagnostic> errors;

@@ -221,7 +221,7 @@ int main(int argc, char** argv) {
         std::cerr << "render: give one of --out FILE.mp4 or --frames DIR\n";
         return kExitBadInput;
       }
-      return RenderRunDirectory(run_dir, render_request);
+      return LoadRenderCommands().render_run_directory(run_dir, render_request);
     }
     if (plot_cmd->parsed()) {
       const plot::PlotResult r = plot::MakePlots(plot_in, out_dir.empty() ? plot_in + "/plots" : out_dir);
@@ -279,10 +279,10 @@ int main(int argc, char** argv) {
       options.checkpoint_path = checkpoint_path;
       options.resume = checkpoint ? &*checkpoint : nullptr;
       options.warn = Warn;
-      std::unique_ptr<LiveRender> live;
+      std::unique_ptr<LiveRenderObserver> live;
       if (!live_render.empty()) {
         render_request.out_path = live_render;
-        live = std::make_unique<LiveRender>(*scenario, render_request);
+        live = LoadRenderCommands().make_live_render(*scenario, render_request);
         options.observer = live.get();
       }
       const int code = RunScenario(*scenario, options).exit_code;

@@ -1,3 +1,5 @@
+// The render module (heavesim-render.so, app/render_command.h): what `heavesim render` and
+// `heavesim run --render` do, with the renderer and the video writer linked in.
 #include "app/render_command.h"
 
 #include <cmath>
@@ -120,21 +122,6 @@ class FrameSink {
   long count_ = 0;
 };
 
-}  // namespace
-
-bool ParseSize(const std::string& text, int* width, int* height) {
-  // WxH, both whole numbers (std::from_chars: no locale)
-  const std::string_view s(text);
-  const auto x = s.find('x');
-  int w = 0, h = 0;
-  if (x == std::string_view::npos || !ParseInt(s.substr(0, x), &w) || !ParseInt(s.substr(x + 1), &h) || w < 16 ||
-      h < 16 || w > 7680 || h > 4320 || w % 2 || h % 2)
-    return false;
-  *width = w;
-  *height = h;
-  return true;
-}
-
 int RenderRunDirectory(const std::string& run_dir, const RenderRequest& request) {
   const fs::path dir(run_dir);
   std::ifstream yaml_in(dir / "scenario.yaml");
@@ -192,38 +179,48 @@ int RenderRunDirectory(const std::string& run_dir, const RenderRequest& request)
   return 0;
 }
 
-struct LiveRender::Impl {
-  Impl(const Scenario& s, const RenderRequest& r)
-      : request(r),
-        staging(Stage(s, r, WaveField::FromParams(s.sea, s.seed).MaxElevationBound())),
-        renderer(staging.settings),
-        sink(r) {}
-  RenderRequest request;
-  Staging staging;
-  render::FrameRenderer renderer;
-  FrameSink sink;
-  long next_frame = 0;
+class LiveRender final : public LiveRenderObserver {
+ public:
+  LiveRender(const Scenario& s, const RenderRequest& r)
+      : request_(r),
+        staging_(Stage(s, r, WaveField::FromParams(s.sea, s.seed).MaxElevationBound())),
+        renderer_(staging_.settings),
+        sink_(r) {}
+
+  void OnStep(const Model& model, const Data& data) override {
+    const double t = data.time_s();
+    if (t + 1e-9 < request_.from_s + next_frame_ / request_.fps) return;
+    if (request_.to_s >= 0 && t > request_.to_s + 1e-9) return;
+    const SimSample s = Sample(model, data);
+    const EngineState& e = s.engine;
+    const Vec3 rpy = RollPitchYaw(e.hull_cog.orientation);
+    const auto snap = Snapshot(staging_, t, e.hull_cog.position_m, rpy, e.boom_tip_m, e.load.position_m,
+                               e.rope_length_m, s.load_error_m, true, e.rope_tension_N);
+    const WaveField& waves = model.waves;
+    renderer_.Draw(snap, [&](double x, double y) { return waves.Elevation(x, y, t); });
+    sink_.Add(renderer_);
+    ++next_frame_;
+  }
+  void Finish() override { sink_.Close(); }
+
+ private:
+  RenderRequest request_;
+  Staging staging_;
+  render::FrameRenderer renderer_;
+  FrameSink sink_;
+  long next_frame_ = 0;
 };
 
-LiveRender::LiveRender(const Scenario& s, const RenderRequest& r) : impl_(std::make_unique<Impl>(s, r)) {}
-LiveRender::~LiveRender() = default;
-
-void LiveRender::OnStep(const Model& model, const Data& data) {
-  Impl& m = *impl_;
-  const double t = data.time_s();
-  if (t + 1e-9 < m.request.from_s + m.next_frame / m.request.fps) return;
-  if (m.request.to_s >= 0 && t > m.request.to_s + 1e-9) return;
-  const SimSample s = Sample(model, data);
-  const EngineState& e = s.engine;
-  const Vec3 rpy = RollPitchYaw(e.hull_cog.orientation);
-  const auto snap = Snapshot(m.staging, t, e.hull_cog.position_m, rpy, e.boom_tip_m, e.load.position_m,
-                             e.rope_length_m, s.load_error_m, true, e.rope_tension_N);
-  const WaveField& waves = model.waves;
-  m.renderer.Draw(snap, [&](double x, double y) { return waves.Elevation(x, y, t); });
-  m.sink.Add(m.renderer);
-  ++m.next_frame;
+std::unique_ptr<LiveRenderObserver> MakeLiveRender(const Scenario& s, const RenderRequest& r) {
+  return std::make_unique<LiveRender>(s, r);
 }
 
-void LiveRender::Finish() { impl_->sink.Close(); }
+}  // namespace
 
 }  // namespace heavesim
+
+extern "C" __attribute__((visibility("default"))) const heavesim::RenderCommands* heavesim_render_commands() {
+  static const heavesim::RenderCommands commands{heavesim::RenderCommands::kVersion,
+                                                 heavesim::RenderRunDirectory, heavesim::MakeLiveRender};
+  return &commands;
+}

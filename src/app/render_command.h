@@ -1,12 +1,15 @@
 // `heavesim render RUN_DIR` and `heavesim run --render`: a run's poses as the renderer's
 // SceneSnapshots, the sea from the run's own scenario (RUN_DIR/scenario.yaml).
+//
+// Both live in a module of their own, heavesim-render.so beside the program, which only these
+// two commands load: OSMesa (with LLVM) and FFmpeg bring about 115 shared libraries, and
+// mapping and relocating them at start cost every other command about 0.1 s, a fifth of a
+// 60 s run of Case 1 (docs/benchmarks.md, "The renderer as a module").
 #pragma once
 
-#include <functional>
 #include <memory>
 #include <string>
 
-#include "render/scene.h"
 #include "scenario/scenario.h"
 #include "sim/step.h"
 
@@ -27,20 +30,28 @@ struct RenderRequest {
 /// Parses "1280x720"; false on anything else.
 bool ParseSize(const std::string& text, int* width, int* height);
 
-/// Renders a saved run; returns the exit code (0, 2 bad input, 1 failure).
-int RenderRunDirectory(const std::string& run_dir, const RenderRequest& request);
-
-/// Renders while a run simulates: a RunObserver of the run.
-class LiveRender final : public RunObserver {
+/// Renders while a run simulates: a RunObserver of the run, finished when the run ends.
+class LiveRenderObserver : public RunObserver {
  public:
-  LiveRender(const Scenario& scenario, const RenderRequest& request);
-  ~LiveRender() override;
-  void OnStep(const Model& model, const Data& data) override;
-  void Finish();
-
- private:
-  struct Impl;
-  std::unique_ptr<Impl> impl_;
+  virtual void Finish() = 0;
 };
 
+/// What the module offers. The program and the module are built from the same sources, so
+/// C++ types cross between them; `version` catches a module left from another build.
+struct RenderCommands {
+  static constexpr int kVersion = 1;
+  int version = kVersion;
+  /// Renders a saved run; returns the exit code (0, 2 bad input, 1 failure).
+  int (*render_run_directory)(const std::string& run_dir, const RenderRequest& request) = nullptr;
+  std::unique_ptr<LiveRenderObserver> (*make_live_render)(const Scenario& scenario,
+                                                          const RenderRequest& request) = nullptr;
+};
+
+/// Loads heavesim-render.so from this program's directory, once; throws std::runtime_error
+/// naming the file and the loader's reason when it cannot.
+const RenderCommands& LoadRenderCommands();
+
 }  // namespace heavesim
+
+/// The module's one exported symbol.
+extern "C" const heavesim::RenderCommands* heavesim_render_commands();

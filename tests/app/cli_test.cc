@@ -108,6 +108,42 @@ TEST(CliTest, RunWritesTimeseriesAndSummary) {
   fs::remove_all(dir);
 }
 
+TEST(CliTest, RunRendersWhileItSimulates) {
+  // `run --render` draws through the render module as the run goes: the run's files and the
+  // video are both written
+  const fs::path dir = TempDir("live_render");
+  const auto r = Heavesim("run " + Scenario("scenarios/paper/case1.yaml") + " --set duration_s=1 --out " +
+                          (dir / "run").string() + " --render " + (dir / "live.mp4").string() +
+                          " --size 320x180 --preset ultrafast");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(fs::exists(dir / "run" / "summary.json"));
+  ASSERT_TRUE(fs::exists(dir / "live.mp4"));
+  EXPECT_GT(fs::file_size(dir / "live.mp4"), 1000u);
+  fs::remove_all(dir);
+}
+
+TEST(CliTest, OnlyTheRenderCommandsLoadTheRenderer) {
+  // OSMesa and FFmpeg (about 115 libraries) are mapped only by the commands that draw; the
+  // dynamic loader's own trace (LD_DEBUG=files) names every library a process opens
+  const fs::path dir = TempDir("lazy_render");
+  const auto validate = Heavesim("validate " + Scenario("scenarios/paper/case1.yaml"), "LD_DEBUG=files");
+  ASSERT_EQ(validate.exit_code, 0) << validate.output;
+  EXPECT_NE(validate.output.find("libBullet"), std::string::npos) << "the trace should name every library";
+  EXPECT_EQ(validate.output.find("libOSMesa"), std::string::npos);
+  EXPECT_EQ(validate.output.find("libavcodec"), std::string::npos);
+  ASSERT_EQ(Heavesim("run " + Scenario("scenarios/paper/case1.yaml") + " --set duration_s=0.2 --out " +
+                     (dir / "run").string())
+                .exit_code,
+            0);
+  const auto render = Heavesim("render " + (dir / "run").string() + " --size 320x180 --frames " +
+                                   (dir / "frames").string(),
+                               "LD_DEBUG=files");
+  ASSERT_EQ(render.exit_code, 0) << render.output;
+  EXPECT_NE(render.output.find("heavesim-render.so"), std::string::npos);
+  EXPECT_NE(render.output.find("libOSMesa"), std::string::npos);
+  fs::remove_all(dir);
+}
+
 TEST(CliTest, RenderTakesTheEncodersPresetAndQuality) {
   // the same frames at two libx264 settings: both files are written, and CRF 40 (coarser)
   // makes the smaller one; an unknown preset is refused before anything is written

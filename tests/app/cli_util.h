@@ -21,8 +21,9 @@ struct CommandResult {
   std::string output;  // stdout and stderr together
 };
 
-inline CommandResult Heavesim(const std::string& args) {
-  const std::string cmd = std::string(HEAVESIM_BINARY) + " " + args + " 2>&1";
+/// `env` is put before the command, e.g. "LD_DEBUG=files".
+inline CommandResult Heavesim(const std::string& args, const std::string& env = "") {
+  const std::string cmd = env + (env.empty() ? "" : " ") + std::string(HEAVESIM_BINARY) + " " + args + " 2>&1";
   CommandResult r;
   std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(cmd.c_str(), "r"), pclose);
   std::array<char, 4096> buffer;
