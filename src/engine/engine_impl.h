@@ -53,10 +53,21 @@ inline const Vec3 kRopeAxisLocal(0.0, 0.0, -1.0);
 
 using namespace engine_detail;
 
+// Nothing in the world collides (the colliders' mask is 0; the seabed is a force of our own):
+// Bullet's default pools of 4096 contact manifolds and 4096 collision algorithms, megabytes
+// written at construction, cost every Engine (the run's and each pre-run's) milliseconds for
+// nothing. A pool that runs out falls back to the heap (btCollisionDispatcher).
+inline btDefaultCollisionConstructionInfo SmallCollisionPools() {
+  btDefaultCollisionConstructionInfo info;
+  info.m_defaultMaxPersistentManifoldPoolSize = 16;
+  info.m_defaultMaxCollisionAlgorithmPoolSize = 16;
+  return info;
+}
+
 // Owns every Bullet object (declaration order is destruction order in reverse).
 struct Engine::Impl {
   EngineDef def;
-  btDefaultCollisionConfiguration collision_config;
+  btDefaultCollisionConfiguration collision_config{SmallCollisionPools()};
   btCollisionDispatcher dispatcher{&collision_config};
   btDbvtBroadphase broadphase;
   btMultiBodyConstraintSolver solver;

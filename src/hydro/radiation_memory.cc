@@ -37,11 +37,33 @@ double SineIntegralTail(double x) {
   return -h.imag();
 }
 
+// The trigonometry of one time lag t, shared by every entry of the matrix: sin and cos of
+// w_i t at each frequency, and the tail's integral past the last one (the same for all).
+struct LagTrig {
+  std::vector<double> sin_wt, cos_wt;
+  double tail = 0.0;  // cos x / x - tail_Si(x), x = w_N t (t > 0)
+};
+
+LagTrig LagTrigAt(const std::vector<double>& w, double t) {
+  LagTrig g;
+  g.sin_wt.resize(w.size());
+  g.cos_wt.resize(w.size());
+  for (std::size_t i = 0; i < w.size(); ++i) {
+    g.sin_wt[i] = std::sin(w[i] * t);
+    g.cos_wt[i] = std::cos(w[i] * t);
+  }
+  if (t != 0.0) {
+    const double x = w.back() * t;
+    g.tail = g.cos_wt.back() / x - SineIntegralTail(x);
+  }
+  return g;
+}
+
 // (2 / pi) int_0^inf B(w) cos(w t) dw of one entry: B linear through (0, 0), (w_i, b_i),
 // then b_N (w_N / w)^2
-double EntryKernel(const std::vector<double>& w, const std::vector<double>& b, double t) {
+double EntryKernel(const std::vector<double>& w, const std::vector<double>& b, double t, const LagTrig& g) {
   double sum = 0.0;
-  double wa = 0.0, ba = 0.0;
+  double wa = 0.0, ba = 0.0, sin_a = 0.0, cos_a = 1.0;
   for (std::size_t i = 0; i < w.size(); ++i) {
     const double wb = w[i], bb = b[i];
     const double slope = (bb - ba) / (wb - wa);
@@ -49,18 +71,18 @@ double EntryKernel(const std::vector<double>& w, const std::vector<double>& b, d
       sum += 0.5 * (ba + bb) * (wb - wa);
     } else {
       // int (ba + s (w - wa)) cos(w t) dw = [B sin(w t) / t + s cos(w t) / t^2]
-      sum += (bb * std::sin(wb * t) - ba * std::sin(wa * t)) / t +
-             slope * (std::cos(wb * t) - std::cos(wa * t)) / (t * t);
+      sum += (bb * g.sin_wt[i] - ba * sin_a) / t + slope * (g.cos_wt[i] - cos_a) / (t * t);
     }
     wa = wb;
     ba = bb;
+    sin_a = g.sin_wt[i];
+    cos_a = g.cos_wt[i];
   }
   // the tail: b_N w_N^2 int_{w_N}^inf cos(w t) / w^2 dw = b_N w_N^2 t (cos x / x - tail_Si(x))
   if (t == 0.0) {
     sum += ba * wa;
   } else {
-    const double x = wa * t;
-    sum += ba * wa * wa * t * (std::cos(x) / x - SineIntegralTail(x));
+    sum += ba * wa * wa * t * g.tail;
   }
   return 2.0 / kPi * sum;
 }
@@ -69,6 +91,7 @@ double EntryKernel(const std::vector<double>& w, const std::vector<double>& b, d
 
 Mat6 RadiationKernelAt(const HydroDatabase& db, double t_s) {
   Mat6 k = Mat6::Zero();
+  const LagTrig trig = LagTrigAt(db.omega_rad_s, t_s);
   std::vector<double> b(db.omega_rad_s.size());
   for (int r = 0; r < 6; ++r)
     for (int c = 0; c < 6; ++c) {
@@ -77,7 +100,7 @@ Mat6 RadiationKernelAt(const HydroDatabase& db, double t_s) {
         b[i] = db.radiation_damping[i](r, c);
         any = any || b[i] != 0.0;
       }
-      if (any) k(r, c) = EntryKernel(db.omega_rad_s, b, t_s);
+      if (any) k(r, c) = EntryKernel(db.omega_rad_s, b, t_s, trig);
     }
   return k;
 }

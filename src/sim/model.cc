@@ -100,18 +100,22 @@ std::shared_ptr<const Model> CompileModel(const Scenario& scenario, const Compil
   m->waves = WaveField::FromParams(scenario.sea, scenario.seed);
   m->hull = BuildHullModel(scenario.hull, scenario.sea.water_density_kgpm3, scenario.sea.gravity_mps2);
   // Cummins' equation: A(inf) replaces the added-mass ratios before anything uses them
-  if (auto db = HydroDatabaseOf(scenario, m->hull, options)) {
-    try {
-      const double dt = m->rates.hydro_every * m->rates.physics_dt_s;
-      m->hull_database = std::make_shared<HullDatabaseModel>(
-          MakeHullDatabaseModel(*db, m->hull, scenario.hull.forces, dt, scenario.hull.radiation_memory_s));
-    } catch (const std::invalid_argument& e) {
-      throw std::runtime_error(std::string("hull.database: ") + e.what());
+  m->hull_database = options.hull_database;
+  if (!m->hull_database) {
+    if (auto db = HydroDatabaseOf(scenario, m->hull, options)) {
+      try {
+        const double dt = m->rates.hydro_every * m->rates.physics_dt_s;
+        m->hull_database = std::make_shared<HullDatabaseModel>(
+            MakeHullDatabaseModel(*db, m->hull, scenario.hull.forces, dt, scenario.hull.radiation_memory_s));
+      } catch (const std::invalid_argument& e) {
+        throw std::runtime_error(std::string("hull.database: ") + e.what());
+      }
+    } else if (scenario.hull.forces == HullForceModel::kLinear) {
+      throw std::runtime_error("hull.forces: linear needs a hydrodynamic database (hull.database)");
     }
-    UseDatabaseAddedMass(scenario.hull, m->hull_database->database.added_mass_infinite.diagonal(), m->hull);
-  } else if (scenario.hull.forces == HullForceModel::kLinear) {
-    throw std::runtime_error("hull.forces: linear needs a hydrodynamic database (hull.database)");
   }
+  if (m->hull_database)
+    UseDatabaseAddedMass(scenario.hull, m->hull_database->database.added_mass_infinite.diagonal(), m->hull);
   const Vec3 tip_from_cog = scenario.crane.boom_tip_m - m->hull.cog_in_hull_m;
   m->rest_pose = SolveStaticBalance(scenario.hull, m->hull, tip_from_cog, scenario.payload.mass_kg,
                                     scenario.sea.water_density_kgpm3, scenario.sea.gravity_mps2)
@@ -125,7 +129,7 @@ std::shared_ptr<const Model> CompileModel(const Scenario& scenario, const Compil
   if (m->driven)
     m->passive = options.passive ? options.passive
                                  : RecordPassiveRun(scenario, options.concurrent_passive && SecondCoreAvailable(),
-                                                    options.hydro_database);
+                                                    options.hydro_database, m->hull_database);
   const PredictorParams& predict = scenario.predict;
   if (m->driven && predict.kind == PredictorKind::kOracle && predict.oracle_record == OracleRecord::kClosedLoop) {
     m->oracle_passes = RecordOraclePasses(*m, predict.oracle_iterations,

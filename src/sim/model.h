@@ -81,6 +81,10 @@ struct CompileOptions {
   // a hydrodynamic database to use instead of the scenario's hull.database source (tests
   // build theirs in code); null: the scenario's
   std::shared_ptr<const HydroDatabase> hydro_database;
+  // the database model (radiation kernel, excitation) of this very scenario, made already:
+  // a driven model hands its own to its passive pre-run, which would make the same one
+  // again (it is most of a model's compile time); null: made from the database
+  std::shared_ptr<const HullDatabaseModel> hull_database;
 };
 
 /// The step a pre-run stops at: one prediction horizon past the end, so that the preview

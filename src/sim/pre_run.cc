@@ -161,10 +161,12 @@ const PassiveStats& PassiveRun::stats() const {
 }
 
 std::shared_ptr<const PassiveRun> RecordPassiveRun(const Scenario& scenario, bool concurrent,
-                                                   std::shared_ptr<const HydroDatabase> hydro_database) {
+                                                   std::shared_ptr<const HydroDatabase> hydro_database,
+                                                   std::shared_ptr<const HullDatabaseModel> hull_database) {
   CompileOptions passive;
   passive.force_passive = true;
   passive.hydro_database = std::move(hydro_database);
+  passive.hull_database = std::move(hull_database);
   std::shared_ptr<const Model> model = CompileModel(scenario, passive);
   const long ticks = PreRunStopStep(*model) / model->rates.control_every + 1;
   std::shared_ptr<PassiveRun> out(new PassiveRun(ticks));

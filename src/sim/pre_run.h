@@ -24,6 +24,7 @@ namespace heavesim {
 
 struct Model;
 struct HydroDatabase;
+struct HullDatabaseModel;
 class PassiveRun;
 
 /// The reference of a pre-run at every control tick from 0 to PreRunStopStep (sim/model.h).
@@ -51,7 +52,8 @@ class PreRunRecord : public RecordedReference {
  private:
   friend std::shared_ptr<const PreRunRecord> RecordPreRun(std::shared_ptr<const Model> model, bool concurrent);
   friend std::shared_ptr<const PassiveRun> RecordPassiveRun(const Scenario& scenario, bool concurrent,
-                                                            std::shared_ptr<const HydroDatabase> hydro_database);
+                                                            std::shared_ptr<const HydroDatabase> hydro_database,
+                                                            std::shared_ptr<const HullDatabaseModel> hull_database);
   // runs `model` into *out (and, for the passive pre-run, its statistics into *passive)
   static void Start(std::shared_ptr<const Model> model, PreRunRecord* out, PassiveRun* passive, bool concurrent);
   void Publish(double reference_m);  // the next control tick's reference
@@ -78,7 +80,8 @@ class PassiveRun final : public PreRunRecord {
  private:
   friend class PreRunRecord::Recorder;
   friend std::shared_ptr<const PassiveRun> RecordPassiveRun(const Scenario& scenario, bool concurrent,
-                                                            std::shared_ptr<const HydroDatabase> hydro_database);
+                                                            std::shared_ptr<const HydroDatabase> hydro_database,
+                                                            std::shared_ptr<const HullDatabaseModel> hull_database);
   explicit PassiveRun(long capacity) : PreRunRecord(capacity) {}
   void OnFinish(long n) override;
   PassiveRecord record_;  // filled at the end
@@ -93,8 +96,10 @@ std::shared_ptr<const PreRunRecord> RecordPreRun(std::shared_ptr<const Model> mo
 /// The passive pre-run of a scenario (the same sea, hull and seed, the winch following
 /// only the pay-out profile), run with the same Step as every other run: on a thread of
 /// its own when `concurrent` (it returns at once), else here.
-/// `hydro_database`: CompileOptions::hydro_database of the driven run, if any.
+/// `hydro_database`: CompileOptions::hydro_database of the driven run, if any;
+/// `hull_database`: the driven model's, shared instead of made again (sim/model.h).
 std::shared_ptr<const PassiveRun> RecordPassiveRun(const Scenario& scenario, bool concurrent = false,
-                                                   std::shared_ptr<const HydroDatabase> hydro_database = nullptr);
+                                                   std::shared_ptr<const HydroDatabase> hydro_database = nullptr,
+                                                   std::shared_ptr<const HullDatabaseModel> hull_database = nullptr);
 
 }  // namespace heavesim

@@ -41,6 +41,30 @@ std::vector<double> DrivenTrace(const Scenario& s, bool concurrent) {
   return trace.values;
 }
 
+TEST(PassiveRunTest, APreRunOnTheDrivenModelsDatabaseModelIsThePreRunThatMakesItsOwn) {
+  // the driven model hands its hull database model (radiation kernel, excitation: most of
+  // a compile) to its passive pre-run; the pre-run that builds its own from the strip
+  // theory must give the same record and statistics bit for bit
+  const Scenario s = Case("paper/case1.yaml", 10.0, "mptp");
+  CompileOptions serial;
+  serial.concurrent_passive = false;
+  const auto driven = CompileModel(s, serial);
+  ASSERT_NE(driven->hull_database, nullptr) << "Case 1 uses the strip theory's database";
+  const auto own = RecordPassiveRun(s, false);
+  const auto shared = RecordPassiveRun(s, false, nullptr, driven->hull_database);
+  EXPECT_EQ(shared->record().reference_m, own->record().reference_m);
+  EXPECT_EQ(shared->stats().load_error_m.stddev(), own->stats().load_error_m.stddev());
+  EXPECT_EQ(driven->passive->record().reference_m, own->record().reference_m);
+  // a model compiled on a given database model uses that one, with its added mass
+  CompileOptions given = serial;
+  given.force_passive = true;
+  given.hull_database = driven->hull_database;
+  const auto reused = CompileModel(s, given);
+  EXPECT_EQ(reused->hull_database.get(), driven->hull_database.get());
+  EXPECT_EQ(reused->hull.added_mass_kg, driven->hull.added_mass_kg);
+  EXPECT_EQ(reused->hull.added_inertia_kgm2, driven->hull.added_inertia_kgm2);
+}
+
 TEST(PassiveRunTest, TheRecordOnAThreadIsTheSerialRecord) {
   const Scenario s = Case("paper/case2.yaml", 20.0, "mptp");
   const auto serial = RecordPassiveRun(s, false);
