@@ -30,28 +30,32 @@ std::optional<std::string> NonFiniteQuantity(const EngineState& e) {
 }
 
 std::optional<std::string> CheckState(const EngineState& e, const FaultLimits& limits) {
-  char where[96];
-  std::snprintf(where, sizeof where, " at t = %.6g s (step %ld)", e.time_s, e.steps);
-  if (const auto bad = NonFiniteQuantity(e)) return *bad + " became NaN or inf" + where;
+  // every step passes through here: the messages are formatted only for a fault
+  auto at = [&e](const std::string& what) {
+    char where[96];
+    std::snprintf(where, sizeof where, " at t = %.6g s (step %ld)", e.time_s, e.steps);
+    return what + where;
+  };
+  if (const auto bad = NonFiniteQuantity(e)) return at(*bad + " became NaN or inf");
   char message[256];
   if (e.rope_tension_N > limits.max_tension_N) {
     std::snprintf(message, sizeof message, "rope tension %.4g N exceeds %.4g N (physics.max_tension_factor x payload weight)",
                   e.rope_tension_N, limits.max_tension_N);
-    return message + std::string(where);
+    return at(message);
   }
   if (limits.elastic_rope && e.winch_length_m > 0.0) {
     const double stretch = (e.rope_length_m - e.winch_length_m) / e.winch_length_m;
     if (stretch > limits.max_stretch_fraction) {
       std::snprintf(message, sizeof message, "rope stretched by %.3g %% of its length, past rope.max_stretch_fraction (%.3g %%)",
                     100.0 * stretch, 100.0 * limits.max_stretch_fraction);
-      return message + std::string(where);
+      return at(message);
     }
   }
   const double speed = e.load_twist.linear_mps.norm();
   if (speed > limits.max_load_speed_mps) {
     std::snprintf(message, sizeof message, "load kinetic energy blew up: speed %.4g m/s above %.4g m/s", speed,
                   limits.max_load_speed_mps);
-    return message + std::string(where);
+    return at(message);
   }
   return std::nullopt;
 }
