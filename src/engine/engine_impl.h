@@ -69,7 +69,9 @@ struct Engine::Impl {
   EngineDef def;
   btDefaultCollisionConfiguration collision_config{SmallCollisionPools()};
   btCollisionDispatcher dispatcher{&collision_config};
-  btDbvtBroadphase broadphase;
+  // a handful of proxies that never pair: the brute-force broadphase, without the dynamic
+  // tree's rebalancing every step
+  btSimpleBroadphase broadphase{8};
   btMultiBodyConstraintSolver solver;
   btMultiBodyDynamicsWorld world{&dispatcher, &broadphase, &solver, &collision_config};
   btSphereShape marker_shape{0.1};  // colliders only exist so Bullet runs the link constraints
