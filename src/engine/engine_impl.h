@@ -49,14 +49,16 @@ inline void UpdateCachedTransforms(btMultiBody& mb) {
 inline const Vec3 kRopeAxisLocal(0.0, 0.0, -1.0);
 
 
-}  // namespace engine_detail
-
-using namespace engine_detail;
-
-// Nothing in the world collides (the colliders' mask is 0; the seabed is a force of our own):
-// Bullet's default pools of 4096 contact manifolds and 4096 collision algorithms, megabytes
-// written at construction, cost every Engine (the run's and each pre-run's) milliseconds for
-// nothing. A pool that runs out falls back to the heap (btCollisionDispatcher).
+// Nothing in this world collides: the colliders exist only so that Bullet's islands hold
+// the links (mask 0), and the seabed is a force of our own. So Bullet's collision machinery
+// is sized and run for a world without contacts:
+//   - its pools of 4096 contact manifolds and 4096 collision algorithms, megabytes written
+//     at construction, shrink to 16 (a pool that runs out falls back to the heap);
+//   - the brute-force broadphase over a few proxies, instead of a dynamic tree rebalanced
+//     every step;
+//   - the collision pass (AABBs, pairs) and the positions predicted for contacts and
+//     continuous collision are skipped: they have no reader. The islands are built from
+//     the colliders and the constraints alone.
 inline btDefaultCollisionConstructionInfo SmallCollisionPools() {
   btDefaultCollisionConstructionInfo info;
   info.m_defaultMaxPersistentManifoldPoolSize = 16;
@@ -64,16 +66,25 @@ inline btDefaultCollisionConstructionInfo SmallCollisionPools() {
   return info;
 }
 
+class ContactFreeWorld final : public btMultiBodyDynamicsWorld {
+ public:
+  using btMultiBodyDynamicsWorld::btMultiBodyDynamicsWorld;
+  void performDiscreteCollisionDetection() override {}
+  void predictUnconstraintMotion(btScalar) override {}
+};
+
+}  // namespace engine_detail
+
+using namespace engine_detail;
+
 // Owns every Bullet object (declaration order is destruction order in reverse).
 struct Engine::Impl {
   EngineDef def;
   btDefaultCollisionConfiguration collision_config{SmallCollisionPools()};
   btCollisionDispatcher dispatcher{&collision_config};
-  // a handful of proxies that never pair: the brute-force broadphase, without the dynamic
-  // tree's rebalancing every step
   btSimpleBroadphase broadphase{8};
   btMultiBodyConstraintSolver solver;
-  btMultiBodyDynamicsWorld world{&dispatcher, &broadphase, &solver, &collision_config};
+  ContactFreeWorld world{&dispatcher, &broadphase, &solver, &collision_config};
   btSphereShape marker_shape{0.1};  // colliders only exist so Bullet runs the link constraints
   std::unique_ptr<btMultiBody> body;
   std::unique_ptr<btMultiBody> drum;  // null: kinematic winch
