@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
-# What a command costs before its work starts, and what that is of short runs: two builds,
-# alternately, the best of N of each (whole commands: `--help`, `validate`, 60 s runs of
-# Case 1, and a small campaign whose every case is a process of its own).
-# Usage: bench/startup_before_after.sh OLD_HEAVESIM NEW_HEAVESIM [N]   (N default 3)
+# Short whole commands, where what a command costs before its work starts shows: two builds,
+# alternately, the best of N of each (`--help`, `validate`, 60 s runs of Case 1 with each
+# closed loop issue 10 measures, and a small campaign whose every case is a process of its own).
+# Usage: bench/commands_before_after.sh OLD_HEAVESIM NEW_HEAVESIM [N]   (N default 3)
 set -euo pipefail
 . "$(dirname "$0")/before_after.sh"
 
@@ -49,8 +49,12 @@ row "validate paper/case1.yaml" 0 validate scenarios/paper/case1.yaml
 row "run paper/case1.yaml, engine only, 60 s" 60 run scenarios/paper/case1.yaml --set duration_s=60 \
   --set control.controller=none --out OUT
 row "run paper/case1.yaml (MPTP, oracle), 60 s" 60 run scenarios/paper/case1.yaml --set duration_s=60 --out OUT
+row "run paper/case1.yaml, mpc (oracle, passive record), 60 s" 60 run scenarios/paper/case1.yaml --set duration_s=60 \
+  --set control.controller=mpc --out OUT
 row "run paper-faithful/case1.yaml, mpc, ar, 60 s" 60 run scenarios/paper-faithful/case1.yaml \
   --set control.controller=mpc --set predict.mode=ar --out OUT
 row "run paper-faithful/case1.yaml, mpc, combined, 60 s" 60 run scenarios/paper-faithful/case1.yaml \
   --set control.controller=mpc --set predict.mode=combined --out OUT
+row "run paper-faithful/case1.yaml, mpc (oracle, two closed-loop passes), 60 s" 60 run \
+  scenarios/paper-faithful/case1.yaml --set control.controller=mpc --out OUT
 row "campaign of 24 cases x 20 s, --jobs 2" 480 campaign "$tmp/small.campaign.yaml" --out OUT --jobs 2
