@@ -73,10 +73,12 @@ TEST_P(ControllerMatrixTest, EveryShippedScenarioRunsWithTheController) {
         EXPECT_EQ(limits["dW_violations"].get<long>(), 0) << name << ": peak " << limits["dW_peak_mps"];
       }
       const auto& drive = j["compensation"]["drive"];
-      if (limits["on"] == "absolute" && drive.contains("W_reported_violations"))
+      if (limits["on"] == "absolute" && drive.contains("W_reported_violations")) {
         EXPECT_EQ(drive["W_reported_violations"].get<long>(), 0) << name;
-      if (limits["on"] == "absolute" && drive.contains("dW_reported_violations"))
+      }
+      if (limits["on"] == "absolute" && drive.contains("dW_reported_violations")) {
         EXPECT_EQ(drive["dW_reported_violations"].get<long>(), 0) << name;
+      }
     }
     fs::remove_all(out);
   }

@@ -30,10 +30,16 @@ Scenario Case1(std::vector<std::string> sets, const char* folder = "paper") {
   return *load.scenario;
 }
 
+RunOptions WritingInto(const fs::path& dir) {
+  RunOptions o;
+  o.out_dir = dir.string();
+  return o;
+}
+
 nlohmann::json RunAndRead(const Scenario& s, const std::string& name) {
   const fs::path dir = fs::temp_directory_path() / ("heavesim_closed_loop_" + name);
   fs::remove_all(dir);
-  EXPECT_EQ(RunScenario(s, RunOptions{dir.string()}).exit_code, 0);
+  EXPECT_EQ(RunScenario(s, WritingInto(dir)).exit_code, 0);
   std::ifstream in(dir / "summary.json");
   nlohmann::json j = nlohmann::json::parse(in);
   fs::remove_all(dir);
@@ -232,7 +238,7 @@ TEST(ClosedLoopTest, CompareGivesTheSameBytesOnOneOrTwoWorkers) {
   for (const auto& job : jobs) {
     const fs::path alone = fs::temp_directory_path() / ("heavesim_compare_alone_" + job.controller);
     fs::remove_all(alone);
-    ASSERT_EQ(RunScenario(job.scenario, RunOptions{alone.string()}).exit_code, 0);
+    ASSERT_EQ(RunScenario(job.scenario, WritingInto(alone)).exit_code, 0);
     EXPECT_EQ(read(alone / "timeseries.csv"), read(one / "case1" / job.controller / "timeseries.csv")) << job.controller;
     fs::remove_all(alone);
   }
