@@ -48,6 +48,8 @@ include(cmake/precompiled_headers.cmake)
 add_library(heavesim_common INTERFACE)
 target_include_directories(heavesim_common INTERFACE ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(heavesim_common INTERFACE Eigen3::Eigen)
+# where HeaveSim's shared modules are when they are not beside the program (common/shared_module.h)
+target_compile_definitions(heavesim_common INTERFACE HEAVESIM_MODULE_DIR="${CMAKE_BINARY_DIR}")
 
 # --- one static library per block of the data flow (src/<block>/), with the blocks
 # it reads from as its only dependencies; tests/<block>/ links just that library.
@@ -82,7 +84,17 @@ target_link_libraries(heavesim_sea PRIVATE PkgConfig::SLEEF)
 file(GLOB HEAVESIM_AVX2_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/*/*_avx2.cc)
 set_source_files_properties(${HEAVESIM_AVX2_SOURCES}
                             PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma" SKIP_PRECOMPILE_HEADERS ON)
-heavesim_block(hydro DEPS heavesim_sea PRIVATE_DEPS assimp::assimp HDF5::HDF5 PkgConfig::SLEEF)
+heavesim_block(hydro DEPS heavesim_sea PRIVATE_DEPS PkgConfig::SLEEF)
+# the readers of BEMIO (HDF5) and mesh (assimp) files in a module of their own, opened when a
+# scenario names such a file (src/hydro/import_module.h says why); self-contained like the
+# render module below
+file(GLOB HEAVESIM_IMPORT_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/hydro/import/*.cc)
+add_library(heavesim_import MODULE ${HEAVESIM_IMPORT_SOURCES})
+target_link_libraries(heavesim_import PRIVATE heavesim_hydro assimp::assimp HDF5::HDF5)
+target_link_options(heavesim_import PRIVATE -Wl,--exclude-libs,ALL -Wl,-z,defs)
+set_target_properties(heavesim_import PROPERTIES
+  PREFIX "" OUTPUT_NAME heavesim-import LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}
+  CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 # the engine block is the only one that sees Bullet's headers (PRIVATE link)
 heavesim_block(engine PRIVATE_DEPS PkgConfig::BULLET)
 heavesim_block(pendulum)
@@ -123,7 +135,7 @@ file(GLOB HEAVESIM_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/app/*.c
 list(FILTER HEAVESIM_APP_SOURCES EXCLUDE REGEX "/render_command\\.cc$")
 add_executable(heavesim ${HEAVESIM_APP_SOURCES})
 target_link_libraries(heavesim PRIVATE heavesim_sim heavesim_campaign heavesim_plot ${CMAKE_DL_LIBS})
-add_dependencies(heavesim ideal_winch heavesim_render_commands)
+add_dependencies(heavesim ideal_winch heavesim_render_commands heavesim_import)
 
 # `heavesim render` and `run --render` in a module beside the program, loaded by them alone
 # (src/app/render_command.h says why). Self-contained: the blocks are linked in again, their

@@ -49,3 +49,10 @@ if(MUJOCO_LIBRARY AND MUJOCO_INCLUDE_DIR)
 else()
   message(STATUS "MuJoCo not found (libmujoco-dev): bench_peer_mujoco is not built")
 endif()
+
+# the programs that may read a mesh or BEMIO file find heavesim-import.so in the build dir
+foreach(t bench_step bench_realtime bench_cummins bench_closed_loop bench_drive bench_control bench_peer_mujoco)
+  if(TARGET ${t})
+    add_dependencies(${t} heavesim_import)
+  endif()
+endforeach()

@@ -29,6 +29,7 @@ foreach(dir ${HEAVESIM_TEST_DIRS})
         HEAVESIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
         HEAVESIM_BINARY="${CMAKE_BINARY_DIR}/heavesim"
         HEAVESIM_BUILD_DIR_FOR_TESTS="${CMAKE_BINARY_DIR}")
+      add_dependencies(${target} heavesim_import)  # meshes and BEMIO files (src/hydro/import_module.h)
       if(dir STREQUAL "app" OR dir STREQUAL "sim")
         add_dependencies(${target} heavesim ideal_winch reckless_v1_plugin drum_hold_plugin)
       endif()

@@ -5,9 +5,9 @@
 #include <iostream>
 
 #include "app/progress.h"
-#include "app/this_program.h"
 #include "campaign/campaign.h"
 #include "campaign/case_run.h"
+#include "common/shared_module.h"
 
 namespace heavesim {
 

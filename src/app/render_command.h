@@ -47,8 +47,8 @@ struct RenderCommands {
                                                           const RenderRequest& request) = nullptr;
 };
 
-/// Loads heavesim-render.so from this program's directory, once; throws std::runtime_error
-/// naming the file and the loader's reason when it cannot.
+/// Loads heavesim-render.so (common/shared_module.h), once; throws std::runtime_error naming
+/// the file and the loader's reason when it cannot.
 const RenderCommands& LoadRenderCommands();
 
 }  // namespace heavesim

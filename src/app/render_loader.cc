@@ -1,13 +1,10 @@
 // The program's side of the render module (app/render_command.h): loaded on first use only.
-#include <dlfcn.h>
-
-#include <filesystem>
 #include <stdexcept>
 #include <string_view>
 
 #include "app/render_command.h"
-#include "app/this_program.h"
 #include "common/parse_number.h"
+#include "common/shared_module.h"
 
 namespace heavesim {
 
@@ -26,15 +23,11 @@ bool ParseSize(const std::string& text, int* width, int* height) {
 
 const RenderCommands& LoadRenderCommands() {
   static const RenderCommands* loaded = [] {
-    const std::string path = (std::filesystem::path(ThisProgramPath()).parent_path() / "heavesim-render.so").string();
-    // never unloaded: the observers it makes live until the program ends
-    void* module = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
-    if (!module) throw std::runtime_error("cannot load the renderer " + path + ": " + dlerror());
     using Entry = const RenderCommands* (*)();
-    const auto entry = reinterpret_cast<Entry>(dlsym(module, "heavesim_render_commands"));
-    const RenderCommands* commands = entry ? entry() : nullptr;
+    const auto entry = reinterpret_cast<Entry>(OpenSharedModuleEntry("heavesim-render.so", "heavesim_render_commands"));
+    const RenderCommands* commands = entry();
     if (!commands || commands->version != RenderCommands::kVersion)
-      throw std::runtime_error(path + " is not this build's renderer (rebuild heavesim)");
+      throw std::runtime_error("heavesim-render.so is not this build's renderer (rebuild heavesim)");
     return commands;
   }();
   return *loaded;

@@ -1,17 +1,16 @@
-// Hull meshes: the generated box, files through assimp, refinement, volume and bounds.
+// Hull meshes: the generated box, files (read by heavesim-import.so), refinement, volume and
+// bounds.
 #include "hydro/hull_mesh.h"
 
-#include <assimp/postprocess.h>
-#include <assimp/scene.h>
-
 #include <algorithm>
-#include <assimp/Importer.hpp>
 #include <cmath>
 #include <cstdint>
 #include <map>
 #include <stdexcept>
 #include <string>
 #include <unordered_map>
+
+#include "hydro/import_module.h"
 
 namespace heavesim {
 namespace {
@@ -71,29 +70,6 @@ void WeldAndClean(HullMesh& mesh) {
   mesh.triangles = std::move(tris);
 }
 
-void CollectNode(const aiScene* scene, const aiNode* node, const aiMatrix4x4& parent,
-                 HullMesh& out) {
-  const aiMatrix4x4 transform = parent * node->mTransformation;
-  for (unsigned m = 0; m < node->mNumMeshes; ++m) {
-    const aiMesh* mesh = scene->mMeshes[node->mMeshes[m]];
-    const int base = static_cast<int>(out.vertices_m.size());
-    for (unsigned v = 0; v < mesh->mNumVertices; ++v) {
-      const aiVector3D p = transform * mesh->mVertices[v];
-      out.vertices_m.emplace_back(p.x, p.y, p.z);
-    }
-    for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
-      const aiFace& face = mesh->mFaces[f];
-      if (face.mNumIndices != 3) continue;  // points and lines survive triangulation
-      out.triangles.push_back({base + static_cast<int>(face.mIndices[0]),
-                               base + static_cast<int>(face.mIndices[1]),
-                               base + static_cast<int>(face.mIndices[2])});
-    }
-  }
-  for (unsigned c = 0; c < node->mNumChildren; ++c) {
-    CollectNode(scene, node->mChildren[c], transform, out);
-  }
-}
-
 }  // namespace
 
 HullMesh MakeBoxHull(double length_m, double beam_m, double depth_m, double panel_size_m) {
@@ -118,16 +94,7 @@ HullMesh MakeBoxHull(double length_m, double beam_m, double depth_m, double pane
 }
 
 HullMesh LoadHullMesh(const std::string& path, double panel_size_m) {
-  Assimp::Importer importer;
-  const aiScene* scene =
-      importer.ReadFile(path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices);
-  if (scene == nullptr || scene->mRootNode == nullptr ||
-      (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE) != 0) {
-    throw std::runtime_error(path + ": " + importer.GetErrorString());
-  }
-  // all meshes of the file, each placed by its node's accumulated transform
-  HullMesh mesh;
-  CollectNode(scene, scene->mRootNode, aiMatrix4x4(), mesh);
+  HullMesh mesh = LoadImportCommands().read_mesh_triangles(path);
   WeldAndClean(mesh);
   if (mesh.triangles.empty()) throw std::runtime_error(path + ": no triangles in the file");
   // an inside-out file (clockwise triangles) encloses a negative volume: turn it round

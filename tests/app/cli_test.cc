@@ -122,15 +122,21 @@ TEST(CliTest, RunRendersWhileItSimulates) {
   fs::remove_all(dir);
 }
 
-TEST(CliTest, OnlyTheRenderCommandsLoadTheRenderer) {
-  // OSMesa and FFmpeg (about 115 libraries) are mapped only by the commands that draw; the
-  // dynamic loader's own trace (LD_DEBUG=files) names every library a process opens
-  const fs::path dir = TempDir("lazy_render");
+TEST(CliTest, TheSlowLibrariesAreLoadedOnlyWhereTheyAreUsed) {
+  // OSMesa and FFmpeg (about 115 libraries) are mapped only by the commands that draw, HDF5
+  // and assimp only when a scenario names a BEMIO or mesh file; the dynamic loader's own
+  // trace (LD_DEBUG=files) names every library a process opens
+  const fs::path dir = TempDir("lazy_modules");
   const auto validate = Heavesim("validate " + Scenario("scenarios/paper/case1.yaml"), "LD_DEBUG=files");
   ASSERT_EQ(validate.exit_code, 0) << validate.output;
   EXPECT_NE(validate.output.find("libBullet"), std::string::npos) << "the trace should name every library";
-  EXPECT_EQ(validate.output.find("libOSMesa"), std::string::npos);
-  EXPECT_EQ(validate.output.find("libavcodec"), std::string::npos);
+  for (const char* lib : {"libOSMesa", "libavcodec", "libhdf5", "libassimp", "heavesim-import.so"})
+    EXPECT_EQ(validate.output.find(lib), std::string::npos) << lib;
+  const auto mesh = Heavesim("validate " + Scenario("scenarios/mesh/raked_barge.yaml"), "LD_DEBUG=files");
+  ASSERT_EQ(mesh.exit_code, 0) << mesh.output;
+  EXPECT_NE(mesh.output.find("heavesim-import.so"), std::string::npos);
+  EXPECT_NE(mesh.output.find("libassimp"), std::string::npos);
+  EXPECT_EQ(mesh.output.find("libOSMesa"), std::string::npos);
   ASSERT_EQ(Heavesim("run " + Scenario("scenarios/paper/case1.yaml") + " --set duration_s=0.2 --out " +
                      (dir / "run").string())
                 .exit_code,

@@ -92,15 +92,23 @@ bool SolveAndCheckKkt(MptpProblem& prob, ActiveSetQp& solver, const RandomMptp& 
   const Eigen::VectorXd st = d.H * dw + d.g + solver.y_box() + d.A.transpose() * solver.y_rows();
   EXPECT_LE(st.cwiseAbs().maxCoeff(), 1e-8);
   for (int i = 0; i < nc; ++i) {
-    if (solver.y_box()(i) > 0) EXPECT_NEAR(dw(i), d.x_upper(i), 1e-8);
-    if (solver.y_box()(i) < 0) EXPECT_NEAR(dw(i), d.x_lower(i), 1e-8);
+    if (solver.y_box()(i) > 0) {
+      EXPECT_NEAR(dw(i), d.x_upper(i), 1e-8);
+    }
+    if (solver.y_box()(i) < 0) {
+      EXPECT_NEAR(dw(i), d.x_lower(i), 1e-8);
+    }
   }
   const Eigen::VectorXd ax = d.A * dw;
   for (int r = 0; r < d.rows(); ++r) {
     EXPECT_GE(ax(r), d.row_lower(r) - 1e-8);
     EXPECT_LE(ax(r), d.row_upper(r) + 1e-8);
-    if (solver.y_rows()(r) > 0) EXPECT_NEAR(ax(r), d.row_upper(r), 1e-8);
-    if (solver.y_rows()(r) < 0) EXPECT_NEAR(ax(r), d.row_lower(r), 1e-8);
+    if (solver.y_rows()(r) > 0) {
+      EXPECT_NEAR(ax(r), d.row_upper(r), 1e-8);
+    }
+    if (solver.y_rows()(r) < 0) {
+      EXPECT_NEAR(ax(r), d.row_lower(r), 1e-8);
+    }
   }
   return solver.active_count() > 0;
 }
@@ -180,7 +188,9 @@ TEST(LimitModes, TheCapWinsOverTheDeviationBound) {
     in.reference_count = 21;
     const PositionControlOutput out = c->Step(in);
     EXPECT_LE(std::abs(out.speed_command_rad_s), 1.0);
-    if (k > 0) EXPECT_EQ(out.speed_command_rad_s, 1.0);
+    if (k > 0) {
+      EXPECT_EQ(out.speed_command_rad_s, 1.0);
+    }
   }
 }
 

@@ -14,6 +14,7 @@
 
 #include "hydro/bem_import.h"
 #include "hydro/bem_import_common.h"
+#include "hydro/import_module.h"
 
 namespace heavesim {
 namespace {
@@ -210,7 +211,7 @@ bool AllNan(const std::vector<std::vector<Vec6c>>& t) {
 
 }  // namespace
 
-HydroDatabase ReadBemioH5(const std::string& path, const BemImportOptions& options) {
+HydroDatabase import_module::ReadBemioH5File(const std::string& path, const BemImportOptions& options) {
   const QuietHdf5 quiet;
   const File f(path);
 
