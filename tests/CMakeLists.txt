@@ -78,3 +78,7 @@ endif()
 if(TARGET heavesim_python)
   add_subdirectory(python)
 endif()
+# common/shared_module.h's tests open the build's modules and the example plugin
+if(TARGET common_tests)
+  add_dependencies(common_tests ideal_winch)
+endif()

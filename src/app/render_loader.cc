@@ -1,5 +1,4 @@
 // The program's side of the render module (app/render_command.h): loaded on first use only.
-#include <stdexcept>
 #include <string_view>
 
 #include "app/render_command.h"
@@ -22,15 +21,7 @@ bool ParseSize(const std::string& text, int* width, int* height) {
 }
 
 const RenderCommands& LoadRenderCommands() {
-  static const RenderCommands* loaded = [] {
-    using Entry = const RenderCommands* (*)();
-    const auto entry = reinterpret_cast<Entry>(OpenSharedModuleEntry("heavesim-render.so", "heavesim_render_commands"));
-    const RenderCommands* commands = entry();
-    if (!commands || commands->version != RenderCommands::kVersion)
-      throw std::runtime_error("heavesim-render.so is not this build's renderer (rebuild heavesim)");
-    return commands;
-  }();
-  return *loaded;
+  return LoadModuleTable<RenderCommands>("heavesim-render.so", "heavesim_render_commands");
 }
 
 }  // namespace heavesim

@@ -34,7 +34,7 @@ inline std::string ThisProgramPath() {
 inline void* OpenSharedModuleEntry(const std::string& file_name, const char* entry) {
   namespace fs = std::filesystem;
   std::string reasons;
-  for (const fs::path dir : {fs::path(ThisProgramPath()).parent_path(), fs::path(HEAVESIM_MODULE_DIR)}) {
+  for (const fs::path& dir : {fs::path(ThisProgramPath()).parent_path(), fs::path(HEAVESIM_MODULE_DIR)}) {
     if (dir.empty()) continue;
     const std::string path = (dir / file_name).string();
     if (!fs::exists(path)) {
@@ -50,6 +50,21 @@ inline void* OpenSharedModuleEntry(const std::string& file_name, const char* ent
     reasons += "\n  " + path + ": no " + entry + " (not a HeaveSim module)";
   }
   throw std::runtime_error("cannot load " + file_name + " (build the target that makes it):" + reasons);
+}
+
+/// The table of functions a module's entry returns (`const Table* entry()`), opened once per
+/// Table; a table whose version is not this build's `Table::kVersion` (a module left from
+/// another build) is refused with std::runtime_error.
+template <class Table>
+const Table& LoadModuleTable(const std::string& file_name, const char* entry) {
+  static const Table* loaded = [&] {
+    using Entry = const Table* (*)();
+    const Table* table = reinterpret_cast<Entry>(OpenSharedModuleEntry(file_name, entry))();
+    if (!table || table->version != Table::kVersion)
+      throw std::runtime_error(file_name + " is not from this build (rebuild it)");
+    return table;
+  }();
+  return *loaded;
 }
 
 }  // namespace heavesim
