@@ -87,22 +87,38 @@ double EntryKernel(const std::vector<double>& w, const std::vector<double>& b, d
   return 2.0 / kPi * sum;
 }
 
+// B(w) of every entry that has one, as a column over the frequencies
+struct DampingColumn {
+  int row, col;
+  std::vector<double> b;
+};
+
+std::vector<DampingColumn> DampingColumns(const HydroDatabase& db) {
+  std::vector<DampingColumn> out;
+  for (int r = 0; r < 6; ++r)
+    for (int c = 0; c < 6; ++c) {
+      DampingColumn e{r, c, std::vector<double>(db.omega_rad_s.size())};
+      bool any = false;
+      for (std::size_t i = 0; i < e.b.size(); ++i) {
+        e.b[i] = db.radiation_damping[i](r, c);
+        any = any || e.b[i] != 0.0;
+      }
+      if (any) out.push_back(std::move(e));
+    }
+  return out;
+}
+
+Mat6 KernelAt(const std::vector<double>& omega, const std::vector<DampingColumn>& columns, double t_s) {
+  Mat6 k = Mat6::Zero();
+  const LagTrig trig = LagTrigAt(omega, t_s);
+  for (const DampingColumn& e : columns) k(e.row, e.col) = EntryKernel(omega, e.b, t_s, trig);
+  return k;
+}
+
 }  // namespace
 
 Mat6 RadiationKernelAt(const HydroDatabase& db, double t_s) {
-  Mat6 k = Mat6::Zero();
-  const LagTrig trig = LagTrigAt(db.omega_rad_s, t_s);
-  std::vector<double> b(db.omega_rad_s.size());
-  for (int r = 0; r < 6; ++r)
-    for (int c = 0; c < 6; ++c) {
-      bool any = false;
-      for (std::size_t i = 0; i < b.size(); ++i) {
-        b[i] = db.radiation_damping[i](r, c);
-        any = any || b[i] != 0.0;
-      }
-      if (any) k(r, c) = EntryKernel(db.omega_rad_s, b, t_s, trig);
-    }
-  return k;
+  return KernelAt(db.omega_rad_s, DampingColumns(db), t_s);
 }
 
 RadiationKernel MakeRadiationKernel(const HydroDatabase& db, double dt_s, double window_s) {
@@ -112,22 +128,19 @@ RadiationKernel MakeRadiationKernel(const HydroDatabase& db, double dt_s, double
   k.dt_s = dt_s;
   k.samples = static_cast<int>(std::lround(window_s / dt_s)) + 1;
   k.kernel.resize(k.samples);
-  for (int j = 0; j < k.samples; ++j) k.kernel[j] = RadiationKernelAt(db, j * dt_s);
-  for (int r = 0; r < 6; ++r)
-    for (int c = 0; c < 6; ++c) {
-      bool any = false;
-      for (const Mat6& b : db.radiation_damping) any = any || b(r, c) != 0.0;
-      if (!any) continue;
-      RadiationKernel::Entry e;
-      e.row = r;
-      e.col = c;
-      e.weighted.resize(k.samples);
-      for (int j = 0; j < k.samples; ++j) {
-        const double weight = (j == 0 || j == k.samples - 1) ? 0.5 : 1.0;
-        e.weighted(j) = dt_s * weight * k.kernel[j](r, c);
-      }
-      k.entries.push_back(std::move(e));
+  const std::vector<DampingColumn> columns = DampingColumns(db);
+  for (int j = 0; j < k.samples; ++j) k.kernel[j] = KernelAt(db.omega_rad_s, columns, j * dt_s);
+  for (const DampingColumn& column : columns) {
+    RadiationKernel::Entry e;
+    e.row = column.row;
+    e.col = column.col;
+    e.weighted.resize(k.samples);
+    for (int j = 0; j < k.samples; ++j) {
+      const double weight = (j == 0 || j == k.samples - 1) ? 0.5 : 1.0;
+      e.weighted(j) = dt_s * weight * k.kernel[j](e.row, e.col);
     }
+    k.entries.push_back(std::move(e));
+  }
   return k;
 }
 
