@@ -4,7 +4,7 @@
 // Both live in a module of their own, heavesim-render.so beside the program, which only these
 // two commands load: OSMesa (with LLVM) and FFmpeg bring about 115 shared libraries, and
 // mapping and relocating them at start cost every other command about 0.1 s, a fifth of a
-// 60 s run of Case 1 (docs/benchmarks.md, "The renderer as a module").
+// 60 s run of Case 1 (docs/architecture.md, "Modules").
 #pragma once
 
 #include <memory>
