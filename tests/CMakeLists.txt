@@ -55,6 +55,10 @@ endif()
 if(TARGET hydro_tests)
   target_link_libraries(hydro_tests PRIVATE HDF5::HDF5)
 endif()
+# multibody_step_test steps a Bullet world beside the engine's own stepper
+if(TARGET engine_tests)
+  target_link_libraries(engine_tests PRIVATE PkgConfig::BULLET)
+endif()
 # the benchmark workload that factory_test checks lives in bench/support
 if(TARGET control_tests)
   target_link_libraries(control_tests PRIVATE heavesim_closed_loop)

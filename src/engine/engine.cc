@@ -56,13 +56,10 @@ std::unique_ptr<btMultiBody> MakeDrum(const DrumDef& d, double length_m) {
 
 }  // namespace
 
-Engine::Engine(const EngineDef& def) : impl_(std::make_unique<Impl>()) {
+Engine::Engine(const EngineDef& def) : impl_(std::make_unique<Impl>(def)) {
   Impl& m = *impl_;
-  m.def = def;
   if (!(def.time_step_s > 0.0)) throw std::invalid_argument("engine: time step must be > 0");
-  // gravity is applied per body by hand (added mass must not weigh anything)
-  m.world.setGravity(btVector3(0, 0, 0));
-
+  // gravity is applied per body by hand in Step (added mass must not weigh anything)
   // hull as floating base: Bullet's single translational mass carries the heave added
   // mass; surge and sway get the difference back as an explicit force in Step()
   m.bullet_translational_mass_kg = def.hull_mass_kg + def.hull_added_mass_kg.z();
@@ -102,14 +99,10 @@ Engine::Engine(const EngineDef& def) : impl_(std::make_unique<Impl>()) {
                              : 0.0;
   mb.setJointPos(kLoadLink, def.rope_length_m + stretch);
 
-  m.world.addMultiBody(&mb);
-  m.AddColliders(mb);
   // forward kinematics so the cached transforms (and the first ReadState) are right
   UpdateCachedTransforms(mb);
   if (def.drum.enabled()) {
     m.drum = MakeDrum(def.drum, def.rope_length_m);
-    m.world.addMultiBody(m.drum.get());
-    m.AddColliders(*m.drum);
     UpdateCachedTransforms(*m.drum);
   }
 
@@ -118,10 +111,7 @@ Engine::Engine(const EngineDef& def) : impl_(std::make_unique<Impl>()) {
     m.winch = m.drum ? std::make_unique<engine_detail::WinchConstraint>(&mb, kLoadLink, m.drum.get(), kDrumLink, 1e30)
                      : std::make_unique<engine_detail::WinchConstraint>(&mb, kLoadLink, 1e30);
     m.winch->SetTarget(def.rope_length_m, 0.0);
-    m.world.addMultiBodyConstraint(m.winch.get());
   }
-  // one constraint row (the winch): one solver pass is exact, more only recompute it
-  m.world.getSolverInfo().m_numIterations = 1;
 
   ReadState();
   state_.rope_tension_N = def.payload_mass_kg * def.gravity_mps2;  // at rest; replaced by the first step
@@ -193,7 +183,9 @@ void Engine::Step() {
   // the drive's force and the gearbox's viscous friction (explicit: b dt / M ~ 1e-4)
   if (m.drum) m.drum->addJointTorque(kDrumLink, m.winch_force_N - m.def.drum.reflected_damping_Nspm * l_dot);
 
-  m.world.stepSimulation(dt, 0, dt);
+  btMultiBody* bodies[2] = {m.body.get(), m.drum.get()};
+  btMultiBodyConstraint* constraints[1] = {m.winch.get()};
+  m.stepper.Step(bodies, m.drum ? 2 : 1, constraints, m.winch ? 1 : 0);
 
   if (m.winch) {
     m.last_tension_N = -m.winch->getAppliedImpulse(0) / dt;

@@ -3,22 +3,19 @@
 // conversions. Included only in src/engine/*.cc.
 #pragma once
 
-#include <btBulletDynamicsCommon.h>
 #include <BulletDynamics/Featherstone/btMultiBody.h>
 #include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
-#include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
-#include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
 
 #include <memory>
 #include <vector>
 
 #include "engine/engine.h"
+#include "engine/multibody_step.h"
 #include "engine/winch_constraint.h"
 
 namespace heavesim {
 
 namespace engine_detail {
-
 
 constexpr int kRopeLink = 0;  // spherical joint at the boom tip
 constexpr int kLoadLink = 1;  // prismatic joint along the rope
@@ -37,58 +34,26 @@ inline Vec3 BoxInertia(double mass_kg, const Vec3& size_m) {
 // Bullet caches each link's world transform; after setting coordinates by hand they
 // must be brought up to date before anything reads them
 inline void UpdateCachedTransforms(btMultiBody& mb) {
-  btAlignedObjectArray<btQuaternion> scratch_q;
-  btAlignedObjectArray<btVector3> scratch_m;
-  mb.forwardKinematics(scratch_q, scratch_m);
-  btAlignedObjectArray<btQuaternion> w2l;
-  btAlignedObjectArray<btVector3> lo;
-  mb.updateCollisionObjectWorldTransforms(w2l, lo);
+  btAlignedObjectArray<btQuaternion> world_to_local;
+  btAlignedObjectArray<btVector3> local_origin;
+  mb.forwardKinematics(world_to_local, local_origin);
 }
 
 // the rope points along -z of the rope link's frame
 inline const Vec3 kRopeAxisLocal(0.0, 0.0, -1.0);
 
-
-// Nothing in this world collides: the colliders exist only so that Bullet's islands hold
-// the links (mask 0), and the seabed is a force of our own. So Bullet's collision machinery
-// is sized and run for a world without contacts:
-//   - its pools of 4096 contact manifolds and 4096 collision algorithms, megabytes written
-//     at construction, shrink to 16 (a pool that runs out falls back to the heap);
-//   - the brute-force broadphase over a few proxies, instead of a dynamic tree rebalanced
-//     every step;
-//   - the collision pass (AABBs, pairs) and the positions predicted for contacts and
-//     continuous collision are skipped: they have no reader. The islands are built from
-//     the colliders and the constraints alone.
-inline btDefaultCollisionConstructionInfo SmallCollisionPools() {
-  btDefaultCollisionConstructionInfo info;
-  info.m_defaultMaxPersistentManifoldPoolSize = 16;
-  info.m_defaultMaxCollisionAlgorithmPoolSize = 16;
-  return info;
-}
-
-class ContactFreeWorld final : public btMultiBodyDynamicsWorld {
- public:
-  using btMultiBodyDynamicsWorld::btMultiBodyDynamicsWorld;
-  void performDiscreteCollisionDetection() override {}
-  void predictUnconstraintMotion(btScalar) override {}
-};
-
 }  // namespace engine_detail
 
 using namespace engine_detail;
 
-// Owns every Bullet object (declaration order is destruction order in reverse).
+// Owns every Bullet object. There is no Bullet world: the multibodies are stepped by
+// MultiBodyStepper (multibody_step.h says why).
 struct Engine::Impl {
   EngineDef def;
-  btDefaultCollisionConfiguration collision_config{SmallCollisionPools()};
-  btCollisionDispatcher dispatcher{&collision_config};
-  btSimpleBroadphase broadphase{8};
-  btMultiBodyConstraintSolver solver;
-  ContactFreeWorld world{&dispatcher, &broadphase, &solver, &collision_config};
-  btSphereShape marker_shape{0.1};  // colliders only exist so Bullet runs the link constraints
+  // one constraint row (the winch): one solver pass is exact, more only recompute it
+  MultiBodyStepper stepper{def.time_step_s, /*iterations=*/1};
   std::unique_ptr<btMultiBody> body;
   std::unique_ptr<btMultiBody> drum;  // null: kinematic winch
-  std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders;
   std::unique_ptr<engine_detail::WinchConstraint> winch;
   Wrench hull_wrench;
   double winch_length_m = 0.0;  // kinematic target
@@ -104,26 +69,7 @@ struct Engine::Impl {
   double previous_added_mass_kg = 0.0;
   bool hydro_started = false;  // the first step takes its own added mass as the last
 
-  ~Impl() {
-    if (winch) world.removeMultiBodyConstraint(winch.get());
-    for (auto& c : colliders) world.removeCollisionObject(c.get());
-    if (drum) world.removeMultiBody(drum.get());
-    if (body) world.removeMultiBody(body.get());
-  }
-
-  // colliders only exist so that Bullet's islands hold the links (mask 0: nothing collides)
-  void AddColliders(btMultiBody& mb) {
-    for (int link = -1; link < mb.getNumLinks(); ++link) {
-      auto col = std::make_unique<btMultiBodyLinkCollider>(&mb, link);
-      col->setCollisionShape(&marker_shape);
-      world.addCollisionObject(col.get(), /*group=*/0, /*mask=*/0);
-      if (link < 0)
-        mb.setBaseCollider(col.get());
-      else
-        mb.getLink(link).m_collider = col.get();
-      colliders.push_back(std::move(col));
-    }
-  }
+  explicit Impl(const EngineDef& d) : def(d) {}
 
   double drum_length_m() const { return drum->getJointPos(kDrumLink); }
   double drum_rate_mps() const { return drum->getJointVel(kDrumLink); }

@@ -6,6 +6,8 @@
 namespace heavesim::engine_detail {
 
 namespace {
+// the island of a link's collider, for a Bullet world; the engine's own stepper has
+// neither colliders nor islands (-1) and hands the row to the solver itself
 int IslandOf(const btMultiBody* body, int link) {
   const btMultiBodyLinkCollider* col =
       link < 0 ? body->getBaseCollider() : body->getLink(link).m_collider;
