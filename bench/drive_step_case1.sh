@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The whole Case 1 closed loop (`heavesim run scenarios/paper/case1.yaml`, MPTP) with the
-# drive's reference electrical step, the precomputed one, and the precomputed one at one
-# sub-step per PWM period: the real-time factor summary.json records (timing block: the
+# drive's reference electrical step and the precomputed one at two sub-steps per PWM period,
+# and the precomputed one at one sub-step per PWM period (the default since 2026-12-22): the real-time factor summary.json records (timing block: the
 # whole command, the passive pre-run included) and the process's CPU time (user + sys, from
 # /usr/bin/time: steadier than the wall clock when other jobs share the cores), best of
 # REPEATS runs each, interleaved so that a slow spell of the machine hits every variant
@@ -15,12 +15,13 @@ duration=${2:-60}
 repeats=${3:-3}
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-names=(closed_form precomputed precomputed_1_substep)
-sets=("drive.electrical_step=closed_form" "drive.electrical_step=precomputed"
+names=(closed_form_2_substeps precomputed_2_substeps precomputed_1_substep)
+sets=("drive.electrical_step=closed_form --set drive.current_loop.substeps_per_period=2"
+      "drive.electrical_step=precomputed --set drive.current_loop.substeps_per_period=2"
       "drive.electrical_step=precomputed --set drive.current_loop.substeps_per_period=1")
 for r in $(seq "$repeats"); do
   for i in "${!names[@]}"; do
-    # shellcheck disable=SC2086  # the third variant is two --set options
+    # shellcheck disable=SC2086  # each variant is two --set options
     /usr/bin/time -f "%U %S" -o "$tmp/${names[$i]}_$r.cpu" \
       "$bin" run scenarios/paper/case1.yaml --set duration_s="$duration" --set ${sets[$i]} \
       --out "$tmp/${names[$i]}_$r" > /dev/null 2> "$tmp/stderr" || { cat "$tmp/stderr"; exit 1; }

@@ -26,7 +26,10 @@ namespace heavesim {
 
 struct CurrentLoopParams {
   double rate_Hz = 10e3;                        // = PWM frequency, one update per period
-  int substeps_per_period = 2;                  // electrical sub-steps per PWM period
+  // electrical sub-steps per PWM period: 1 is the exact ZOH step at the inverter's own
+  // rate (the voltage is held over the period), w_e frozen over 100 us; finer steps move
+  // CE and the peaks by < 1e-4 relative (tests/sim/closed_loop_test.cc)
+  int substeps_per_period = 1;
   double bandwidth_radps = 2.0 * kPi * 1000.0;  // w_c: 1 kHz = rate / 10
 
   bool operator==(const CurrentLoopParams&) const = default;

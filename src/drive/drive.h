@@ -13,7 +13,7 @@
 // One Step(dt) runs the three rates in order, on the drive's own clock t = tick * h:
 //   every speed-loop period (default 2 kHz):   i_q_ref = SpeedPI(w_ref - w_m)
 //   every PWM period (default 10 kHz):         (u_d, u_q) = CurrentPI(0, i_q_ref, i, w_e)
-//   every electrical sub-step h (default 20 kHz, two per PWM period): scheduled
+//   every electrical sub-step h (default 10 kHz, one per PWM period): scheduled
 //     parameter changes due by t, then the exact electrical step and the mechanical
 //     step with the held voltage and T_L = F r / (G eta): PmsmSubStepPrecomputed
 //     with the speed-free terms built once per parameter change (the default), or the

@@ -130,7 +130,7 @@ PmsmStepConstants PrecomputeSubStep(const PmsmParams& m, const PmsmElectrical& a
 /// cosh / cos (sqrt(d) h) and sinh / sin (sqrt(d) h) / sqrt(d) is the Taylor series
 /// in x = d h^2 (both are entire in x) to the term where the rest is below 1e-18,
 /// for |x| <= kSeriesLimit; beyond it (|w_e h| > 0.3 at L_d = L_q, never at the default
-/// 50 us and 277 rad/s top speed, where |x| <= 0.003) the closed form of
+/// 100 us and 277 rad/s top speed, where |x| <= 0.013) the closed form of
 /// DiscretiseElectrical. Divisions become products with precomputed reciprocals, and
 /// 1 / det A a two-term series in w_e^2 / det_at_rest while that is below 1e-6.
 double PmsmSubStepPrecomputed(const PmsmStepConstants& c, double load_torque_Nm, double u_d_V,

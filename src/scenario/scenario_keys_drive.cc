@@ -9,7 +9,7 @@ namespace {
 
 constexpr const char* kChangeKeys = "{at_s, R_s_ohm, L_d_H, L_q_H}";
 
-// 1 MHz is 10 x the fastest PWM of a SiC drive; 1e7 steps/s is 500 x the default 2e4
+// 1 MHz is 10 x the fastest PWM of a SiC drive; 1e7 steps/s is 1000 x the default 1e4
 constexpr double kMaxCurrentLoopRateHz = 1e6;
 constexpr double kMaxElectricalStepsPerS = 1e7;
 
@@ -61,7 +61,7 @@ void ReadDrive(ReadContext& ctx, MapView& drive, const Pos& fallback, DriveParam
   }
   {
     MapView current = drive.Section("current_loop");
-    // the drive integrates rate x substeps electrical steps per simulated second (2e4 by
+    // the drive integrates rate x substeps electrical steps per simulated second (1e4 by
     // default); a huge rate would hang the run rather than fail it
     const YNode* rate = current.Number("rate_Hz", &p->current_loop.rate_Hz,
                                        Range{0.0, kMaxCurrentLoopRateHz, true, false});

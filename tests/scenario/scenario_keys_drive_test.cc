@@ -27,7 +27,7 @@ drive:
   winch: {gear_ratio: 40, drum_radius_m: 0.25, drum_inertia_kgm2: 20, gear_efficiency: 1,
           viscous_friction_Nmsprad: 0.004}
   inverter: {dc_bus_V: 930, current_limit_A: 50}
-  current_loop: {rate_Hz: 10000, substeps_per_period: 2, bandwidth_radps: 6283.185307179586}
+  current_loop: {rate_Hz: 10000, substeps_per_period: 1, bandwidth_radps: 6283.185307179586}
   speed_loop: {rate_Hz: 2000, natural_frequency_radps: 125.66370614359172, damping_ratio: 1,
                design_payload_kg: 1000, setpoint_weight: 0.5, max_acceleration_mps2: 5,
                tension_feedforward: true}

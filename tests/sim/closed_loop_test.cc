@@ -195,15 +195,16 @@ TEST(ClosedLoopTest, PrecomputedElectricalStepGivesTheReferenceRun) {
 }
 
 TEST(ClosedLoopTest, OneElectricalStepPerPwmPeriodGivesTheReferenceRun) {
-  // The bigger step of issue 13: h = the PWM period (drive.current_loop.
-  // substeps_per_period=1), still the exact ZOH step of the held voltage, now with w_e
-  // frozen over 100 us instead of 50 us. Oracle: the reference run (closed-form step,
-  // two sub-steps per period), the shipped Case 1 with MPTP for 20 s. Tolerance: the
-  // issue's 0.1 % on CE and the peaks of |i_q|, |i_d|, |u| (docs/benchmarks.md gives
-  // what a 60 s run measures: ~1e-4 on the peak |u|, less on the rest).
-  const Scenario reference = Case1({"duration_s=20", "drive.electrical_step=closed_form"});
-  const Scenario fast = Case1({"duration_s=20", "drive.current_loop.substeps_per_period=1"});
-  ASSERT_EQ(reference.drive.current_loop.substeps_per_period, 2);
+  // The default electrical step of issue 13: h = the PWM period (one sub-step per
+  // period), the exact ZOH step of the held voltage with w_e frozen over 100 us. Oracle:
+  // a finer reference run, the closed-form step with 8 sub-steps per period (w_e frozen
+  // over 12.5 us), the shipped Case 1 with MPTP for 20 s. Tolerance: the issue's 0.1 %
+  // on CE and the peaks of |i_q|, |i_d|, |u| (docs/benchmarks.md gives what the runs
+  // measure: ~1e-4 on the peak |u|, less on the rest).
+  const Scenario reference = Case1({"duration_s=20", "drive.electrical_step=closed_form",
+                                    "drive.current_loop.substeps_per_period=8"});
+  const Scenario fast = Case1({"duration_s=20"});
+  ASSERT_EQ(fast.drive.current_loop.substeps_per_period, 1);
   const auto passive = RecordPassiveRun(reference);
   const DriveRun ref = RunWithPeaks(reference, passive, "pwm_reference");
   const DriveRun got = RunWithPeaks(fast, passive, "pwm_one_step");
