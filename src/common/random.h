@@ -46,7 +46,7 @@ inline constexpr std::string_view kSeaSpectrum = "sea.spectrum";   // frequency 
 inline constexpr std::string_view kSensorsHeave = "sensors.heave"; // measured heave reference
 inline constexpr std::string_view kSensorsAlpha = "sensors.alpha"; // swing angle alpha
 inline constexpr std::string_view kSensorsBeta = "sensors.beta";   // swing angle beta
-inline constexpr std::string_view kControlPso = "control.pso";     // the swarm's r1, r2
+inline constexpr std::string_view kControlPso = "control.pso";     // the swarm's r1, r2 (splitmix64)
 }  // namespace streams
 
 struct StreamTagEntry {
@@ -171,9 +171,9 @@ class BasicRandomStream {
   Engine engine_;
 };
 
-/// The mt19937_64 stream (2.5 kB of state): the sea's and the swarm's draws.
+/// The mt19937_64 stream (2.5 kB of state): the sea's draws.
 using RandomStream = BasicRandomStream<std::mt19937_64>;
-/// The splitmix64 stream (8 bytes of state): the sensor channels' noise.
+/// The splitmix64 stream (8 bytes of state): the sensor channels' noise and the swarm's draws.
 using SplitMixStream = BasicRandomStream<SplitMix64>;
 
 }  // namespace heavesim

@@ -57,7 +57,9 @@ class PsoQp {
 
   PsoSettings settings_;
   QpData data_;
-  RandomStream rng_;
+  // splitmix64: a swarm step draws 2 n numbers per particle, and mt19937_64 cost 5.4 ns a
+  // draw here against 0.9 (docs/benchmarks.md, "Issue 13: the swarm's random numbers")
+  SplitMixStream rng_;
   int n_ = 0, m_ = 0;
   Eigen::MatrixXd pos_, vel_, pbest_;  // n x swarm: one column per particle
   Eigen::VectorXd pbest_f_;            // swarm

@@ -113,17 +113,17 @@ TEST(PsoMptp, SameSeedSameRun) {
   EXPECT_TRUE(SameBits(first.command_rad_s, again.command_rad_s));
 }
 
-// the generator is std::mt19937_64, fixed by the standard (its 10000th draw from the
-// default seed 5489 is 9981545732273789042), and Unit() is our exact 53-bit conversion
+// the swarm's generator is splitmix64, fixed by its definition (from the state 0 its first
+// output is 0xe220a8397b1dcdaf, Steele, Lea and Flood's reference value), and Unit() is our
+// exact 53-bit conversion; the controller's draws are those of SplitMixStream
 TEST(PsoMptp, RandomSourceIsPortable) {
-  std::mt19937_64 reference;
-  reference.discard(9999);
-  EXPECT_EQ(reference(), 9981545732273789042ull);
-  RandomStream rng = RandomStream::FromKey(5489);
-  std::mt19937_64 raw(5489);
+  std::uint64_t state = 0;
+  EXPECT_EQ(SplitMix64Next(&state), 0xe220a8397b1dcdafULL);
+  SplitMixStream rng = SplitMixStream::FromKey(5489);
+  std::uint64_t raw = 5489;
   for (int i = 0; i < 100; ++i) {
     const double u = rng.Unit();
-    EXPECT_EQ(u, static_cast<double>(raw() >> 11) / 9007199254740992.0);
+    EXPECT_EQ(u, static_cast<double>(SplitMix64Next(&raw) >> 11) / 9007199254740992.0);
     EXPECT_GE(u, 0.0);
     EXPECT_LT(u, 1.0);
   }
