@@ -1,8 +1,10 @@
 #include "control/pso_qp.h"
 
 #include <algorithm>
+#include <bit>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 
 namespace heavesim {
 
@@ -82,10 +84,15 @@ const SolveInfo& PsoQp::Solve() {
         pos_(d, p) = x;
         vel_(d, p) = v;
       }
+      // whether a particle improves is a coin toss, which a branch here mispredicted
+      // about half the time: the personal best is taken by masks instead (the same values)
       const double f = Fitness(&pos_(0, p));
-      if (f < pbest_f_(p)) {
-        pbest_f_(p) = f;
-        pbest_.col(p) = pos_.col(p);
+      const std::uint64_t take = 0 - static_cast<std::uint64_t>(f < pbest_f_(p));
+      pbest_f_(p) = std::min(pbest_f_(p), f);  // f < best ? f : best
+      for (int d = 0; d < n_; ++d) {
+        const std::uint64_t x = std::bit_cast<std::uint64_t>(pos_(d, p));
+        const std::uint64_t best = std::bit_cast<std::uint64_t>(pbest_(d, p));
+        pbest_(d, p) = std::bit_cast<double>((x & take) | (best & ~take));
       }
     }
     // synchronous global best: after the whole sweep
