@@ -1,7 +1,7 @@
 // Where the drive's time goes: one electrical sub-step (the reference PmsmSubStep
 // against PmsmSubStepPrecomputed) and Drive::Step over one 10 ms control period of
-// the default drive (200 sub-steps at 20 kHz, or 100 with one sub-step per PWM
-// period), hovering 1 t and following a 0.13 Hz heave-like speed reference.
+// the drive (100 sub-steps at 10 kHz, one per PWM period, the default; or 200 with two),
+// hovering 1 t and following a 0.13 Hz heave-like speed reference.
 // docs/benchmarks.md ("The drive's electrical step") records a run; compare the rows of
 // one run only (these machines are noisy).
 #include <benchmark/benchmark.h>
