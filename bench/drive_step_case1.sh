@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # The whole Case 1 closed loop (`heavesim run scenarios/paper/case1.yaml`, MPTP) with the
 # drive's reference electrical step and the precomputed one at two sub-steps per PWM period,
-# and the precomputed one at one sub-step per PWM period (the default since 2026-12-22): the real-time factor summary.json records (timing block: the
-# whole command, the passive pre-run included) and the process's CPU time (user + sys, from
+# and the precomputed one at one sub-step per PWM period (the default since 2026-12-22):
+# the real-time factor summary.json records (timing block: the whole command, the passive
+# pre-run included) and the process's CPU time (user + sys, from
 # /usr/bin/time: steadier than the wall clock when other jobs share the cores), best of
 # REPEATS runs each, interleaved so that a slow spell of the machine hits every variant
 # alike; then the ratios and the CE and peak |i|, |u| against the reference.

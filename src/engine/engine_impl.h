@@ -7,7 +7,6 @@
 #include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
 
 #include <memory>
-#include <vector>
 
 #include "engine/engine.h"
 #include "engine/multibody_step.h"
