@@ -192,6 +192,10 @@ int RunCampaign(const CampaignSpec& spec, const Plan& plan, const CampaignRunOpt
     // cases that could not finish stay pending: stop rather than start them again
     if (failed == dirs.size()) break;
   }
+  // the passive pre-runs the cases shared (campaign/case_run.cc) are scratch: a rerun
+  // that has cases left makes them again
+  std::error_code ec;
+  std::filesystem::remove_all(std::filesystem::path(out_dir) / "pre-runs", ec);
   if (slurm) {
     // the reduce job runs on the cluster after the last round (afterok: every case's
     // process exited 0; a numerical fault is a finished case and exits 0 too)

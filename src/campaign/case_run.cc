@@ -1,10 +1,18 @@
 #include "campaign/case_run.h"
 
+#include <unistd.h>
+
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <iterator>
 
+#include "common/random.h"
+#include "common/shared_module.h"
+#include "common/state_archive.h"
 #include "sim/output.h"
+#include "sim/pre_run.h"
 #include "sim/run.h"
 
 namespace heavesim::campaign {
@@ -37,6 +45,66 @@ std::optional<CaseMetrics> ReadFinished(const std::string& case_dir, const std::
   }
 }
 
+namespace {
+
+// The driven cases of one sea, hull and seed (the cases of one grid point that differ in
+// the controller, say) have the same passive pre-run. The first case to need it writes it
+// to DIR/pre-runs/, the later ones read it instead of running it again; two cases running
+// at once may both make it, which is harmless (the same bytes). The file holds the full
+// key, so a hash collision reads as a miss; the key names the program file (its path,
+// size and time), so a rebuilt heavesim does not read its predecessor's pre-runs.
+struct PreRunCache {
+  std::string path;
+  std::string key;
+};
+
+PreRunCache PreRunCacheOf(const std::string& case_dir, const Scenario& s) {
+  PreRunCache c;
+  const std::string program = ThisProgramPath();
+  std::error_code ec;
+  const auto size = fs::file_size(program, ec);
+  const auto time = fs::last_write_time(program, ec).time_since_epoch().count();
+  c.key = PassivePreRunKey(s) + "|" + program + "|" + std::to_string(size) + "|" + std::to_string(time);
+  char name[32];
+  std::snprintf(name, sizeof name, "%016llx.bin", static_cast<unsigned long long>(Fnv1a64(c.key)));
+  c.path = (fs::path(case_dir).parent_path().parent_path() / "pre-runs" / name).string();
+  return c;
+}
+
+// the cached pre-run, or null: none yet, another key, or bytes that do not read
+std::shared_ptr<const PassiveRun> ReadPreRun(const PreRunCache& c) {
+  std::ifstream in(c.path, std::ios::binary);
+  if (!in) return nullptr;
+  const std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  try {
+    StateReader r(bytes);
+    if (r.GetString() != c.key) return nullptr;
+    return LoadPassiveRun(r.GetBytes());
+  } catch (const std::exception&) {
+    return nullptr;
+  }
+}
+
+// written under a name of this process's own, then renamed into place (atomic): a
+// reader sees the whole file or none, and two writers never share a partial file
+void WritePreRun(const PreRunCache& c, const PassiveRun& run) {
+  StateWriter w;
+  w.PutString(c.key);
+  w.PutBytes(SavePassiveRun(run));
+  EnsureDirectory(fs::path(c.path).parent_path().string());
+  const std::string partial = c.path + "." + std::to_string(getpid()) + ".partial";
+  {
+    std::ofstream out(partial, std::ios::binary | std::ios::trunc);
+    out.write(reinterpret_cast<const char*>(w.bytes().data()), static_cast<std::streamsize>(w.bytes().size()));
+    if (!out) return;  // no cache then; the case itself is done
+  }
+  std::error_code ec;
+  fs::rename(partial, c.path, ec);
+  if (ec) fs::remove(partial, ec);
+}
+
+}  // namespace
+
 int RunCaseDirectory(const std::string& case_dir) {
   nlohmann::json job;
   try {
@@ -67,9 +135,23 @@ int RunCaseDirectory(const std::string& case_dir) {
   options.write_timeseries = job.value("keep_timeseries", false);
   CaseMetrics metrics;
   const double static_weight_N = s.payload.mass_kg * s.sea.gravity_mps2;
+  const bool driven = s.control.mode != WinchMode::kPassive;
+  PreRunCache cache;
+  if (driven) {
+    cache = PreRunCacheOf(case_dir, s);
+    options.passive = ReadPreRun(cache);
+  }
   try {
     const RunResult r = RunScenario(s, options);
     metrics = MetricsFromSummary(r.summary, static_weight_N);
+    // a pre-run that a fault stopped is the same for every controller too
+    if (driven && !options.passive && r.passive) {
+      try {
+        WritePreRun(cache, *r.passive);
+      } catch (const std::exception&) {
+        // a pre-run that threw is not shared: each case reports it on its own
+      }
+    }
   } catch (const std::exception& e) {
     metrics.status = "error";
     metrics.reason = e.what();

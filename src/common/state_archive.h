@@ -29,6 +29,8 @@ class StateError : public std::runtime_error {
 
 class StateWriter {
  public:
+  /// Room for `bytes` more without reallocating (a writer that knows its size).
+  void Reserve(std::size_t bytes) { bytes_.reserve(bytes_.size() + bytes); }
   template <typename T>
   void Put(const T& value) {
     static_assert(std::is_trivially_copyable_v<T>, "Put copies bits: give it plain values");

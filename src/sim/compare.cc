@@ -12,6 +12,7 @@
 #include <sstream>
 #include <thread>
 
+#include "sim/pre_run.h"
 #include "sim/run.h"
 
 namespace heavesim {
@@ -50,24 +51,6 @@ void ParallelFor(std::size_t n, int workers, const std::function<void(std::size_
   for (auto& t : pool) t.join();
 }
 
-// What the passive pre-run depends on: the scenario with its controller aside. The
-// jobs of one file differ only in control.controller, which the pre-run ignores; its
-// record's length follows the control period and the horizon.
-std::string PassiveKey(const CompareJob& job) {
-  const Scenario& s = job.scenario;
-  // the resolved text (sorted keys, two-space indent) without control.controller
-  std::istringstream in(s.resolved_yaml);
-  std::string key = s.source_path + "|" + std::to_string(s.control.period_s) + "|" +
-                    std::to_string(PreviewHorizon(s.control.controller)) + "|";
-  bool in_control = false;
-  for (std::string line; std::getline(in, line);) {
-    if (!line.empty() && line[0] != ' ') in_control = line.rfind("control:", 0) == 0;
-    if (in_control && line.rfind("  controller:", 0) == 0) continue;
-    key += line + "\n";
-  }
-  return key;
-}
-
 std::string Fixed(double v, int digits) {
   char b[32];
   std::snprintf(b, sizeof b, "%.*f", digits, v);
@@ -88,7 +71,7 @@ int RunCompare(const std::vector<CompareJob>& jobs, const CompareOptions& option
   std::vector<std::size_t> key_of(jobs.size());
   std::vector<std::size_t> first_job;
   for (std::size_t i = 0; i < jobs.size(); ++i) {
-    const std::string key = PassiveKey(jobs[i]);
+    const std::string key = PassivePreRunKey(jobs[i].scenario);
     const auto it = std::find(keys.begin(), keys.end(), key);
     key_of[i] = static_cast<std::size_t>(it - keys.begin());
     if (it == keys.end()) {

@@ -1,8 +1,10 @@
 #include "sim/pre_run.h"
 
+#include <sstream>
 #include <stdexcept>
 #include <utility>
 
+#include "common/state_archive.h"
 #include "sim/data.h"
 #include "sim/model.h"
 #include "sim/step.h"
@@ -171,6 +173,63 @@ std::shared_ptr<const PassiveRun> RecordPassiveRun(const Scenario& scenario, boo
   const long ticks = PreRunStopStep(*model) / model->rates.control_every + 1;
   std::shared_ptr<PassiveRun> out(new PassiveRun(ticks));
   PreRunRecord::Start(std::move(model), out.get(), out.get(), concurrent);
+  return out;
+}
+
+std::string PassivePreRunKey(const Scenario& s) {
+  // the resolved text (sorted keys, two-space indent) without control.controller
+  std::istringstream in(s.resolved_yaml);
+  std::string key = s.source_path + "|" + std::to_string(s.control.period_s) + "|" +
+                    std::to_string(PreviewHorizon(s.control.controller)) + "|";
+  bool in_control = false;
+  for (std::string line; std::getline(in, line);) {
+    if (!line.empty() && line[0] != ' ') in_control = line.rfind("control:", 0) == 0;
+    if (in_control && line.rfind("  controller:", 0) == 0) continue;
+    key += line + "\n";
+  }
+  return key;
+}
+
+namespace {
+constexpr std::uint32_t kPassiveRunTag = 0x50415353;  // "PASS"
+constexpr std::uint32_t kPassiveRunVersion = 1;
+constexpr std::uint32_t kPassiveRunEnd = 0x454e4421;  // "END!"
+}  // namespace
+
+std::vector<std::uint8_t> SavePassiveRun(const PassiveRun& run) {
+  run.WaitForEnd();
+  const long n = run.published_.load(std::memory_order_acquire) & ~PreRunRecord::kDoneBit;
+  StateWriter w;
+  w.Reserve(64 + static_cast<std::size_t>(n) * sizeof(double) + sizeof(run.stats_) + run.stopped_by_.size());
+  w.Tag(kPassiveRunTag);
+  w.Put(kPassiveRunVersion);
+  w.Put(static_cast<std::int64_t>(run.reference_.size()));
+  w.Put(static_cast<std::int64_t>(n));
+  for (long i = 0; i < n; ++i) w.Put(run.reference_[static_cast<std::size_t>(i)]);
+  w.Put(run.record_.reference_std_m);
+  w.Put(run.stats_);
+  w.PutString(run.stopped_by_);
+  w.Tag(kPassiveRunEnd);
+  return w.bytes();
+}
+
+std::shared_ptr<const PassiveRun> LoadPassiveRun(const std::vector<std::uint8_t>& bytes) {
+  StateReader r(bytes);
+  r.ExpectTag(kPassiveRunTag, "the passive pre-run's start");
+  if (r.Get<std::uint32_t>() != kPassiveRunVersion) throw StateError("passive pre-run: another format version");
+  const auto capacity = r.Get<std::int64_t>(), n = r.Get<std::int64_t>();
+  if (capacity < 0 || n < 0 || n > capacity || static_cast<std::uint64_t>(n) * sizeof(double) > r.remaining())
+    throw StateError("passive pre-run: a record of " + std::to_string(n) + " of " + std::to_string(capacity) +
+                     " ticks does not fit the bytes");
+  std::shared_ptr<PassiveRun> out(new PassiveRun(static_cast<long>(capacity)));
+  for (std::int64_t i = 0; i < n; ++i) out->reference_[static_cast<std::size_t>(i)] = r.Get<double>();
+  out->record_.reference_m.assign(out->reference_.begin(), out->reference_.begin() + n);
+  r.Get(out->record_.reference_std_m);
+  r.Get(out->stats_);
+  out->stopped_by_ = r.GetString();
+  r.ExpectTag(kPassiveRunEnd, "the passive pre-run's end");
+  if (!r.AtEnd()) throw StateError("passive pre-run: bytes after its end");
+  out->published_.store(static_cast<long>(n) | PreRunRecord::kDoneBit, std::memory_order_release);
   return out;
 }
 

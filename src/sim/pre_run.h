@@ -10,6 +10,7 @@
 #pragma once
 
 #include <atomic>
+#include <cstdint>
 #include <exception>
 #include <memory>
 #include <string>
@@ -51,6 +52,8 @@ class PreRunRecord : public RecordedReference {
 
  private:
   friend std::shared_ptr<const PreRunRecord> RecordPreRun(std::shared_ptr<const Model> model, bool concurrent);
+  friend std::vector<std::uint8_t> SavePassiveRun(const PassiveRun& run);
+  friend std::shared_ptr<const PassiveRun> LoadPassiveRun(const std::vector<std::uint8_t>& bytes);
   friend std::shared_ptr<const PassiveRun> RecordPassiveRun(const Scenario& scenario, bool concurrent,
                                                             std::shared_ptr<const HydroDatabase> hydro_database,
                                                             std::shared_ptr<const HullDatabaseModel> hull_database);
@@ -79,6 +82,8 @@ class PassiveRun final : public PreRunRecord {
 
  private:
   friend class PreRunRecord::Recorder;
+  friend std::vector<std::uint8_t> SavePassiveRun(const PassiveRun& run);
+  friend std::shared_ptr<const PassiveRun> LoadPassiveRun(const std::vector<std::uint8_t>& bytes);
   friend std::shared_ptr<const PassiveRun> RecordPassiveRun(const Scenario& scenario, bool concurrent,
                                                             std::shared_ptr<const HydroDatabase> hydro_database,
                                                             std::shared_ptr<const HullDatabaseModel> hull_database);
@@ -101,5 +106,19 @@ std::shared_ptr<const PreRunRecord> RecordPreRun(std::shared_ptr<const Model> mo
 std::shared_ptr<const PassiveRun> RecordPassiveRun(const Scenario& scenario, bool concurrent = false,
                                                    std::shared_ptr<const HydroDatabase> hydro_database = nullptr,
                                                    std::shared_ptr<const HullDatabaseModel> hull_database = nullptr);
+
+/// What the passive pre-run of a driven scenario depends on, as text: the scenario with
+/// its controller aside (the pre-run ignores control.controller; its record's length
+/// follows the control period and the preview horizon, which every controller shares).
+/// Two scenarios with one key have the same passive pre-run, bit for bit.
+std::string PassivePreRunKey(const Scenario& scenario);
+
+/// A finished passive pre-run as bytes (its record, statistics and how it ended), and
+/// back: a pre-run that another process made stands in for one run here, and the driven
+/// run on it writes the same bytes (tests/sim/passive_run_test.cc,
+/// tests/campaign/case_run_test.cc). Save waits for the end and rethrows what stopped
+/// the pre-run; Load throws StateError on bytes it did not write.
+std::vector<std::uint8_t> SavePassiveRun(const PassiveRun& run);
+std::shared_ptr<const PassiveRun> LoadPassiveRun(const std::vector<std::uint8_t>& bytes);
 
 }  // namespace heavesim

@@ -260,6 +260,11 @@ RunResult RunScenario(const Scenario& scenario, const RunOptions& options) {
   result.fault = {outcome.faulted, outcome.reason};
   result.exit_code = outcome.faulted ? 3 : 0;
   result.summary = Summary(*model, data, outcome, wall_s);
+  result.passive = model->passive;
+  // where the passive pre-run came from: made for this run, or handed in (compare's
+  // controllers of one scenario, a campaign's cases of one sea); timing, like the rest of
+  // this block, is not part of what a run must reproduce
+  if (model->passive) result.summary["timing"]["passive_pre_run"] = options.passive ? "shared" : "own";
   WriteJson((dir / "summary.json").string(), result.summary);
   return result;
 }

@@ -38,6 +38,7 @@ struct RunResult {
   int exit_code = 0;  // 0 complete, 3 stopped by a numerical fault
   RunFault fault;
   nlohmann::ordered_json summary;  // what summary.json holds
+  std::shared_ptr<const PassiveRun> passive;  // the passive pre-run the run read (driven runs)
 };
 
 /// Runs and writes the files; the files written so far stay complete after a fault,

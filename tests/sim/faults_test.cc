@@ -36,7 +36,9 @@ Outcome RunCase(const Scenario& s, const std::string& name) {
   const fs::path dir = fs::temp_directory_path() / ("heavesim_faults_" + name);
   fs::remove_all(dir);
   Outcome o;
-  o.exit_code = RunScenario(s, RunOptions{dir.string()}).exit_code;
+  RunOptions options;
+  options.out_dir = dir.string();
+  o.exit_code = RunScenario(s, options).exit_code;
   std::ifstream in(dir / "summary.json");
   o.summary = nlohmann::json::parse(in);
   std::ifstream csv(dir / "timeseries.csv");

@@ -7,8 +7,11 @@
 #include <string>
 #include <vector>
 
+#include "common/state_archive.h"
 #include "scenario/scenario_loader.h"
+#include "sim/metrics.h"
 #include "sim/model.h"
+#include "sim/pre_run.h"
 #include "sim/step.h"
 
 namespace heavesim {
@@ -88,6 +91,46 @@ TEST(PassiveRunTest, ADrivenRunReadingTheRecordAsItComesIsBitIdentical) {
   for (const char* controller : {"mptp", "pso-mptp", "mpc"}) {
     const Scenario s = Case("paper/case1.yaml", 15.0, controller);
     EXPECT_EQ(DrivenTrace(s, true), DrivenTrace(s, false)) << controller;
+  }
+}
+
+TEST(PassiveRunTest, ASavedPreRunLoadsAsTheSameRecordAndDrivesTheSameRun) {
+  // what a campaign's cases share through DIR/pre-runs: a pre-run saved to bytes and
+  // loaded back is the same record and statistics bit for bit, and the driven run on it
+  // the same as on the pre-run it came from. Oracle: the pre-run before saving
+  const Scenario s = Case("paper/case5.yaml", 12.0, "mptp");  // noise, and a lowering
+  const auto made = RecordPassiveRun(s, false);
+  const std::vector<std::uint8_t> bytes = SavePassiveRun(*made);
+  const auto loaded = LoadPassiveRun(bytes);
+  ASSERT_TRUE(loaded->done());
+  EXPECT_EQ(loaded->record().reference_m, made->record().reference_m);
+  EXPECT_EQ(loaded->record().reference_std_m, made->record().reference_std_m);
+  const long n = static_cast<long>(made->record().reference_m.size());
+  for (long i = -2; i < n + 5; ++i) ASSERT_EQ(loaded->At(i), made->At(i)) << "tick " << i;
+  const PassiveStats& a = made->stats();
+  const PassiveStats& b = loaded->stats();
+  EXPECT_EQ(b.load_error_m.stddev(), a.load_error_m.stddev());
+  EXPECT_EQ(b.load_error_m.count(), a.load_error_m.count());
+  EXPECT_EQ(b.boom_tip_heave_m.max_abs(), a.boom_tip_heave_m.max_abs());
+  for (int w = 0; w < kCeWindows; ++w) EXPECT_EQ(b.load_error_by_window_m[w].mean(), a.load_error_by_window_m[w].mean());
+  EXPECT_EQ(loaded->stopped_by(), made->stopped_by());
+  EXPECT_EQ(SavePassiveRun(*loaded), bytes);
+
+  auto trace_on = [&](std::shared_ptr<const PassiveRun> passive) {
+    CompileOptions options;
+    options.passive = std::move(passive);
+    const auto model = CompileModel(s, options);
+    Data data(*model);
+    Trace trace;
+    EXPECT_FALSE(heavesim::Run(*model, data, &trace).faulted);
+    return trace.values;
+  };
+  EXPECT_EQ(trace_on(loaded), trace_on(made));
+
+  // bytes it did not write are refused, not misread
+  for (const std::size_t keep : {std::size_t{0}, std::size_t{3}, bytes.size() / 2, bytes.size() - 1}) {
+    const std::vector<std::uint8_t> cut(bytes.begin(), bytes.begin() + static_cast<long>(keep));
+    EXPECT_THROW(LoadPassiveRun(cut), StateError) << keep << " bytes";
   }
 }
 
