@@ -203,7 +203,6 @@ std::vector<std::uint8_t> SavePassiveRun(const PassiveRun& run) {
   w.Reserve(64 + static_cast<std::size_t>(n) * sizeof(double) + sizeof(run.stats_) + run.stopped_by_.size());
   w.Tag(kPassiveRunTag);
   w.Put(kPassiveRunVersion);
-  w.Put(static_cast<std::int64_t>(run.reference_.size()));
   w.Put(static_cast<std::int64_t>(n));
   for (long i = 0; i < n; ++i) w.Put(run.reference_[static_cast<std::size_t>(i)]);
   w.Put(run.record_.reference_std_m);
@@ -217,11 +216,11 @@ std::shared_ptr<const PassiveRun> LoadPassiveRun(const std::vector<std::uint8_t>
   StateReader r(bytes);
   r.ExpectTag(kPassiveRunTag, "the passive pre-run's start");
   if (r.Get<std::uint32_t>() != kPassiveRunVersion) throw StateError("passive pre-run: another format version");
-  const auto capacity = r.Get<std::int64_t>(), n = r.Get<std::int64_t>();
-  if (capacity < 0 || n < 0 || n > capacity || static_cast<std::uint64_t>(n) * sizeof(double) > r.remaining())
-    throw StateError("passive pre-run: a record of " + std::to_string(n) + " of " + std::to_string(capacity) +
-                     " ticks does not fit the bytes");
-  std::shared_ptr<PassiveRun> out(new PassiveRun(static_cast<long>(capacity)));
+  // a finished record is read only up to its end: room for its n ticks is all it needs
+  const auto n = r.Get<std::int64_t>();
+  if (n < 0 || static_cast<std::uint64_t>(n) > r.remaining() / sizeof(double))
+    throw StateError("passive pre-run: a record of " + std::to_string(n) + " ticks does not fit the bytes");
+  std::shared_ptr<PassiveRun> out(new PassiveRun(static_cast<long>(n)));
   for (std::int64_t i = 0; i < n; ++i) out->reference_[static_cast<std::size_t>(i)] = r.Get<double>();
   out->record_.reference_m.assign(out->reference_.begin(), out->reference_.begin() + n);
   r.Get(out->record_.reference_std_m);
