@@ -1,9 +1,11 @@
 #include "sim/recorder.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
+#include <utility>
 
 namespace heavesim {
 
@@ -50,6 +52,62 @@ void CsvWriter::Write(const CsvLine& line) {
 void CsvWriter::Flush() {
   std::fflush(file_);
   pending_ = 0;
+}
+
+BackgroundCsvWriter::BackgroundCsvWriter(const std::string& path, const std::vector<std::string>& columns,
+                                         int flush_every)
+    : csv_(path, columns, flush_every), rows_per_block_(static_cast<std::size_t>(std::max(flush_every, 1))) {
+  thread_ = std::thread([this] { Work(); });
+}
+
+BackgroundCsvWriter::~BackgroundCsvWriter() { Close(); }
+
+void BackgroundCsvWriter::Write(const std::vector<double>& row) {
+  filling_.values.insert(filling_.values.end(), row.begin(), row.end());
+  filling_.row_ends.push_back(filling_.values.size());
+  if (filling_.row_ends.size() >= rows_per_block_) Hand(std::exchange(filling_, Block{}));
+}
+
+void BackgroundCsvWriter::Hand(Block block) {
+  std::unique_lock<std::mutex> lock(mutex_);
+  changed_.wait(lock, [this] { return queue_.size() < kQueuedBlocks; });
+  queue_.push_back(std::move(block));
+  changed_.notify_all();
+}
+
+void BackgroundCsvWriter::Work() {
+  CsvLine line;
+  for (;;) {
+    Block block;
+    {
+      std::unique_lock<std::mutex> lock(mutex_);
+      changed_.wait(lock, [this] { return !queue_.empty() || closing_; });
+      if (queue_.empty()) return;  // closing, and everything written
+      block = std::move(queue_.front());
+      queue_.pop_front();
+      changed_.notify_all();
+    }
+    std::size_t begin = 0;
+    for (const std::size_t end : block.row_ends) {
+      line.clear();
+      for (std::size_t i = begin; i < end; ++i) line << block.values[i];
+      csv_.Write(line);
+      begin = end;
+    }
+  }
+}
+
+void BackgroundCsvWriter::Close() {
+  if (closed_) return;
+  closed_ = true;
+  if (!filling_.row_ends.empty()) Hand(std::exchange(filling_, Block{}));
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    closing_ = true;
+  }
+  changed_.notify_all();
+  thread_.join();
+  csv_.Close();
 }
 
 const std::vector<std::string>& TimeseriesColumns() {

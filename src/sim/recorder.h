@@ -2,9 +2,13 @@
 // not grow with duration and a run that stops early leaves a readable file.
 #pragma once
 
+#include <condition_variable>
 #include <cstdio>
+#include <deque>
 #include <limits>
+#include <mutex>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "common/types.h"
@@ -42,6 +46,41 @@ class CsvWriter {
   std::FILE* file_ = nullptr;
   int flush_every_;
   int pending_ = 0;
+};
+
+/// A CsvWriter of rows of numbers that formats and writes them on a thread of its own:
+/// the rows are handed over in blocks of `flush_every`, each written and flushed there
+/// as CsvWriter does, so a run does not wait for the numbers' formatting (std::to_chars,
+/// 10 significant digits: 4 % of a closed-loop run). The bytes are those of CsvWriter
+/// with CsvLine. At most kQueuedBlocks blocks wait (memory stays flat in duration);
+/// Close() writes what is left and joins.
+class BackgroundCsvWriter {
+ public:
+  BackgroundCsvWriter(const std::string& path, const std::vector<std::string>& columns, int flush_every = 50);
+  ~BackgroundCsvWriter();
+  BackgroundCsvWriter(const BackgroundCsvWriter&) = delete;
+  BackgroundCsvWriter& operator=(const BackgroundCsvWriter&) = delete;
+  void Write(const std::vector<double>& row);
+  void Close();
+
+ private:
+  static constexpr std::size_t kQueuedBlocks = 4;
+  struct Block {
+    std::vector<double> values;
+    std::vector<std::size_t> row_ends;  // one past each row's last value
+  };
+  void Hand(Block block);  // to the thread, waiting while the queue is full
+  void Work();
+
+  CsvWriter csv_;
+  std::size_t rows_per_block_;
+  Block filling_;
+  std::mutex mutex_;
+  std::condition_variable changed_;
+  std::deque<Block> queue_;
+  bool closing_ = false;
+  bool closed_ = false;
+  std::thread thread_;
 };
 
 /// roll about x, pitch about y, yaw about z (z-y-x order), radians.

@@ -74,9 +74,7 @@ class RunWriter final : public RunObserver {
     if (!csv_) return;
     row_.clear();
     AppendRunRow(s, data, row_);
-    line_.clear();
-    for (double v : row_) line_ << v;
-    csv_->Write(line_);
+    csv_->Write(row_);
   }
   void Close() {
     if (csv_) csv_->Close();
@@ -92,9 +90,8 @@ class RunWriter final : public RunObserver {
 
  private:
   const RunOptions& options_;
-  std::optional<CsvWriter> csv_;
+  std::optional<BackgroundCsvWriter> csv_;
   std::vector<double> row_;
-  CsvLine line_;
   bool sizing_warned_ = false;
 };
 
