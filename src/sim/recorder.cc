@@ -65,13 +65,18 @@ BackgroundCsvWriter::~BackgroundCsvWriter() { Close(); }
 void BackgroundCsvWriter::Write(const std::vector<double>& row) {
   filling_.values.insert(filling_.values.end(), row.begin(), row.end());
   filling_.row_ends.push_back(filling_.values.size());
-  if (filling_.row_ends.size() >= rows_per_block_) Hand(std::exchange(filling_, Block{}));
+  if (filling_.row_ends.size() >= rows_per_block_) HandOver();
 }
 
-void BackgroundCsvWriter::Hand(Block block) {
+void BackgroundCsvWriter::HandOver() {
   std::unique_lock<std::mutex> lock(mutex_);
   changed_.wait(lock, [this] { return queue_.size() < kQueuedBlocks; });
-  queue_.push_back(std::move(block));
+  queue_.push_back(std::move(filling_));
+  filling_ = Block{};
+  if (!spare_.empty()) {
+    filling_ = std::move(spare_.front());
+    spare_.pop_front();
+  }
   changed_.notify_all();
 }
 
@@ -94,13 +99,17 @@ void BackgroundCsvWriter::Work() {
       csv_.Write(line);
       begin = end;
     }
+    block.values.clear();
+    block.row_ends.clear();
+    std::lock_guard<std::mutex> lock(mutex_);
+    spare_.push_back(std::move(block));
   }
 }
 
 void BackgroundCsvWriter::Close() {
   if (closed_) return;
   closed_ = true;
-  if (!filling_.row_ends.empty()) Hand(std::exchange(filling_, Block{}));
+  if (!filling_.row_ends.empty()) HandOver();
   {
     std::lock_guard<std::mutex> lock(mutex_);
     closing_ = true;

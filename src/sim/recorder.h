@@ -52,7 +52,9 @@ class CsvWriter {
 /// the rows are handed over in blocks of `flush_every`, each written and flushed there
 /// as CsvWriter does, so a run does not wait for the numbers' formatting (std::to_chars,
 /// 10 significant digits: 4 % of a closed-loop run). The bytes are those of CsvWriter
-/// with CsvLine. At most kQueuedBlocks blocks wait (memory stays flat in duration);
+/// with CsvLine. At most kQueuedBlocks blocks wait, and written blocks come back to be
+/// filled again, so a run allocates none after its first few (memory stays flat in
+/// duration, also under a sanitizer's allocator, which holds freed memory back for a while).
 /// Close() writes what is left and joins.
 class BackgroundCsvWriter {
  public:
@@ -69,7 +71,7 @@ class BackgroundCsvWriter {
     std::vector<double> values;
     std::vector<std::size_t> row_ends;  // one past each row's last value
   };
-  void Hand(Block block);  // to the thread, waiting while the queue is full
+  void HandOver();  // filling_ to the thread (waiting while the queue is full), a spare back
   void Work();
 
   CsvWriter csv_;
@@ -78,6 +80,7 @@ class BackgroundCsvWriter {
   std::mutex mutex_;
   std::condition_variable changed_;
   std::deque<Block> queue_;
+  std::deque<Block> spare_;  // written blocks, emptied, with their capacity
   bool closing_ = false;
   bool closed_ = false;
   std::thread thread_;
