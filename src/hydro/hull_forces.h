@@ -13,6 +13,7 @@
 #include "hydro/hull_mesh.h"
 #include "hydro/hull_params.h"
 #include "hydro/hydro_database.h"
+#include "hydro/pressure_integration.h"
 #include "sea/wave_field.h"
 
 namespace heavesim {
@@ -94,8 +95,8 @@ class PressureHullForces final : public HullForceModelBase {
 
   const HullModel& hull_;
   const WaveField& waves_;
-  std::vector<double> areas_;                 // per triangle, m^2
-  mutable std::vector<Vec3> world_vertices_;  // per vertex: R v (relative to the CoG)
+  std::vector<hydro_internal::IntegrationTriangle> triangles_;  // body axes, about the CoG
+  mutable std::vector<double> vertex_height_;  // per vertex: world z above the CoG
   mutable std::vector<double> pressure_;      // per vertex, Pa (valid where stamped)
   mutable std::vector<unsigned> stamp_;       // per vertex: call that evaluated it
   mutable unsigned generation_ = 0;

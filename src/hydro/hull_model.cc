@@ -15,11 +15,11 @@ namespace {
 // volume below the plane z = h of a mesh in its own frame, level: the still-water
 // buoyancy per unit rho g with the waterline at h (the cap at z = h carries p = 0, so
 // the open clipped surface gives the closed solid's volume)
-double VolumeBelow(const HullMesh& mesh, const std::vector<double>& areas, double h,
-                   std::vector<Vec3>& r, std::vector<double>& p) {
+double VolumeBelow(const HullMesh& mesh, const std::vector<hydro_internal::IntegrationTriangle>& triangles,
+                   double h, std::vector<double>& p) {
   Pose pose;
   pose.position_m = Vec3(0, 0, -h);
-  return hydro_internal::StillWaterWrench(mesh, areas, pose, 1.0, r, p).force_N.z();
+  return hydro_internal::StillWaterWrench(mesh, triangles, pose, 1.0, p).force_N.z();
 }
 
 std::string Num(double x) {
@@ -68,10 +68,9 @@ HullModel BuildHullModel(const HullParams& params, double rho_kgpm3, double g_mp
   const std::string where = params.mesh_path.empty() ? std::string("hull (box)") : params.mesh_path;
   const Bounds bounds = ComputeBounds(mesh);
   const Vec3 extent = bounds.max_m - bounds.min_m;
-  const std::vector<double> areas = hydro_internal::TriangleAreas(mesh);
-  std::vector<Vec3> r;
+  const std::vector<hydro_internal::IntegrationTriangle> triangles = hydro_internal::MakeIntegrationTriangles(mesh);
   std::vector<double> p;
-  const double total_volume = VolumeBelow(mesh, areas, bounds.max_m.z(), r, p);
+  const double total_volume = VolumeBelow(mesh, triangles, bounds.max_m.z(), p);
   if (!(total_volume > 0.0)) {
     throw std::runtime_error(where + ": the mesh encloses no volume (is it closed?)");
   }
@@ -82,7 +81,7 @@ HullModel BuildHullModel(const HullParams& params, double rho_kgpm3, double g_mp
     hull.mass_kg = *params.mass_kg;
   } else {
     const double draft = params.draft_m.value_or(2.0);
-    hull.mass_kg = rho_kgpm3 * VolumeBelow(mesh, areas, bounds.min_m.z() + draft, r, p);
+    hull.mass_kg = rho_kgpm3 * VolumeBelow(mesh, triangles, bounds.min_m.z() + draft, p);
   }
   if (!(hull.mass_kg > 0.0) || hull.mass_kg >= rho_kgpm3 * total_volume) {
     throw std::runtime_error(where + ": mass " + Num(hull.mass_kg) + " kg must be > 0 and below " +
@@ -107,7 +106,8 @@ HullModel BuildHullModel(const HullParams& params, double rho_kgpm3, double g_mp
 
   hull.mesh_body = mesh;
   for (Vec3& v : hull.mesh_body.vertices_m) v -= cog;
-  const std::vector<double>& body_areas = areas;  // areas do not move with the vertices
+  const std::vector<hydro_internal::IntegrationTriangle> body_triangles =
+      hydro_internal::MakeIntegrationTriangles(hull.mesh_body);
 
   // equilibrium waterline h (hull frame): buoyancy = weight for the level hull. The
   // volume is monotone in h, so bisection always converges; 1e-12 m is far below any
@@ -116,7 +116,7 @@ HullModel BuildHullModel(const HullParams& params, double rho_kgpm3, double g_mp
   double lo = bounds.min_m.z(), hi = bounds.max_m.z();
   while (hi - lo > 1e-12 * std::max(1.0, extent.z())) {
     const double mid = 0.5 * (lo + hi);
-    (VolumeBelow(mesh, areas, mid, r, p) < target ? lo : hi) = mid;
+    (VolumeBelow(mesh, triangles, mid, p) < target ? lo : hi) = mid;
   }
   const double waterline = 0.5 * (lo + hi);
   hull.equilibrium_draft_m = waterline - bounds.min_m.z();
@@ -131,7 +131,7 @@ HullModel BuildHullModel(const HullParams& params, double rho_kgpm3, double g_mp
     Pose pose = rest;
     pose.position_m += dz;
     pose.orientation = q;
-    return hydro_internal::StillWaterWrench(hull.mesh_body, body_areas, pose, rho_g, r, p);
+    return hydro_internal::StillWaterWrench(hull.mesh_body, body_triangles, pose, rho_g, p);
   };
   const double hz = 1e-3 * extent.z(), ha = 1e-3;
   hull.heave_stiffness_Npm = -(wrench(Vec3(0, 0, hz), Quat::Identity()).force_N.z() -

@@ -1,10 +1,11 @@
 // PressureHullForces: integrate p = max(0, WaveField pressure) over the hull mesh.
 //
-// Per call: rotate the body vertices, drop the triangles that lie wholly above the
-// highest the sea can reach (their pressure is negative everywhere), evaluate the sea's
-// pressure once at each vertex the rest use, and integrate the linear interpolant of
-// the vertex pressures exactly over each triangle's part where it is positive
-// (pressure_integration.cc). On meshes with few distinct body coordinates per axis the
+// Per call: drop the triangles that lie wholly above the highest the sea can reach
+// (their pressure is negative everywhere), evaluate the sea's pressure once at each
+// vertex the rest use, and integrate the linear interpolant of the vertex pressures
+// exactly over each triangle's part where it is positive, in body axes with each
+// triangle's pose-free constants made once (pressure_integration.cc); the wrench is then
+// turned into world axes. On meshes with few distinct body coordinates per axis the
 // sea's pressure comes from tables along the body axes (separable_pressure.h): the same
 // linear field, equal to round-off, at a fraction of the cost. Hydrostatics and
 // Froude-Krylov come together: in still water (or at the start of the ramp) the same sum
@@ -44,10 +45,10 @@ std::vector<double> DistinctCoordinates(const std::vector<Vec3>& vertices, int a
 
 PressureHullForces::PressureHullForces(const HullModel& hull, const WaveField& waves,
                                        bool allow_axis_tables)
-    : hull_(hull), waves_(waves), areas_(hydro_internal::TriangleAreas(hull.mesh_body)) {
+    : hull_(hull), waves_(waves), triangles_(hydro_internal::MakeIntegrationTriangles(hull.mesh_body)) {
   // all scratch sized once here, so Compute never allocates
   const std::size_t nv = hull.mesh_body.vertices_m.size();
-  world_vertices_.resize(nv);
+  vertex_height_.resize(nv);
   pressure_.resize(nv);
   stamp_.assign(nv, 0u);
   active_.reserve(hull.mesh_body.triangles.size());
@@ -131,8 +132,9 @@ Wrench PressureHullForces::Compute(const Pose& cog_pose, double t_s) const {
   const Vec3& c = cog_pose.position_m;
   const std::size_t nv = mesh.vertices_m.size();
 
-  // vertices relative to the CoG in world axes (the moment arms)
-  for (std::size_t i = 0; i < nv; ++i) world_vertices_[i] = R * mesh.vertices_m[i];
+  // the world height of each vertex above the CoG: all the dry test needs
+  const Vec3 up = R.row(2).transpose();
+  for (std::size_t i = 0; i < nv; ++i) vertex_height_[i] = up.dot(mesh.vertices_m[i]);
 
   // a new stamp per call marks the vertices evaluated in this call (0 is never used)
   if (++generation_ == 0) {
@@ -142,21 +144,25 @@ Wrench PressureHullForces::Compute(const Pose& cog_pose, double t_s) const {
 
   // triangles wholly above z = max |eta| are dry: there p <= rho g (sum a - z) < 0
   const double dry_above = waves_.MaxElevationBound() - c.z();  // in CoG-relative z
-  active_.clear();
-  points_.clear();
-  point_vertex_.clear();
+  active_.resize(mesh.triangles.size());
+  std::size_t active = 0;
   for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
     const std::array<int, 3>& tri = mesh.triangles[t];
-    const double zmin = std::min(
-        {world_vertices_[tri[0]].z(), world_vertices_[tri[1]].z(), world_vertices_[tri[2]].z()});
-    if (zmin > dry_above) continue;
-    active_.push_back(static_cast<int>(t));
-    for (int v : tri) {
+    const double zmin =
+        std::min({vertex_height_[tri[0]], vertex_height_[tri[1]], vertex_height_[tri[2]]});
+    active_[active] = static_cast<int>(t);
+    active += zmin <= dry_above;  // branch-free: the dry and wet sides interleave
+  }
+  active_.resize(active);
+  points_.clear();
+  point_vertex_.clear();
+  for (const int t : active_) {
+    for (int v : mesh.triangles[t]) {
       if (stamp_[v] == generation_) continue;  // shared vertex: evaluated once
       stamp_[v] = generation_;
       if (axis_tables_) point_of_vertex_[v] = static_cast<int>(point_vertex_.size());
       point_vertex_.push_back(v);
-      points_.push_back(world_vertices_[v] + c);
+      points_.push_back(R * mesh.vertices_m[v] + c);
     }
   }
 
@@ -167,12 +173,13 @@ Wrench PressureHullForces::Compute(const Pose& cog_pose, double t_s) const {
     waves_.PressureAt(points_, t_s, point_pressure_);
   for (std::size_t j = 0; j < points_.size(); ++j) pressure_[point_vertex_[j]] = point_pressure_[j];
 
+  // in body axes (the triangles' constants are), then turned into the world's
   const hydro_internal::PressureIntegral in = hydro_internal::IntegratePositivePressure(
-      mesh.triangles, &active_, world_vertices_.data(), pressure_.data(), areas_.data());
+      triangles_, &active_, mesh.vertices_m.data(), pressure_.data());
   last_wetted_area_m2_ = in.wetted_area_m2;
   Wrench w;
-  w.force_N = in.force_N;
-  w.moment_Nm = in.moment_Nm;
+  w.force_N = R * in.force_N;
+  w.moment_Nm = R * in.moment_Nm;
   return w;
 }
 

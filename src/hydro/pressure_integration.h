@@ -18,20 +18,32 @@ struct PressureIntegral {
   double wetted_area_m2 = 0.0;    // area where p > 0
 };
 
-/// Integrates max(0, p) over the listed triangles (all when `active` is null). r: vertex
-/// positions relative to the moment point (any axes; results come in the same axes);
-/// p: pressure per vertex; area: area per triangle (rotation-invariant, precomputed).
-PressureIntegral IntegratePositivePressure(const std::vector<std::array<int, 3>>& triangles,
-                                           const std::vector<int>* active, const Vec3* r,
-                                           const double* p, const double* area);
+/// One triangle of a mesh with what its integral needs that the pressure does not change,
+/// in the mesh's axes about the mesh's origin (the moment point): computed once per mesh,
+/// so that a call spends its time on the pressures alone.
+struct IntegrationTriangle {
+  std::array<int, 3> vertex{};
+  double area_m2 = 0.0;
+  Vec3 vector_area_m2 = Vec3::Zero();  // a = A n, n outward
+  // a wholly wet triangle's (int p r dA / A) x a = sum_i p_i wet_arm[i]:
+  // wet_arm[i] = (r0 + r1 + r2 + r_i) x a / 12, from the formula in the .cc
+  std::array<Vec3, 3> wet_arm{};
+};
 
-/// Triangle areas of a mesh.
-std::vector<double> TriangleAreas(const HullMesh& mesh);
+std::vector<IntegrationTriangle> MakeIntegrationTriangles(const HullMesh& mesh);
 
-/// Still-water wrench on a mesh (vertices relative to the moment point) placed at `pose`:
-/// p = -rho_g z. Scratch vectors are resized as needed.
+/// Integrates max(0, p) over the listed triangles (all when `active` is null).
+/// vertices: the mesh's vertices (those MakeIntegrationTriangles saw); p: pressure per
+/// vertex. Results in the mesh's axes about its origin: a rotated mesh's wrench is the
+/// rotation of these, since (R x) x (R y) = R (x x y).
+PressureIntegral IntegratePositivePressure(const std::vector<IntegrationTriangle>& triangles,
+                                           const std::vector<int>* active, const Vec3* vertices,
+                                           const double* p);
+
+/// Still-water wrench, in world axes about the mesh's origin, on a mesh (vertices about
+/// the moment point) placed at `pose`: p = -rho_g z. p_scratch is resized as needed.
 PressureIntegral StillWaterWrench(const HullMesh& mesh_about_point,
-                                  const std::vector<double>& areas, const Pose& pose, double rho_g,
-                                  std::vector<Vec3>& r_scratch, std::vector<double>& p_scratch);
+                                  const std::vector<IntegrationTriangle>& triangles,
+                                  const Pose& pose, double rho_g, std::vector<double>& p_scratch);
 
 }  // namespace heavesim::hydro_internal
