@@ -25,23 +25,33 @@ inline Scenario LoadCase1(double duration_s) {
 }
 
 /// The same bodies in the same Bullet world with no wave forces: the hull held up by
-/// a constant force equal to the weights, the load hanging on its winch.
+/// a constant force equal to the weights, the load hanging on its winch: kinematic, or
+/// with `drum_mass_kg` > 0 the drive's drum held by a force equal to the load's weight.
 struct BareWorld {
-  explicit BareWorld(const Scenario& s)
+  explicit BareWorld(const Scenario& s, double drum_mass_kg = 0.0)
       : hull(BuildHullModel(s.hull, s.sea.water_density_kgpm3, s.sea.gravity_mps2)),
-        engine(MakeEngineDef(s, hull, EquilibriumPose(hull))) {
+        engine(WithDrum(MakeEngineDef(s, hull, EquilibriumPose(hull)), drum_mass_kg)) {
     support.force_N = Vec3(0, 0, (hull.mass_kg + s.payload.mass_kg) * s.sea.gravity_mps2);
     length_m = s.rope.length_m;
+    hold_N = -s.payload.mass_kg * s.sea.gravity_mps2;
+  }
+  static EngineDef WithDrum(EngineDef def, double drum_mass_kg) {
+    def.drum.reflected_mass_kg = drum_mass_kg;
+    return def;
   }
   void Step() {
     engine.SetHullWrench(support);
-    engine.SetWinch(length_m, 0.0);
+    if (engine.has_drum())
+      engine.SetWinchForce(hold_N);
+    else
+      engine.SetWinch(length_m, 0.0);
     engine.Step();
   }
   HullModel hull;
   Engine engine;
   Wrench support;
   double length_m;
+  double hold_N;
 };
 
 }  // namespace heavesim::bench

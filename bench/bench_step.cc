@@ -21,6 +21,15 @@ static void BM_BareWorldStep(benchmark::State& state) {
 }
 BENCHMARK(BM_BareWorldStep);
 
+// the closed loop's engine: the load on the drive's drum (its reflected mass, 1344 kg as
+// tests/engine/drum_test.cc) instead of the kinematic winch
+static void BM_BareWorldStepDrum(benchmark::State& state) {
+  BareWorld world(LoadCase1(86400.0), 1344.0);
+  for (auto _ : state) world.Step();
+  state.SetLabel("Bullet only, same bodies, drum winch");
+}
+BENCHMARK(BM_BareWorldStepDrum);
+
 static void BM_HullForces(benchmark::State& state) {
   const Scenario s = LoadCase1(86400.0);
   const WaveField waves = WaveField::FromParams(s.sea, s.seed);

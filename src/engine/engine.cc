@@ -26,31 +26,30 @@ Vec3 RopeVectorFromAngles(double length_m, const SwingAngles& a) {
 
 namespace {
 
+constexpr double kMaxCoordinateVelocity_mps = 1e4;
+
 // Bullet's defaults are wrong for a crane (docs/toolchain.md): no artificial damping,
 // no velocity cap that a swinging 25 m rope could reach
 void ClearBulletDefaults(btMultiBody& mb) {
   mb.setLinearDamping(0);
   mb.setAngularDamping(0);
-  mb.setMaxCoordinateVelocity(1e4);
+  mb.setMaxCoordinateVelocity(kMaxCoordinateVelocity_mps);
   mb.setMaxAppliedImpulse(1e30);
   mb.setHasSelfCollision(false);
   mb.setUseGyroTerm(true);
   mb.setCanSleep(false);
 }
 
-// The drum: a fixed base and one prismatic joint whose coordinate is the rope paid out.
-// It is not a link of the hull's tree on purpose: a link there would be carried by the
-// hull's heave and feel it as a pseudo-force on the rope coordinate, which a rotating,
-// balanced drum does not (its reaction on the hull, the gear torque, is an internal
-// moment of ~1e-4 of the wave moments and is left out).
-std::unique_ptr<btMultiBody> MakeDrum(const DrumDef& d, double length_m) {
-  auto drum = std::make_unique<btMultiBody>(1, 1.0, btVector3(1, 1, 1), /*fixedBase=*/true, /*canSleep=*/false);
-  const btScalar m = d.reflected_mass_kg;
-  drum->setupPrismatic(kDrumLink, m, btVector3(m, m, m), -1, btQuaternion::getIdentity(), btVector3(0, 0, 1),
-                       btVector3(0, 0, 0), btVector3(0, 0, 0), true);
-  drum->finalizeMultiDof();
-  ClearBulletDefaults(*drum);
-  drum->setJointPos(kDrumLink, length_m);
+// The drum: one coordinate, the rope paid out, with the drive's reflected mass. It is not
+// a link of the hull's tree on purpose: a link there would be carried by the hull's
+// heave and feel it as a pseudo-force on the rope coordinate, which a rotating, balanced
+// drum does not (its reaction on the hull, the gear torque, is an internal moment of
+// ~1e-4 of the wave moments and is left out).
+std::unique_ptr<DrumJoint> MakeDrum(const DrumDef& d, double length_m) {
+  auto drum = std::make_unique<DrumJoint>();
+  drum->mass_kg = d.reflected_mass_kg;
+  drum->length_m = length_m;
+  drum->max_rate_mps = kMaxCoordinateVelocity_mps;
   return drum;
 }
 
@@ -101,14 +100,11 @@ Engine::Engine(const EngineDef& def) : impl_(std::make_unique<Impl>(def)) {
 
   // forward kinematics so the cached transforms (and the first ReadState) are right
   UpdateCachedTransforms(mb);
-  if (def.drum.enabled()) {
-    m.drum = MakeDrum(def.drum, def.rope_length_m);
-    UpdateCachedTransforms(*m.drum);
-  }
+  if (def.drum.enabled()) m.drum = MakeDrum(def.drum, def.rope_length_m);
 
   m.winch_length_m = def.rope_length_m;
   if (def.rope_axial_stiffness_N <= 0.0) {
-    m.winch = m.drum ? std::make_unique<engine_detail::WinchConstraint>(&mb, kLoadLink, m.drum.get(), kDrumLink, 1e30)
+    m.winch = m.drum ? std::make_unique<engine_detail::WinchConstraint>(&mb, kLoadLink, m.drum.get(), 1e30)
                      : std::make_unique<engine_detail::WinchConstraint>(&mb, kLoadLink, 1e30);
     m.winch->SetTarget(def.rope_length_m, 0.0);
   }
@@ -178,20 +174,25 @@ void Engine::Step() {
     const double damping = 2.0 * m.def.rope_axial_damping_ratio * std::sqrt(stiffness * m.def.payload_mass_kg);
     elastic_tension = std::max(0.0, stiffness * (side * q - l) + damping * (side * q_dot - l_dot));
     mb.addJointTorque(kLoadLink, -side * elastic_tension);
-    if (m.drum) m.drum->addJointTorque(kDrumLink, elastic_tension);
+    if (m.drum) m.drum->AddForce(elastic_tension);
   }
   // the drive's force and the gearbox's viscous friction (explicit: b dt / M ~ 1e-4)
-  if (m.drum) m.drum->addJointTorque(kDrumLink, m.winch_force_N - m.def.drum.reflected_damping_Nspm * l_dot);
+  if (m.drum) {
+    m.drum->AddForce(m.winch_force_N - m.def.drum.reflected_damping_Nspm * l_dot);
+    m.drum->StepFree(dt);  // the drum's articulated-body pass, before the rope's row reads it
+  }
 
-  btMultiBody* bodies[2] = {m.body.get(), m.drum.get()};
+  btMultiBody* bodies[1] = {m.body.get()};
   btMultiBodyConstraint* constraints[1] = {m.winch.get()};
-  m.stepper.Step(bodies, m.drum ? 2 : 1, constraints, m.winch ? 1 : 0);
+  m.stepper.Step(bodies, 1, constraints, m.winch ? 1 : 0);
 
   if (m.winch) {
     m.last_tension_N = -m.winch->getAppliedImpulse(0) / dt;
+    if (m.drum) m.drum->TakeImpulse(m.winch->getAppliedImpulse(0));
   } else {
     m.last_tension_N = elastic_tension;
   }
+  if (m.drum) m.drum->StepPosition(dt);
   state_.time_s += dt;
   state_.steps += 1;
   ReadState();

@@ -5,9 +5,10 @@
 // link 1 is a prismatic joint along the rope carrying the load (its coordinate is the
 // distance A -> load centre). The paid-out length l is either kinematic (the winch holds
 // a commanded length and rate: the passive pay-out profile, plugins that command
-// lengths) or the drum: a second, fixed-base multibody whose one prismatic joint is l,
-// with the drive's inertia reflected onto the rope (J G^2 / r^2, kg) and its friction
-// (b G^2 / r^2, N s/m), driven by the motor's torque as a joint force (T_e G eta / r).
+// lengths) or the drum: one coordinate l with the drive's inertia reflected onto the
+// rope (J G^2 / r^2, kg) and its friction (b G^2 / r^2, N s/m), driven by the motor's
+// torque as a force (T_e G eta / r), stepped as Bullet steps a fixed-base one-joint
+// multibody (DrumJoint, winch_constraint.h).
 // The rope joins q and l:
 //   inextensible rope (EA = 0): a pull-only row on q_dot - l_dot (winch_constraint.h),
 //     so Bullet solves tension, drum acceleration and load motion in the same step;

@@ -18,7 +18,6 @@ namespace engine_detail {
 
 constexpr int kRopeLink = 0;  // spherical joint at the boom tip
 constexpr int kLoadLink = 1;  // prismatic joint along the rope
-constexpr int kDrumLink = 0;  // the drum body's one prismatic joint: rope paid out
 
 inline btVector3 ToBt(const Vec3& v) { return btVector3(v.x(), v.y(), v.z()); }
 inline Vec3 FromBt(const btVector3& v) { return Vec3(v.x(), v.y(), v.z()); }
@@ -45,14 +44,14 @@ inline const Vec3 kRopeAxisLocal(0.0, 0.0, -1.0);
 
 using namespace engine_detail;
 
-// Owns every Bullet object. There is no Bullet world: the multibodies are stepped by
-// MultiBodyStepper (multibody_step.h says why).
+// Owns every Bullet object. There is no Bullet world: the multibody is stepped by
+// MultiBodyStepper (multibody_step.h says why), the drum beside it (DrumJoint).
 struct Engine::Impl {
   EngineDef def;
   // one constraint row (the winch): one solver pass is exact, more only recompute it
   MultiBodyStepper stepper{def.time_step_s, /*iterations=*/1};
   std::unique_ptr<btMultiBody> body;
-  std::unique_ptr<btMultiBody> drum;  // null: kinematic winch
+  std::unique_ptr<engine_detail::DrumJoint> drum;  // null: kinematic winch
   std::unique_ptr<engine_detail::WinchConstraint> winch;
   Wrench hull_wrench;
   double winch_length_m = 0.0;  // kinematic target
@@ -70,10 +69,8 @@ struct Engine::Impl {
 
   explicit Impl(const EngineDef& d) : def(d) {}
 
-  double drum_length_m() const { return drum->getJointPos(kDrumLink); }
-  double drum_rate_mps() const { return drum->getJointVel(kDrumLink); }
-  double paid_out_m() const { return drum ? drum_length_m() : winch_length_m; }
-  double paid_out_rate_mps() const { return drum ? drum_rate_mps() : winch_rate_mps; }
+  double paid_out_m() const { return drum ? drum->length_m : winch_length_m; }
+  double paid_out_rate_mps() const { return drum ? drum->rate_mps : winch_rate_mps; }
 };
 
 }  // namespace heavesim

@@ -22,8 +22,8 @@ void Engine::SaveState(StateWriter& out) const {
     for (int i = 0; i < mb.getLink(link).m_dofCount; ++i) out.Put<double>(jv[i]);
   }
   if (m.drum) {
-    out.Put(m.drum_length_m());
-    out.Put(m.drum_rate_mps());
+    out.Put<double>(m.drum->length_m);
+    out.Put<double>(m.drum->rate_mps);
   }
   out.Put(m.hull_wrench);
   out.Put(m.winch_length_m);
@@ -65,9 +65,8 @@ void Engine::LoadState(StateReader& in) {
     mb.setJointVelMultiDof(link, jv);
   }
   if (m.drum) {
-    m.drum->setJointPos(kDrumLink, in.Get<double>());
-    m.drum->setJointVel(kDrumLink, in.Get<double>());
-    UpdateCachedTransforms(*m.drum);
+    m.drum->length_m = in.Get<double>();
+    m.drum->rate_mps = in.Get<double>();
   }
   in.Get(m.hull_wrench);
   in.Get(m.winch_length_m);

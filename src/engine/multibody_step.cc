@@ -22,10 +22,13 @@ void MultiBodyStepper::Step(btMultiBody* const* bodies, int num_bodies, btMultiB
                                                                    info_.m_jointFeedbackInWorldSpace,
                                                                    info_.m_jointFeedbackInJointFrame);
   // solveInternalConstraints: the constraint impulses and the velocity change they make
-  // (no collision objects, manifolds or rigid-body constraints take part)
-  if (num_constraints > 0)
-    solver_.solveMultiBodyGroup(nullptr, 0, nullptr, 0, nullptr, 0, const_cast<btMultiBodyConstraint**>(constraints),
+  // (no manifolds or rigid-body constraints take part; the one static object gives the
+  // solver its fixed body)
+  if (num_constraints > 0) {
+    btCollisionObject* fixed[1] = {&fixed_object_};
+    solver_.solveMultiBodyGroup(fixed, 1, nullptr, 0, nullptr, 0, const_cast<btMultiBodyConstraint**>(constraints),
                                 num_constraints, info_, nullptr, nullptr);
+  }
   for (int i = 0; i < num_bodies; ++i) bodies[i]->processDeltaVeeMultiDof2();
   // integrateMultiBodyTransforms (the split velocities are zero without split impulses,
   // but the world adds and removes them, and so the bytes follow it)

@@ -5,6 +5,7 @@
 #include <BulletDynamics/Featherstone/btMultiBody.h>
 #include <BulletDynamics/Featherstone/btMultiBodyConstraint.h>
 #include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
+#include <BulletCollision/CollisionDispatch/btCollisionObject.h>
 
 namespace heavesim::engine_detail {
 
@@ -32,6 +33,9 @@ class MultiBodyStepper {
  private:
   btMultiBodyConstraintSolver solver_;
   btContactSolverInfo info_;
+  // a static object handed to the solver so that it makes its fixed solver body, the
+  // side of a row on one multibody (a world's link colliders make it there)
+  btCollisionObject fixed_object_;
   // Bullet's scratch space for the articulated-body pass and the forward kinematics
   btAlignedObjectArray<btScalar> scratch_r_;
   btAlignedObjectArray<btVector3> scratch_v_;

@@ -1,10 +1,36 @@
 // The rope between the winch and the load as a one-sided Bullet joint constraint on the
-// load's prismatic joint. Private to the engine block (includes Bullet).
+// load's prismatic joint, and the winch drum it pulls against. Private to the engine
+// block (includes Bullet).
 #pragma once
 
 #include <BulletDynamics/Featherstone/btMultiBodyConstraint.h>
 
 namespace heavesim::engine_detail {
+
+/// The winch drum as the one coordinate it has: the rope paid out, l, with the drive's
+/// reflected mass m. A rotor on fixed bearings needs no multibody of its own; this steps
+/// it with the arithmetic Bullet spends on a one-joint prismatic multibody on a fixed
+/// base (its articulated-body pass, the solver's write-back, the position step), so
+/// tests/engine/multibody_step_test.cc holds the two equal bit for bit. It saves the
+/// second multibody's articulated-body pass, its response to the row and its solver
+/// bookkeeping (docs/benchmarks.md, "The drum as a coordinate").
+struct DrumJoint {
+  btScalar mass_kg = 0;
+  btScalar length_m = 0;  // l
+  btScalar rate_mps = 0;  // l dot
+  btScalar force_N = 0;   // along l, summed over the step; StepFree clears it
+  btScalar max_rate_mps = 1e4;  // the engine's coordinate-velocity cap (engine.cc)
+
+  void AddForce(btScalar f) { force_N += f; }
+  /// Bullet's 1 / D of the joint (D = S^T I S = m)
+  btScalar inverse_mass() const { return btScalar(1) / mass_kg; }
+  /// The velocity under the applied force alone: l dot += (F / m) dt.
+  void StepFree(btScalar dt);
+  /// The rope row's impulse (its Jacobian is -1 on l): l dot -= impulse / m.
+  void TakeImpulse(btScalar impulse);
+  /// l += dt l dot.
+  void StepPosition(btScalar dt) { length_m += dt * rate_mps; }
+};
 
 /// Keeps the prismatic joint coordinate q (boom tip -> load along the joint's axis) within
 /// |q| <= l of the paid-out length with a speculative, pull-only velocity row on
@@ -13,18 +39,19 @@ namespace heavesim::engine_detail {
 ///   target = erp (l - |q|) / dt    while taut: Baumgarte drift correction
 /// with the impulse limited to [-max, 0] (a rope pulls, it never pushes).
 ///
-/// l is either kinematic (SetTarget: the winch holds a commanded length and rate) or the
-/// coordinate of a drum joint on a second multibody (the drive's reflected inertia):
-/// then the row's Jacobian is +1 on q and -1 on l, and Bullet solves the rope tension,
-/// the drum's acceleration and the load's motion together in one step. Bullet's
-/// btMultiBodyJointMotor has symmetric limits, no slack and one body, so it cannot be
-/// reused.
+/// l is either kinematic (SetTarget: the winch holds a commanded length and rate) or a
+/// DrumJoint's coordinate (the drive's reflected inertia): then the row's Jacobian is +1
+/// on q and -1 on l, and Bullet solves the rope tension, the drum's acceleration and the
+/// load's motion together in one step, the drum's 1/m in the row's diagonal as a second
+/// multibody's would be. The row's other side is the solver's fixed body, which
+/// MultiBodyStepper provides. Bullet's btMultiBodyJointMotor has symmetric limits, no
+/// slack and no second coordinate, so it cannot be reused.
 class WinchConstraint final : public btMultiBodyConstraint {
  public:
   /// Kinematic winch: l from SetTarget.
   WinchConstraint(btMultiBody* body, int prismatic_link, btScalar max_impulse);
-  /// Drum joint: l is `drum`'s link `drum_link` coordinate.
-  WinchConstraint(btMultiBody* body, int prismatic_link, btMultiBody* drum, int drum_link, btScalar max_impulse);
+  /// Drum winch: l is drum->length_m; the caller steps the drum (DrumJoint's order).
+  WinchConstraint(btMultiBody* body, int prismatic_link, DrumJoint* drum, btScalar max_impulse);
 
   void SetTarget(btScalar length_m, btScalar rate_mps) {
     length_m_ = length_m;
@@ -40,7 +67,7 @@ class WinchConstraint final : public btMultiBodyConstraint {
   void debugDraw(btIDebugDraw*) override {}
 
  private:
-  bool has_drum() const { return m_bodyB != m_bodyA; }
+  DrumJoint* drum_ = nullptr;
   btScalar length_m_ = 0;
   btScalar rate_mps_ = 0;
   btScalar erp_ = 0.2;

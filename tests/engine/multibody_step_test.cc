@@ -1,9 +1,12 @@
-// MultiBodyStepper against the Bullet world it stands in for: the engine's bodies (a
-// floating hull with a spherical rope joint and a prismatic load joint; the drum on a
-// fixed base) built twice, one copy stepped by a btMultiBodyDynamicsWorld (with the link
-// colliders its islands need), the other by MultiBodyStepper, under the same forces. The
-// stepper claims the world's arithmetic, so the comparison is exact (EXPECT_EQ on
-// doubles, no tolerance): a Bullet release that changes its world step fails here first.
+// MultiBodyStepper and DrumJoint against the Bullet world they stand in for: the
+// engine's bodies (a floating hull with a spherical rope joint and a prismatic load
+// joint) built twice under the same forces. One copy is stepped by a
+// btMultiBodyDynamicsWorld (with the link colliders its islands need) and, for the drum
+// rig, carries the drum as Bullet would: a second multibody on a fixed base, tied to the
+// load's joint by a two-body row. The other is stepped as the engine steps it:
+// MultiBodyStepper, the one-body WinchConstraint and a DrumJoint. The engine claims the
+// world's arithmetic, so the comparison is exact (EXPECT_EQ on doubles, no tolerance): a
+// Bullet release that changes its world step or its multibody pass fails here first.
 #include <gtest/gtest.h>
 
 #include <btBulletDynamicsCommon.h>
@@ -23,14 +26,52 @@ namespace {
 constexpr double kDt = 1e-3;
 constexpr double kRopeLength = 25.0;
 constexpr double kLoadMass = 1000.0;
+constexpr double kDrumMass = 1344.0;
 
-// the engine's two multibodies and its winch row (src/engine/engine.cc, smaller numbers)
+// The rope's row as Bullet writes it for two multibodies: +side on the load's joint, -1 on
+// the drum's, the drum's motion in the relative velocity (the engine's row before the
+// drum became a DrumJoint, and the way Bullet's own joint motors are written)
+class TwoBodyWinchRow final : public btMultiBodyConstraint {
+ public:
+  TwoBodyWinchRow(btMultiBody* body, btMultiBody* drum)
+      : btMultiBodyConstraint(body, drum, 1, 0, 1, true, MULTIBODY_CONSTRAINT_1DOF_JOINT_MOTOR) {
+    m_maxAppliedImpulse = 1e30;
+  }
+  void finalizeMultiDof() override {
+    allocateJacobiansMultiDof();
+    jacobianA(0)[6 + m_bodyA->getLink(m_linkA).m_dofOffset] = 1;
+    jacobianB(0)[6 + m_bodyB->getLink(m_linkB).m_dofOffset] = -1;
+    m_numDofsFinalized = m_jacSizeBoth;
+  }
+  int getIslandIdA() const override { return m_bodyA->getLink(m_linkA).m_collider->getIslandTag(); }
+  int getIslandIdB() const override { return m_bodyB->getLink(m_linkB).m_collider->getIslandTag(); }
+  void createConstraintRows(btMultiBodyConstraintArray& rows, btMultiBodyJacobianData& data,
+                            const btContactSolverInfo& info) override {
+    if (m_numDofsFinalized != m_jacSizeBoth) finalizeMultiDof();
+    const btScalar q = m_bodyA->getJointPosMultiDof(m_linkA)[0];
+    const btScalar side = q < 0 ? btScalar(-1) : btScalar(1);
+    jacobianA(0)[6 + m_bodyA->getLink(m_linkA).m_dofOffset] = side;
+    const btScalar gap = m_bodyB->getJointPosMultiDof(m_linkB)[0] - side * q;
+    const btScalar target_rate = btScalar(0) + (gap > 0 ? gap / info.m_timeStep : btScalar(0.2) * gap / info.m_timeStep);
+    btMultiBodySolverConstraint& row = rows.expandNonInitializing();
+    const btVector3 zero(0, 0, 0);
+    fillMultiBodyConstraint(row, data, jacobianA(0), jacobianB(0), zero, zero, zero, zero, 0, info,
+                            -m_maxAppliedImpulse, 0, false, 1, false, target_rate);
+    row.m_orgConstraint = this;
+    row.m_orgDofIndex = 0;
+  }
+  void debugDraw(btIDebugDraw*) override {}
+};
+
+// the engine's multibody, its drum and its winch row (src/engine/engine.cc, smaller
+// numbers); as_bullet_drum: the drum as Bullet's own second multibody (the world's copy)
 struct Rig {
   std::unique_ptr<btMultiBody> hull;
-  std::unique_ptr<btMultiBody> drum;
-  std::unique_ptr<WinchConstraint> winch;
+  std::unique_ptr<btMultiBody> drum_body;  // the world's drum
+  std::unique_ptr<DrumJoint> drum;         // the engine's drum
+  std::unique_ptr<btMultiBodyConstraint> winch;
 
-  explicit Rig(bool with_drum) {
+  Rig(bool with_drum, bool as_bullet_drum) {
     hull = std::make_unique<btMultiBody>(2, 2.0e6, btVector3(3e8, 4e8, 5e8), /*fixedBase=*/false,
                                          /*canSleep=*/false);
     hull->setupSpherical(0, 1.0, btVector3(1e-3, 1e-3, 1e-3), -1, btQuaternion::getIdentity(),
@@ -43,14 +84,21 @@ struct Rig {
     const btScalar q[4] = {tilt.x(), tilt.y(), tilt.z(), tilt.w()};
     hull->setJointPosMultiDof(0, q);
     hull->setJointPos(1, kRopeLength);
-    if (with_drum) {
-      drum = std::make_unique<btMultiBody>(1, 1.0, btVector3(1, 1, 1), /*fixedBase=*/true, /*canSleep=*/false);
-      drum->setupPrismatic(0, 1344.0, btVector3(1344, 1344, 1344), -1, btQuaternion::getIdentity(),
-                           btVector3(0, 0, 1), btVector3(0, 0, 0), btVector3(0, 0, 0), true);
-      drum->finalizeMultiDof();
-      Quiet(*drum);
-      drum->setJointPos(0, kRopeLength);
-      winch = std::make_unique<WinchConstraint>(hull.get(), 1, drum.get(), 0, 1e30);
+    if (with_drum && as_bullet_drum) {
+      drum_body = std::make_unique<btMultiBody>(1, 1.0, btVector3(1, 1, 1), /*fixedBase=*/true, /*canSleep=*/false);
+      drum_body->setupPrismatic(0, kDrumMass, btVector3(kDrumMass, kDrumMass, kDrumMass), -1,
+                                btQuaternion::getIdentity(), btVector3(0, 0, 1), btVector3(0, 0, 0),
+                                btVector3(0, 0, 0), true);
+      drum_body->finalizeMultiDof();
+      Quiet(*drum_body);
+      drum_body->setJointPos(0, kRopeLength);
+      winch = std::make_unique<TwoBodyWinchRow>(hull.get(), drum_body.get());
+    } else if (with_drum) {
+      drum = std::make_unique<DrumJoint>();
+      drum->mass_kg = kDrumMass;
+      drum->length_m = kRopeLength;
+      drum->max_rate_mps = 1e4;
+      winch = std::make_unique<WinchConstraint>(hull.get(), 1, drum.get(), 1e30);
     } else {
       winch = std::make_unique<WinchConstraint>(hull.get(), 1, 1e30);
     }
@@ -74,10 +122,13 @@ struct Rig {
     hull->addLinkForce(0, btVector3(0, 0, -9.81));
     hull->addLinkForce(1, btVector3(300.0 * std::sin(2.0 * t), 0, -kLoadMass * 9.81));
     const double pull = 2.0e4 * std::sin(3.0 * t);
-    if (drum) {
-      drum->addJointTorque(0, pull);
+    if (drum_body) {
+      drum_body->addJointTorque(0, pull);
+    } else if (drum) {
+      drum->AddForce(pull);
     } else {
-      winch->SetTarget(kRopeLength + 0.8 * std::sin(3.0 * t), 2.4 * std::cos(3.0 * t));
+      static_cast<WinchConstraint*>(winch.get())->SetTarget(kRopeLength + 0.8 * std::sin(3.0 * t),
+                                                             2.4 * std::cos(3.0 * t));
     }
   }
 
@@ -91,9 +142,13 @@ struct Rig {
       for (int i = 0; i < hull->getLink(link).m_posVarCount; ++i) out.push_back(hull->getJointPosMultiDof(link)[i]);
       for (int i = 0; i < hull->getLink(link).m_dofCount; ++i) out.push_back(hull->getJointVelMultiDof(link)[i]);
     }
+    if (drum_body) {
+      out.push_back(drum_body->getJointPos(0));
+      out.push_back(drum_body->getJointVel(0));
+    }
     if (drum) {
-      out.push_back(drum->getJointPos(0));
-      out.push_back(drum->getJointVel(0));
+      out.push_back(drum->length_m);
+      out.push_back(drum->rate_mps);
     }
     out.push_back(winch->getAppliedImpulse(0));
     return out;
@@ -116,13 +171,13 @@ struct World {
     world.setGravity(btVector3(0, 0, 0));
     world.getSolverInfo().m_numIterations = 1;
     Add(*rig->hull);
-    if (rig->drum) Add(*rig->drum);
+    if (rig->drum_body) Add(*rig->drum_body);
     world.addMultiBodyConstraint(rig->winch.get());
   }
   ~World() {
     world.removeMultiBodyConstraint(rig->winch.get());
     for (auto& c : colliders) world.removeCollisionObject(c.get());
-    if (rig->drum) world.removeMultiBody(rig->drum.get());
+    if (rig->drum_body) world.removeMultiBody(rig->drum_body.get());
     world.removeMultiBody(rig->hull.get());
   }
   void Add(btMultiBody& mb) {
@@ -141,7 +196,7 @@ struct World {
 };
 
 void ExpectSameTrajectory(bool with_drum) {
-  Rig in_world(with_drum), stepped(with_drum);
+  Rig in_world(with_drum, /*as_bullet_drum=*/true), stepped(with_drum, /*as_bullet_drum=*/false);
   World world(&in_world);
   MultiBodyStepper stepper(kDt, 1);
   int slack_steps = 0;
@@ -149,9 +204,15 @@ void ExpectSameTrajectory(bool with_drum) {
     in_world.ApplyForces(k);
     stepped.ApplyForces(k);
     world.world.stepSimulation(kDt, 0, kDt);
-    btMultiBody* bodies[2] = {stepped.hull.get(), stepped.drum.get()};
+    // the engine's order (Engine::Step)
+    if (stepped.drum) stepped.drum->StepFree(kDt);
+    btMultiBody* bodies[1] = {stepped.hull.get()};
     btMultiBodyConstraint* constraints[1] = {stepped.winch.get()};
-    stepper.Step(bodies, with_drum ? 2 : 1, constraints, 1);
+    stepper.Step(bodies, 1, constraints, 1);
+    if (stepped.drum) {
+      stepped.drum->TakeImpulse(stepped.winch->getAppliedImpulse(0));
+      stepped.drum->StepPosition(kDt);
+    }
     const std::vector<double> a = in_world.Coordinates(), b = stepped.Coordinates();
     ASSERT_EQ(a.size(), b.size());
     for (size_t i = 0; i < a.size(); ++i) ASSERT_EQ(a[i], b[i]) << "coordinate " << i << " at step " << k;
@@ -162,7 +223,7 @@ void ExpectSameTrajectory(bool with_drum) {
   EXPECT_LT(slack_steps, 3990);
 }
 
-TEST(MultiBodyStepper, StepsTheDrumRigAsABulletWorldDoes) { ExpectSameTrajectory(true); }
+TEST(MultiBodyStepper, StepsTheDrumRigAsABulletWorldWithADrumMultibodyDoes) { ExpectSameTrajectory(true); }
 
 TEST(MultiBodyStepper, StepsTheKinematicWinchRigAsABulletWorldDoes) { ExpectSameTrajectory(false); }
 
