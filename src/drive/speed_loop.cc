@@ -18,6 +18,8 @@ SpeedLoopGains DesignSpeedLoop(double design_inertia_kg_m2, double torque_consta
   const double w_n = p.natural_frequency_radps;
   g.kp_A_s_rad = 2.0 * p.damping_ratio * w_n * design_inertia_kg_m2 / torque_constant_Nm_A;
   g.ki_A_rad = w_n * w_n * design_inertia_kg_m2 / torque_constant_Nm_A;
+  const double tau = g.kp_A_s_rad / g.ki_A_rad;
+  g.reference_lag_gain = 1.0 - std::exp(-g.period_s / tau);
   return g;
 }
 
@@ -40,8 +42,7 @@ SpeedLoopCommand UpdateSpeedLoop(const SpeedLoopGains& g, double speed_reference
   const double b = g.setpoint_weight;
   double reference = ramped;
   if (b < 1.0) {
-    const double tau = g.kp_A_s_rad / g.ki_A_rad;
-    s->reference_lag_rad_s += (1.0 - std::exp(-g.period_s / tau)) * (ramped - s->reference_lag_rad_s);
+    s->reference_lag_rad_s += g.reference_lag_gain * (ramped - s->reference_lag_rad_s);
     reference = b * ramped + (1.0 - b) * s->reference_lag_rad_s;
   }
   const double e = reference - speed_rad_s;

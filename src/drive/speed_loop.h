@@ -66,6 +66,8 @@ struct SpeedLoopGains {
   bool tension_feedforward = false;
   double design_inertia_kg_m2 = 0.0;
   double torque_constant_Nm_A = 0.0;
+  // the prefilter's step gain 1 - e^{-period / tau}, tau = Kp / Ki (exact for a held input)
+  double reference_lag_gain = 0.0;
 };
 
 struct SpeedLoopState {

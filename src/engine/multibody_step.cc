@@ -12,9 +12,11 @@ MultiBodyStepper::MultiBodyStepper(double time_step_s, int iterations) {
 void MultiBodyStepper::Step(btMultiBody* const* bodies, int num_bodies, btMultiBodyConstraint* const* constraints,
                             int num_constraints) {
   const btScalar dt = info_.m_timeStep;
-  // solveExternalForces: kinematics, then each body's velocities under its applied
-  // forces alone (Featherstone's articulated-body pass)
-  for (int i = 0; i < num_bodies; ++i) bodies[i]->forwardKinematics(scratch_world_to_local_, scratch_local_origin_);
+  // solveExternalForces: each body's velocities under its applied forces alone
+  // (Featherstone's articulated-body pass). The world's forwardKinematics before it is left
+  // out: it refreshes only the links' cached world transforms, which the pass does not read
+  // (it reads the parent-relative caches that stepPositionsMultiDof refreshes) and nothing
+  // of HeaveSim's reads either (the winch row is on joint coordinates)
   for (int i = 0; i < num_bodies; ++i) bodies[i]->clearConstraintForces();
   for (int i = 0; i < num_bodies; ++i)
     bodies[i]->computeAccelerationsArticulatedBodyAlgorithmMultiDof(dt, scratch_r_, scratch_v_, scratch_m_,

@@ -18,6 +18,8 @@ namespace heavesim::engine_detail {
 /// order (Bullet 3.24: solveExternalForces, solveInternalConstraints,
 /// integrateMultiBodyTransforms, clearForces), for a world whose gravity is zero.
 /// tests/engine/multibody_step_test.cc holds it, bit for bit, to a world stepped beside it.
+/// It does not keep the links' cached world transforms (m_cachedWorldTransform): call
+/// forwardKinematics before reading them.
 class MultiBodyStepper {
  public:
   /// A world's solver settings with `iterations` solver passes.
@@ -36,12 +38,10 @@ class MultiBodyStepper {
   // a static object handed to the solver so that it makes its fixed solver body, the
   // side of a row on one multibody (a world's link colliders make it there)
   btCollisionObject fixed_object_;
-  // Bullet's scratch space for the articulated-body pass and the forward kinematics
+  // Bullet's scratch space for the articulated-body pass
   btAlignedObjectArray<btScalar> scratch_r_;
   btAlignedObjectArray<btVector3> scratch_v_;
   btAlignedObjectArray<btMatrix3x3> scratch_m_;
-  btAlignedObjectArray<btQuaternion> scratch_world_to_local_;
-  btAlignedObjectArray<btVector3> scratch_local_origin_;
 };
 
 }  // namespace heavesim::engine_detail

@@ -96,10 +96,9 @@ void WinchConstraint::createConstraintRows(btMultiBodyConstraintArray& rows,
   }
   row.m_orgConstraint = this;
   row.m_orgDofIndex = 0;
-  const btMultibodyLink& link = m_bodyA->getLink(m_linkA);
-  const btVector3 axis_world =
-      side * quatRotate(link.m_cachedWorldTransform.getRotation(), link.m_axes[0].m_bottomVec);
-  row.m_contactNormal1 = axis_world;
+  // the row is on joint coordinates: no Cartesian normal or lever arm (Bullet writes these
+  // only into its constraint-force bookkeeping, which nothing reads)
+  row.m_contactNormal1.setZero();
   row.m_contactNormal2.setZero();
   row.m_relpos1CrossNormal.setZero();
   row.m_relpos2CrossNormal.setZero();

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <complex>
 #include <stdexcept>
+#include <thread>
 
 namespace heavesim {
 namespace {
@@ -60,13 +61,14 @@ LagTrig LagTrigAt(const std::vector<double>& w, double t) {
 }
 
 // (2 / pi) int_0^inf B(w) cos(w t) dw of one entry: B linear through (0, 0), (w_i, b_i),
-// then b_N (w_N / w)^2
-double EntryKernel(const std::vector<double>& w, const std::vector<double>& b, double t, const LagTrig& g) {
+// then b_N (w_N / w)^2; slope: B's slope on each interval (the same at every t)
+double EntryKernel(const std::vector<double>& w, const std::vector<double>& b, const std::vector<double>& slope_of,
+                   double t, const LagTrig& g) {
   double sum = 0.0;
   double wa = 0.0, ba = 0.0, sin_a = 0.0, cos_a = 1.0;
   for (std::size_t i = 0; i < w.size(); ++i) {
     const double wb = w[i], bb = b[i];
-    const double slope = (bb - ba) / (wb - wa);
+    const double slope = slope_of[i];
     if (t == 0.0) {
       sum += 0.5 * (ba + bb) * (wb - wa);
     } else {
@@ -87,10 +89,11 @@ double EntryKernel(const std::vector<double>& w, const std::vector<double>& b, d
   return 2.0 / kPi * sum;
 }
 
-// B(w) of every entry that has one, as a column over the frequencies
+// B(w) of every entry that has one, as a column over the frequencies, with its slope on
+// each interval from the one below (the first from B(0) = 0)
 struct DampingColumn {
   int row, col;
-  std::vector<double> b;
+  std::vector<double> b, slope;
 };
 
 std::vector<DampingColumn> DampingColumns(const HydroDatabase& db) {
@@ -103,7 +106,13 @@ std::vector<DampingColumn> DampingColumns(const HydroDatabase& db) {
         e.b[i] = db.radiation_damping[i](r, c);
         any = any || e.b[i] != 0.0;
       }
-      if (any) out.push_back(std::move(e));
+      if (!any) continue;
+      e.slope.resize(e.b.size());
+      for (std::size_t i = 0; i < e.b.size(); ++i) {
+        const double wa = i == 0 ? 0.0 : db.omega_rad_s[i - 1], ba = i == 0 ? 0.0 : e.b[i - 1];
+        e.slope[i] = (e.b[i] - ba) / (db.omega_rad_s[i] - wa);
+      }
+      out.push_back(std::move(e));
     }
   return out;
 }
@@ -111,7 +120,7 @@ std::vector<DampingColumn> DampingColumns(const HydroDatabase& db) {
 Mat6 KernelAt(const std::vector<double>& omega, const std::vector<DampingColumn>& columns, double t_s) {
   Mat6 k = Mat6::Zero();
   const LagTrig trig = LagTrigAt(omega, t_s);
-  for (const DampingColumn& e : columns) k(e.row, e.col) = EntryKernel(omega, e.b, t_s, trig);
+  for (const DampingColumn& e : columns) k(e.row, e.col) = EntryKernel(omega, e.b, e.slope, t_s, trig);
   return k;
 }
 
@@ -129,7 +138,15 @@ RadiationKernel MakeRadiationKernel(const HydroDatabase& db, double dt_s, double
   k.samples = static_cast<int>(std::lround(window_s / dt_s)) + 1;
   k.kernel.resize(k.samples);
   const std::vector<DampingColumn> columns = DampingColumns(db);
-  for (int j = 0; j < k.samples; ++j) k.kernel[j] = KernelAt(db.omega_rad_s, columns, j * dt_s);
+  // the lags shared out over two threads (each lag on its own, so the split changes no
+  // value): a run compiles its model before anything else can use the second core
+  constexpr int kThreads = 2;
+  std::vector<std::thread> workers;
+  for (int w = 0; w < kThreads; ++w)
+    workers.emplace_back([&, w] {
+      for (int j = w; j < k.samples; j += kThreads) k.kernel[j] = KernelAt(db.omega_rad_s, columns, j * dt_s);
+    });
+  for (std::thread& t : workers) t.join();
   for (const DampingColumn& column : columns) {
     RadiationKernel::Entry e;
     e.row = column.row;
@@ -163,17 +180,29 @@ Mat6 RealisedAddedMassAt(const RadiationKernel& k, const Mat6& added_mass_infini
 }
 
 RadiationFitError FitErrorOf(const HydroDatabase& db, const RadiationKernel& k) {
+  // the diagonals of RealisedDampingAt and RealisedAddedMassAt, summed in their order (the
+  // same values), without the full matrices
+  std::vector<const RadiationKernel::Entry*> diagonal;
+  for (const RadiationKernel::Entry& e : k.entries)
+    if (e.row == e.col) diagonal.push_back(&e);
   RadiationFitError e;
   Vec6 b_scale = Vec6::Zero(), a_scale = Vec6::Zero(), b_err = Vec6::Zero(), a_err = Vec6::Zero();
   for (std::size_t i = 0; i < db.omega_rad_s.size(); ++i) {
     const double w = db.omega_rad_s[i];
-    const Mat6 b = RealisedDampingAt(k, w);
-    const Mat6 a = RealisedAddedMassAt(k, db.added_mass_infinite, w);
+    Vec6 b = Vec6::Zero(), s = Vec6::Zero();
+    for (int j = 0; j < k.samples; ++j) {
+      const double c = std::cos(w * j * k.dt_s), sn = std::sin(w * j * k.dt_s);
+      for (const RadiationKernel::Entry* entry : diagonal) {
+        b(entry->row) += c * entry->weighted(j);
+        s(entry->row) += sn * entry->weighted(j);
+      }
+    }
     for (int d = 0; d < 6; ++d) {
+      const double a = db.added_mass_infinite(d, d) - s(d) / w;
       b_scale(d) = std::max(b_scale(d), std::abs(db.radiation_damping[i](d, d)));
       a_scale(d) = std::max(a_scale(d), std::abs(db.added_mass[i](d, d) - db.added_mass_infinite(d, d)));
-      b_err(d) = std::max(b_err(d), std::abs(b(d, d) - db.radiation_damping[i](d, d)));
-      a_err(d) = std::max(a_err(d), std::abs(a(d, d) - db.added_mass[i](d, d)));
+      b_err(d) = std::max(b_err(d), std::abs(b(d) - db.radiation_damping[i](d, d)));
+      a_err(d) = std::max(a_err(d), std::abs(a - db.added_mass[i](d, d)));
     }
   }
   for (int d = 0; d < 6; ++d) {

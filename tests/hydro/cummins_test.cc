@@ -52,6 +52,30 @@ TEST(RadiationKernel, TheRealisationReproducesTheDatabase) {
   std::printf("kernel fit: B %.4f, A %.4f (max relative error)\n", e.damping_max, e.added_mass_max);
 }
 
+// FitErrorOf sums only the diagonals; the full realised matrices are the reference, and
+// the two sum the same terms in the same order, so they agree exactly
+TEST(RadiationKernel, TheFitErrorIsTheRealisedMatricesDiagonal) {
+  const HullModel hull = Box();
+  const testing_db::Synthetic s = testing_db::BoxDatabase(hull);
+  const RadiationKernel k = MakeRadiationKernel(s.db, 0.02, 20.0);
+  const RadiationFitError e = FitErrorOf(s.db, k);
+  Vec6 b_scale = Vec6::Zero(), a_scale = Vec6::Zero(), b_err = Vec6::Zero(), a_err = Vec6::Zero();
+  for (std::size_t i = 0; i < s.db.omega_rad_s.size(); ++i) {
+    const double w = s.db.omega_rad_s[i];
+    const Mat6 b = RealisedDampingAt(k, w), a = RealisedAddedMassAt(k, s.db.added_mass_infinite, w);
+    for (int d = 0; d < 6; ++d) {
+      b_scale(d) = std::max(b_scale(d), std::abs(s.db.radiation_damping[i](d, d)));
+      a_scale(d) = std::max(a_scale(d), std::abs(s.db.added_mass[i](d, d) - s.db.added_mass_infinite(d, d)));
+      b_err(d) = std::max(b_err(d), std::abs(b(d, d) - s.db.radiation_damping[i](d, d)));
+      a_err(d) = std::max(a_err(d), std::abs(a(d, d) - s.db.added_mass[i](d, d)));
+    }
+  }
+  for (int d = 0; d < 6; ++d) {
+    EXPECT_EQ(e.damping(d), b_scale(d) > 0.0 ? b_err(d) / b_scale(d) : 0.0) << "dof " << d;
+    EXPECT_EQ(e.added_mass(d), a_scale(d) > 0.0 ? a_err(d) / a_scale(d) : 0.0) << "dof " << d;
+  }
+}
+
 TEST(WaveExcitation, PhaseIsTheElevationsAtTheReferencePoint) {
   const HullModel hull = Box();
   HydroDatabase db = testing_db::BoxDatabase(hull).db;
