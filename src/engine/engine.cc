@@ -182,13 +182,10 @@ void Engine::Step() {
     m.drum->StepFree(dt);  // the drum's articulated-body pass, before the rope's row reads it
   }
 
-  btMultiBody* bodies[1] = {m.body.get()};
-  btMultiBodyConstraint* constraints[1] = {m.winch.get()};
-  m.stepper.Step(bodies, 1, constraints, m.winch ? 1 : 0);
+  m.stepper.Step(mb, m.winch.get());  // the row's impulse reaches the drum too
 
   if (m.winch) {
-    m.last_tension_N = -m.winch->getAppliedImpulse(0) / dt;
-    if (m.drum) m.drum->TakeImpulse(m.winch->getAppliedImpulse(0));
+    m.last_tension_N = -m.winch->applied_impulse() / dt;
   } else {
     m.last_tension_N = elastic_tension;
   }

@@ -4,7 +4,6 @@
 #pragma once
 
 #include <BulletDynamics/Featherstone/btMultiBody.h>
-#include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
 
 #include <memory>
 
@@ -48,8 +47,7 @@ using namespace engine_detail;
 // MultiBodyStepper (multibody_step.h says why), the drum beside it (DrumJoint).
 struct Engine::Impl {
   EngineDef def;
-  // one constraint row (the winch): one solver pass is exact, more only recompute it
-  MultiBodyStepper stepper{def.time_step_s, /*iterations=*/1};
+  MultiBodyStepper stepper{def.time_step_s};
   std::unique_ptr<btMultiBody> body;
   std::unique_ptr<engine_detail::DrumJoint> drum;  // null: kinematic winch
   std::unique_ptr<engine_detail::WinchConstraint> winch;

@@ -1,9 +1,9 @@
-// The rope between the winch and the load as a one-sided Bullet joint constraint on the
-// load's prismatic joint, and the winch drum it pulls against. Private to the engine
-// block (includes Bullet).
+// The rope between the winch and the load as a one-sided constraint row on the load's
+// prismatic joint, solved as Bullet's multibody solver solves it, and the winch drum it
+// pulls against. Private to the engine block (includes Bullet).
 #pragma once
 
-#include <BulletDynamics/Featherstone/btMultiBodyConstraint.h>
+#include <BulletDynamics/Featherstone/btMultiBody.h>
 
 namespace heavesim::engine_detail {
 
@@ -41,12 +41,21 @@ struct DrumJoint {
 ///
 /// l is either kinematic (SetTarget: the winch holds a commanded length and rate) or a
 /// DrumJoint's coordinate (the drive's reflected inertia): then the row's Jacobian is +1
-/// on q and -1 on l, and Bullet solves the rope tension, the drum's acceleration and the
-/// load's motion together in one step, the drum's 1/m in the row's diagonal as a second
-/// multibody's would be. The row's other side is the solver's fixed body, which
-/// MultiBodyStepper provides. Bullet's btMultiBodyJointMotor has symmetric limits, no
-/// slack and no second coordinate, so it cannot be reused.
-class WinchConstraint final : public btMultiBodyConstraint {
+/// on q and -1 on l, and the rope tension, the drum's acceleration and the load's motion
+/// are solved together in one step, the drum's 1/m in the row's diagonal as a second
+/// multibody's would be.
+///
+/// Solve is what Bullet's btMultiBodyConstraintSolver does with this one row in its one
+/// pass (exact for a single row): the load's response to a unit impulse from Bullet's
+/// articulated-body algorithm (calcAccelerationDeltasMultiDof), the row's effective mass
+/// and right-hand side as fillMultiBodyConstraint forms them, the clamped impulse, and its
+/// velocity change left in the bodies' pending deltas (applyDeltaVeeMultiDof2), for the
+/// step's processDeltaVeeMultiDof2. The solver's setup around that one row (solver bodies,
+/// pools, islands, write-back) was a third of its cost. tests/engine/multibody_step_test.cc
+/// holds Solve, bit for bit, to the solver in a Bullet world with the row as a
+/// btMultiBodyConstraint. Bullet's btMultiBodyJointMotor has symmetric limits, no slack and
+/// no second coordinate, so it could not be reused either way.
+class WinchConstraint {
  public:
   /// Kinematic winch: l from SetTarget.
   WinchConstraint(btMultiBody* body, int prismatic_link, btScalar max_impulse);
@@ -57,20 +66,26 @@ class WinchConstraint final : public btMultiBodyConstraint {
     length_m_ = length_m;
     rate_mps_ = rate_mps;
   }
-  void SetErp(btScalar erp) { erp_ = erp; }
 
-  void finalizeMultiDof() override;
-  int getIslandIdA() const override;
-  int getIslandIdB() const override;
-  void createConstraintRows(btMultiBodyConstraintArray& rows, btMultiBodyJacobianData& data,
-                            const btContactSolverInfo& info) override;
-  void debugDraw(btIDebugDraw*) override {}
+  /// After the articulated-body pass of a step of dt: the row's impulse, and its velocity
+  /// change on the body (pending) and on the drum.
+  void Solve(btScalar dt);
+  /// The impulse of the last Solve, N s (<= 0: a pull).
+  btScalar applied_impulse() const { return applied_impulse_; }
 
  private:
+  btMultiBody* body_;
+  int link_;
   DrumJoint* drum_ = nullptr;
+  btScalar max_impulse_;
   btScalar length_m_ = 0;
   btScalar rate_mps_ = 0;
-  btScalar erp_ = 0.2;
+  btScalar erp_ = 0.2;  // Baumgarte factor of the taut row
+  btScalar applied_impulse_ = 0;
+  // the row's Jacobian on the body's 6 + n velocity coordinates, the body's response to
+  // it, and Bullet's scratch space for the response
+  btAlignedObjectArray<btScalar> jacobian_, response_, scratch_r_;
+  btAlignedObjectArray<btVector3> scratch_v_;
 };
 
 }  // namespace heavesim::engine_detail
