@@ -10,10 +10,10 @@ namespace heavesim::engine_detail {
 /// The winch drum as the one coordinate it has: the rope paid out, l, with the drive's
 /// reflected mass m. A rotor on fixed bearings needs no multibody of its own; this steps
 /// it with the arithmetic Bullet spends on a one-joint prismatic multibody on a fixed
-/// base (its articulated-body pass, the solver's write-back, the position step), so
+/// base (its articulated-body pass, its part of the solver's pass, the position step), so
 /// tests/engine/multibody_step_test.cc holds the two equal bit for bit. It saves the
 /// second multibody's articulated-body pass, its response to the row and its solver
-/// bookkeeping (docs/benchmarks.md, "The drum as a coordinate").
+/// bookkeeping (docs/benchmarks.md, "the winch row and the drum without Bullet's solver").
 struct DrumJoint {
   btScalar mass_kg = 0;
   btScalar length_m = 0;  // l
@@ -51,7 +51,8 @@ struct DrumJoint {
 /// and right-hand side as fillMultiBodyConstraint forms them, the clamped impulse, and its
 /// velocity change left in the bodies' pending deltas (applyDeltaVeeMultiDof2), for the
 /// step's processDeltaVeeMultiDof2. The solver's setup around that one row (solver bodies,
-/// pools, islands, write-back) was a third of its cost. tests/engine/multibody_step_test.cc
+/// pools, islands, write-back) cost 0.3 us of a 1.64 us Bullet step (docs/benchmarks.md,
+/// "the winch row and the drum without Bullet's solver"). tests/engine/multibody_step_test.cc
 /// holds Solve, bit for bit, to the solver in a Bullet world with the row as a
 /// btMultiBodyConstraint. Bullet's btMultiBodyJointMotor has symmetric limits, no slack and
 /// no second coordinate, so it could not be reused either way.
