@@ -14,7 +14,9 @@
 #include <stdexcept>
 #include <string>
 
-#ifndef HEAVESIM_MODULE_DIR
+#if __has_include("heavesim_module_dir.h")
+#include "heavesim_module_dir.h"
+#else
 #define HEAVESIM_MODULE_DIR ""
 #endif
 
