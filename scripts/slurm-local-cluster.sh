@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
-# A one-node Slurm cluster in a folder, for tests: no munge, no systemd, nothing outside DIR.
-#   slurm-local-cluster.sh start DIR   writes DIR/slurm.conf, starts slurmctld and slurmd,
+# A one-node Slurm cluster in a folder, for tests: no munge, no systemd, no cgroups,
+# nothing outside DIR.
+#   slurm-local-cluster.sh start DIR   writes DIR/slurm.conf and DIR/cgroup.conf, starts
+#                                      slurmctld and slurmd,
 #                                      returns once the node is idle
 #   slurm-local-cluster.sh stop DIR    cancels what is left and stops both daemons by PID
 # Callers then set SLURM_CONF=DIR/slurm.conf themselves; this script exports nothing.
@@ -38,6 +40,12 @@ write_conf() {
   local ctld_port=$1 slurmd_port=$2 host cpus
   host=$(hostname -s)
   cpus=$(nproc)
+  # No cgroups, so that the cluster runs in a plain container or chroot: processes tracked
+  # by their parents (proctrack/linuxproc), no task binding, no accounting. slurmd 22.05
+  # still loads a cgroup plugin at start; left to autodetect, it fails where /sys/fs/cgroup
+  # is not mounted ("Unable to initialize cgroup plugin"). Named, cgroup/v1 starts without
+  # one (nothing above asks it for a hierarchy), on cgroup v1, v2 or no cgroup filesystem.
+  echo "CgroupPlugin=cgroup/v1" > "$dir/cgroup.conf"
   # RealMemory is kept small: a node that reports less than it is configured with is drained.
   cat > "$dir/slurm.conf" <<EOF
 ClusterName=heavesim
@@ -54,7 +62,7 @@ SlurmctldPidFile=$dir/slurmctld.pid
 SlurmdPidFile=$dir/slurmd.pid
 SlurmctldLogFile=$dir/slurmctld.log
 SlurmdLogFile=$dir/slurmd.log
-ProctrackType=proctrack/pgid
+ProctrackType=proctrack/linuxproc
 TaskPlugin=task/none
 SelectType=select/cons_tres
 SelectTypeParameters=CR_Core

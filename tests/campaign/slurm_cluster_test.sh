@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Starts a one-node Slurm cluster in a temp folder, runs the cluster checks against it and
-# stops it again, whatever happens. Skips (exit 77) where Slurm cannot run, except in CI.
+# stops it again, whatever happens. Skips (exit 77) without root or Slurm's packages, except
+# in CI; fails, with the daemons' log lines, where they are there and a daemon cannot start.
 #   slurm_cluster_test.sh CHECK_BINARY [HEAVESIM_BINARY]
 # With HEAVESIM_BINARY it also runs a 3 x 3 campaign through the cluster and checks that its
 # tables are the local executor's, byte for byte.
@@ -39,7 +40,13 @@ finish() {
   exit "$rc"
 }
 trap finish EXIT
-bash "$cluster_script" start "$dir"
+# The cluster needs no cgroup filesystem (scripts/slurm-local-cluster.sh); where a daemon
+# still cannot start, the test fails with the daemons' own reason, in CI or not.
+if ! bash "$cluster_script" start "$dir"; then
+  why=$(grep -h 'error:' "$dir"/slurmd.log "$dir"/slurmctld.log 2> /dev/null | grep -v -i pmix | tail -3 || true)
+  echo "slurm_cluster_test: the one-node cluster did not start: ${why:-no error line in either log}" >&2
+  exit 1
+fi
 SLURM_CONF=$dir/slurm.conf HEAVESIM_SLURM_TEST_DIR=$dir/tests "$check"
 
 if [ -n "$heavesim" ]; then
