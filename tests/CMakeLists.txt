@@ -31,7 +31,7 @@ foreach(dir ${HEAVESIM_TEST_DIRS})
         HEAVESIM_BUILD_DIR_FOR_TESTS="${CMAKE_BINARY_DIR}")
       add_dependencies(${target} heavesim_import)  # meshes and BEMIO files (src/hydro/import_module.h)
       if(dir STREQUAL "app" OR dir STREQUAL "sim")
-        add_dependencies(${target} heavesim ideal_winch reckless_v1_plugin drum_hold_plugin)
+        add_dependencies(${target} heavesim ideal_winch reckless_v1_plugin drum_hold_plugin bad_table_plugin)
       endif()
       # each build tree's tests keep their files in a temp folder of their own, so two
       # suites (a sanitizer build beside a release build) never share a file name
@@ -42,13 +42,13 @@ foreach(dir ${HEAVESIM_TEST_DIRS})
 endforeach()
 
 # plugins that break the ABI in one way each, for tests/plugin
-foreach(p bad_abi_plugin no_entry_plugin failing_init_plugin reckless_v1_plugin drum_hold_plugin)
+foreach(p bad_abi_plugin bad_table_plugin no_entry_plugin failing_init_plugin reckless_v1_plugin drum_hold_plugin)
   add_library(${p} MODULE plugin/${p}.c)
   target_include_directories(${p} PRIVATE ${CMAKE_SOURCE_DIR}/src/plugin/include)
   target_link_libraries(${p} PRIVATE m)
 endforeach()
 if(TARGET plugin_tests)
-  add_dependencies(plugin_tests bad_abi_plugin no_entry_plugin failing_init_plugin reckless_v1_plugin ideal_winch)
+  add_dependencies(plugin_tests heavesim bad_abi_plugin bad_table_plugin no_entry_plugin failing_init_plugin reckless_v1_plugin ideal_winch)
   target_link_libraries(plugin_tests PRIVATE heavesim_builtin_winch)
 endif()
 # the BEM import tests write their own small BEMIO files with the HDF5 C API

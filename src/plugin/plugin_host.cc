@@ -2,13 +2,55 @@
 
 #include <dlfcn.h>
 
+#include <cctype>
+#include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 
 namespace heavesim {
 
-void WinchPlugin::Adopt(const hs_winch_plugin* table, const std::string& where) {
+namespace {
+
+[[noreturn]] void Refuse(const std::string& where, const std::string& field, const std::string& what) {
+  throw PluginError(where + ": " + field + ": " + what);
+}
+
+// a value as given (all its digits), a bound as written (1e+12)
+std::string Number(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.17g", v);
+  return b;
+}
+std::string Bound(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%g", v);
+  return b;
+}
+
+// a NUL-terminated string of at most max_bytes characters, each accepted by `ok`
+std::string BoundedName(const char* text, std::size_t max_bytes, bool (*ok)(unsigned char), const std::string& where,
+                        const std::string& field) {
+  if (!text) Refuse(where, field, "is NULL");
+  const std::size_t n = strnlen(text, max_bytes + 1);
+  if (n == 0) Refuse(where, field, "is empty");
+  if (n > max_bytes) Refuse(where, field, "is longer than " + std::to_string(max_bytes) + " characters");
+  for (std::size_t i = 0; i < n; ++i)
+    if (!ok(static_cast<unsigned char>(text[i])))
+      Refuse(where, field, "has character " + std::to_string(static_cast<unsigned char>(text[i])) + " at " +
+                               std::to_string(i) + " (" + (field == "name" ? "printable ASCII" : "letters, digits, '_' or '.'") +
+                               " only)");
+  return std::string(text, n);
+}
+
+bool Printable(unsigned char c) { return c >= 0x20 && c < 0x7f; }
+bool ColumnCharacter(unsigned char c) { return std::isalnum(c) || c == '_' || c == '.'; }
+
+}  // namespace
+
+hs_winch_plugin CheckedPluginTable(const hs_winch_plugin* table, const std::string& where) {
   if (!table) throw PluginError(where + ": " HEAVESIM_WINCH_ENTRY_POINT "() returned no plugin table");
   const std::uint32_t version = table->abi_version;
   if (version < 1u || version > HEAVESIM_WINCH_ABI_VERSION) {
@@ -18,21 +60,89 @@ void WinchPlugin::Adopt(const hs_winch_plugin* table, const std::string& where) 
   // an older table ends before the newer fields: copy only what it has
   const std::size_t bytes_of_version[] = {0, HEAVESIM_WINCH_V1_TABLE_BYTES, HEAVESIM_WINCH_V2_TABLE_BYTES,
                                           sizeof(hs_winch_plugin)};
-  std::memcpy(&table_, table, bytes_of_version[version]);
-  if (!table_.init || !table_.step) throw PluginError(where + ": plugin table lacks init or step");
-  name_ = table_.name ? table_.name : where;
+  hs_winch_plugin t{};
+  std::memcpy(&t, table, bytes_of_version[version]);
+  BoundedName(t.name, kPluginNameMaxBytes, Printable, where, "name");
+  if (!t.init) Refuse(where, "init", "is NULL (every ABI version needs it)");
+  if (!t.step) Refuse(where, "step", "is NULL (every ABI version needs it)");
+  if (t.state_bytes > kPluginStateMaxBytes)
+    Refuse(where, "state_bytes", "must be at most " + std::to_string(kPluginStateMaxBytes) + ", got " + std::to_string(t.state_bytes));
+  if (t.telemetry_count < 0 || t.telemetry_count > kTelemetryMaxCount)
+    Refuse(where, "telemetry_count", "must be in 0.." + std::to_string(kTelemetryMaxCount) + ", got " + std::to_string(t.telemetry_count));
+  if (t.telemetry_count > 0 && !t.telemetry_names)
+    Refuse(where, "telemetry_names", "is NULL with telemetry_count " + std::to_string(t.telemetry_count));
+  if (t.telemetry_count > 0 && !t.telemetry)
+    Refuse(where, "telemetry", "is NULL with telemetry_count " + std::to_string(t.telemetry_count));
+  std::vector<std::string> names;
+  for (int i = 0; i < t.telemetry_count; ++i) {
+    const std::string field = "telemetry_names[" + std::to_string(i) + "]";
+    names.push_back(BoundedName(t.telemetry_names[i], kTelemetryNameMaxBytes, ColumnCharacter, where, field));
+    for (int j = 0; j < i; ++j)
+      if (names[j] == names.back()) Refuse(where, field, "\"" + names.back() + "\" repeats telemetry_names[" + std::to_string(j) + "]");
+  }
+  if (version >= 2 && bool(t.save_state) != bool(t.restore_state))
+    Refuse(where, t.save_state ? "restore_state" : "save_state",
+           std::string("is NULL while ") + (t.save_state ? "save_state" : "restore_state") + " is set (both or neither)");
+  return t;
+}
+
+void CheckDrum(const hs_winch_drum& d, const std::string& where) {
+  const double m = d.reflected_inertia_kg, c = d.reflected_damping_Nspm;
+  if (!std::isfinite(m) || !(m > 0.0) || m > kDrumMaxReflectedInertia_kg)
+    Refuse(where, "drum.reflected_inertia_kg", "must be finite, > 0 and at most " + Bound(kDrumMaxReflectedInertia_kg) + ", got " + Number(m));
+  if (!std::isfinite(c) || !(c >= 0.0) || c > kDrumMaxReflectedDamping_Nspm)
+    Refuse(where, "drum.reflected_damping_Nspm",
+           "must be finite, >= 0 and at most " + Bound(kDrumMaxReflectedDamping_Nspm) + ", got " + Number(c));
+}
+
+std::string PluginLibraryHash(const std::string& path) {
+  constexpr std::uintmax_t kMaxBytes = std::uintmax_t{1} << 30;
+  std::error_code ec;
+  const auto status = std::filesystem::status(path, ec);
+  if (ec || !std::filesystem::is_regular_file(status)) throw PluginError(path + ": plugin is not a regular file");
+  const std::uintmax_t size = std::filesystem::file_size(path, ec);
+  if (ec || size > kMaxBytes) throw PluginError(path + ": plugin file is larger than 1 GiB");
+  std::ifstream in(path, std::ios::binary);
+  std::uint64_t h = 0xcbf29ce484222325ULL;
+  std::vector<char> chunk(1 << 16);
+  std::uintmax_t read = 0;
+  while (in && read <= kMaxBytes) {
+    in.read(chunk.data(), static_cast<std::streamsize>(chunk.size()));
+    const std::streamsize n = in.gcount();
+    for (std::streamsize i = 0; i < n; ++i) {
+      h ^= static_cast<unsigned char>(chunk[static_cast<std::size_t>(i)]);
+      h *= 0x100000001b3ULL;
+    }
+    read += static_cast<std::uintmax_t>(n);
+  }
+  if (in.bad() || read > kMaxBytes) throw PluginError(path + ": cannot read the plugin file");
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
+  return hex;
+}
+
+void WinchPlugin::Adopt(const hs_winch_plugin* table, const std::string& where) {
+  table_ = CheckedPluginTable(table, where);
+  where_ = where;
+  name_ = table_.name;
   for (int i = 0; i < table_.telemetry_count; ++i) telemetry_names_.push_back(table_.telemetry_names[i]);
   telemetry_.assign(telemetry_names_.size(), 0.0);
-  // the host owns the state: aligned, zeroed
+  // the host owns the state: aligned, zeroed (state_bytes is bounded, so the rounding cannot wrap)
   const std::size_t bytes = (std::max<std::size_t>(table_.state_bytes, 16) + 15) / 16 * 16;
   state_ = std::aligned_alloc(16, bytes);
-  if (!state_) throw PluginError(where + ": cannot allocate the plugin's state");
+  if (!state_) throw PluginError(where + ": state_bytes: cannot allocate " + std::to_string(bytes) + " bytes");
   std::memset(state_, 0, bytes);
 }
 
-std::unique_ptr<WinchPlugin> WinchPlugin::Load(const std::string& path) {
+std::unique_ptr<WinchPlugin> WinchPlugin::Load(const std::string& path, const std::string& expected_hash) {
   if (!std::filesystem::exists(path)) throw PluginError(path + ": plugin file not found");
+  // hashed before dlopen: a library a checkpoint does not name never runs its constructors
+  const std::string hash = PluginLibraryHash(path);
+  if (!expected_hash.empty() && hash != expected_hash)
+    throw PluginError(path + ": plugin library has hash " + hash + ", the checkpoint was written with hash " + expected_hash +
+                      " (another build of the plugin; resume with the library the run was checkpointed with)");
   std::unique_ptr<WinchPlugin> p(new WinchPlugin());
+  p->library_hash_ = hash;
   // a path with a slash makes dlopen take exactly that file, never a search path
   const std::string exact = path.find('/') == std::string::npos ? "./" + path : path;
   p->library_ = dlopen(exact.c_str(), RTLD_NOW | RTLD_LOCAL);
@@ -49,7 +159,7 @@ std::unique_ptr<WinchPlugin> WinchPlugin::Load(const std::string& path) {
 
 std::unique_ptr<WinchPlugin> WinchPlugin::FromTable(const hs_winch_plugin* table) {
   std::unique_ptr<WinchPlugin> p(new WinchPlugin());
-  p->Adopt(table, table && table->name ? table->name : "built-in plugin");
+  p->Adopt(table, "built-in plugin");
   return p;
 }
 
@@ -78,8 +188,7 @@ void WinchPlugin::InitWith(const std::function<int(void*, char*, std::size_t)>& 
 std::optional<hs_winch_drum> WinchPlugin::Drum() const {
   hs_winch_drum d{};
   if (!table_.drum || table_.drum(state_, &d) != 1) return std::nullopt;
-  if (!(d.reflected_inertia_kg > 0.0) || !(d.reflected_damping_Nspm >= 0.0))
-    throw PluginError(name_ + ": drum needs a reflected inertia > 0 and a damping >= 0");
+  CheckDrum(d, where_);
   return d;
 }
 

@@ -23,11 +23,40 @@ class PluginError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// The FNV-1a 64 hash of a plugin library's bytes, 16 hex digits (what a checkpoint
+/// records of the library its run loaded). Throws PluginError when the path is not a
+/// regular file of at most 1 GiB or cannot be read.
+std::string PluginLibraryHash(const std::string& path);
+
+/// Bounds on what a plugin's table may declare (src/plugin/plugin_host.cc checks them).
+inline constexpr std::size_t kPluginNameMaxBytes = 128;
+inline constexpr std::size_t kTelemetryNameMaxBytes = 64;
+inline constexpr int kTelemetryMaxCount = 256;
+inline constexpr std::size_t kPluginStateMaxBytes = std::size_t{1} << 30;  // 1 GiB
+inline constexpr double kDrumMaxReflectedInertia_kg = 1e12;
+inline constexpr double kDrumMaxReflectedDamping_Nspm = 1e12;
+
+/// The table as the host keeps it: the fields of `table`'s ABI version copied, the newer
+/// ones zero, after checking every field before any is used: the version, the name
+/// (non-NULL, at most kPluginNameMaxBytes printable characters), state_bytes (at most
+/// kPluginStateMaxBytes), init and step present, save_state and restore_state both or
+/// neither, telemetry_count in 0..kTelemetryMaxCount with telemetry_names and telemetry
+/// present when it is not 0, and each telemetry name non-NULL, distinct, at most
+/// kTelemetryNameMaxBytes of letters, digits, '_' or '.' (a CSV column). Throws
+/// PluginError "WHERE: FIELD: ..." (WHERE: the plugin's path).
+hs_winch_plugin CheckedPluginTable(const hs_winch_plugin* table, const std::string& where);
+/// The drum a plugin asks for, checked: reflected_inertia_kg finite, > 0 and at most
+/// kDrumMaxReflectedInertia_kg; reflected_damping_Nspm finite, >= 0 and at most
+/// kDrumMaxReflectedDamping_Nspm. Throws PluginError "WHERE: drum.FIELD: ...".
+void CheckDrum(const hs_winch_drum& drum, const std::string& where);
+
 class WinchPlugin {
  public:
   /// dlopen(RTLD_NOW | RTLD_LOCAL) of exactly `path` (no search path), then the entry
-  /// point and the ABI version (1 to 3). Throws PluginError with dlerror()'s text.
-  static std::unique_ptr<WinchPlugin> Load(const std::string& path);
+  /// point and its table (CheckedPluginTable). Throws PluginError with dlerror()'s text.
+  /// With `expected_hash` set, the library's bytes are hashed before dlopen and a
+  /// library whose hash differs is refused without being loaded (a resumed checkpoint).
+  static std::unique_ptr<WinchPlugin> Load(const std::string& path, const std::string& expected_hash = "");
   /// A plugin compiled into heavesim itself (the built-in drive and controllers).
   static std::unique_ptr<WinchPlugin> FromTable(const hs_winch_plugin* table);
   ~WinchPlugin();
@@ -41,12 +70,16 @@ class WinchPlugin {
   /// state buffer and an error buffer and returns 0 on success (the built-in plugin).
   void InitWith(const std::function<int(void* state, char* error, std::size_t error_bytes)>& init);
   /// The drum the plugin asks for after init (ABI 3), or none: a kinematic winch.
-  /// Throws PluginError on a drum without positive inertia.
+  /// Throws PluginError on a drum CheckDrum refuses.
   std::optional<hs_winch_drum> Drum() const;
   /// False when the plugin asked to stop.
   bool Step(const hs_winch_measurements& in, hs_winch_command& out);
 
   const std::string& name() const { return name_; }
+  /// The library's file (or the built-in plugin's name) and, for a library, the
+  /// FNV-1a 64 hash of its bytes as 16 hex digits as they were when it was loaded.
+  const std::string& where() const { return where_; }
+  const std::string& library_hash() const { return library_hash_; }
   std::uint32_t abi_version() const { return table_.abi_version; }
   const std::vector<std::string>& telemetry_names() const { return telemetry_names_; }
   /// The plugin's telemetry now (telemetry_names().size() values).
@@ -68,6 +101,8 @@ class WinchPlugin {
   void* state_ = nullptr;
   bool initialised_ = false;
   std::string name_;
+  std::string where_;
+  std::string library_hash_;
   std::vector<std::string> telemetry_names_;
   std::vector<double> telemetry_;
 };

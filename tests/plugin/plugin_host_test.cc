@@ -1,6 +1,6 @@
 // The plugin ABI from the host's side: the example user plugin loads and runs; a
-// missing file, a missing entry point, a wrong ABI version and a failing init each
-// give a PluginError that says which.
+// missing file, a missing entry point, a wrong ABI version, a failing init and each
+// field of a table that breaks the ABI give a PluginError that says which.
 #include "plugin/plugin_host.h"
 
 #include "plugin/builtin/builtin_winch.h"
@@ -8,8 +8,14 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <limits>
 #include <string>
 #include <vector>
+
+#include "../app/cli_util.h"
 
 namespace heavesim {
 namespace {
@@ -127,6 +133,107 @@ TEST(PluginHostTest, AbiVersionMismatch) {
 TEST(PluginHostTest, FailingInitCarriesThePluginsMessage) {
   EXPECT_NE(ErrorOf(Built("tests/libfailing_init_plugin.so")).find("init failed: gain must be > 0, got -1"),
             std::string::npos);
+}
+
+// tests/plugin/bad_table_plugin.c with the fault HEAVESIM_BAD_TABLE selects: the error
+// of loading, initialising and asking for the drum, or "" when all three pass
+std::string BadTableError(const std::string& fault) {
+  setenv("HEAVESIM_BAD_TABLE", fault.c_str(), 1);
+  const std::string error = [] {
+    try {
+      auto p = WinchPlugin::Load(Built("tests/libbad_table_plugin.so"));
+      p->Init("", 1, 25.0, 1000.0);
+      p->Drum();
+    } catch (const PluginError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  }();
+  unsetenv("HEAVESIM_BAD_TABLE");
+  return error;
+}
+
+TEST(PluginTableTest, EachBrokenFieldIsRefusedByName) {
+  const std::string path = Built("tests/libbad_table_plugin.so");
+  EXPECT_EQ(BadTableError("none"), "");  // the same plugin, unbroken, loads
+  const std::vector<std::pair<std::string, std::string>> faults = {
+      {"telemetry_names_null", "telemetry_names: is NULL with telemetry_count 3"},
+      {"telemetry_name_null", "telemetry_names[1]: is NULL"},
+      {"telemetry_count_huge", "telemetry_count: must be in 0..256, got 1000000"},
+      {"telemetry_comma", "telemetry_names[1]: has character 44 at 1"},
+      {"telemetry_repeated", "telemetry_names[2]: \"a_m\" repeats telemetry_names[0]"},
+      {"state_bytes_max", "state_bytes: must be at most 1073741824, got " +
+                              std::to_string(std::numeric_limits<std::size_t>::max())},
+      {"name_null", "name: is NULL"},
+      {"name_long", "name: is longer than 128 characters"},
+      {"step_null", "step: is NULL"},
+      {"save_without_restore", "restore_state: is NULL while save_state is set"},
+      {"drum_inertia_inf", "drum.reflected_inertia_kg: must be finite, > 0 and at most 1e+12, got inf"},
+      {"drum_damping_nan", "drum.reflected_damping_Nspm: must be finite, >= 0 and at most 1e+12, got nan"},
+  };
+  for (const auto& [fault, message] : faults) {
+    // the path first, then the field and what is wrong with it
+    const std::string error = BadTableError(fault);
+    EXPECT_EQ(error.rfind(path + ": " + message, 0), 0u) << fault << ": " << error;
+  }
+}
+
+TEST(PluginTableTest, AVersionOneTableIsReadOnlyAsFarAsItGoes) {
+  // oracle: the v1 table's size; the bytes after it are never read (here: they are
+  // garbage that would fail the save/restore pairing rule if they were)
+  static int (*const init)(void*, const char*, uint64_t, double, double, char*, size_t) =
+      [](void*, const char*, uint64_t, double, double, char*, size_t) { return 0; };
+  static int (*const step)(void*, const hs_winch_measurements*, hs_winch_command*) =
+      [](void*, const hs_winch_measurements*, hs_winch_command*) { return 0; };
+  std::vector<unsigned char> bytes(sizeof(hs_winch_plugin), 0xA5);
+  hs_winch_plugin v1{};
+  v1.abi_version = 1;
+  v1.name = "v1";
+  v1.state_bytes = 8;
+  v1.init = init;
+  v1.step = step;
+  std::memcpy(bytes.data(), &v1, HEAVESIM_WINCH_V1_TABLE_BYTES);
+  const hs_winch_plugin t = CheckedPluginTable(reinterpret_cast<const hs_winch_plugin*>(bytes.data()), "v1.so");
+  EXPECT_EQ(t.save_state, nullptr);
+  EXPECT_EQ(t.drum, nullptr);
+  EXPECT_EQ(t.state_format_version, 0u);
+}
+
+TEST(PluginTableTest, LibraryHashIsOfTheFileAndRefusesAnother) {
+  const std::string ideal = Built("libideal_winch.so"), v1 = Built("tests/libreckless_v1_plugin.so");
+  const std::string h = PluginLibraryHash(ideal);
+  EXPECT_EQ(h.size(), 16u);
+  EXPECT_EQ(h, PluginLibraryHash(ideal));
+  EXPECT_NE(h, PluginLibraryHash(v1));
+  EXPECT_EQ(WinchPlugin::Load(ideal, h)->library_hash(), h);
+  try {
+    WinchPlugin::Load(v1, h);
+    ADD_FAILURE() << "a library of another hash loaded";
+  } catch (const PluginError& e) {
+    EXPECT_NE(std::string(e.what()).find(PluginLibraryHash(v1)), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(h), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(PluginLibraryHash(std::string(HEAVESIM_BUILD_DIR_FOR_TESTS)), PluginError);  // a folder
+}
+
+TEST(PluginTableTest, TheRunCommandRefusesABrokenTableBeforeWritingAnything) {
+  // the crashes: rc 139, rc 1 and rc 134 (after the outputs were opened) before
+  const std::filesystem::path dir = testing::TempDir("bad_table_cli");
+  const std::string path = Built("tests/libbad_table_plugin.so");
+  for (const auto& [fault, field] : std::vector<std::pair<std::string, std::string>>{
+           {"telemetry_names_null", "telemetry_names"},
+           {"telemetry_name_null", "telemetry_names[1]"},
+           {"state_bytes_max", "state_bytes"},
+           {"drum_inertia_inf", "drum.reflected_inertia_kg"}}) {
+    const std::filesystem::path out = dir / fault;
+    const auto r = testing::Heavesim("run " + testing::Scenario("scenarios/paper/case1.yaml") +
+                                         " --set duration_s=1 --set control.controller=none --set control.plugin=" +
+                                         path + " --out " + out.string(),
+                                     "HEAVESIM_BAD_TABLE=" + fault);
+    EXPECT_EQ(r.exit_code, 2) << fault << ": " << r.output;
+    EXPECT_NE(r.output.find(path + ": " + field + ":"), std::string::npos) << fault << ": " << r.output;
+    EXPECT_FALSE(std::filesystem::exists(out)) << fault;
+  }
 }
 
 }  // namespace
