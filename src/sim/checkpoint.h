@@ -1,50 +1,25 @@
 // Checkpoints: a run's Data at one step, written so that resuming it gives exactly the
-// run that was not stopped. The file is versioned and checksummed:
-//   "HEAVESIM-CHECKPOINT\n"  magic (20 bytes)
-//   u32 format version, string heavesim version,
-//   string resolved scenario YAML, string its source path, string its hash without
-//   duration_s, i64 step, bytes Data (sim/data.h SaveData),
-//   u64 FNV-1a 64 of everything before it
-// A truncated, corrupted, other-version or other-scenario file is refused with a
-// CheckpointError (the command line exits 2), never half-applied.
+// run that was not stopped. The file's layout and its bounded reading are in
+// sim/checkpoint_file.h; here a Model and its Data go in and come out. A checkpoint that
+// is not this run's (another scenario, another build of its winch plugin) is refused
+// with a CheckpointError before anything it names is loaded.
 #pragma once
 
-#include <cstdint>
-#include <stdexcept>
-#include <string>
-#include <vector>
-
+#include "sim/checkpoint_file.h"
 #include "sim/data.h"
 #include "sim/model.h"
 
 namespace heavesim {
 
-class CheckpointError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
-
-inline constexpr std::uint32_t kCheckpointFormatVersion = 5;  // 2: the drum joint; 3: the host's deviation limits; 4: peak power; 5: the radiation memory
-
-struct Checkpoint {
-  std::string heavesim_version;
-  std::string scenario_yaml;     // the resolved scenario the run was made from
-  std::string scenario_source;   // its file (relative paths in it resolve from there)
-  std::string scenario_hash;     // ScenarioHashWithoutDuration
-  long step = 0;
-  std::vector<std::uint8_t> data;
-};
-
-/// The scenario's content hash with its duration left out: a resumed run may run longer,
-/// anything else changed makes the checkpoint another run's.
-std::string ScenarioHashWithoutDuration(const Scenario& scenario);
-
 /// Throws CheckpointError (and PluginError when the winch plugin cannot save).
 void WriteCheckpoint(const std::string& path, const Model& model, const Data& data);
-/// Throws CheckpointError naming what is wrong with the file.
-Checkpoint ReadCheckpoint(const std::string& path);
-/// Throws CheckpointError when the scenario is not the checkpoint's (duration aside)
-/// or the run would end before the checkpoint; restores the Data otherwise.
+/// Before the Model is compiled (which loads the winch plugin): throws CheckpointError
+/// when `scenario` is not the checkpoint's (duration aside), or when the plugin library
+/// it names is not the one the checkpoint was written with (both hashes in the message).
+void CheckResumable(const Checkpoint& checkpoint, const Scenario& scenario);
+/// Throws CheckpointError when the scenario is not the checkpoint's (duration aside),
+/// the loaded plugin is not the checkpoint's, or the run would end before the
+/// checkpoint; restores the Data otherwise.
 void ResumeFrom(const Checkpoint& checkpoint, const Model& model, Data& data);
 
 }  // namespace heavesim

@@ -2,8 +2,10 @@
 
 #include "sim/lift_summary.h"
 
+#include <cstdio>
 #include <cstring>
 #include <new>
+#include <sstream>
 #include <type_traits>
 
 namespace heavesim {
@@ -52,11 +54,68 @@ Data& Data::operator=(Data&&) noexcept = default;
 namespace {
 constexpr std::uint32_t kDataTag = 0x44415441;  // "DATA"
 constexpr std::uint32_t kEndTag = 0x454e4421;   // "END!"
+
+std::uint64_t Fnv1a64(const std::string& s) {
+  std::uint64_t h = 0xcbf29ce484222325ULL;
+  for (const char c : s) {
+    h ^= static_cast<unsigned char>(c);
+    h *= 0x100000001b3ULL;
+  }
+  return h;
+}
+
+// a bool's byte as it was saved (a struct's bools are restored with its bytes)
+void CheckFlag(const bool& flag, const char* what) {
+  unsigned char byte;
+  std::memcpy(&byte, &flag, 1);
+  if (byte > 1) throw StateError(std::string("saved state: ") + what + " is " + std::to_string(byte) + ", not a flag");
+}
+
+void CheckCount(long n, const char* what) {
+  if (n < 0) throw StateError(std::string("saved state: ") + what + " is " + std::to_string(n) + ", a count must be >= 0");
+}
+
+// the statistics are restored as their bytes: their flags and counts must be ones a run makes
+void CheckStatistics(const RunStatistics& st) {
+  CheckFlag(st.rope.slack, "rope.slack");
+  CheckCount(st.rope.slack_events, "rope.slack_events");
+  CheckFlag(st.lift.landed, "lift.landed");
+  CheckCount(st.lift.steps, "lift.steps");
+  CheckFlag(st.lift.slack.slack, "lift.slack.slack");
+  CheckFlag(st.lift.slack.started, "lift.slack.started");
+  CheckCount(st.lift.slack.slack_events, "lift.slack.slack_events");
+  CheckCount(st.lift.slack.snap_loads, "lift.slack.snap_loads");
+  if (st.last_output_step < -1) throw StateError("saved state: last_output_step is " + std::to_string(st.last_output_step));
+  for (const RunningStats* r : {&st.load_heave_m, &st.tip_heave_m, &st.hull_heave_m, &st.tension_N, &st.alpha_rad,
+                                &st.beta_rad, &st.waves_m, &st.load_error_m, &st.drift_m})
+    CheckCount(r->count(), "a statistic's sample count");
+  for (const RunningStats& r : st.load_error_by_window_m) CheckCount(r.count(), "a window's sample count");
+  const WinchLimitCounter& w = st.winch;
+  for (const long n : {w.periods, w.w_violations, w.dw_violations, w.w_over, w.dw_over, w.w_cap_violations, w.dw_cap_violations})
+    CheckCount(n, "a winch limit count");
+  CheckFlag(w.has_length, "winch.has_length");
+  CheckFlag(w.has_w, "winch.has_w");
+  for (const long n : {st.drive.control_steps, st.drive.w_reported_violations, st.drive.dw_reported_violations})
+    CheckCount(n, "a drive count");
+}
+
 }  // namespace
+
+std::string ScenarioHashWithoutDuration(const Scenario& s) {
+  // the resolved text has one top-level `duration_s:` line (keys sorted, unindented)
+  std::istringstream in(s.resolved_yaml);
+  std::string kept;
+  for (std::string line; std::getline(in, line);)
+    if (line.rfind("duration_s:", 0) != 0) kept += line + "\n";
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(Fnv1a64(kept)));
+  return hex;
+}
 
 std::vector<std::uint8_t> SaveData(const Model& model, const Data& data) {
   StateWriter w;
   w.Tag(kDataTag);
+  w.PutString(ScenarioHashWithoutDuration(model.scenario));
   data.engine->SaveState(w);
   w.Put(data.hydro.last);
   w.Put(data.hydro.previous);
@@ -86,10 +145,15 @@ std::vector<std::uint8_t> SaveData(const Model& model, const Data& data) {
 void RestoreData(const Model& model, Data& data, const std::vector<std::uint8_t>& bytes) {
   StateReader r(bytes);
   r.ExpectTag(kDataTag, "the start");
+  const std::string model_hash = r.GetString();
+  if (model_hash != ScenarioHashWithoutDuration(model.scenario))
+    throw StateError("saved state is of another Model (scenario hash " + model_hash.substr(0, 16) + ", this Model's " +
+                     ScenarioHashWithoutDuration(model.scenario) + ")");
   data.engine->LoadState(r);
   for (Wrench* w : {&data.hydro.last, &data.hydro.previous, &data.hydro.applied}) r.Get(*w);
   r.Get(data.hydro.has_previous);
   r.Get(data.hydro.updates);
+  CheckCount(data.hydro.updates, "hydro.updates");
   if ((r.Get<std::uint8_t>() != 0) != bool(data.cummins))
     throw StateError("checkpoint and scenario disagree on whether the hull has a radiation memory");
   if (data.cummins) data.cummins->LoadState(r);
@@ -97,7 +161,9 @@ void RestoreData(const Model& model, Data& data, const std::vector<std::uint8_t>
   r.Get(data.load_z0_m);
   r.Get(data.tip_z0_m);
   r.Get(data.hull_start_m);
-  r.Get(data.stats);
+  RunStatistics stats = r.Get<RunStatistics>();
+  CheckStatistics(stats);
+  std::memcpy(static_cast<void*>(&data.stats), &stats, sizeof stats);
   const bool winch = r.Get<std::uint8_t>() != 0;
   if (winch != bool(data.winch)) throw StateError("checkpoint and scenario disagree on whether the winch is driven");
   if (data.winch) data.winch->LoadState(r);

@@ -88,9 +88,16 @@ class Data {
   RunStatistics stats;
 };
 
-/// The Data's state as bytes, and back into a Data made from the same Model. Throws
-/// StateError when the bytes do not fit the Model (other version, other scenario) and
-/// CheckpointUnsupported when a winch plugin cannot save its state.
+/// The scenario's content hash with its duration left out, 16 hex digits: a resumed run
+/// may run longer, anything else changed makes saved state another Model's.
+std::string ScenarioHashWithoutDuration(const Scenario& scenario);
+
+/// The Data's state as bytes, and back into a Data made from the same Model. The bytes
+/// carry the Model's ScenarioHashWithoutDuration; RestoreData checks it, and every
+/// index, count, size and flag it restores, and throws StateError (before a block's
+/// state is changed when that block's own checks fail, but a Data whose restore threw is
+/// left part restored: make a new one). SaveData throws PluginError when a winch plugin
+/// cannot save its state.
 std::vector<std::uint8_t> SaveData(const Model& model, const Data& data);
 void RestoreData(const Model& model, Data& data, const std::vector<std::uint8_t>& bytes);
 

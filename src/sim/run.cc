@@ -221,6 +221,8 @@ nlohmann::ordered_json Summary(const Model& model, const Data& data, const RunOu
 
 RunResult RunScenario(const Scenario& scenario, const RunOptions& options) {
   const auto wall_start = std::chrono::steady_clock::now();
+  // a checkpoint of another scenario or plugin build is refused before the Model loads its plugin
+  if (options.resume) CheckResumable(*options.resume, scenario);
   CompileOptions compile;
   compile.passive = options.passive;
   compile.hydro_database = options.hydro_database;

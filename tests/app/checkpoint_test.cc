@@ -3,8 +3,13 @@
 // exit 2 and a message, never a crash or a silently different run.
 #include <gtest/gtest.h>
 
+#include <sys/stat.h>
+
 #include <string>
 #include <vector>
+
+#include "plugin/plugin_host.h"
+#include "sim/checkpoint_file.h"
 
 #include <nlohmann/json.hpp>
 
@@ -157,6 +162,13 @@ TEST(CheckpointTest, DamagedOrForeignFilesAreRefusedWithExitTwo) {
       {write("empty.ckpt", ""), "not a HeaveSim checkpoint"},
       {write("text.ckpt", "duration_s: 5\n"), "not a HeaveSim checkpoint"},
       {(dir / "missing.ckpt").string(), "cannot open"},
+      // the right checksum over a body that does not parse
+      {write("malformed.ckpt", [&] {
+         heavesim::Checkpoint c;
+         c.scenario_hash = "x";
+         c.plugin_path = "/tmp/p.so";  // a library without its hash
+         return heavesim::CheckpointFileBytes(c);
+       }()), "checkpoint is malformed"},
   };
   for (const auto& [path, message] : cases) {
     const auto r = Heavesim("run " + s + " --set duration_s=4 --resume " + path + " --out " + (dir / "out").string());
@@ -164,6 +176,72 @@ TEST(CheckpointTest, DamagedOrForeignFilesAreRefusedWithExitTwo) {
     EXPECT_NE(r.output.find(message), std::string::npos) << path << ": " << r.output;
     EXPECT_FALSE(fs::exists(dir / "out")) << path;
   }
+}
+
+TEST(CheckpointTest, WhatIsNotARegularFileOfBoundedSizeIsRefusedUnread) {
+  // the issue's: --resume /dev/zero read without bound, --resume DIR exited 1
+  const fs::path dir = TempDir("checkpoint_kinds");
+  const fs::path fifo = dir / "fifo", big = dir / "big.ckpt";
+  ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);  // opening it would wait for a writer
+  std::ofstream(big, std::ios::binary) << "HEAVESIM-CHECKPOINT\n";
+  fs::resize_file(big, std::uintmax_t{300} << 20);  // sparse: 300 MiB of zeros
+  const std::string s = Scenario("scenarios/paper/case1.yaml");
+  for (const auto& [path, message] : std::vector<std::pair<std::string, std::string>>{
+           {"/dev/zero", "is not a regular file"},
+           {fifo.string(), "is not a regular file"},
+           {dir.string(), "is a folder"},
+           {big.string(), "is 314572800 bytes, more than a checkpoint's limit of 268435456 bytes"}}) {
+    const auto r = Heavesim("run " + s + " --resume " + path + " --out " + (dir / "out").string());
+    EXPECT_EQ(r.exit_code, 2) << path << ": " << r.output;
+    EXPECT_NE(r.output.find(path + ": " + message), std::string::npos) << path << ": " << r.output;
+    EXPECT_FALSE(fs::exists(dir / "out")) << path;
+  }
+}
+
+TEST(CheckpointTest, ACheckpointIsCheckedBeforeThePluginItNamesIsLoaded) {
+  // tests/plugin/bad_table_plugin.c creates HEAVESIM_PLUGIN_MARKER when it is loaded
+  const fs::path dir = TempDir("checkpoint_plugin_hash");
+  const std::string built = std::string(HEAVESIM_BUILD_DIR_FOR_TESTS);
+  const fs::path plugin = dir / "plugin.so", marker = dir / "loaded";
+  const std::string env = "HEAVESIM_PLUGIN_MARKER=" + marker.string();
+  auto checkpoint_with = [&](const std::string& library, const std::string& name) {
+    fs::copy_file(library, plugin, fs::copy_options::overwrite_existing);
+    const fs::path ckpt = dir / (name + ".ckpt");
+    const auto r = Heavesim("run " + Scenario("scenarios/paper/case1.yaml") +
+                            " --set duration_s=2 --set control.controller=none --set control.plugin=" + plugin.string() +
+                            " --checkpoint-at 1 --checkpoint " + ckpt.string() + " --out " + (dir / name).string());
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    return ckpt;
+  };
+  auto resume = [&](const fs::path& ckpt, const std::string& name) {
+    fs::remove(marker);
+    return Heavesim("run --resume " + ckpt.string() + " --out " + (dir / name).string(), env);
+  };
+  // the oracle: a good checkpoint of the marker plugin resumes, and loads it
+  const fs::path own = checkpoint_with(built + "/tests/libbad_table_plugin.so", "own");
+  auto r = resume(own, "own_resumed");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(fs::exists(marker));
+  // one flipped byte: refused on its checksum, the plugin never loaded
+  std::string bytes = ReadFile(own);
+  bytes[bytes.size() / 3] ^= 0x20;
+  const fs::path flipped = dir / "flipped.ckpt";
+  std::ofstream(flipped, std::ios::binary) << bytes;
+  r = resume(flipped, "flipped_resumed");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("checksum mismatch"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(marker));
+  EXPECT_FALSE(fs::exists(dir / "flipped_resumed"));
+  // written with another library at the same path: refused naming both hashes, unloaded
+  const std::string ideal = built + "/libideal_winch.so";
+  const fs::path other = checkpoint_with(ideal, "other");
+  fs::copy_file(built + "/tests/libbad_table_plugin.so", plugin, fs::copy_options::overwrite_existing);
+  r = resume(other, "other_resumed");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find(heavesim::PluginLibraryHash(ideal)), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find(heavesim::PluginLibraryHash(plugin.string())), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(marker));
+  EXPECT_FALSE(fs::exists(dir / "other_resumed"));
 }
 
 TEST(CheckpointTest, PluginWithoutSaveStateCannotBeCheckpointed) {
