@@ -1,8 +1,11 @@
 // A byte archive for checkpoints: each stateful block writes its state into a
 // StateWriter and reads it back from a StateReader in the same order. Values are
 // copied bit for bit (a restored run continues with exactly the same numbers); the
-// reader checks every length and throws StateError rather than read past the end, so
-// a truncated or foreign buffer is refused, never half-applied silently.
+// reader checks every length and every bool's byte and throws StateError rather than read
+// past the end, so a truncated or foreign buffer is refused, never half-applied silently.
+// Each block's reader checks the indices and counts it restores (GetIndex) and reads a
+// vector whose size the block fixes with GetVectorOfSize, so that a refused buffer leaves
+// the block's sizes as they were.
 // The format is this machine's byte order: a checkpoint moves between runs of the same
 // build, not between architectures (the checkpoint header records the build).
 #pragma once
@@ -102,6 +105,9 @@ class StateReader {
   T Get() {
     static_assert(std::is_trivially_copyable_v<T>, "Get copies bits: ask for plain values");
     Need(sizeof(T));
+    // a bool's byte must be 0 or 1: any other is undefined behaviour once it is read as a bool
+    if constexpr (std::is_same_v<T, bool>)
+      if (data_[at_] > 1) throw StateError("checkpoint state: a flag of value " + std::to_string(data_[at_]));
     T value;
     std::memcpy(&value, data_ + at_, sizeof(T));
     at_ += sizeof(T);
@@ -133,6 +139,26 @@ class StateReader {
     const std::uint64_t n = Count(sizeof(T));
     v.resize(n);
     for (auto& x : v) Get(x);
+  }
+  /// A vector that must have the size `v` already has: read aside, then moved in.
+  template <typename T>
+  void GetVectorOfSize(std::vector<T>& v, const char* what) {
+    std::vector<T> read;
+    GetVector(read);
+    if (read.size() != v.size())
+      throw StateError(std::string("checkpoint state: ") + what + " of " + std::to_string(read.size()) + " values where the model has " +
+                       std::to_string(v.size()));
+    v = std::move(read);
+  }
+  /// An integer in [lo, hi], named in the error.
+  template <typename T>
+  T GetIndex(T lo, T hi, const char* what) {
+    static_assert(std::is_integral_v<T>);
+    const T v = Get<T>();
+    if (v < lo || v > hi)
+      throw StateError(std::string("checkpoint state: ") + what + " is " + std::to_string(v) + ", outside " + std::to_string(lo) +
+                       ".." + std::to_string(hi));
+    return v;
   }
   template <typename A, typename B>
   void GetDeque(std::deque<std::pair<A, B>>& d) {

@@ -1,6 +1,8 @@
 // Engine: saving and restoring the bodies bit for bit, and the checks of the Bullet build.
 #include <btBulletDynamicsCommon.h>
 
+#include <cmath>
+
 #include "engine/engine.h"
 #include "engine/engine_impl.h"
 
@@ -78,7 +80,7 @@ void Engine::LoadState(StateReader& in) {
   in.Get(previous_velocity);
   in.Get(m.last_tension_N);
   in.Get(state_.time_s);
-  in.Get(state_.steps);
+  state_.steps = in.GetIndex<long>(0, long{1} << 48, "the engine's step count");
   Vec3 acceleration;
   in.Get(acceleration);
   // ReadState derives the acceleration from the previous velocity: give it the saved one
@@ -97,7 +99,10 @@ void Engine::LoadState(StateReader& in) {
     in.Get(state_.load_added_mass_kg);
     in.Get(state_.load_hydro_force_N);
     // the Bullet mass the saved engine carried into its next step
-    mb.getLink(kLoadLink).m_mass = m.def.payload_mass_kg + state_.load_added_mass_kg;
+    const double mass_kg = m.def.payload_mass_kg + state_.load_added_mass_kg;
+    if (!std::isfinite(mass_kg) || !(mass_kg > 0.0))
+      throw StateError("checkpoint state: the load's mass with its added mass is " + std::to_string(mass_kg) + " kg");
+    mb.getLink(kLoadLink).m_mass = mass_kg;
   }
   if (m.def.seabed.enabled) in.Get(state_.load_contact_force_N);
 }

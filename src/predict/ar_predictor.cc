@@ -89,9 +89,16 @@ class ArPredictor final : public ReferencePredictor {
     in.GetMatrix(recent_);
     in.Get(mean_);
     in.Get(y_now_);
-    in.Get(k_now_);
-    in.Get(last_decimated_k_);
-    in.Get(count_);
+    const long big = long{1} << 48;  // k + horizon never overflows
+    const long k_now = in.GetIndex<long>(0, big, "the AR predictor's tick");
+    const long last = in.GetIndex<long>(0, k_now, "the AR predictor's last decimated tick");
+    count_ = in.GetIndex<long>(0, big, "the AR predictor's sample count");
+    // the model's iteration spans k_now - last: Observe keeps it under one decimation step
+    if (count_ > 0 && k_now - last >= decimation_)
+      throw StateError("checkpoint state: the AR predictor's ticks " + std::to_string(last) + " and " + std::to_string(k_now) +
+                       " are more than a decimation step apart");
+    k_now_ = k_now;
+    last_decimated_k_ = last;
   }
 
   void Predict(int horizon, double* out) const override {

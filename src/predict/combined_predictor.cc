@@ -97,12 +97,12 @@ class CombinedPredictor final : public ReferencePredictor {
   }
   void LoadState(StateReader& in) override {
     for (auto& p : parts_) p->LoadState(in);
-    for (auto& ring : previews_) {
-      const std::size_t size = ring.size();
-      in.GetVector(ring);
-      if (ring.size() != size) throw StateError("combined predictor: checkpoint horizon differs from the scenario's");
-    }
+    for (auto& ring : previews_) in.GetVectorOfSize(ring, "the combined predictor's previews");
     Scalars(*this, [&](auto& v) { in.Get(v); });
+    // the ring is indexed by tick: the last observation's is the one before ticks_
+    if (ticks_ < 0 || ticks_ > (long{1} << 48) || current_ != std::max(ticks_ - 1, 0L))
+      throw StateError("checkpoint state: the combined predictor's ticks " + std::to_string(ticks_) + " and " +
+                       std::to_string(current_) + " do not fit together");
   }
 
  private:

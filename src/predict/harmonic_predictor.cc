@@ -144,7 +144,7 @@ class HarmonicPredictor final : public ReferencePredictor {
   void LoadState(StateReader& in) override {
     in.GetMatrix(x_);
     in.GetMatrix(P_);
-    in.Get(k_now_);
+    k_now_ = in.GetIndex<long>(0, long{1} << 48, "the harmonic predictor's tick");
     in.Get(observed_);
   }
 

@@ -83,7 +83,7 @@ class OraclePredictor final : public ReferencePredictor {
     out.Put(observed_);
   }
   void LoadState(StateReader& in) override {
-    in.Get(index_);
+    index_ = in.GetIndex<long>(0, kMaxIndex, "the oracle's index");
     in.Get(offset_);
     in.Get(error_);
     in.Get(last_t_s_);
@@ -96,6 +96,7 @@ class OraclePredictor final : public ReferencePredictor {
   double period_s_;
   double offset_time_s_;
   double anchor_decay_;
+  static constexpr long kMaxIndex = long{1} << 48;  // index_ + horizon never overflows
   long index_ = 0;
   double offset_ = 0.0;
   double error_ = 0.0;  // y(k) - r(k) of the last observation

@@ -10,6 +10,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <deque>
+#include <limits>
 #include <utility>
 #include <vector>
 
@@ -59,10 +60,15 @@ class SensorChannel {
     in.Get(params_.noise_sigma);
     in.Get(rng_);
     in.Get(next_sample_s_);
-    in.GetDeque(history_);
+    std::deque<std::pair<double, double>> history;
+    in.GetDeque(history);
+    // the delay's interpolation searches the history by time: it must be in order
+    for (std::size_t i = 1; i < history.size(); ++i)
+      if (!(history[i - 1].first <= history[i].first)) throw StateError("checkpoint state: a sensor's history is out of order");
+    history_ = std::move(history);
     in.Get(held_);
     in.Get(has_value_);
-    in.Get(dropped_);
+    dropped_ = in.GetIndex<long>(0, std::numeric_limits<long>::max(), "a sensor's dropped sample count");
   }
 
  private:

@@ -174,19 +174,23 @@ void WinchLoop::LoadState(StateReader& in) {
   alpha_.LoadState(in);
   beta_.LoadState(in);
   predictor_->LoadState(in);
-  const std::size_t horizon = preview_.size();
-  in.GetVector(preview_);
-  if (preview_.size() != horizon) throw StateError("checkpoint preview horizon differs from the scenario's");
+  in.GetVectorOfSize(preview_, "the preview horizon");
   in.Get(measured_reference_m_);
   in.Get(preview_sq_sum_);
   in.Get(preview_n_);
+  if (preview_n_ < 0) throw StateError("checkpoint state: preview count " + std::to_string(preview_n_) + " < 0");
   const std::string name = in.GetString();
   const auto format = in.Get<std::uint32_t>();
   if (name != plugin_->name() || format != plugin_->state_format_version())
     throw StateError("checkpoint was written by winch plugin " + name + " (state format " + std::to_string(format) +
                      "), this run uses " + plugin_->name() + " (state format " +
                      std::to_string(plugin_->state_format_version()) + ")");
-  plugin_->RestoreState(in.GetBytes());
+  // a plugin that refuses its bytes refuses the state (Python's Data.restore: StateError)
+  try {
+    plugin_->RestoreState(in.GetBytes());
+  } catch (const PluginError& e) {
+    throw StateError(e.what());
+  }
 }
 
 }  // namespace heavesim

@@ -142,15 +142,31 @@ size_t SaveState(const void* state, void* buffer, size_t capacity) {
   }
 }
 
+// a DriveState restored as its bytes: its index, counts and flags must be ones a drive makes
+void CheckDriveState(const DriveState& s, const DriveParams& params) {
+  const auto flag = [](const bool& f, const char* what) {
+    unsigned char byte;
+    std::memcpy(&byte, &f, 1);
+    if (byte > 1) throw StateError(std::string("saved drive state: ") + what + " is " + std::to_string(byte) + ", not a flag");
+  };
+  flag(s.voltage_limited, "voltage_limited");
+  flag(s.current_limited, "current_limited");
+  if (s.next_change < 0 || static_cast<std::size_t>(s.next_change) > params.schedule.size())
+    throw StateError("saved drive state: next_change is " + std::to_string(s.next_change) + ", outside 0.." +
+                     std::to_string(params.schedule.size()) + " (the motor parameter changes)");
+  if (s.tick < 0 || s.voltage_limit_count < 0 || s.current_limit_count < 0)
+    throw StateError("saved drive state: a negative step count");
+}
+
 int RestoreState(void* state, const void* buffer, size_t bytes, char* error, size_t error_bytes) {
   auto* b = static_cast<Builtin*>(state);
   try {
     StateReader r(static_cast<const std::uint8_t*>(buffer), bytes);
-    b->drive->set_state(r.Get<DriveState>());
+    const DriveState drive = r.Get<DriveState>();
+    CheckDriveState(drive, b->drive->params());
+    b->drive->set_state(drive);
     b->controller->LoadState(r);
-    const std::size_t horizon = b->reference_rad.size();
-    r.GetVector(b->reference_rad);
-    if (b->reference_rad.size() != horizon) return Fail(error, error_bytes, "saved horizon differs from the scenario's");
+    r.GetVectorOfSize(b->reference_rad, "the saved horizon");
     r.Get(b->speed_command_rad_s);
     r.Get(b->saturated);
     r.Get(b->last);
