@@ -71,17 +71,32 @@ PreRunCache PreRunCacheOf(const std::string& case_dir, const Scenario& s) {
   return c;
 }
 
-// the cached pre-run, or null: none yet, another key, or bytes that do not read
+// the cached pre-run, or null: none yet (silently), or a file that is not one this key
+// wrote whole (another key, a damaged or cut file, not a file): a miss with a note on
+// stderr, and the case runs its own pre-run and writes the file again
 std::shared_ptr<const PassiveRun> ReadPreRun(const PreRunCache& c) {
+  constexpr std::uintmax_t kMaxBytes = std::uintmax_t{4} << 30;  // a day at 1 kHz is 0.7 GB of doubles
+  std::error_code ec;
+  const fs::file_status status = fs::status(c.path, ec);
+  if (ec || !fs::exists(status)) return nullptr;
+  const auto miss = [&](const std::string& why) -> std::shared_ptr<const PassiveRun> {
+    std::cerr << c.path << ": cached pre-run not used (" << why << "); running the pre-run again\n";
+    return nullptr;
+  };
+  if (!fs::is_regular_file(status)) return miss("not a regular file");
+  const std::uintmax_t size = fs::file_size(c.path, ec);
+  if (ec || size > kMaxBytes) return miss("larger than a pre-run can be");
   std::ifstream in(c.path, std::ios::binary);
-  if (!in) return nullptr;
-  const std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::vector<std::uint8_t> bytes(static_cast<std::size_t>(size));
+  if (!in.read(reinterpret_cast<char*>(bytes.data()), static_cast<std::streamsize>(size))) return miss("cannot read it");
   try {
     StateReader r(bytes);
-    if (r.GetString() != c.key) return nullptr;
-    return LoadPassiveRun(r.GetBytes());
-  } catch (const std::exception&) {
-    return nullptr;
+    if (r.GetString() != c.key) return miss("another pre-run's key");
+    auto run = LoadPassiveRun(r.GetBytes());
+    if (!r.AtEnd()) return miss("bytes after the pre-run");
+    return run;
+  } catch (const std::exception& e) {
+    return miss(e.what());
   }
 }
 

@@ -1,5 +1,6 @@
 #include "sim/pre_run.h"
 
+#include <cstring>
 #include <sstream>
 #include <stdexcept>
 #include <utility>
@@ -192,8 +193,18 @@ std::string PassivePreRunKey(const Scenario& s) {
 
 namespace {
 constexpr std::uint32_t kPassiveRunTag = 0x50415353;  // "PASS"
-constexpr std::uint32_t kPassiveRunVersion = 1;
+constexpr std::uint32_t kPassiveRunVersion = 2;  // 2: the checksum at the end
 constexpr std::uint32_t kPassiveRunEnd = 0x454e4421;  // "END!"
+
+// FNV-1a 64 of the bytes before it (a cache's integrity, not a security hash)
+std::uint64_t PassiveRunChecksum(const std::uint8_t* p, std::size_t n) {
+  std::uint64_t h = 0xcbf29ce484222325ULL;
+  for (std::size_t i = 0; i < n; ++i) {
+    h ^= p[i];
+    h *= 0x100000001b3ULL;
+  }
+  return h;
+}
 }  // namespace
 
 std::vector<std::uint8_t> SavePassiveRun(const PassiveRun& run) {
@@ -209,11 +220,19 @@ std::vector<std::uint8_t> SavePassiveRun(const PassiveRun& run) {
   w.Put(run.stats_);
   w.PutString(run.stopped_by_);
   w.Tag(kPassiveRunEnd);
+  w.Put(PassiveRunChecksum(w.bytes().data(), w.bytes().size()));
   return w.bytes();
 }
 
 std::shared_ptr<const PassiveRun> LoadPassiveRun(const std::vector<std::uint8_t>& bytes) {
-  StateReader r(bytes);
+  // the checksum first: a damaged or cut file is refused whole, whatever its fields say
+  std::uint64_t stored = 0;
+  if (bytes.size() < sizeof stored) throw StateError("passive pre-run: truncated");
+  const std::size_t body = bytes.size() - sizeof stored;
+  std::memcpy(&stored, bytes.data() + body, sizeof stored);
+  if (PassiveRunChecksum(bytes.data(), body) != stored)
+    throw StateError("passive pre-run: checksum mismatch (truncated or corrupted)");
+  StateReader r(bytes.data(), body);
   r.ExpectTag(kPassiveRunTag, "the passive pre-run's start");
   if (r.Get<std::uint32_t>() != kPassiveRunVersion) throw StateError("passive pre-run: another format version");
   // a finished record is read only up to its end: room for its n ticks is all it needs
@@ -225,6 +244,10 @@ std::shared_ptr<const PassiveRun> LoadPassiveRun(const std::vector<std::uint8_t>
   out->record_.reference_m.assign(out->reference_.begin(), out->reference_.begin() + n);
   r.Get(out->record_.reference_std_m);
   r.Get(out->stats_);
+  for (const RunningStats* s : {&out->stats_.load_error_m, &out->stats_.boom_tip_heave_m})
+    if (s->count() < 0) throw StateError("passive pre-run: a negative sample count");
+  for (const RunningStats& s : out->stats_.load_error_by_window_m)
+    if (s.count() < 0) throw StateError("passive pre-run: a negative sample count");
   out->stopped_by_ = r.GetString();
   r.ExpectTag(kPassiveRunEnd, "the passive pre-run's end");
   if (!r.AtEnd()) throw StateError("passive pre-run: bytes after its end");

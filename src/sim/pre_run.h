@@ -117,7 +117,8 @@ std::string PassivePreRunKey(const Scenario& scenario);
 /// back: a pre-run that another process made stands in for one run here, and the driven
 /// run on it writes the same bytes (tests/sim/passive_run_test.cc,
 /// tests/campaign/case_run_test.cc). Save waits for the end and rethrows what stopped
-/// the pre-run; Load throws StateError on bytes it did not write.
+/// the pre-run; the bytes end with a checksum of the rest, and Load throws StateError on
+/// bytes it did not write (a checksum that disagrees, a field out of its bounds).
 std::vector<std::uint8_t> SavePassiveRun(const PassiveRun& run);
 std::shared_ptr<const PassiveRun> LoadPassiveRun(const std::vector<std::uint8_t>& bytes);
 

@@ -87,13 +87,31 @@ TEST(CaseRun, AnUnreadablePreRunIsAMissNotAnError) {
   const fs::path file = fs::directory_iterator(out / "pre-runs")->path();
   const std::string good = Slurp(file);
   std::string source;
-  // cut short, and the right length with one byte changed in the key
-  for (const std::string& bad : {good.substr(0, good.size() / 2), std::string(good).replace(20, 1, "#")}) {
+  // the oracle: the case's metrics on its own pre-run
+  ASSERT_EQ(RunCaseDirectory(pi), 0);
+  const std::string own_metrics = Slurp(fs::path(pi) / "metrics.json");
+  // one bit of the recorded reference flipped: the record reads, but the checksum does
+  // not agree (a reader without it would drive the case on a wrong reference)
+  std::string flipped = good;
+  flipped[good.size() / 2] ^= 0x01;
+  // cut short, the right length with one byte changed in the key, one bit flipped
+  for (const std::string& bad : {good.substr(0, good.size() / 2), std::string(good).replace(20, 1, "#"), flipped}) {
     Spit(file, bad);
+    ::testing::internal::CaptureStderr();
     ASSERT_EQ(RunCaseDirectory(pi), 0);
+    const std::string note = ::testing::internal::GetCapturedStderr();
+    EXPECT_NE(note.find("cached pre-run not used"), std::string::npos) << note;
     SummaryWithoutTiming(pi, &source);
     EXPECT_EQ(source, "own");
+    EXPECT_EQ(Slurp(fs::path(pi) / "metrics.json"), own_metrics);
+    EXPECT_EQ(Slurp(file), good);  // the case wrote the pre-run again
   }
+  // a folder where the file would be: a miss too
+  fs::remove(file);
+  fs::create_directories(file);
+  ASSERT_EQ(RunCaseDirectory(pi), 0);
+  SummaryWithoutTiming(pi, &source);
+  EXPECT_EQ(source, "own");
   fs::remove_all(out);
 }
 

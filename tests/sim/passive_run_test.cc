@@ -132,6 +132,12 @@ TEST(PassiveRunTest, ASavedPreRunLoadsAsTheSameRecordAndDrivesTheSameRun) {
     const std::vector<std::uint8_t> cut(bytes.begin(), bytes.begin() + static_cast<long>(keep));
     EXPECT_THROW(LoadPassiveRun(cut), StateError) << keep << " bytes";
   }
+  // and so is a flipped bit anywhere, a recorded reference value's included (the checksum)
+  for (std::size_t at = 0; at < bytes.size(); at += 97) {
+    std::vector<std::uint8_t> flipped = bytes;
+    flipped[at] ^= 0x04;
+    EXPECT_THROW(LoadPassiveRun(flipped), StateError) << "byte " << at;
+  }
 }
 
 TEST(PassiveRunTest, ARunThatEndsFirstDoesNotWaitForItsPreRun) {
