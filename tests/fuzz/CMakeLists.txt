@@ -65,3 +65,17 @@ target_compile_definitions(scenario_fuzzer PRIVATE
 
 # libFuzzer writes the inputs it finds into the first corpus folder it is given
 file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/corpus)
+
+# the plugin host's check of a winch plugin's table (src/plugin/plugin_host.cc alone)
+add_executable(plugin_table_fuzzer plugin_table_fuzzer.cc ${HEAVESIM_ROOT}/src/plugin/plugin_host.cc)
+target_include_directories(plugin_table_fuzzer PRIVATE ${HEAVESIM_ROOT}/src ${HEAVESIM_ROOT}/src/plugin/include)
+target_compile_options(plugin_table_fuzzer PRIVATE -fsanitize=fuzzer ${HEAVESIM_FUZZ_FLAGS})
+target_link_options(plugin_table_fuzzer PRIVATE -fsanitize=fuzzer ${HEAVESIM_FUZZ_FLAGS})
+target_link_libraries(plugin_table_fuzzer PRIVATE ${CMAKE_DL_LIBS})
+
+# the checkpoint file's parser (src/sim/checkpoint_file.cc alone)
+add_executable(checkpoint_fuzzer checkpoint_fuzzer.cc ${HEAVESIM_ROOT}/src/sim/checkpoint_file.cc)
+target_include_directories(checkpoint_fuzzer PRIVATE ${HEAVESIM_ROOT}/src)
+target_compile_options(checkpoint_fuzzer PRIVATE -fsanitize=fuzzer ${HEAVESIM_FUZZ_FLAGS})
+target_link_options(checkpoint_fuzzer PRIVATE -fsanitize=fuzzer ${HEAVESIM_FUZZ_FLAGS})
+target_link_libraries(checkpoint_fuzzer PRIVATE Eigen3::Eigen)

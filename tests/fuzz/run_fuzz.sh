@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
-# Builds the scenario loader's libFuzzer target and runs it for SECONDS (default 60),
+# Builds the libFuzzer targets and runs the scenario loader's for SECONDS (default 60),
 # seeded with every file under scenarios/ and tests/bad_scenarios/, copied into a fresh
-# corpus folder. Exits non-zero when the fuzzer finds a crash, a leak, undefined
+# corpus folder; then the plugin table and checkpoint targets, SECONDS each, from empty
+# corpus folders. Exits non-zero when the fuzzer finds a crash, a leak, undefined
 # behaviour, a timeout or an out-of-memory input; the input is left as
 # $BUILD/artifacts/crash-* (or leak-, timeout-, oom-) for `scenario_fuzzer FILE` to replay.
 #
@@ -39,6 +40,15 @@ status=0
   -rss_limit_mb=2048 -print_final_stats=1 -dict="$root/tests/fuzz/scenario.dict" \
   -artifact_prefix="$build/artifacts/" "${parallel[@]}" \
   ${FUZZ_ARGS:-} "$corpus" || status=$?
+
+# the plugin table and checkpoint targets: no seeds, each its own fresh corpus
+for target in plugin_table_fuzzer checkpoint_fuzzer; do
+  rm -rf "$build/corpus-$target" && mkdir -p "$build/corpus-$target"
+  # shellcheck disable=SC2086
+  "$build/$target" -max_total_time="$seconds" -max_len=4096 -timeout=10 -rss_limit_mb=2048 \
+    -print_final_stats=1 -artifact_prefix="$build/artifacts/" "${parallel[@]}" \
+    ${FUZZ_ARGS:-} "$build/corpus-$target" || status=$?
+done
 
 found=$(find "$build/artifacts" -type f | wc -l)
 if [ "$status" -ne 0 ] || [ "$found" -ne 0 ]; then
