@@ -14,10 +14,18 @@
 namespace heavesim::scenario_detail {
 namespace {
 
-// aliases copy their anchor's subtree; this bounds "billion laughs" documents
+// aliases copy their anchor's subtree; these bound "billion laughs" documents in nodes
+// and in the bytes of their scalars and keys (a long string behind few aliases has few
+// nodes). A scenario file is at most 1 MiB (file_text.cc), so 8 MiB is eight times the
+// text of the largest file; with the node bound it holds the tree under ~60 MB.
 constexpr long kMaxNodes = 200000;
+constexpr long kMaxTextBytes = 8L << 20;
 
-struct TooManyNodes {};
+// thrown at the node or alias that takes the document over a bound
+struct TooLarge {
+  YAML::Mark mark;
+  std::string what;
+};
 
 // yaml-cpp reads binary input as odd scalars or worse, so text is checked up front:
 // the first byte that is not UTF-8, or a control character YAML forbids, is reported
@@ -88,12 +96,14 @@ class TreeBuilder : public YAML::EventHandler {
   void OnNull(const YAML::Mark& mark, YAML::anchor_t anchor) override {
     YNode n;
     n.pos = ToPos(mark);
-    Complete(std::move(n), anchor, 1);
+    Complete(std::move(n), anchor, Size{1, 0}, mark);
   }
   void OnAlias(const YAML::Mark& mark, YAML::anchor_t anchor) override {
     auto it = anchors_.find(anchor);
     if (it == anchors_.end()) throw YAML::ParserException(mark, "unknown alias");
-    Complete(it->second.first, 0, it->second.second);
+    // checked before the copy: the copy is what would exhaust memory
+    CheckBounds(it->second.size, mark);
+    Complete(it->second.node, 0, it->second.size, mark);
   }
   void OnScalar(const YAML::Mark& mark, const std::string& tag, YAML::anchor_t anchor,
                 const std::string& value) override {
@@ -104,7 +114,8 @@ class TreeBuilder : public YAML::EventHandler {
     // "?" is a plain scalar; "!" a quoted or block one; explicit tags resolve in full
     n.is_string = tag == "!" || tag == "tag:yaml.org,2002:str";
     if (tag == "!") CheckClosed(mark);
-    Complete(std::move(n), anchor, 1);
+    const Size size{1, static_cast<long>(value.size())};
+    Complete(std::move(n), anchor, size, mark);
   }
   void OnSequenceStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor,
                        YAML::EmitterStyle::value) override {
@@ -118,10 +129,21 @@ class TreeBuilder : public YAML::EventHandler {
   void OnMapEnd() override { Close(); }
 
  private:
+  // what a subtree adds to the document: its nodes and the bytes of its scalars and keys
+  struct Size {
+    long nodes = 0;
+    long text_bytes = 0;
+  };
+  struct Anchored {
+    YNode node;
+    Size size;
+  };
+
   struct Frame {
     YNode node;
+    YAML::Mark mark;
     YAML::anchor_t anchor = 0;
-    long count = 1;
+    Size size{1, 0};
     bool have_key = false;
     std::string key;
     Pos key_pos;
@@ -156,9 +178,12 @@ class TreeBuilder : public YAML::EventHandler {
   }
 
   void Open(YNode::Kind kind, const YAML::Mark& mark, YAML::anchor_t anchor) {
+    CheckBounds(Size{1, 0}, mark);
+    total_.nodes += 1;
     Frame f;
     f.node.kind = kind;
     f.node.pos = ToPos(mark);
+    f.mark = mark;
     f.anchor = anchor;
     stack_.push_back(std::move(f));
   }
@@ -166,24 +191,41 @@ class TreeBuilder : public YAML::EventHandler {
   void Close() {
     Frame f = std::move(stack_.back());
     stack_.pop_back();
-    Complete(std::move(f.node), f.anchor, f.count);
+    // the frame's own node was counted when it opened
+    Complete(std::move(f.node), f.anchor, Size{0, 0}, f.mark, f.size);
   }
 
-  void Complete(YNode n, YAML::anchor_t anchor, long count) {
-    total_ += count;
-    if (total_ > kMaxNodes) throw TooManyNodes{};
-    if (anchor != 0) anchors_[anchor] = {n, count};
+  void CheckBounds(const Size& more, const YAML::Mark& mark) const {
+    if (total_.nodes + more.nodes > kMaxNodes)
+      throw TooLarge{mark, "document expands to more than " + std::to_string(kMaxNodes) +
+                               " nodes (aliases)"};
+    if (total_.text_bytes + more.text_bytes > kMaxTextBytes)
+      throw TooLarge{mark, "document expands to more than " + std::to_string(kMaxTextBytes) +
+                               " bytes of text (aliases)"};
+  }
+
+  // `added` is new to the document (an alias's copy, a scalar, an opened collection's own
+  // node); `subtree` is the whole of a closed collection, counted already, for its anchor
+  void Complete(YNode n, YAML::anchor_t anchor, const Size& added, const YAML::Mark& mark,
+                std::optional<Size> subtree = std::nullopt) {
+    CheckBounds(added, mark);
+    total_.nodes += added.nodes;
+    total_.text_bytes += added.text_bytes;
+    const Size size = subtree.value_or(added);
+    if (anchor != 0) anchors_[anchor] = Anchored{n, size};
     if (stack_.empty()) {
       root = std::move(n);
       return;
     }
     Frame& top = stack_.back();
-    top.count += count;
+    top.size.nodes += size.nodes;
+    top.size.text_bytes += size.text_bytes;
     if (top.node.kind == YNode::Kind::kList) {
       top.node.items.push_back(std::move(n));
     } else if (!top.have_key) {
       // keys are names; a list or map used as a key shows up as an unknown key
       if (n.kind == YNode::Kind::kScalar) {
+        // a scalar key's bytes came with its scalar event; the key keeps a copy
         top.key = n.text;
       } else {
         top.key = "<";
@@ -205,8 +247,8 @@ class TreeBuilder : public YAML::EventHandler {
   ParseOrigin origin_;
   std::string_view text_;  // what the parser reads, for CheckClosed
   std::vector<Frame> stack_;
-  std::map<YAML::anchor_t, std::pair<YNode, long>> anchors_;
-  long total_ = 0;
+  std::map<YAML::anchor_t, Anchored> anchors_;
+  Size total_;
 };
 
 // keeps the first of duplicate keys (as yaml-cpp would) but reports every later one
@@ -319,9 +361,8 @@ bool ParseYaml(const std::string& text, const std::shared_ptr<const Source>& sou
   } catch (const YAML::ParserException& e) {
     syntax_error(e.mark, e.msg);
     return false;
-  } catch (const TooManyNodes&) {
-    syntax_error(YAML::Mark(), "document expands to more than " + std::to_string(kMaxNodes) +
-                                   " nodes (aliases)");
+  } catch (const TooLarge& e) {
+    syntax_error(e.mark, e.what);
     return false;
   }
   RemoveDuplicates(out, origin.key, errors);
