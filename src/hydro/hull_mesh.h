@@ -4,6 +4,9 @@
 #pragma once
 
 #include <array>
+#include <cstddef>
+#include <cstdint>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -19,14 +22,45 @@ struct HullMesh {
 /// A box L x B x D, bottom at z = 0, split into panels no longer than panel_size_m.
 HullMesh MakeBoxHull(double length_m, double beam_m, double depth_m, double panel_size_m);
 
-/// Loads a mesh file with assimp (all meshes of the file joined), then splits
-/// triangles until no edge is longer than panel_size_m. Throws std::runtime_error
-/// with the file name and assimp's message on failure.
+/// The most triangles a mesh may have, as read and after refinement: the bound of the
+/// generated box's panels (src/scenario/scenario_keys_hull.cc), 1000 x its default 976.
+/// The pressure integration keeps a few hundred bytes per triangle and visits every one
+/// at each hydro step, so 1e6 is ~0.5 GB and seconds of compile before the first step.
+constexpr std::size_t kMaxMeshTriangles = 1000000;
+/// The largest mesh file read: an ASCII STL of 1e6 triangles is ~250 MB.
+constexpr std::uintmax_t kMaxMeshFileBytes = 256u << 20;
+
+/// A mesh file that cannot serve as a closed surface. what() is "PATH: FAULT"; fault()
+/// alone serves a message that names the file otherwise (a scenario key).
+class MeshError : public std::runtime_error {
+ public:
+  MeshError(const std::string& path, const std::string& fault)
+      : std::runtime_error(path.empty() ? fault : path + ": " + fault), fault_(fault) {}
+  const std::string& fault() const { return fault_; }
+
+ private:
+  std::string fault_;
+};
+
+/// Reads a mesh file with assimp (all meshes of the file joined, vertices at equal
+/// positions welded) and checks it is a closed surface that encloses a volume: at most
+/// kMaxMeshFileBytes, finite vertices, valid indices, 1 to kMaxMeshTriangles triangles,
+/// every edge shared by exactly two triangles that run it in opposite directions (closed,
+/// edge-manifold, consistently oriented), and a positive volume once an inside-out file
+/// is turned round. Throws MeshError naming the file and the first fault.
+HullMesh ReadClosedMesh(const std::string& path);
+
+/// ReadClosedMesh, then SplitLongEdges to panel_size_m within kMaxMeshTriangles.
 HullMesh LoadHullMesh(const std::string& path, double panel_size_m);
 
+/// The first fault of `mesh` as ReadClosedMesh words it (without the path), or empty for a
+/// closed, oriented surface of finite vertices and valid indices.
+std::string ClosedSurfaceFault(const HullMesh& mesh);
+
 /// Splits triangles (conformingly: both sides of an edge see the same split) until no
-/// edge is longer than max_edge_m. Orientation is kept.
-void SplitLongEdges(HullMesh& mesh, double max_edge_m);
+/// edge is longer than max_edge_m. Orientation is kept. Throws MeshError before a pass
+/// would make more than max_triangles.
+void SplitLongEdges(HullMesh& mesh, double max_edge_m, std::size_t max_triangles = kMaxMeshTriangles);
 
 /// Volume enclosed (divergence theorem) and its centroid; a check that the mesh is closed.
 struct MeshVolume {

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "hydro/bem_import.h"
+#include "hydro/hull_mesh.h"
 #include "scenario/scenario_keys_sections.h"
 
 namespace heavesim::scenario_detail {
@@ -38,6 +39,43 @@ void ReadMesh(ReadContext& ctx, const YNode& node, HullParams* p) {
   // relative to the file that wrote it, which under extends need not be the loaded one
   std::string resolved;
   if (ReadExistingFile(ctx, node, "hull.mesh", &resolved)) p->mesh_path = resolved;
+}
+
+// A mesh hull's file, read and checked here (hydro/hull_mesh.h: a closed, oriented
+// surface within the triangle bound, refined to the panel size within it too) so that
+// `validate` refuses what the hull block would; and a mass the mesh can float, as the
+// hull block requires (src/hydro/hull_model.cc). The hull block reads the file again.
+void CheckMeshHull(ReadContext& ctx, const YNode& node, const SeaParams& sea, HullParams* p) {
+  if (p->mesh_path.empty() || ctx.HadError("hull.mesh")) return;
+  HullMesh mesh;
+  try {
+    mesh = ReadClosedMesh(p->mesh_path);
+  } catch (const MeshError& e) {
+    ctx.Error(node.pos, "hull.mesh", e.fault());
+    return;
+  } catch (const std::exception& e) {  // the import module itself cannot be opened
+    ctx.Error(node.pos, "hull.mesh", e.what());
+    return;
+  }
+  const double volume_m3 = ComputeVolume(mesh).volume_m3;
+  const std::size_t file_triangles = mesh.triangles.size();
+  if (!ctx.HadError("hull.panel_size_m")) {
+    try {
+      SplitLongEdges(mesh, p->panel_size_m);
+    } catch (const MeshError& e) {
+      const YNode* at = ctx.Given("hull.panel_size_m");
+      ctx.Error(at ? at->pos : node.pos, at ? "hull.panel_size_m" : "hull.mesh",
+                e.fault() + " of the mesh's " + std::to_string(file_triangles) +
+                    "; give a larger hull.panel_size_m");
+    }
+  }
+  const YNode* given_mass = ctx.Given("hull.mass_kg");
+  if (!given_mass || !p->mass_kg || ctx.HadError("hull.mass_kg")) return;
+  const double full_kg = sea.water_density_kgpm3 * volume_m3;
+  if (*p->mass_kg >= full_kg)
+    ctx.Error(given_mass->pos, "hull.mass_kg",
+              "must be below the mesh's full displacement rho V = " + Approx(full_kg) + " kg (V = " +
+                  Approx(volume_m3) + " m^3), got " + given_mass->text);
 }
 
 // hull.database: none, strip_theory (the default), or a BEM file read here, so that a
@@ -167,7 +205,10 @@ void ReadHull(ReadContext& ctx, MapView& hull, const SeaParams& sea, HullParams*
     ctx.Error(mesh->pos, "hull.mesh", "a mesh hull needs hull.mass_kg (no box draft to take it from)");
   if (has_mesh && p->forces == HullForceModel::kPaper && forces)
     ctx.Error(forces->pos, "hull.forces", "paper (closed-form box forces) needs a box hull, not hull.mesh");
-  if (has_mesh) return;
+  if (has_mesh) {
+    if (!has_box) CheckMeshHull(ctx, *mesh, sea, p);
+    return;
+  }
 
   // the hull block builds every panel of the box before the first step
   const bool sizes_ok = !ctx.HadError("hull.box.length_m") && !ctx.HadError("hull.box.beam_m") &&

@@ -1,7 +1,6 @@
 // The `sea`, `payload` and `lift` sections of the schema: the water the load goes into,
 // the load itself (engine/load_hydro.h) and how its lift is judged (sim/lift_metrics.h).
 #include <cstdio>
-#include <limits>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -93,26 +92,23 @@ void ReadSea(ReadContext& ctx, MapView& sea, SeaParams* p) {
   }
 }
 
-// A payload mesh: read (assimp, through the hull's mesh reader), checked closed, and
-// put about its centroid, so that a bad file is a scenario error at its key.
+// A payload mesh: read (assimp, through the hull's mesh reader), checked a closed,
+// oriented surface that encloses a volume (hydro/hull_mesh.h), and put about its
+// centroid, so that a bad file is a scenario error at its key.
 void ReadPayloadMesh(ReadContext& ctx, const YNode& node, PayloadParams* p) {
   std::string resolved;
   if (!ReadExistingFile(ctx, node, "payload.mesh", &resolved)) return;
   HullMesh mesh;
   try {
-    mesh = LoadHullMesh(resolved, std::numeric_limits<double>::infinity());
-  } catch (const std::exception& e) {
-    ctx.Error(node.pos, "payload.mesh", std::string("cannot read the mesh: ") + e.what());
+    mesh = ReadClosedMesh(resolved);
+  } catch (const MeshError& e) {
+    ctx.Error(node.pos, "payload.mesh", e.fault());
+    return;
+  } catch (const std::exception& e) {  // the import module itself cannot be opened
+    ctx.Error(node.pos, "payload.mesh", e.what());
     return;
   }
   const MeshVolume volume = ComputeVolume(mesh);
-  if (!(volume.volume_m3 > 1e-9)) {
-    char what[160];
-    std::snprintf(what, sizeof what, "encloses no volume (%.4g m^3): the payload mesh must be a closed surface",
-                  volume.volume_m3);
-    ctx.Error(node.pos, "payload.mesh", what);
-    return;
-  }
   p->mesh_path = resolved;
   p->mesh = PayloadMesh{};
   for (const Vec3& v : mesh.vertices_m) p->mesh.vertices_m.push_back(v - volume.centroid_m);

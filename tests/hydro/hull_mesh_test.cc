@@ -195,5 +195,131 @@ TEST(LoadHullMesh, MissingFileNamesThePath) {
   }
 }
 
+// a file of `text`, for the meshes a user might give by mistake
+std::string WriteText(const std::string& name, const std::string& text) {
+  const std::string path = TempPath(name);
+  std::ofstream(path, std::ios::binary) << text;
+  return path;
+}
+
+// the coarse box as OBJ text, with triangle `skip` left out and `extra` lines added
+std::string BoxObj(int skip = -1, const std::string& extra = "", bool flip_first = false) {
+  const HullMesh box = CoarseBox(2, 2, 2);
+  std::string text;
+  char line[128];
+  for (const Vec3& v : box.vertices_m) {
+    std::snprintf(line, sizeof line, "v %.17g %.17g %.17g\n", v.x(), v.y(), v.z());
+    text += line;
+  }
+  for (int i = 0; i < static_cast<int>(box.triangles.size()); ++i) {
+    if (i == skip) continue;
+    const auto& t = box.triangles[i];
+    if (flip_first && i == 0)
+      std::snprintf(line, sizeof line, "f %d %d %d\n", t[0] + 1, t[2] + 1, t[1] + 1);
+    else
+      std::snprintf(line, sizeof line, "f %d %d %d\n", t[0] + 1, t[1] + 1, t[2] + 1);
+    text += line;
+  }
+  return text + extra;
+}
+
+// what ReadClosedMesh says of the file `text`, without its path
+std::string FaultOf(const std::string& name, const std::string& text) {
+  const std::string path = WriteText(name, text);
+  try {
+    ReadClosedMesh(path);
+  } catch (const MeshError& e) {
+    EXPECT_EQ(std::string(e.what()), path + ": " + e.fault());
+    std::remove(path.c_str());
+    return e.fault();
+  }
+  std::remove(path.c_str());
+  return "no fault";
+}
+
+bool StartsWith(const std::string& text, const std::string& start) { return text.rfind(start, 0) == 0; }
+
+// oracle: each fault a user's file may have, named by its kind, with the position of the
+// first one counted by hand in the file written here
+TEST(ReadClosedMesh, RefusesFilesThatAreNoClosedSurface) {
+  EXPECT_TRUE(StartsWith(FaultOf("garbage.obj", "\x7f\x45\x4c\x46 this is not a mesh \x01\x02\n"),
+                         "cannot read the mesh: "));
+  EXPECT_TRUE(StartsWith(FaultOf("empty.obj", ""), "cannot read the mesh: "));
+  EXPECT_TRUE(StartsWith(FaultOf("points.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\n"), "cannot read the mesh: "));
+  // the second vertex of the box is (1, -1, 0); here it is NaN, then infinite, then far out
+  const std::string box = BoxObj();
+  const auto with_vertex2 = [&](const std::string& v) {
+    const size_t second = box.find('\n') + 1;
+    return box.substr(0, second) + "v " + v + "\n" + box.substr(box.find('\n', second) + 1);
+  };
+  EXPECT_EQ(FaultOf("nan.obj", with_vertex2("nan 0 0")), "a vertex is not finite: (nan, 0, 0)");
+  EXPECT_EQ(FaultOf("inf.obj", with_vertex2("1 inf 0")), "a vertex is not finite: (1, inf, 0)");
+  EXPECT_EQ(FaultOf("far.obj", with_vertex2("1e7 0 0")), "a vertex (1e+07, 0, 0) is more than 1e6 m from the origin");
+  // a face naming a 99th vertex of 8
+  EXPECT_TRUE(StartsWith(FaultOf("bad_index.obj", box + "f 1 2 99\n"), "cannot read the mesh: ")) << FaultOf("bad_index.obj", box + "f 1 2 99\n");
+  // the box without its deck's first triangle {4, 5, 7}: the deck's other one, {4, 7, 6},
+  // now the 3rd, is the first with an edge of one triangle, its diagonal 4 -> 7
+  EXPECT_EQ(FaultOf("open.obj", BoxObj(2)),
+            "is open: the edge (-1, -1, 2) - (1, 1, 2) (triangle 3) bounds one triangle only (3 open edges, 0 of "
+            "more than two triangles, 0 run the same way by both; a volume needs a closed, consistently oriented "
+            "surface)");
+  // a fin on the bottom's diagonal 0 - 3: three triangles at that edge, the first of them
+  // triangle 1, {0, 2, 3}, which runs it 3 -> 0
+  EXPECT_TRUE(StartsWith(FaultOf("fin.obj", box + "v 0 0 -3\nf 1 4 9\n"),
+                         "is not edge-manifold: the edge (1, 1, 0) - (-1, -1, 0) (triangle 1) is shared by 3 triangles"));
+  // the first triangle turned round: its three edges run the same way as its neighbours'
+  EXPECT_EQ(FaultOf("flipped.obj", BoxObj(-1, "", true)),
+            "is not consistently oriented: the two triangles at the edge (-1, -1, 0) - (1, 1, 0) (triangle 1) run it the "
+            "same way (0 open edges, 0 of more than two triangles, 3 run the same way by both; a volume needs a closed, "
+            "consistently oriented surface)");
+  // a sheet of two triangles back to back: closed and oriented, but no volume
+  EXPECT_EQ(FaultOf("sheet.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nf 1 3 2\n"),
+            "encloses no volume (0 m^3 in a 0 m^3 bounding box)");
+}
+
+// oracle: the closed files ReadClosedMesh is for: the shipped hull and payload meshes, an
+// inside-out box (turned round), and a box whose vertices are written as -0 and 0
+TEST(ReadClosedMesh, AcceptsClosedSurfaces) {
+  for (const char* asset : {"assets/hull/raked_barge.obj", "assets/hull/box_barge.obj",
+                            "assets/payload/subsea_module.obj", "assets/payload/payload.obj"}) {
+    const std::string path = std::string(HEAVESIM_SOURCE_DIR) + "/" + asset;
+    EXPECT_NO_THROW(ReadClosedMesh(path)) << asset;
+  }
+  EXPECT_EQ(FaultOf("box.obj", BoxObj()), "no fault");
+  const std::string path = TempPath("inside_out.obj");
+  WriteObj(CoarseBox(2, 2, 2), path, /*flip=*/true);
+  EXPECT_NEAR(ComputeVolume(ReadClosedMesh(path)).volume_m3, 8.0, 1e-12);
+  // -0 and 0 are one position: welded, the two triangles close the surface
+  WriteText("signed_zero.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nv -0 -0 -0\n"
+                               "f 5 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n");
+  EXPECT_NEAR(ComputeVolume(ReadClosedMesh(TempPath("signed_zero.obj"))).volume_m3, 1.0 / 6.0, 1e-15);
+  std::remove(path.c_str());
+}
+
+// oracle: the bound on triangles, 1e6, counted before each refinement pass: the 12-triangle
+// box splits into 12 x 4^k; at 2 m edges of a 40 x 16 x 5 m box it stays far below
+TEST(ReadClosedMesh, RefinementStopsBeforeTheTriangleBound) {
+  HullMesh box = CoarseBox(1, 1, 1);
+  // one pass on the unit box marks every edge longer than 0.9 (all): 12 -> 12 + 3 x ... per triangle
+  EXPECT_THROW(SplitLongEdges(box, 0.01, 1000), MeshError);
+  try {
+    SplitLongEdges(box, 0.01, 1000);
+  } catch (const MeshError& e) {
+    EXPECT_TRUE(StartsWith(e.fault(), "splitting edges longer than 0.01 m makes more than 1000 triangles")) << e.fault();
+  }
+  const std::string path = TempPath("coarse_bound.obj");
+  WriteObj(CoarseBox(40, 16, 5), path);
+  EXPECT_LE(LoadHullMesh(path, 2.0).triangles.size(), kMaxMeshTriangles);
+  try {
+    LoadHullMesh(path, 0.01);
+    FAIL() << "no exception";
+  } catch (const MeshError& e) {
+    EXPECT_TRUE(StartsWith(e.fault(), "splitting edges longer than 0.01 m makes more than 1000000 triangles"))
+        << e.fault();
+    EXPECT_TRUE(StartsWith(e.what(), path + ": "));
+  }
+  std::remove(path.c_str());
+}
+
 }  // namespace
 }  // namespace heavesim

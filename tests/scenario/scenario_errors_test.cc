@@ -262,7 +262,7 @@ TEST(ScenarioErrorsTest, MeshProblems) {
   EXPECT_EQ(Messages(LoadScenario(top)),
             std::vector<std::string>{top + ":2:9: hull.mesh: file not found: " + missing});
 
-  dir.Write("barge.obj", "v 0 0 0\n");
+  dir.Write("barge.obj", testing_util::BoxObj(40, 16, 5));
   const std::string no_mass = dir.Write("no_mass.yaml", "hull:\n  mesh: barge.obj\n");
   EXPECT_EQ(Messages(LoadScenario(no_mass)),
             std::vector<std::string>{no_mass + ":2:9: hull.mesh: a mesh hull needs hull.mass_kg "

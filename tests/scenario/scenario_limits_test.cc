@@ -142,7 +142,7 @@ TEST(ScenarioLimitsTest, BoxHullSizeAndPanelCountHaveUpperBounds) {
   // a big box at the default 2 m panels: reported at the box
   EXPECT_TRUE(Contains(OnlyError("hull:\n  box: {length_m: 1000, beam_m: 1000, depth_m: 1000}\n"),
                        "case.yaml:2:8: hull.box: makes 3000000 triangles of the box hull"));
-  // a mesh hull is refined by the hull block, from the file: no count here
+  // a mesh hull is refined from its file, to the same bound (tests/scenario/scenario_keys_hull_mesh_test.cc)
   EXPECT_TRUE(ErrorsOf("hull:\n  mesh: no.obj\n  mass_kg: 1e6\n  panel_size_m: 0.001\n").size() == 1);
 }
 

@@ -254,7 +254,7 @@ TEST(ScenarioLoaderTest, ExtendsInheritsAndOverridesKeyByKey) {
 
 TEST(ScenarioLoaderTest, MeshPathIsRelativeToTheFileThatWritesIt) {
   ScratchDir dir;
-  dir.Write("hulls/barge.obj", "v 0 0 0\n");
+  dir.Write("hulls/barge.obj", testing_util::BoxObj(40, 16, 5));
   dir.Write("hulls/mesh_hull.yaml", "hull:\n  mesh: barge.obj\n  mass_kg: 2.0e6\n");
   const std::string top = dir.Write("runs/run.yaml", "extends: ../hulls/mesh_hull.yaml\n");
   const ScenarioLoad load = LoadScenario(top);
@@ -316,7 +316,7 @@ TEST(ScenarioLoaderTest, ContentHashIsFnv1aOfTheResolvedText) {
 
 TEST(ScenarioLoaderTest, DiagnosticAtPointsLaterStagesAtTheValue) {
   ScratchDir dir;
-  dir.Write("hull.obj", "o empty\n");
+  dir.Write("hull.obj", testing_util::BoxObj(40, 16, 5));
   dir.Write("base.yaml", "hull:\n  mesh: hull.obj\n  mass_kg: 1e6\n");
   const std::string top = dir.Write("sub/top.yaml", "extends: ../base.yaml\nduration_s: 5\n");
   const ScenarioLoad load = LoadScenario(top, {"rope.length_m=30"});

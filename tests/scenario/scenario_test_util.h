@@ -86,4 +86,20 @@ class ScratchDir {
   std::filesystem::path path_;
 };
 
+/// An OBJ of the closed box L x B x D, bottom at z = 0 about the centreline, counter-
+/// clockwise from outside; `skip` leaves that triangle (0..11) out, opening the box.
+inline std::string BoxObj(double length_m, double beam_m, double depth_m, int skip = -1) {
+  std::string text;
+  for (int i = 0; i < 8; ++i)
+    text += "v " + std::to_string((i & 1 ? 0.5 : -0.5) * length_m) + " " +
+            std::to_string((i & 2 ? 0.5 : -0.5) * beam_m) + " " + std::to_string(i & 4 ? depth_m : 0.0) + "\n";
+  const int faces[12][3] = {{0, 2, 3}, {0, 3, 1}, {4, 5, 7}, {4, 7, 6}, {0, 1, 5}, {0, 5, 4},
+                            {2, 6, 7}, {2, 7, 3}, {0, 4, 6}, {0, 6, 2}, {1, 3, 7}, {1, 7, 5}};
+  for (int f = 0; f < 12; ++f)
+    if (f != skip)
+      text += "f " + std::to_string(faces[f][0] + 1) + " " + std::to_string(faces[f][1] + 1) + " " +
+              std::to_string(faces[f][2] + 1) + "\n";
+  return text;
+}
+
 }  // namespace heavesim::testing_util
