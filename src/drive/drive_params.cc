@@ -23,10 +23,10 @@ void Positive(const std::string& field, double v) {
   if (!(v > 0.0) || !std::isfinite(v)) Fail(field, "> 0 and finite", v);
 }
 
-// true when a / b is an integer to within round-off
+// true when a / b is an integer to within round-off, one the drive can hold in an int
 bool IntegerRatio(double a, double b) {
   const double r = a / b;
-  return r >= 1.0 - 1e-9 && std::abs(r - std::round(r)) < 1e-9 * r;
+  return r >= 1.0 - 1e-9 && r <= 2147483647.0 && std::abs(r - std::round(r)) < 1e-9 * r;
 }
 
 }  // namespace

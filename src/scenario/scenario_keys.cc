@@ -27,6 +27,59 @@ void CheckOrder(ReadContext& ctx, const std::string& lo_path, double lo, const s
   }
 }
 
+namespace {
+
+// how close a ratio of rates must come to a whole number, relative to it (as
+// control.period_s in scenario_keys_control.cc)
+constexpr double kWholeRatioTolerance = 1e-9;
+// the multi-rate loop counts steps between events in an int (sim/model.h)
+constexpr double kMaxStepsBetween = 2147483647.0;
+
+std::string Ratio(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
+}
+
+// The loop in sim/ runs an event every n physics steps, n whole: `n = physics rate /
+// rate` must be a whole number from 1 to 2^31 - 1 (`duration x physics rate` from 1 on: a
+// long), checked here as a double, so a rate that is not a divisor is an error, not a
+// rounding, and 1e-300 never reaches the conversion to an integer.
+void CheckWholeRatio(ReadContext& ctx, const std::string& path, double steps, const std::string& what,
+                     const std::string& physics_path, const std::string& physics_what, bool int_steps = true) {
+  if (ctx.HadError(path) || ctx.HadError(physics_path)) return;
+  const double whole = std::round(steps);
+  const bool in_range = whole >= 1.0 && (!int_steps || whole <= kMaxStepsBetween);
+  if (in_range && std::abs(steps - whole) <= kWholeRatioTolerance * steps) return;
+  const std::string range = int_steps ? " a whole number from 1 to 2147483647 (within 1e-9 relative), got "
+                                      : " a whole number, at least 1 (within 1e-9 relative), got ";
+  if (const YNode* n = ctx.Given(path)) {
+    ctx.Error(n->pos, path, "must make " + what + range + n->text + " (" + Ratio(steps) + ")");
+  } else if (const YNode* m = ctx.Given(physics_path)) {
+    ctx.Error(m->pos, physics_path, "must make " + physics_what + range + m->text + " (" + Ratio(steps) + ")");
+  }
+}
+
+void CheckRates(ReadContext& ctx, const Scenario& s) {
+  const double rate = s.physics.rate_hz;
+  CheckWholeRatio(ctx, "physics.output_rate_Hz", rate / s.physics.output_rate_hz,
+                  "the physics steps per output row, physics.rate_Hz / physics.output_rate_Hz,", "physics.rate_Hz",
+                  "the physics steps per output row, physics.rate_Hz / physics.output_rate_Hz (" +
+                      FormatNumber(s.physics.output_rate_hz) + " Hz),");
+  CheckWholeRatio(ctx, "hull.hydro_rate_Hz", rate / s.hull.hydro_rate_hz,
+                  "the physics steps per pressure integration, physics.rate_Hz / hull.hydro_rate_Hz,",
+                  "physics.rate_Hz",
+                  "the physics steps per pressure integration, physics.rate_Hz / hull.hydro_rate_Hz (" +
+                      FormatNumber(s.hull.hydro_rate_hz) + " Hz),");
+  // at most 86400 s x 1e5 Hz = 8.64e9 steps (the bounds of both keys): a long
+  CheckWholeRatio(ctx, "duration_s", s.duration_s * rate, "the physics steps of the run, duration_s x physics.rate_Hz,",
+                  "physics.rate_Hz",
+                  "the physics steps of the run, duration_s (" + FormatNumber(s.duration_s) + " s) x physics.rate_Hz,",
+                  false);
+}
+
+}  // namespace
+
 void ReadChangeTime(ReadContext& ctx, MapView& item_view, const YNode& item,
                     std::optional<double>* previous_at_s, double* at_s) {
   const YNode* at = item_view.Find("at_s");
@@ -213,6 +266,7 @@ void ReadScenario(ReadContext& ctx, const YNode& root, Scenario* s) {
              s->physics.rate_hz, true);
   CheckOrder(ctx, "hull.hydro_rate_Hz", s->hull.hydro_rate_hz, "physics.rate_Hz",
              s->physics.rate_hz, true);
+  CheckRates(ctx, *s);
   CheckDriveHoldsPayload(ctx, *s, root.pos);
 }
 

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "hydro/bem_import.h"
@@ -16,8 +17,14 @@ namespace heavesim {
 
 namespace {
 
+// the loader has checked the ratios it needs whole (src/scenario/scenario_keys.cc); the
+// range is checked here as a double all the same, before the conversion (sensors.rate_Hz
+// is free: the channels keep their own clocks)
 int Every(double rate_hz, double physics_rate_hz) {
-  return std::max(1, static_cast<int>(std::lround(physics_rate_hz / rate_hz)));
+  const double ratio = physics_rate_hz / rate_hz;
+  if (!(ratio >= 1.0)) return 1;
+  if (!(ratio < static_cast<double>(std::numeric_limits<int>::max()))) return std::numeric_limits<int>::max();
+  return static_cast<int>(std::lround(ratio));
 }
 
 // the scenario's hydrodynamic database (or the one the caller gives), null for none
@@ -89,7 +96,8 @@ RateTable MakeRateTable(const Scenario& s) {
   r.sensors_every = s.sensors.rate_hz > 0.0 ? Every(s.sensors.rate_hz, rate) : 1;
   r.output_every = Every(s.physics.output_rate_hz, rate);
   const double electrical_hz = s.drive.current_loop.rate_Hz * s.drive.current_loop.substeps_per_period;
-  r.drive_substeps = std::max(1, static_cast<int>(std::floor(electrical_hz / rate)));
+  const double substeps = std::floor(electrical_hz / rate);
+  r.drive_substeps = substeps >= 1.0 ? static_cast<int>(std::min(substeps, 1e9)) : 1;
   return r;
 }
 
