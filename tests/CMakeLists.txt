@@ -86,3 +86,7 @@ endif()
 if(TARGET common_tests)
   add_dependencies(common_tests ideal_winch)
 endif()
+# tests/app/output_paths_test.cc checks the program's path rules directly as well
+if(TARGET app_tests)
+  target_sources(app_tests PRIVATE ${CMAKE_SOURCE_DIR}/src/app/output_paths.cc)
+endif()

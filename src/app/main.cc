@@ -16,6 +16,7 @@
 
 #include "app/progress.h"
 #include "app/campaign_command.h"
+#include "app/output_paths.h"
 #include "app/render_command.h"
 #include "plot/plots.h"
 #include "scenario/scenario_loader.h"
@@ -62,6 +63,13 @@ std::string DefaultOutDir(const Scenario& s, const std::string& out) {
 bool RefuseExisting(const std::string& dir, bool force) {
   if (force || !NonEmptyDirectory(dir)) return false;
   std::cerr << dir << ": output directory exists and is not empty; pass --force to overwrite it\n";
+  return true;
+}
+
+// An output path that cannot be written is refused before anything is opened.
+bool RefusePath(const char* option, const std::string& fault) {
+  if (fault.empty()) return false;
+  std::cerr << option << ": " << fault << "\n";
   return true;
 }
 
@@ -221,19 +229,26 @@ int main(int argc, char** argv) {
         std::cerr << "render: give one of --out FILE.mp4 or --frames DIR\n";
         return kExitBadInput;
       }
+      if (RefusePath("--out", render_request.out_path.empty() ? "" : OutputFileFault(render_request.out_path)) ||
+          RefusePath("--frames", render_request.frames_dir.empty() ? "" : OutputDirectoryFault(render_request.frames_dir)))
+        return kExitBadInput;
       return LoadRenderCommands().render_run_directory(run_dir, render_request);
     }
     if (plot_cmd->parsed()) {
+      if (RefusePath("--out", OutputDirectoryFault(out_dir.empty() ? plot_in + "/plots" : out_dir))) return kExitBadInput;
       const plot::PlotResult r = plot::MakePlots(plot_in, out_dir.empty() ? plot_in + "/plots" : out_dir);
       for (const auto& w : r.written) std::cerr << "wrote " << w << "\n";
       for (const auto& k : r.skipped) std::cerr << "skipped " << k << "\n";
       if (!r.ok) std::cerr << "plot: " << r.error << "\n";
       return r.ok ? 0 : 1;
     }
-    if (campaign_cmd->parsed()) return RunCampaignCommand(campaign_request);
+    if (campaign_cmd->parsed()) {
+      if (RefusePath("--out", OutputDirectoryFault(campaign_request.out_dir))) return kExitBadInput;
+      return RunCampaignCommand(campaign_request);
+    }
     if (case_cmd->parsed()) return RunCampaignCase(case_dir);
     if (compare->parsed()) {
-      if (RefuseExisting(out_dir, force)) return kExitBadInput;
+      if (RefusePath("--out", OutputDirectoryFault(out_dir)) || RefuseExisting(out_dir, force)) return kExitBadInput;
       return RunCompareCommand(compare_paths, controllers, sets, jobs, out_dir);
     }
     std::optional<Checkpoint> checkpoint;
@@ -269,6 +284,16 @@ int main(int argc, char** argv) {
       return 0;
     }
     const std::string dir = DefaultOutDir(*scenario, out_dir);
+    if (RefusePath("--out", OutputDirectoryFault(dir)) ||
+        RefusePath("--checkpoint", checkpoint_path.empty() ? "" : OutputFileFault(checkpoint_path, dir)) ||
+        RefusePath("--render", live_render.empty() ? "" : OutputFileFault(live_render, dir)))
+      return kExitBadInput;
+    // checked as a double before the run turns it into a step number
+    if (!checkpoint_path.empty() && !(checkpoint_at_s <= scenario->duration_s)) {
+      std::cerr << "--checkpoint-at: " << checkpoint_at_s << " s is after the run's end (duration_s = "
+                << scenario->duration_s << " s)\n";
+      return kExitBadInput;
+    }
     if (RefuseExisting(dir, force)) return kExitBadInput;
     if (run->parsed()) {
       ProgressBar bar("run " + scenario->name);
