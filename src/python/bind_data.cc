@@ -4,6 +4,7 @@
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
+#include <limits>
 #include <string>
 #include <utility>
 #include <vector>
@@ -60,8 +61,11 @@ void BindData(py::module_& m) {
 
   py::class_<PyData>(m, "Data", "The changing state of a run made from a Model (which it keeps alive).")
       .def(py::init([](const PyModel& model) {
+             // a new Data resets its Model's Python controller: not under a run using it
+             InUse controller(model.controller_user.get(), nullptr, "Data");
              PyData d;
              d.model = model.model;
+             d.controller_user = model.controller_user;
              d.data = std::make_unique<Data>(*model.model);
              return d;
            }),
@@ -120,21 +124,25 @@ void BindData(py::module_& m) {
            },
            "the present state as one row of run()'s columns")
       .def("save",
-           [](const PyData& d) {
+           [](PyData& d) {
+             InUse use(d.controller_user.get(), &d, "save");
              const std::vector<std::uint8_t> bytes = SaveData(*d.model, *d.data);
              return py::bytes(reinterpret_cast<const char*>(bytes.data()), bytes.size());
            },
            "the whole state as bytes (sim/data.h SaveData); PluginError when the winch cannot be saved")
       .def("restore",
            [](PyData& d, const py::bytes& b) {
+             InUse use(d.controller_user.get(), &d, "restore");
              const std::string s = b;
              RestoreData(*d.model, *d.data, std::vector<std::uint8_t>(s.begin(), s.end()));
            },
            py::arg("state"), "back to a state save() gave for this Model; StateError when it does not fit")
       .def("copy",
-           [](const PyData& d) {
+           [](PyData& d) {
+             InUse use(d.controller_user.get(), &d, "copy");
              PyData c;
              c.model = d.model;
+             c.controller_user = d.controller_user;
              c.data = std::make_unique<Data>(*d.model);
              RestoreData(*c.model, *c.data, SaveData(*d.model, *d.data));
              return c;
@@ -149,16 +157,17 @@ void BindData(py::module_& m) {
       [](const PyModel& model, PyData& data, long n) {
         RequireSameModel(model, data);
         if (n < 0) throw py::value_error("step: n must be >= 0, got " + std::to_string(n));
-        RunOutcome outcome;
-        {
-          py::gil_scoped_release release;
-          outcome = Run(*model.model, *data.data, nullptr, data.data->step() + n);
-        }
+        InUse use(model.controller_user.get(), &data, "step");
+        const long stop = n > std::numeric_limits<long>::max() - data.data->step() ? std::numeric_limits<long>::max()
+                                                                                   : data.data->step() + n;
+        const RunOutcome outcome = RunReleased(*model.model, *data.data, nullptr, stop);
         if (outcome.faulted) RaiseNumericalFault(outcome.reason);
       },
       py::arg("model"), py::arg("data"), py::arg("n") = 1,
       "n physics steps through the command line's Run (fault checks and statistics included), "
-      "with the GIL released; NumericalFault when the fault policy stops it");
+      "with the GIL released; NumericalFault when the fault policy stops it, KeyboardInterrupt on Ctrl-C, "
+      "RuntimeError when the Data (or the Model's Python controller) is in use by another thread or by "
+      "the run in progress");
 }
 
 }  // namespace heavesim

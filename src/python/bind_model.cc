@@ -27,21 +27,30 @@ py::list DiagnosticList(const std::vector<Diagnostic>& diagnostics) {
 PyModel Compile(ScenarioLoad load, py::object controller) {
   if (!load.ok()) RaiseScenarioError(load.errors);
   Scenario scenario = std::move(*load.scenario);
-  if (!controller.is_none()) {
+  CompileOptions options;
+  const bool python_controller = !controller.is_none();
+  if (python_controller) {
     if (scenario.control.mode != WinchMode::kBuiltin)
       throw py::value_error(
           "a Python controller is the position loop of HeaveSim's drive: the scenario needs "
           "control.controller set to pi, adrc, mptp, pso-mptp or mpc (whose limits it keeps), not none or a plugin");
     scenario.control.controller.external =
         std::make_shared<const ControllerFactory>(MakePythonControllerFactory(std::move(controller)));
+    // the oracle's closed-loop passes (sim/oracle_record.h) each run the controller, on
+    // threads of their own: with one callable shared by them they would interleave its
+    // calls and its state, so a Python controller has them run one after the other
+    if (scenario.predict.kind == PredictorKind::kOracle && scenario.predict.oracle_record == OracleRecord::kClosedLoop)
+      options.concurrent_passive = false;
   }
   std::shared_ptr<const Model> model;
   {
     // the passive pre-run of a driven scenario is a whole run: let other threads go on
     py::gil_scoped_release release;
-    model = CompileModel(scenario);
+    model = CompileModel(scenario, options);
   }
-  return PyModel{std::move(model)};
+  PyModel out{std::move(model), nullptr};
+  if (python_controller) out.controller_user = std::make_shared<UserSlot>();
+  return out;
 }
 
 const Scenario& S(const PyModel& m) { return m.model->scenario; }

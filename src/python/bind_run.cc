@@ -5,6 +5,7 @@
 #include <pybind11/stl.h>
 
 #include <cmath>
+#include <limits>
 #include <string>
 #include <utility>
 #include <vector>
@@ -52,35 +53,39 @@ void BindRun(py::module_& m) {
   m.def(
       "run",
       [](const PyModel& model, py::object data_arg, py::object until_s) {
-        PyData fresh;
-        PyData* data = nullptr;
-        if (data_arg.is_none()) {
-          fresh.model = model.model;
-          fresh.data = std::make_unique<Data>(*model.model);
-          data = &fresh;
-        } else {
-          data = &data_arg.cast<PyData&>();
-          RequireSameModel(model, *data);
-        }
         long stop = model.model->rates.total_steps;
         if (!until_s.is_none()) {
           const double t = until_s.cast<double>();
-          if (!(t >= 0.0)) throw py::value_error("run: until_s must be >= 0, got " + std::to_string(t));
-          stop = std::lround(t / model.model->rates.physics_dt_s);
+          if (!(t >= 0.0) || !std::isfinite(t))
+            throw py::value_error("run: until_s must be finite and >= 0, got " + std::to_string(t));
+          const double steps = std::round(t / model.model->rates.physics_dt_s);
+          // beyond a long's range is beyond any run's end: as far as a step count goes
+          stop = steps < double(std::numeric_limits<long>::max()) ? static_cast<long>(steps)
+                                                                  : std::numeric_limits<long>::max();
+        }
+        PyData fresh;
+        PyData* data = &fresh;
+        if (!data_arg.is_none()) {
+          data = &data_arg.cast<PyData&>();
+          RequireSameModel(model, *data);
+        }
+        InUse use(model.controller_user.get(), data_arg.is_none() ? nullptr : data, "run");
+        if (data_arg.is_none()) {
+          fresh.model = model.model;
+          fresh.controller_user = model.controller_user;
+          fresh.data = std::make_unique<Data>(*model.model);
         }
         ColumnCollector collector(*data->data);
-        RunOutcome outcome;
-        {
-          py::gil_scoped_release release;
-          outcome = Run(*model.model, *data->data, &collector, stop);
-        }
+        const RunOutcome outcome = RunReleased(*model.model, *data->data, &collector, stop);
         py::dict columns = collector.Take();
         if (outcome.faulted) RaiseNumericalFault(outcome.reason, columns);
         return columns;
       },
       py::arg("model"), py::arg("data") = py::none(), py::arg("until_s") = py::none(),
       "Runs to the scenario's duration_s (or until_s) from a new Data, or continues `data`; returns "
-      "{column: numpy array} with the columns of timeseries.csv, one row per output step.");
+      "{column: numpy array} with the columns of timeseries.csv, one row per output step. "
+      "NumericalFault (.result the columns up to the fault) when the fault policy stops it, "
+      "KeyboardInterrupt on Ctrl-C.");
 
   m.def(
       "ce_percent",
@@ -114,6 +119,7 @@ void BindRun(py::module_& m) {
         }
         if (jobs < 1) throw py::value_error("compare: jobs must be >= 1, got " + std::to_string(jobs));
         py::gil_scoped_release release;
+        // 3 when a run stopped on a fault: heavesim/__init__.py raises it with the table
         return RunCompare(work, CompareOptions{out_dir, jobs, {}});
       },
       py::arg("paths"), py::arg("controllers"), py::arg("overrides"), py::arg("jobs"), py::arg("out_dir"));
