@@ -2,13 +2,16 @@
 
 #include <pybind11/numpy.h>
 
+#include <cmath>
 #include <cstring>
+#include <sstream>
 #include <memory>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "control/command_limit.h"
+#include "python/bindings.h"
 
 namespace py = pybind11;
 
@@ -31,6 +34,34 @@ struct ControlInput {
   double increment_bound_rad_s = 0.0;   // |W - W(k-1)| <= this
 };
 
+}  // namespace
+}  // namespace heavesim
+
+namespace pybind11::detail {
+// a ControlInput made without __init__ raises as every bound class does (python/bindings.h)
+template <>
+class type_caster<heavesim::ControlInput> : public initialised_caster<heavesim::ControlInput> {};
+}  // namespace pybind11::detail
+
+namespace heavesim {
+namespace {
+
+std::string FormatDouble(double v) {
+  std::ostringstream out;
+  out.precision(9);
+  out << v;
+  return out.str();
+}
+
+// what an error calls the callable: its module and qualified name, or its type's
+std::string CallableName(const py::object& callable) {
+  const py::object named = py::hasattr(callable, "__qualname__") ? callable : py::object(py::type::of(callable));
+  std::string name = py::str(named.attr("__qualname__"));
+  if (py::hasattr(named, "__module__") && !named.attr("__module__").is_none())
+    name = std::string(py::str(named.attr("__module__"))) + "." + name;
+  return name;
+}
+
 // the callable is released with the GIL held, whichever thread drops the last Model
 std::shared_ptr<py::object> HoldWithGil(py::object o) {
   return std::shared_ptr<py::object>(new py::object(std::move(o)), [](py::object* p) {
@@ -49,8 +80,8 @@ std::shared_ptr<py::object> HoldWithGil(py::object o) {
 class PythonController final : public PositionController {
  public:
   // a new Data starts its controller afresh, as MakeController does for a C++ one
-  PythonController(std::shared_ptr<py::object> callable, const ControlLimits& limits)
-      : callable_(std::move(callable)), limits_(limits) {
+  PythonController(std::shared_ptr<py::object> callable, std::string name, const ControlLimits& limits)
+      : callable_(std::move(callable)), name_(std::move(name)), limits_(limits) {
     Reset();
   }
 
@@ -82,10 +113,19 @@ class PythonController final : public PositionController {
       const py::object result = (*callable_)(std::move(input));
       if (!py::isinstance<py::float_>(result) && !py::isinstance<py::int_>(result) &&
           !py::hasattr(result, "__float__"))
-        RaiseTypeError("a Python controller returns the speed command W(k) as a float (rad/s at the motor), got " +
+        RaiseTypeError("Python controller " + name_ +
+                       " returns the speed command W(k) as a float (rad/s at the motor), got " +
                        std::string(py::str(py::type::of(result).attr("__name__"))));
       w = PyFloat_AsDouble(result.ptr());
       if (PyErr_Occurred()) throw py::error_already_set();
+      // LimitCommand would hold W(k-1) in place of a NaN: a wrong answer without a word
+      if (!std::isfinite(w)) {
+        PyErr_SetString(PyExc_ValueError, ("Python controller " + name_ + " returned W(k) = " + FormatDouble(w) +
+                                           " rad/s at t = " + FormatDouble(in.time_s) +
+                                           " s: a speed command must be finite")
+                                              .c_str());
+        throw py::error_already_set();
+      }
     }
     return memory_.Commit(LimitCommand(w, memory_.previous_command_rad_s, limits_), in, SolveInfo{});
   }
@@ -111,6 +151,7 @@ class PythonController final : public PositionController {
 
  private:
   std::shared_ptr<py::object> callable_;
+  std::string name_;
   ControlLimits limits_;
   CommandMemory memory_;
 };
@@ -119,9 +160,10 @@ class PythonController final : public PositionController {
 
 ControllerFactory MakePythonControllerFactory(py::object callable) {
   if (!PyCallable_Check(callable.ptr())) throw py::type_error("controller must be callable: controller(input) -> W");
+  std::string name = CallableName(callable);
   std::shared_ptr<py::object> held = HoldWithGil(std::move(callable));
-  return [held](const ControllerParams& params) -> std::unique_ptr<PositionController> {
-    return std::make_unique<PythonController>(held, params.limits);
+  return [held, name](const ControllerParams& params) -> std::unique_ptr<PositionController> {
+    return std::make_unique<PythonController>(held, name, params.limits);
   };
 }
 

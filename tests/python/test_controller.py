@@ -96,3 +96,52 @@ def test_python_controller_checkpoint():
     stateless = heavesim.Model.from_yaml(CASE1, overrides=SETS, controller=lambda inp: 0.0)
     with pytest.raises(heavesim.PluginError):
         heavesim.Data(stateless).save()
+
+
+class Diverging:
+    """Holds the drum still for half a second, then returns `value`."""
+
+    def __init__(self, value):
+        self.value = value
+
+    def __call__(self, inp):
+        return self.value if inp.time_s > 0.5 else 0.0
+
+
+@pytest.mark.parametrize("value", [math.nan, math.inf, -math.inf])
+def test_a_non_finite_command_raises_naming_the_controller(value):
+    model = heavesim.Model.from_yaml(CASE1, overrides=SETS, controller=Diverging(value))
+    data = heavesim.Data(model)
+    with pytest.raises(ValueError, match=r"Python controller \S*Diverging returned W\(k\) = -?(nan|inf) rad/s "
+                                         r"at t = 0\.5 s") as e:
+        heavesim.run(model, data)
+    assert "finite" in str(e.value)
+    # a function is named by its own name
+    named = heavesim.Model.from_yaml(CASE1, overrides=SETS, controller=lambda inp: math.nan)
+    with pytest.raises(ValueError, match=r"Python controller \S*<lambda> returned"):
+        heavesim.step(named, heavesim.Data(named), 20)
+
+
+FAITHFUL_CASE1 = CASE1.parents[1] / "paper-faithful" / "case1.yaml"
+
+
+def test_closed_loop_oracle_passes_call_a_python_controller_one_at_a_time():
+    # predict.oracle_record: closed_loop runs the closed loop in passes (sim/oracle_record.h),
+    # each calling the controller; one PI object shared by them must see one pass at a time
+    sets = dict(SETS, duration_s=20)
+    runs = []
+    for _ in range(3):
+        model = heavesim.Model.from_yaml(FAITHFUL_CASE1, overrides=sets, controller=PI(20.0, 100.0))
+        data = heavesim.Data(model)
+        runs.append((heavesim.run(model, data), heavesim.ce_percent(model, data)))
+    for cols, ce in runs[1:]:
+        assert ce == runs[0][1]
+        for name in cols:
+            assert np.array_equal(cols[name], runs[0][0][name]), name
+    # the C++ PI's closed loop, its passes on threads of their own, is the same run
+    cpp_model = heavesim.Model.from_yaml(FAITHFUL_CASE1, overrides=sets)
+    cpp_data = heavesim.Data(cpp_model)
+    cpp = heavesim.run(cpp_model, cpp_data)
+    for name in cpp:
+        np.testing.assert_allclose(runs[0][0][name], cpp[name], rtol=0, atol=1e-9, err_msg=name)
+    assert heavesim.ce_percent(cpp_model, cpp_data) == pytest.approx(runs[0][1], abs=1e-9)
