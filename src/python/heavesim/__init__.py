@@ -35,7 +35,7 @@ from heavesim._scenario_text import override_strings, to_yaml
 
 __all__ = [
     "ControlInput", "Data", "Diagnostic", "Model", "NumericalFault", "PluginError", "ScenarioError",
-    "StateError", "ce_percent", "compare", "limit_command", "run", "step", "timeseries_columns",
+    "StateError", "campaign", "ce_percent", "compare", "limit_command", "run", "step", "timeseries_columns",
     "to_yaml",
 ]
 
@@ -70,16 +70,30 @@ Model.from_yaml = classmethod(_from_yaml)
 Model.from_dict = classmethod(_from_dict)
 
 
+def _fault(reason, result):
+    error = NumericalFault(reason)
+    error.reason = reason
+    error.result = result
+    return error
+
+
 def compare(scenarios, out_dir, controllers=ALL_CONTROLLERS, jobs=1, overrides=None):
     """`heavesim compare`: every scenario file with every controller, `jobs` runs at a
     time, into out_dir (table.md, table.json, a run directory per pair). Returns the
-    parsed table.json. Raises ScenarioError before running anything if one is invalid."""
+    parsed table.json. Raises ScenarioError before running anything if one is invalid,
+    and NumericalFault (.result the parsed table.json, .reason each failed pair's) when
+    a run stopped on a fault, where `heavesim compare` exits 3."""
     if isinstance(scenarios, (str, os.PathLike)):
         scenarios = [scenarios]
-    _compare([os.fspath(s) for s in scenarios], list(controllers), override_strings(overrides), int(jobs),
-             os.fspath(out_dir))
+    code = _compare([os.fspath(s) for s in scenarios], list(controllers), override_strings(overrides), int(jobs),
+                    os.fspath(out_dir))
     with open(os.path.join(os.fspath(out_dir), "table.json"), encoding="utf-8") as f:
-        return json.load(f)
+        table = json.load(f)
+    if code != 0:
+        failed = [f"{row.get('scenario')} / {row.get('controller')}: {row.get('reason', row.get('status'))}"
+                  for row in table if row.get("status") != "ok"]
+        raise _fault("compare: " + ("; ".join(failed) or f"exit code {code}"), table)
+    return table
 
 
 def campaign(path, out_dir, jobs=1, executor="local", chunk=1, sbatch_args=(), heavesim_exe=None,
@@ -87,10 +101,11 @@ def campaign(path, out_dir, jobs=1, executor="local", chunk=1, sbatch_args=(), h
     """`heavesim campaign` (docs/campaigns.md): the campaign file's cases run by `jobs` local
     processes or as Slurm job arrays, into out_dir (cells.csv, limits.csv, summary.json; a
     rerun resumes). Returns {"exit_code", "summary", "cells", "limits"}: exit code 0 (every case
-    ran) or 3 (some did not run to their end), the parsed summary.json, and the CSV paths.
-    Raises ScenarioError, with FILE:LINE:COLUMN, before running anything if the campaign or a
-    case's scenario is bad. Each case runs in the `heavesim` program of this build unless
-    heavesim_exe (or $HEAVESIM_EXE) names another."""
+    ran), the parsed summary.json, and the CSV paths. Raises ScenarioError, with
+    FILE:LINE:COLUMN, before running anything if the campaign or a case's scenario is bad,
+    and NumericalFault (.result that dict, exit code 3) where `heavesim campaign` exits 3:
+    some case did not run to its end. Each case runs in the `heavesim` program of this
+    build unless heavesim_exe (or $HEAVESIM_EXE) names another."""
     exe = heavesim_exe or os.environ.get("HEAVESIM_EXE") or _HEAVESIM_BINARY
     out_dir = os.fspath(out_dir)
     code = _campaign(os.fspath(path), out_dir, executor, int(jobs), int(chunk), [str(a) for a in sbatch_args],
@@ -98,5 +113,11 @@ def campaign(path, out_dir, jobs=1, executor="local", chunk=1, sbatch_args=(), h
     with open(os.path.join(out_dir, "summary.json"), encoding="utf-8") as f:
         summary = json.load(f)
     limits = os.path.join(out_dir, "limits.csv")
-    return {"exit_code": code, "summary": summary, "cells": os.path.join(out_dir, "cells.csv"),
-            "limits": limits if os.path.exists(limits) else None}
+    result = {"exit_code": code, "summary": summary, "cells": os.path.join(out_dir, "cells.csv"),
+              "limits": limits if os.path.exists(limits) else None}
+    if code == 3:
+        raise _fault(f"campaign: some cases did not run to their end (exit code {code}; "
+                     f"{os.path.join(out_dir, 'summary.json')})", result)
+    if code != 0:
+        raise RuntimeError(f"campaign: exit code {code}")
+    return result
