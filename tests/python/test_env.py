@@ -1,5 +1,9 @@
 """HeaveCompensationEnv: Gymnasium's Env API on seeded irregular seas."""
 
+import os
+import subprocess
+import sys
+
 import numpy as np
 import pytest
 
@@ -121,3 +125,75 @@ def test_the_rest_of_the_env_api(env):
     first = env.np_random.integers(1, 2**31 - 1)
     env.reset(seed=9)
     assert env.np_random.integers(1, 2**31 - 1) == first  # reseeded, then one sea drawn, as before
+
+
+def test_seeding_follows_gymnasium():
+    # gymnasium.Env's contract (heavesim/envs/core.py without gymnasium): reset(seed=s)
+    # makes np_random from s and np_random_seed is s; reading them reseeds nothing
+    a = HeaveCompensationEnv(episode_s=0.1)
+    b = HeaveCompensationEnv(episode_s=0.1)
+    a.reset(seed=42)
+    b.reset(seed=42)
+    assert a.np_random_seed == 42
+    assert a.np_random_seed == 42  # a second read is the same, and changed nothing
+    _, next_a = a.reset()
+    _, next_b = b.reset()
+    assert next_a["sea_seed"] == next_b["sea_seed"]
+    # np_random is numpy's PCG64 on SeedSequence(42): default_rng(42)'s stream
+    c = HeaveCompensationEnv(episode_s=0.1)
+    _, first = c.reset(seed=42)
+    assert first["sea_seed"] == int(np.random.default_rng(42).integers(1, 2**31 - 1))
+    # unseeded, the generator is made once from OS entropy and its seed is then fixed
+    d = HeaveCompensationEnv(episode_s=0.1)
+    seed = d.np_random_seed
+    assert isinstance(seed, int) and seed >= 0
+    generator = d.np_random
+    assert d.np_random_seed == seed and d.np_random is generator
+    d.reset()
+    assert d.np_random is generator and d.np_random_seed == seed
+    # a generator set from outside has an unknown seed, -1
+    d.np_random = np.random.default_rng(3)
+    assert d.np_random_seed == -1
+    # seeds gymnasium refuses
+    with pytest.raises(ValueError):
+        d.reset(seed=-1)
+    with pytest.raises(TypeError):
+        d.reset(seed=1.5)
+
+
+def test_with_gymnasium_reset_goes_through_gymnasium_env(tmp_path):
+    # a stand-in gymnasium package (the real one is not in Debian) whose Env records the
+    # seed its reset gets: the env subclasses it and seeds through super().reset
+    fake = tmp_path / "gymnasium"
+    (fake / "spaces").mkdir(parents=True)
+    (fake / "__init__.py").write_text(
+        "import numpy as np\n"
+        "from gymnasium import spaces\n"
+        "class Env:\n"
+        "    seeds = []\n"
+        "    _np_random = None\n"
+        "    def reset(self, *, seed=None, options=None):\n"
+        "        Env.seeds.append(seed)\n"
+        "        if seed is not None:\n"
+        "            self._np_random = np.random.Generator(np.random.PCG64(np.random.SeedSequence(seed)))\n"
+        "    @property\n"
+        "    def np_random(self):\n"
+        "        if self._np_random is None:\n"
+        "            self._np_random = np.random.default_rng()\n"
+        "        return self._np_random\n")
+    (fake / "spaces" / "__init__.py").write_text(
+        "def Box(*args, **kwargs):\n"
+        "    from heavesim.envs.spaces import Box as HeaveSimBox\n"
+        "    return HeaveSimBox(*args, **kwargs)\n")
+    env = dict(os.environ, PYTHONPATH=f"{tmp_path}{os.pathsep}{os.environ.get('PYTHONPATH', '')}")
+    code = ("import gymnasium, heavesim.envs\n"
+            "e = heavesim.envs.HeaveCompensationEnv(episode_s=0.1)\n"
+            "assert isinstance(e, gymnasium.Env)\n"
+            "_, info = e.reset(seed=7)\n"
+            "e.reset()\n"
+            "print(gymnasium.Env.seeds, info['sea_seed'])\n")
+    out = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True, timeout=300)
+    assert out.returncode == 0, out.stderr
+    seeds, sea = out.stdout.split("] ")
+    assert seeds + "]" == "[7, None]"
+    assert int(sea) == int(np.random.default_rng(7).integers(1, 2**31 - 1))

@@ -4,7 +4,10 @@ API of a Gymnasium Env. The agent is the position loop: its action is the rope s
 command the drive's speed loop follows, and it sees what the position loop sees.
 
 Episode: a JONSWAP sea with a new seed drawn from the env's generator at every reset
-(reset(seed=s) makes the episodes that follow reproducible), episode_s long.
+(reset(seed=s) makes the episodes that follow reproducible), episode_s long. Seeding
+is Gymnasium's (super().reset(seed=seed); heavesim/envs/core.py without gymnasium):
+np_random and np_random_seed as gymnasium.Env documents them, and reading them does
+not reseed the generator nor change the next sea.
 
 Timing: one env step is one control period T (10 ms). The drive runs on the command
 of the last action for the whole period; the action chosen from the observation of
@@ -39,6 +42,7 @@ import math
 import numpy as np
 
 import heavesim
+from heavesim.envs import core as _core
 from heavesim.envs.spaces import Box as _Box
 
 try:  # subclass gymnasium.Env and use its Box where gymnasium is installed
@@ -48,7 +52,7 @@ try:  # subclass gymnasium.Env and use its Box where gymnasium is installed
     _BoxType = _gym.spaces.Box
 except ImportError:  # not in Debian: the same API without it
     _gym = None
-    _Base = object
+    _Base = _core.Env
     _BoxType = _Box
 
 # Hs 2 m, Tp 8 s JONSWAP as scenarios/irregular/jonswap_hs2.yaml, with fewer components
@@ -81,21 +85,6 @@ class HeaveCompensationEnv(_Base):
     render_mode = None
     spec = None
 
-    if _gym is None:  # what gymnasium.Env would provide
-        @property
-        def np_random(self):
-            """The generator that draws each episode's sea seed (reset(seed=...) reseeds it)."""
-            if self._np_random is None:
-                self._np_random = np.random.default_rng()
-            return self._np_random
-
-        @property
-        def unwrapped(self):
-            return self
-
-        def render(self):
-            return None
-
     def __init__(self, scenario=None, overrides=None, episode_s=20.0, action_mode="speed",
                  error_limit_m=2.0, action_penalty=1.0, termination_penalty=100.0, base_dir=None):
         if action_mode not in ("speed", "increment"):
@@ -111,7 +100,6 @@ class HeaveCompensationEnv(_Base):
         self.action_penalty = float(action_penalty)
         self.termination_penalty = float(termination_penalty)
         self._loop = _AgentLoop()
-        self._np_random = None
         self.model = self._compile(seed=1)  # the spaces' bounds; validates the scenario now
         self.data = None
         r = self.model.rope_per_motor_rad
@@ -146,8 +134,10 @@ class HeaveCompensationEnv(_Base):
         """A new episode on a newly seeded sea: (observation, info). seed reseeds the
         env's generator, which draws the sea's seed; options={"sea_seed": n} names the
         sea itself (evaluation on a fixed sea) without drawing from the generator."""
-        if seed is not None or self._np_random is None:
-            self._np_random = np.random.default_rng(seed)
+        # Gymnasium's seeding: a PCG64 on SeedSequence(seed), the same stream as
+        # numpy's default_rng(seed); without a seed the generator goes on (or is made
+        # from OS entropy the first time)
+        super().reset(seed=seed)
         options = dict(options or {})
         unknown = set(options) - {"sea_seed"}
         if unknown:
@@ -155,7 +145,7 @@ class HeaveCompensationEnv(_Base):
         if "sea_seed" in options:
             sea_seed = int(options["sea_seed"])
         else:
-            sea_seed = int(self._np_random.integers(1, 2**31 - 1))
+            sea_seed = int(self.np_random.integers(1, 2**31 - 1))
         self.model = self._compile(sea_seed)
         self.data = heavesim.Data(self.model)
         self._loop.command_rad_s = 0.0
