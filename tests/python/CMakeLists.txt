@@ -9,7 +9,11 @@ set(suites
   python_controller:test_controller.py
   python_env:test_env.py
   python_examples:test_examples.py
-  python_campaign:test_campaign.py)
+  python_campaign:test_campaign.py
+  python_in_use:test_in_use.py
+  python_signals:test_signals.py
+  python_faults:test_faults.py
+  python_restore_fuzz:test_restore_fuzz.py)
 foreach(suite ${suites})
   string(REPLACE ":" ";" parts ${suite})
   list(GET parts 0 name)
