@@ -134,7 +134,14 @@ void BindData(py::module_& m) {
            [](PyData& d, const py::bytes& b) {
              InUse use(d.controller_user.get(), &d, "restore");
              const std::string s = b;
-             RestoreData(*d.model, *d.data, std::vector<std::uint8_t>(s.begin(), s.end()));
+             try {
+               RestoreData(*d.model, *d.data, std::vector<std::uint8_t>(s.begin(), s.end()));
+             } catch (...) {
+               // what was read before the bad byte is in the Data already
+               d.broken = "a restore() that failed part way left this Data partly restored";
+               throw;
+             }
+             d.broken.clear();
            },
            py::arg("state"), "back to a state save() gave for this Model; StateError when it does not fit")
       .def("copy",
@@ -160,7 +167,7 @@ void BindData(py::module_& m) {
         InUse use(model.controller_user.get(), &data, "step");
         const long stop = n > std::numeric_limits<long>::max() - data.data->step() ? std::numeric_limits<long>::max()
                                                                                    : data.data->step() + n;
-        const RunOutcome outcome = RunReleased(*model.model, *data.data, nullptr, stop);
+        const RunOutcome outcome = RunReleased(*model.model, data, nullptr, stop);
         if (outcome.faulted) RaiseNumericalFault(outcome.reason);
       },
       py::arg("model"), py::arg("data"), py::arg("n") = 1,

@@ -76,7 +76,7 @@ void BindRun(py::module_& m) {
           fresh.data = std::make_unique<Data>(*model.model);
         }
         ColumnCollector collector(*data->data);
-        const RunOutcome outcome = RunReleased(*model.model, *data->data, &collector, stop);
+        const RunOutcome outcome = RunReleased(*model.model, *data, &collector, stop);
         py::dict columns = collector.Take();
         if (outcome.faulted) RaiseNumericalFault(outcome.reason, columns);
         return columns;

@@ -36,6 +36,9 @@ struct PyData {
   std::unique_ptr<Data> data;
   std::shared_ptr<UserSlot> controller_user;  // its Model's
   std::unique_ptr<UserSlot> user = std::make_unique<UserSlot>();  // the thread stepping it now
+  // why the state is not a whole step's (an exception out of the middle of a step, a
+  // restore that failed part way), so that it is not stepped on; empty: it is
+  std::string broken;
 };
 
 /// Raises RuntimeError when another thread is stepping `data` now.
@@ -43,7 +46,8 @@ void RequireNotInUseElsewhere(const PyData& data);
 
 /// Holds a Data (and its Model's Python controller, if it has one) for one thread while
 /// it steps or restores it: a second user raises RuntimeError, be it another thread or a
-/// controller of the run in progress stepping a Data of the same Model (re-entrant).
+/// controller of the run in progress stepping a Data of the same Model (re-entrant). A
+/// broken Data raises RuntimeError for everything but "restore".
 class InUse {
  public:
   InUse(UserSlot* controller_user, PyData* data, const char* what);
@@ -64,8 +68,9 @@ class InUse {
 
 /// sim/step.h's Run with the GIL released, looking for signals (Ctrl-C) at least every
 /// 20 ms of wall time: a Python signal handler's exception (KeyboardInterrupt) is raised
-/// with the Data as it was after its last whole step.
-RunOutcome RunReleased(const Model& model, Data& data, RunObserver* observer, long stop_step);
+/// with the Data as it was after its last whole step. An exception from inside a step
+/// (a Python controller's) marks the Data broken and comes out as itself.
+RunOutcome RunReleased(const Model& model, PyData& data, RunObserver* observer, long stop_step);
 
 /// Raises ValueError when `data` was not made from `model`.
 void RequireSameModel(const PyModel& model, const PyData& data);

@@ -2,6 +2,7 @@
 // flag that PyErr_CheckSignals turns into the exception, and only with the GIL held on
 // the main thread, so the loop takes the GIL to look every kSignalCheck of wall time.
 #include <chrono>
+#include <exception>
 
 #include "python/bindings.h"
 
@@ -41,19 +42,29 @@ class SignalWatch final : public RunObserver {
 
 }  // namespace
 
-RunOutcome RunReleased(const Model& model, Data& data, RunObserver* observer, long stop_step) {
+RunOutcome RunReleased(const Model& model, PyData& data, RunObserver* observer, long stop_step) {
   SignalWatch watch(observer);
   RunOutcome outcome;
   bool interrupted = false;
+  std::exception_ptr escaped;
   {
     py::gil_scoped_release release;
     try {
-      outcome = Run(model, data, &watch, stop_step);
+      outcome = Run(model, *data.data, &watch, stop_step);
     } catch (const SignalWatch::Interrupted&) {
       // OnStep comes after the step's statistics and before its output row, which the
       // next Run of this Data writes first (sim/step.h): the Data is a whole step's
       interrupted = true;
+    } catch (...) {
+      escaped = std::current_exception();
     }
+  }
+  if (escaped) {
+    // the blocks before the throw have stepped and those after have not: stepping on
+    // from here would be a run no scenario describes
+    data.broken = "an exception came out of the middle of a step of this Data (from its Python controller, or "
+                  "Ctrl-C during that controller's call) and left it part-stepped";
+    std::rethrow_exception(escaped);
   }
   if (interrupted) throw py::error_already_set();  // the handler's exception, set by PyErr_CheckSignals
   return outcome;

@@ -127,3 +127,57 @@ def test_step_releases_the_gil(passive):
     t.join()
     assert d.step == 3000
     assert woke - times["start"] < 0.5 * (times["end"] - times["start"])
+
+
+class Flaky:
+    """Holds the drum still; raises once, at its 50th call."""
+
+    def __init__(self):
+        self.calls = 0
+
+    def __call__(self, inp):
+        self.calls += 1
+        if self.calls == 50:
+            raise KeyError("flaky")
+        return 0.0
+
+    def save_state(self):
+        return b""
+
+    def load_state(self, state):
+        pass
+
+
+def test_a_data_left_part_stepped_or_part_restored_is_not_stepped_on(driven):
+    # an exception out of the middle of a step (here the controller's) leaves the blocks
+    # before it stepped and those after it not: the Data refuses to go on from there
+    model = heavesim.Model.from_yaml(CASE1, overrides={"duration_s": 3, "control.controller": "pi"},
+                                     controller=Flaky())
+    d = heavesim.Data(model)
+    heavesim.step(model, d, 300)
+    saved = d.save()
+    with pytest.raises(KeyError):
+        heavesim.step(model, d, 1000)
+    for use in (lambda: heavesim.step(model, d, 1), lambda: heavesim.run(model, d), lambda: d.copy(),
+                lambda: d.save()):
+        with pytest.raises(RuntimeError, match="part-stepped"):
+            use()
+    # back to a saved state, it goes on as a Data never broken
+    d.restore(saved)
+    heavesim.step(model, d, 1000)
+    straight = heavesim.Data(model)
+    heavesim.step(model, straight, 1300)
+    assert same_state(d, straight)
+    # a restore that fails part way: the same, until good bytes come back
+    good = heavesim.Data(driven)
+    heavesim.step(driven, good, 100)
+    blob = good.save()
+    other = heavesim.Data(driven)
+    with pytest.raises(heavesim.StateError):
+        other.restore(blob[:-5])
+    with pytest.raises(RuntimeError, match="partly restored"):
+        heavesim.step(driven, other, 1)
+    other.restore(blob)
+    heavesim.step(driven, other, 100)
+    heavesim.step(driven, good, 100)
+    assert same_state(other, good)

@@ -56,6 +56,7 @@ def test_ctrl_c_stops_a_long_call_within_half_a_second(call, controller):
     assert child.returncode == 0, f"exit {child.returncode}\n{out}\n{err}"
     assert line and line[0] == "interrupted", (line, err)
     took = float(line[1])
+    print(f"{controller}, {call}: the call took {took:.3f} s, ended {1000 * latency:.0f} ms after SIGINT")
     assert 0.3 <= took < 0.5, f"the call took {took:.3f} s"
     assert latency < 0.2, f"{latency:.3f} s from SIGINT to the call's end"
     assert int(line[2]) > 7  # it stepped before the signal
