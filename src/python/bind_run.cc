@@ -50,6 +50,7 @@ class ColumnCollector final : public RunObserver {
 }  // namespace
 
 void BindRun(py::module_& m) {
+  NoteMainThread();
   m.def(
       "run",
       [](const PyModel& model, py::object data_arg, py::object until_s) {

@@ -71,6 +71,8 @@ class InUse {
 /// with the Data as it was after its last whole step. An exception from inside a step
 /// (a Python controller's) marks the Data broken and comes out as itself.
 RunOutcome RunReleased(const Model& model, PyData& data, RunObserver* observer, long stop_step);
+/// Records Python's main thread, the one RunReleased takes SIGINT over for (module init).
+void NoteMainThread();
 
 /// Raises ValueError when `data` was not made from `model`.
 void RequireSameModel(const PyModel& model, const PyData& data);
