@@ -142,6 +142,7 @@ void BindData(py::module_& m) {
                throw;
              }
              d.broken.clear();
+             d.fault.clear();
            },
            py::arg("state"), "back to a state save() gave for this Model; StateError when it does not fit")
       .def("copy",
@@ -150,6 +151,7 @@ void BindData(py::module_& m) {
              PyData c;
              c.model = d.model;
              c.controller_user = d.controller_user;
+             c.fault = d.fault;
              c.data = std::make_unique<Data>(*d.model);
              RestoreData(*c.model, *c.data, SaveData(*d.model, *d.data));
              return c;
@@ -168,7 +170,10 @@ void BindData(py::module_& m) {
         const long stop = n > std::numeric_limits<long>::max() - data.data->step() ? std::numeric_limits<long>::max()
                                                                                    : data.data->step() + n;
         const RunOutcome outcome = RunReleased(*model.model, data, nullptr, stop);
-        if (outcome.faulted) RaiseNumericalFault(outcome.reason);
+        if (outcome.faulted) {
+          data.fault = outcome.reason;
+          RaiseNumericalFault(outcome.reason);
+        }
       },
       py::arg("model"), py::arg("data"), py::arg("n") = 1,
       "n physics steps through the command line's Run (fault checks and statistics included), "

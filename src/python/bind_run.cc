@@ -79,7 +79,10 @@ void BindRun(py::module_& m) {
         ColumnCollector collector(*data->data);
         const RunOutcome outcome = RunReleased(*model.model, *data, &collector, stop);
         py::dict columns = collector.Take();
-        if (outcome.faulted) RaiseNumericalFault(outcome.reason, columns);
+        if (outcome.faulted) {
+          data->fault = outcome.reason;
+          RaiseNumericalFault(outcome.reason, columns);
+        }
         return columns;
       },
       py::arg("model"), py::arg("data") = py::none(), py::arg("until_s") = py::none(),
@@ -93,12 +96,23 @@ void BindRun(py::module_& m) {
       [](const PyModel& model, const PyData& data) -> py::object {
         RequireSameModel(model, data);
         if (!model.model->passive) return py::none();
+        // a failed run's figures are not a result: h or d of a run cut short by a fault
+        if (!data.fault.empty())
+          RaiseNumericalFault("ce_percent: this Data's run stopped on a fault, its CE is no result: " + data.fault);
+        std::string passive_stop;
+        {
+          py::gil_scoped_release release;  // the passive pre-run may still be running
+          passive_stop = model.model->passive->stopped_by();
+        }
+        if (!passive_stop.empty())
+          RaiseNumericalFault("ce_percent: the passive pre-run (h of Formula 41) stopped on a fault: " + passive_stop);
         return py::float_(CompensationEfficiency(data.data->stats.load_error_m.stddev(),
                                                  model.model->passive->stats().load_error_m.stddev()));
       },
       py::arg("model"), py::arg("data"),
       "CE = (1 - std(d)/std(h)) 100 % (Formula 41) of the output rows so far, as summary.json's "
-      "compensation.ce_percent; None for a passive run");
+      "compensation.ce_percent; None for a passive run; NumericalFault when this Data's run or the "
+      "passive pre-run stopped on a fault");
 
   m.def(
       "_compare",

@@ -39,6 +39,7 @@ struct PyData {
   // why the state is not a whole step's (an exception out of the middle of a step, a
   // restore that failed part way), so that it is not stepped on; empty: it is
   std::string broken;
+  std::string fault;  // the fault that stopped this Data's run (its CE is then no result)
 };
 
 /// Raises RuntimeError when another thread is stepping `data` now.

@@ -66,3 +66,20 @@ criteria: {{residual_heave_max_m: 0.3}}
     assert e.value.result["exit_code"] == 3
     assert e.value.result["summary"]
     assert "did not run to their end" in e.value.reason
+
+
+def test_ce_percent_of_a_faulted_run_raises():
+    model = heavesim.Model.from_yaml(CASE1, overrides=dict(BLOW_UP, **{"control.controller": "pi"}))
+    # the passive pre-run CE divides by stopped on the same blow-up
+    with pytest.raises(heavesim.NumericalFault, match="passive pre-run"):
+        heavesim.ce_percent(model, heavesim.Data(model))
+    data = heavesim.Data(model)
+    with pytest.raises(heavesim.NumericalFault):
+        heavesim.step(model, data, model.total_steps)
+    with pytest.raises(heavesim.NumericalFault, match="this Data's run stopped on a fault"):
+        heavesim.ce_percent(model, data)
+    # a run without a fault has its CE
+    fine = heavesim.Model.from_yaml(CASE1, overrides={"duration_s": 2, "control.controller": "pi"})
+    ok = heavesim.Data(fine)
+    heavesim.step(fine, ok, fine.total_steps)
+    assert 0 < heavesim.ce_percent(fine, ok) < 100
