@@ -25,5 +25,6 @@ def require_clean_exit(result):
     """A child that exited 0; its stdout. A signal's death names the signal."""
     assert result.returncode == 0, (
         f"child exited {result.returncode}" + (" (killed by a signal)" if result.returncode < 0 else "") +
-        f"\nstdout:\n{result.stdout[-4000:]}\nstderr:\n{result.stderr[-4000:]}")
+        f"\nstdout:\n{result.stdout[-4000:]}\nstderr (its last lines):\n" +
+        "\n".join(result.stderr.splitlines()[-25:]))
     return result.stdout

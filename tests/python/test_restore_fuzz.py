@@ -2,13 +2,15 @@
 a restored Data steps (or stops on a NumericalFault); nothing crashes the interpreter.
 Bytes of another Model, and an index out of its table (DriveState.next_change = -1),
 are StateError (the C++ restore's checks, src/sim/data.cc and the blocks it restores).
-The fuzzing runs in a child interpreter, so a crash is a failed test naming the blob."""
+The fuzzing runs in a child interpreter, so a crash, or a step that does not end within
+20 s, is a failed test naming the blob."""
 
 from child import require_clean_exit, run_child
 
-BLOBS = 10000
+BLOBS = 20000
 
 FUZZ = r"""
+import faulthandler
 import math
 import random
 import struct
@@ -74,6 +76,8 @@ for n in range(BLOBS_COUNT):
     what, mutated = f"mutation {n}", mutate(blob)
     sys.stderr.write(what + "\n")
     sys.stderr.flush()
+    # a step that never ends is no answer either: the child then exits, naming the blob
+    faulthandler.dump_traceback_later(20, exit=True)
     try:
         data.restore(mutated)
     except heavesim.StateError:
@@ -88,7 +92,13 @@ for n in range(BLOBS_COUNT):
             counts["fault after"] += 1
         except Exception as e:
             unexpected.append(f"{what}: step after restore raised {type(e).__name__}: {e}")
-    data.restore(blob)  # the good bytes always restore, whatever came before
+    try:
+        data.restore(blob)  # the good bytes always restore, whatever came before
+    except Exception as e:
+        unexpected.append(f"{what}: then the good bytes raised {type(e).__name__}: {e}")
+        data = heavesim.Data(model)
+        data.restore(blob)
+faulthandler.cancel_dump_traceback_later()
 print(counts)
 print("unexpected", len(unexpected))
 for line in unexpected[:20]:
