@@ -20,6 +20,14 @@
  * runs, and asking to checkpoint a run that uses it is refused with a clear message.
  * The host reads the version 2 fields only from a table that says abi_version >= 2.
  *
+ * The host checks the table before it uses any field, and refuses a plugin whose table
+ * breaks a bound below with "PATH: FIELD: ..." (src/plugin/plugin_host.h,
+ * CheckedPluginTable): name non-NULL, 1 to 128 printable ASCII characters; state_bytes
+ * at most 1 GiB; init and step non-NULL; telemetry_count 0 to 256, telemetry_names and
+ * telemetry non-NULL when it is not 0, each name non-NULL, distinct, 1 to 64 letters,
+ * digits, '_' or '.'; save_state and restore_state both set or both NULL; a drum's
+ * reflected_inertia_kg finite in (0, 1e12] and reflected_damping_Nspm finite in [0, 1e12].
+ *
  * Version 3 lets a plugin put its drive's mechanics into the engine. A plugin whose
  * `drum` entry fills hs_winch_drum (and returns 1) gets a drum joint: the engine
  * simulates the rope paid out as a coordinate with the drive's inertia and friction
@@ -102,8 +110,8 @@ typedef struct hs_winch_drum {
 
 typedef struct hs_winch_plugin {
   uint32_t abi_version;        /* HEAVESIM_WINCH_ABI_VERSION */
-  const char* name;
-  size_t state_bytes;          /* size of the state buffer the host allocates */
+  const char* name;            /* 1 to 128 printable ASCII characters */
+  size_t state_bytes;          /* size of the state buffer the host allocates, at most 1 GiB */
   /* config_yaml: the plugin's own configuration, the scenario's `drive` and `control`
    * sections as YAML text (with the seed, duration and rates they are checked against);
    * seed: the scenario's seed, initial_length_m / initial_tension_N: the rope at t = 0.
@@ -113,7 +121,8 @@ typedef struct hs_winch_plugin {
   /* Returns 0, or non-zero to stop the run (the host reports it as a fault). */
   int (*step)(void* state, const hs_winch_measurements* in, hs_winch_command* out);
   void (*destroy)(void* state);
-  /* optional: extra columns for timeseries.csv (names with SI unit suffixes) */
+  /* optional: extra columns for timeseries.csv (names with SI unit suffixes; at most
+   * 256 distinct names of 1 to 64 letters, digits, '_' or '.') */
   int telemetry_count;
   const char* const* telemetry_names;
   void (*telemetry)(const void* state, double* values); /* writes telemetry_count values */
