@@ -165,7 +165,7 @@ bool MakeCampaignFigures(const std::string& in_dir, const std::string& out_dir, 
       hss.push_back(Number((*r)[hs]));
     }
     const auto ex = Edges(tps), ey = Edges(hss);
-    std::vector<std::vector<double>> rated, steep, passed, failed;
+    std::vector<std::vector<double>> rated, steep, stopped, passed, failed, parted;
     for (std::size_t i = 0; i < groups[g].size(); ++i) {
       const auto& r = *groups[g][i];
       const double x = tps[i], y = hss[i];
@@ -173,10 +173,16 @@ bool MakeCampaignFigures(const std::string& in_dir, const std::string& out_dir, 
         steep.push_back({x, y, ex.at(x).first, ex.at(x).second, ey.at(y).first, ey.at(y).second});
         continue;
       }
+      // a case that a fault stopped (or that did not run) has no utilisation to colour:
+      // its cell says so instead of counting as a lift that failed its criteria
+      if (r[status] != "ok" && r[status] != "rope_parted") {
+        stopped.push_back({x, y, ex.at(x).first, ex.at(x).second, ey.at(y).first, ey.at(y).second});
+        continue;
+      }
       const double u = Number(r[util]);
       rated.push_back({x, y, ex.at(x).first, ex.at(x).second, ey.at(y).first, ey.at(y).second,
                        std::isfinite(u) ? std::min(u, 2.0) : 2.0});
-      (r[pass] == "yes" ? passed : failed).push_back({x, y});
+      (r[status] == "rope_parted" ? parted : r[pass] == "yes" ? passed : failed).push_back({x, y});
     }
     const std::string png = (fs::path(out_dir) / ("operability_" + FileName(g) + ".png")).string();
     std::string s = Preamble(png, options);
@@ -185,12 +191,15 @@ bool MakeCampaignFigures(const std::string& in_dir, const std::string& out_dir, 
     s += "set cbrange [0:2]\nset cblabel 'utilisation (largest over the criteria; >= 2 clipped)'\n";
     s += "set palette defined (0 '#1a9850', 0.7 '#a6d96a', 1 '#fee08b', 1.0001 '#fdae61', 2 '#d73027')\n";
     s += "set style fill solid 1.0 noborder\n";
-    s += Block("rated", rated) + Block("steep", steep) + Block("passed", passed) + Block("failed", failed) +
-         Block("limit", limit_rows[g]);
+    s += Block("rated", rated) + Block("steep", steep) + Block("stopped", stopped) + Block("passed", passed) +
+         Block("failed", failed) + Block("parted", parted) + Block("limit", limit_rows[g]);
     s += "plot $rated using 1:2:3:4:5:6:7 with boxxyerror lc palette notitle, \\\n"
          "     $steep using 1:2:3:4:5:6 with boxxyerror fs pattern 4 lc rgb '#777777' title 'too steep (not run)', \\\n"
+         "     $stopped using 1:2:3:4:5:6 with boxxyerror fs pattern 2 lc rgb '#202020' "
+         "title 'run failed (numerical fault): no result', \\\n"
          "     $passed using 1:2 with points pt 7 ps 1.2 lc rgb 'black' title 'pass', \\\n"
          "     $failed using 1:2 with points pt 2 ps 1.2 lw 2 lc rgb 'black' title 'fail', \\\n"
+         "     $parted using 1:2 with points pt 3 ps 1.6 lw 2 lc rgb 'black' title 'fail: rope parted', \\\n"
          "     $limit using 1:2 with linespoints lw 3 pt 9 lc rgb '#2040a0' title 'limiting Hs (bisection)'\n";
     if (!RunGnuplot(gnuplot, s, png, &result->error)) return false;
     result->written.push_back(png);

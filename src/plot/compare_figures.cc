@@ -54,6 +54,22 @@ nlohmann::json ReadTable(const fs::path& path) {
   return j.is_discarded() ? nlohmann::json() : j;
 }
 
+// What stopped the run of a pair before its end ("" when it finished): its row of
+// table.json, else its own summary.json; a run with neither is not known to have finished
+std::string StoppedBy(const fs::path& dir, const Pair& p, const nlohmann::json& table) {
+  auto of = [](const nlohmann::json& j) -> std::string {
+    const std::string status = j.value("status", std::string("unknown"));
+    if (status == "ok") return "";
+    return status + (j.contains("reason") ? ": " + j["reason"].get<std::string>() : std::string());
+  };
+  if (table.is_array())
+    for (const auto& row : table)
+      if (row.value("scenario", "") == p.scenario && row.value("controller", "") == p.controller) return of(row);
+  const nlohmann::json summary = ReadTable(dir / p.scenario / p.controller / "summary.json");
+  if (!summary.is_object()) return "no summary.json: not known to have finished";
+  return of(summary);
+}
+
 std::vector<double> FromFirst(std::vector<double> v) {
   const auto first = std::find_if(v.begin(), v.end(), [](double x) { return std::isfinite(x); });
   const double f = first == v.end() ? 0.0 : *first;
@@ -61,11 +77,17 @@ std::vector<double> FromFirst(std::vector<double> v) {
   return v;
 }
 
+// a row of table.json with a CE of a run that finished (a table of another version may
+// hold the partial CE of a failed run)
+bool Finished(const nlohmann::json& row) {
+  return row.contains("ce_percent") && row["ce_percent"].is_number() && row.value("status", "") == "ok";
+}
+
 // the CE bars: HeaveSim's as boxes, the paper's as black marks on them
 std::string CeScript(const nlohmann::json& table, const std::string& png, const PlotOptions& options, int* bars) {
   std::vector<std::string> scenarios, controllers;
   for (const auto& row : table) {
-    if (!row.contains("ce_percent")) continue;
+    if (!Finished(row)) continue;
     const std::string s = row["scenario"].get<std::string>(), c = row["controller"].get<std::string>();
     if (std::find(scenarios.begin(), scenarios.end(), s) == scenarios.end()) scenarios.push_back(s);
     if (std::find(controllers.begin(), controllers.end(), c) == controllers.end()) controllers.push_back(c);
@@ -77,7 +99,7 @@ std::string CeScript(const nlohmann::json& table, const std::string& png, const 
   for (std::size_t k = 0; k < controllers.size(); ++k) {
     data += "$c" + std::to_string(k) + " << EOD\n";
     for (const auto& row : table) {
-      if (!row.contains("ce_percent") || row["controller"] != controllers[k]) continue;
+      if (!Finished(row) || row["controller"] != controllers[k]) continue;
       const auto i =
           std::find(scenarios.begin(), scenarios.end(), row["scenario"].get<std::string>()) - scenarios.begin();
       const double x = double(i) + (double(k) - (n - 1) / 2) * width;
@@ -143,6 +165,11 @@ bool MakeCompareFigures(const std::string& in_dir, const std::string& out_dir, c
     Figure error{"Compensation error on " + s + " (paper Fig. 9c)", "time (s)", {{"compensation error d (m)", {}}}};
     Series reference;
     for (const std::string& c : controllers[s]) {
+      // a partial run is no result: left out of the figures, and said so
+      if (const std::string why = StoppedBy(dir, {s, c}, table); !why.empty()) {
+        result->skipped.push_back(s + "/" + c + ": left out, the run did not finish (" + why + ")");
+        continue;
+      }
       const fs::path csv = dir / s / c / "timeseries.csv";
       CsvTable ts;
       std::string why;

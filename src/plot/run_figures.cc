@@ -1,5 +1,6 @@
 // The figures of one run: DIR/timeseries.csv, DIR/summary.json, DIR/pendulum.csv.
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -56,10 +57,13 @@ struct Maker {
   const std::string& gnuplot;
   const PlotOptions& options;
   PlotResult* result;
+  std::string stopped;  // how a run that did not finish ended: on every figure's title
 
   bool Draw(const std::string& name, const Figure& figure) {
     const std::string png = (fs::path(out_dir) / name).string();
-    if (!RunGnuplot(gnuplot, FigureScript(figure, png, options), png, &result->error)) return false;
+    Figure marked = figure;
+    if (!stopped.empty()) marked.title = stopped + " - partial run, not a result: " + figure.title;
+    if (!RunGnuplot(gnuplot, FigureScript(marked, png, options), png, &result->error)) return false;
     result->written.push_back(png);
     return true;
   }
@@ -92,12 +96,25 @@ bool LiftLevels(const fs::path& summary_path, double* static_N, double* slack_N)
   return true;
 }
 
+// "FAILED at 48.4 s" or "ROPE PARTED at 51.2 s" when summary.json says the run stopped
+// before its end; "" when it finished or there is no summary
+std::string StoppedStamp(const fs::path& summary_path) {
+  std::ifstream in(summary_path);
+  if (!in) return "";
+  const nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
+  if (!j.is_object() || j.value("status", "ok") == "ok") return "";
+  char at[48] = "";
+  if (j.contains("stopped_at_s") && j["stopped_at_s"].is_number())
+    std::snprintf(at, sizeof at, " at %.1f s", j["stopped_at_s"].get<double>());
+  return std::string(j["status"] == "rope_parted" ? "ROPE PARTED" : "FAILED") + at;
+}
+
 }  // namespace
 
 bool MakeRunFigures(const std::string& in_dir, const std::string& out_dir, const std::string& gnuplot,
                     const PlotOptions& options, PlotResult* result) {
-  Maker make{out_dir, gnuplot, options, result};
   const fs::path dir(in_dir);
+  Maker make{out_dir, gnuplot, options, result, StoppedStamp(dir / "summary.json")};
   CsvTable ts;
   const bool have_ts = fs::exists(dir / "timeseries.csv");
   if (have_ts && !ReadCsv((dir / "timeseries.csv").string(), &ts, &result->error)) return false;

@@ -139,6 +139,32 @@ TEST(Plots, CompareDirectoryGivesEachControllerOnOneCase) {
   for (const auto& png : r.written) ExpectValidPng(png, 1200, 700);
 }
 
+TEST(Plots, ACompareRunThatDidNotFinishIsLeftOutAndSaidSo) {
+  const fs::path cmp = FreshDir("compare_failed");
+  Write(cmp / "case1" / "pi" / "timeseries.csv", Timeseries(1.0, true));
+  Write(cmp / "case1" / "adrc" / "timeseries.csv", Timeseries(0.9, true));
+  // a table of another version kept the failed run's partial CE: it is no result either
+  Write(cmp / "table.json", R"json([
+    {"scenario": "case1", "controller": "pi", "status": "ok", "ce_percent": 93.1},
+    {"scenario": "case1", "controller": "adrc", "status": "failed", "ce_percent": 96.0, "stopped_at_s": 48.4,
+     "reason": "rope tension 5.27e+05 N exceeds 4.905e+05 N at t = 48.4 s (step 48400)"}])json");
+  const PlotResult r = MakePlots(cmp.string(), (cmp / "plots").string());
+  ASSERT_TRUE(r.ok) << r.error;
+  ASSERT_EQ(r.written.size(), 3u);
+  ASSERT_EQ(r.skipped.size(), 1u);
+  EXPECT_NE(r.skipped[0].find("case1/adrc: left out, the run did not finish (failed: rope tension"),
+            std::string::npos)
+      << r.skipped[0];
+  // a run directory with no table row and no summary.json is not known to have finished
+  Write(cmp / "case2" / "pi" / "timeseries.csv", Timeseries(1.0, true));
+  const PlotResult again = MakePlots(cmp.string(), (cmp / "plots").string());
+  ASSERT_TRUE(again.ok) << again.error;
+  EXPECT_EQ(again.written.size(), 3u);  // case1's two figures and ce.png, nothing of case2
+  ASSERT_GE(again.skipped.size(), 2u);
+  EXPECT_NE(again.skipped[1].find("case2/pi: left out, the run did not finish (no summary.json"), std::string::npos)
+      << again.skipped[1];
+}
+
 TEST(Plots, CampaignDirectoryGivesAMapPerGroupAndTheLimits) {
   const fs::path dir = FreshDir("campaign");
   // 2 controllers x Tp 6, 8 x Hs 1, 2, 3, as `heavesim campaign` writes them (a quoted reason too)
@@ -169,6 +195,29 @@ TEST(Plots, CampaignDirectoryGivesAMapPerGroupAndTheLimits) {
   EXPECT_EQ(fs::path(r.written[1]).filename(), "operability_control.controller_mptp.png");
   EXPECT_EQ(fs::path(r.written[2]).filename(), "limits.png");
   for (const auto& png : r.written) ExpectValidPng(png, 1200, 700);
+}
+
+TEST(Plots, ACampaignMapDrawsFailedAndPartedCasesApart) {
+  // a case a fault stopped has no utilisation (hatched, no result); a parted rope is a
+  // failing lift (coloured at the top of the scale, its own symbol): gnuplot takes both
+  const fs::path dir = FreshDir("campaign_failed");
+  std::string cells = "id,origin,sea.tp_s,sea.hs_m,hs_m,tp_s,steepness,status,pass,governing,max_utilisation,reason\n";
+  int n = 0;
+  for (int tp : {6, 8})
+    for (int hs : {1, 2, 3}) {
+      const std::string status = hs == 3 ? (tp == 6 ? "failed" : "rope_parted") : "ok";
+      const std::string pass = status == "ok" ? (hs == 1 ? "yes" : "no") : "no";
+      const std::string util = status == "ok" ? std::to_string(0.6 * hs) : "inf";
+      cells += "c" + std::to_string(n++) + ",grid," + std::to_string(tp) + "," + std::to_string(hs) + ",1,1,0.01," +
+               status + "," + pass + "," + (status == "ok" ? "daf" : status) + "," + util + ",\n";
+    }
+  Write(dir / "cells.csv", cells);
+  Write(dir / "summary.json", R"({"axes": ["sea.tp_s", "sea.hs_m"], "limit": {"hs": "sea.hs_m", "tp": "sea.tp_s"}})");
+  const PlotResult r = MakePlots(dir.string(), (dir / "plots").string());
+  ASSERT_TRUE(r.ok) << r.error;
+  ASSERT_GE(r.written.size(), 1u);
+  EXPECT_EQ(fs::path(r.written[0]).filename(), "operability_all.png");
+  ExpectValidPng(r.written[0], 1200, 700);
 }
 
 TEST(Plots, ClearErrors) {
