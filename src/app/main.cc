@@ -1,5 +1,6 @@
 // The heavesim command line: run, validate, size, forces, pendulum, compare, render, plot.
-// Exit codes: 0 ok, 1 internal error, 2 bad input (scenario or usage), 3 numerical fault.
+// Exit codes: 0 ok, 1 internal error, 2 bad input (scenario or usage), 3 numerical fault,
+// 4 the rope parted (a physical outcome: rope.mbl_N; sim/output.h).
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
@@ -51,8 +52,23 @@ std::optional<Scenario> LoadTextOrReport(const std::string& text, const std::str
 
 void Warn(const std::string& w) { std::cerr << "warning: " << w << "\n"; }
 
-// The sea's needs against the scenario's drive, from its passive run.
-SizingReport SizeOnPassiveRun(const Scenario& s) { return SizeDriveForSea(s, RecordPassiveRun(s)->record()); }
+// what DIR/summary.json says stopped the run, for the closing line on the terminal
+std::string ReadStatusReason(const std::string& dir) {
+  std::ifstream in(dir + "/summary.json");
+  const nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
+  return j.is_object() ? j.value("reason", std::string("no reason recorded")) : "summary.json unreadable";
+}
+
+// The sea's needs against the scenario's drive, from its passive run; nothing (and the
+// fault on stderr) when a fault stopped the passive run: a part of the sea sizes nothing.
+std::optional<SizingReport> SizeOnPassiveRun(const Scenario& s) {
+  const auto passive = RecordPassiveRun(s);
+  if (!passive->stopped_by().empty()) {
+    std::cerr << s.source_path << ": the passive run that sizing reads stopped: " << passive->stopped_by() << "\n";
+    return std::nullopt;
+  }
+  return SizeDriveForSea(s, passive->record());
+}
 
 std::string DefaultOutDir(const Scenario& s, const std::string& out) {
   return out.empty() ? "runs/" + SafeName(s.name) : out;
@@ -255,17 +271,21 @@ int main(int argc, char** argv) {
     if (!scenario) return kExitBadInput;
     if (validate->parsed()) {
       // the built-in drive against the sea: warnings only (the loader has checked it holds the load)
-      if (scenario->control.mode == WinchMode::kBuiltin)
-        for (const std::string& w : SizeOnPassiveRun(*scenario).Warnings()) Warn(w);
+      if (scenario->control.mode == WinchMode::kBuiltin) {
+        const auto report = SizeOnPassiveRun(*scenario);
+        if (!report) return kExitNumericalFault;
+        for (const std::string& w : report->Warnings()) Warn(w);
+      }
       std::cout << scenario_path << ": ok (" << scenario->name << ", hash " << scenario->content_hash << ")\n";
       return 0;
     }
     if (size_cmd->parsed()) {
-      const SizingReport report = SizeOnPassiveRun(*scenario);
+      const auto report = SizeOnPassiveRun(*scenario);
+      if (!report) return kExitNumericalFault;
       std::cout << scenario->name << ": the passive run's reference against the drive (sizing rule: "
                 << "scenarios/README.md, Sizing the drive)\n"
-                << report.Table();
-      for (const std::string& w : report.Warnings()) Warn(w);
+                << report->Table();
+      for (const std::string& w : report->Warnings()) Warn(w);
       return 0;
     }
     const std::string dir = DefaultOutDir(*scenario, out_dir);
@@ -291,11 +311,20 @@ int main(int argc, char** argv) {
         live->Finish();
         std::cerr << "wrote " << live_render << "\n";
       }
-      std::cerr << (code == 0 ? "wrote " : "FAILED, partial results in ") << dir << "/timeseries.csv and summary.json\n";
+      if (code == kExitRopeParted)
+        std::cerr << "ROPE PARTED (" << ReadStatusReason(dir) << "): results to that time in " << dir
+                  << "/timeseries.csv and summary.json\n";
+      else
+        std::cerr << (code == 0 ? "wrote " : "FAILED, partial results in ") << dir << "/timeseries.csv and summary.json\n";
       return code;
     }
     if (forces->parsed()) {
       const CaptiveResult r = RunCaptiveTest(*scenario, dir);
+      if (r.exit_code != 0) {
+        std::cerr << "FAILED (" << ReadStatusReason(dir) << "), partial results in " << dir
+                  << "/forces.csv and summary.json\n";
+        return r.exit_code;
+      }
       std::cerr << "wrote " << dir << "/forces.csv; heave force amplitude " << r.amplitude[2] << " N\n";
       return 0;
     }

@@ -16,7 +16,9 @@ namespace heavesim::campaign {
 /// The figures of one run that the criteria read; a driven run has them all, a
 /// passive one (controller none) no drive figures and CE 0 (nothing compensates).
 struct CaseMetrics {
-  std::string status = "ok";  // ok, failed (a numerical fault stopped the run), error (it did not run)
+  // ok; rope_parted (the tension passed rope.mbl_N: the run stopped there, and the case
+  // fails its lift); failed (a numerical fault stopped the run); error (it did not run)
+  std::string status = "ok";
   std::string reason;
   double static_weight_N = 0.0;  // m g of the payload: what DAF and slack are relative to
   double tension_max_N = 0.0, tension_min_N = 0.0;

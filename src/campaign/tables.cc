@@ -118,6 +118,7 @@ int WriteCampaignTables(const CampaignSpec& spec, const Plan& plan, const std::s
   header.push_back("reason");
   std::string cells = Row(header);
   nlohmann::ordered_json failed = nlohmann::ordered_json::array();
+  nlohmann::ordered_json parted = nlohmann::ordered_json::array();
   long ran = 0, passed = 0, steep = 0;
   for (std::size_t i = 0; i < e.cases.size(); ++i) {
     const CampaignCase& c = e.cases[i];
@@ -145,6 +146,10 @@ int WriteCampaignTables(const CampaignSpec& spec, const Plan& plan, const std::s
     } else if (status == "ok") {
       ++ran;
       if (j.pass) ++passed;
+    } else if (status == "rope_parted") {
+      // a physical outcome: the case ran to the parting and fails its lift (Judge)
+      ++ran;
+      parted.push_back({{"id", c.id}, {"overrides", c.overrides}, {"reason", e.metrics[i]->reason}});
     } else {
       nlohmann::ordered_json f = {{"id", c.id}, {"status", status}, {"overrides", c.overrides}};
       if (e.metrics[i] && !e.metrics[i]->reason.empty()) f["reason"] = e.metrics[i]->reason;
@@ -179,8 +184,10 @@ int WriteCampaignTables(const CampaignSpec& spec, const Plan& plan, const std::s
                       {"searched", e.hs_axis >= 0}};
   summary["cases"] = {{"total", e.cases.size()}, {"grid", plan.cases.size()},
                       {"bisection", e.cases.size() - plan.cases.size()}, {"ran", ran},
-                      {"passed", passed}, {"too_steep", steep}, {"failed_to_run", failed.size()}};
+                      {"passed", passed}, {"too_steep", steep}, {"rope_parted", parted.size()},
+                      {"failed_to_run", failed.size()}};
   summary["failed_cases"] = failed;
+  summary["rope_parted_cases"] = parted;
 
   // limits.csv and workability
   if (e.hs_axis >= 0) {

@@ -75,6 +75,9 @@ struct RopeParams {
   double axial_damping_ratio = 0.05;
   double speed_ramp_s = 2.0;    // winch speed reaches rope.speed_mps over this time
   double max_stretch_fraction = 0.05;  // an elastic rope stretched further: numerical fault
+  // minimum breaking load: a tension above it parts the rope (status rope_parted); 0: no
+  // parting check (the default rope is the paper's inextensible one, of no construction)
+  double mbl_N = 0.0;
   // initial swing of the load, world frame (inner angle alpha about y, outer beta about x)
   double initial_alpha_deg = 0.0;
   double initial_beta_deg = 0.0;

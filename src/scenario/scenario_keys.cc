@@ -83,7 +83,7 @@ namespace {
 constexpr double kMaxDurationS = 86400.0;       // a day of simulated time
 constexpr double kMaxPhysicsRateHz = 1e5;       // 100 x the default step rate
 
-void ReadRope(MapView& rope, RopeParams* p) {
+void ReadRope(ReadContext& ctx, MapView& rope, RopeParams* p) {
   rope.Number("length_m", &p->length_m, Range::Positive());
   rope.Number("speed_mps", &p->speed_mps, Range::Any());
   rope.Number("min_length_m", &p->min_length_m, Range::Positive());
@@ -92,6 +92,13 @@ void ReadRope(MapView& rope, RopeParams* p) {
   rope.Number("axial_damping_ratio", &p->axial_damping_ratio, Range::NonNegative());
   rope.Number("speed_ramp_s", &p->speed_ramp_s, Range::NonNegative());
   rope.Number("max_stretch_fraction", &p->max_stretch_fraction, Range::Positive());
+  // a breaking load is a force: the inextensible rope's re-tautening is an impulse over one
+  // physics step, whose "tension" J / dt depends on the step (scenarios/README.md, rope)
+  if (const YNode* mbl = rope.Number("mbl_N", &p->mbl_N, Range::NonNegative());
+      mbl && p->mbl_N > 0.0 && p->axial_stiffness_N <= 0.0)
+    ctx.Error(mbl->pos, "rope.mbl_N",
+              "a breaking load needs an elastic rope: give rope.axial_stiffness_N (EA, e.g. 1.2e7 for the 16 mm "
+              "wire), or rope.mbl_N: 0 for no parting check; the inextensible rope's snap is an impulse, not a force");
   // at +-90 deg the load would hang level with the boom tip
   rope.Number("initial_alpha_deg", &p->initial_alpha_deg, Range::Open(-90.0, 90.0));
   rope.Number("initial_beta_deg", &p->initial_beta_deg, Range::Open(-90.0, 90.0));
@@ -171,7 +178,7 @@ void ReadScenario(ReadContext& ctx, const YNode& root, Scenario* s) {
   }
   {
     MapView rope = top.Section("rope");
-    ReadRope(rope, &s->rope);
+    ReadRope(ctx, rope, &s->rope);
   }
   {
     MapView lift = top.Section("lift");

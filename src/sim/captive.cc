@@ -87,13 +87,15 @@ CaptiveResult RunCaptiveTest(const Scenario& scenario, const std::string& out_di
   };
   Data data(*model);
   // the last update at t = duration is one step past the run: take the run one step on
-  Run(*model, data, &rows, model->rates.total_steps + 1);
+  const RunOutcome outcome = Run(*model, data, &rows, model->rates.total_steps + 1);
   csv.Close();
 
   CaptiveResult result;
+  result.exit_code = ExitCodeOf(outcome);
   nlohmann::ordered_json amplitudes;
+  // a run that stopped early has no amplitudes: a part of the fit window is no result
   for (int i = 0; i < 6; ++i) {
-    if (fit_n == 0) break;
+    if (fit_n == 0 || outcome.faulted) break;
     if (omega > 0) {
       result.amplitude[i] = 2.0 / double(fit_n) * std::hypot(c[i], s[i]);
     } else {
@@ -104,12 +106,13 @@ CaptiveResult RunCaptiveTest(const Scenario& scenario, const std::string& out_di
   }
   nlohmann::ordered_json summary;
   summary["scenario"] = ScenarioIdentity(scenario);
+  AddOutcome(outcome, model->limits.mbl_N, &summary);
   summary["force_model"] = scenario.hull.forces == HullForceModel::kPressure ? "pressure" : "paper";
   summary["pose"] = "held at the still-water equilibrium";
   summary["amplitude_definition"] = omega > 0 ? "first harmonic at the wave frequency, whole periods after the ramp"
                                               : "sqrt(2) x standard deviation after the ramp";
   summary["amplitudes"] = amplitudes;
-  if (omega > 0 && hull.length_m > 0) {
+  if (omega > 0 && hull.length_m > 0 && !outcome.faulted) {
     // the box's closed form is deep-water in its decay (hydro/paper_forces.cc says what
     // that is at finite depth); k is the component's own
     const auto& wave = components.front();

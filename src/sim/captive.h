@@ -9,13 +9,15 @@
 namespace heavesim {
 
 struct CaptiveResult {
+  int exit_code = 0;  // as run's (sim/run.h ExitCodeOf); amplitudes only for 0
   // first-harmonic amplitudes at the wave frequency (regular sea), else sqrt(2) * std;
   // order: Fx, Fy, Fz (N), Mx, My, Mz (N m)
   double amplitude[6] = {0, 0, 0, 0, 0, 0};
   double closed_form_heave_amplitude_N = 0.0;  // exact linear FK on a box bottom (regular sea)
 };
 
-/// Writes DIR/forces.csv and DIR/summary.json.
+/// Writes DIR/forces.csv and DIR/summary.json; a run stopped by a fault keeps the rows up
+/// to the fault, and its summary says failed, why and when (no amplitudes).
 CaptiveResult RunCaptiveTest(const Scenario& scenario, const std::string& out_dir);
 
 }  // namespace heavesim

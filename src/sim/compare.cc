@@ -57,6 +57,23 @@ std::string Fixed(double v, int digits) {
   return b;
 }
 
+// A run that did not finish, in its table cell: what stopped it and when, never a
+// partial CE (the pipe would end the cell early)
+std::string FailedCell(const nlohmann::ordered_json& row) {
+  const double t = row.value("stopped_at_s", 0.0);
+  if (row["status"] == "rope_parted") {
+    const double tension = row["rope_parted"].value("tension_N", 0.0);
+    char b[96];
+    std::snprintf(b, sizeof b, "rope parted at %.1f s (%.3g kN)", t, tension / 1000.0);
+    return b;
+  }
+  std::string reason = row.value("reason", std::string("no reason recorded"));
+  for (char& c : reason)
+    if (c == '|' || c == '\n') c = ' ';
+  if (!row.contains("stopped_at_s")) return "FAILED: " + reason;
+  return "FAILED at " + Fixed(t, 1) + " s: " + reason;
+}
+
 }  // namespace
 
 int RunCompare(const std::vector<CompareJob>& jobs, const CompareOptions& options) {
@@ -129,7 +146,10 @@ int RunCompare(const std::vector<CompareJob>& jobs, const CompareOptions& option
     row["controller"] = c;
     row["status"] = sum.value("status", "failed");
     if (sum.contains("reason")) row["reason"] = sum["reason"];
-    if (sum.contains("compensation")) {
+    if (sum.contains("stopped_at_s")) row["stopped_at_s"] = sum["stopped_at_s"];
+    if (sum.contains("rope_parted")) row["rope_parted"] = sum["rope_parted"];
+    // the figures of a run that stopped early cover part of it: they are not its result
+    if (row["status"] == "ok" && sum.contains("compensation")) {
       const auto& comp = sum["compensation"];
       row["ce_percent"] = comp["ce_percent"];
       row["ce_paper_literal_percent"] = comp["ce_paper_literal_percent"];
@@ -141,7 +161,11 @@ int RunCompare(const std::vector<CompareJob>& jobs, const CompareOptions& option
     const double paper = PaperCe(s, c);
     if (paper >= 0) row["paper_ce_percent"] = paper;
     table.push_back(row);
-    if (results[i].exit_code != 0) status = 3;
+    if (results[i].exit_code == kExitRopeParted) {
+      if (status == 0) status = kExitRopeParted;
+    } else if (results[i].exit_code != 0) {
+      status = kExitNumericalFault;
+    }
   }
   WriteJson((dir / "table.json").string(), table);
 
@@ -163,8 +187,8 @@ int RunCompare(const std::vector<CompareJob>& jobs, const CompareOptions& option
         continue;
       }
       const auto& row = table[it->second];
-      if (!row.contains("ce_percent")) {
-        md << " failed |";
+      if (row["status"] != "ok" || !row.contains("ce_percent")) {
+        md << " " << FailedCell(row) << " |";
         continue;
       }
       md << " **" << Fixed(row["ce_percent"].get<double>(), 1) << "**";

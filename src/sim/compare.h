@@ -26,8 +26,11 @@ struct CompareOptions {
 /// paper has none (another scenario, another controller).
 double PaperCe(const std::string& scenario_name, const std::string& controller);
 
-/// Runs the jobs (each exactly as `heavesim run`), writes the tables; returns 0, or 3
-/// if any run hit a numerical fault (its row says so).
+/// Runs the jobs (each exactly as `heavesim run`), writes the tables; returns 0, 3
+/// (kExitNumericalFault) if any run hit a numerical fault or did not run, else 4
+/// (kExitRopeParted) if a rope parted. A run that stopped early has no figures in
+/// table.json, only its status, reason and stopped_at_s, and its cell in table.md says
+/// "FAILED at T s: reason" or "rope parted at T s (tension)".
 int RunCompare(const std::vector<CompareJob>& jobs, const CompareOptions& options);
 
 }  // namespace heavesim

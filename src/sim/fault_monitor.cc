@@ -14,6 +14,7 @@ FaultLimits FaultLimitsFor(const Scenario& s) {
   // free fall from the boom tip to the water, ten times over: nothing real is faster
   f.max_load_speed_mps = 10.0 * std::sqrt(2.0 * s.sea.gravity_mps2 * std::max(s.crane.boom_tip_m.z(), 1.0));
   f.elastic_rope = s.rope.axial_stiffness_N > 0.0;
+  f.mbl_N = s.rope.mbl_N;
   return f;
 }
 
@@ -29,19 +30,30 @@ std::optional<std::string> NonFiniteQuantity(const EngineState& e) {
   return std::nullopt;
 }
 
-std::optional<std::string> CheckState(const EngineState& e, const FaultLimits& limits) {
-  // every step passes through here: the messages are formatted only for a fault
-  auto at = [&e](const std::string& what) {
+std::optional<StateStop> CheckState(const EngineState& e, const FaultLimits& limits) {
+  // every step passes through here: the messages are formatted only for a stop
+  auto at = [&e](const std::string& what, StopKind kind = StopKind::kNumericalFault) {
     char where[96];
     std::snprintf(where, sizeof where, " at t = %.6g s (step %ld)", e.time_s, e.steps);
-    return what + where;
+    return StateStop{kind, what + where, e.time_s, e.rope_tension_N};
   };
   if (const auto bad = NonFiniteQuantity(e)) return at(*bad + " became NaN or inf");
   char message[256];
+  if (limits.mbl_N > 0.0 && e.rope_tension_N > limits.mbl_N) {
+    std::snprintf(message, sizeof message, "rope parted: tension %.4g N above its minimum breaking load rope.mbl_N = %.4g N",
+                  e.rope_tension_N, limits.mbl_N);
+    return at(message, StopKind::kRopeParted);
+  }
   if (e.rope_tension_N > limits.max_tension_N) {
     std::snprintf(message, sizeof message, "rope tension %.4g N exceeds %.4g N (physics.max_tension_factor x payload weight)",
                   e.rope_tension_N, limits.max_tension_N);
-    return at(message);
+    std::string what = message;
+    // the inextensible rope's tension is the step's impulse over dt: a snap that large
+    // needs the rope's stiffness to have a force
+    if (!limits.elastic_rope)
+      what += "; on the inextensible rope a re-tautening is an impulse over one step, not a force: give "
+              "rope.axial_stiffness_N (EA) for a finite snap load";
+    return at(what);
   }
   if (limits.elastic_rope && e.winch_length_m > 0.0) {
     const double stretch = (e.rope_length_m - e.winch_length_m) / e.winch_length_m;

@@ -7,6 +7,9 @@ namespace heavesim {
 
 namespace {
 
+// the 16 mm steel wire rope of the shipped lifts (scenarios/README.md, rope): EA, N
+constexpr double kWireAxialStiffnessN = 1.2e7;
+
 double SubmergedWeightN(const Scenario& s) {
   return (s.payload.mass_kg - s.sea.water_density_kgpm3 * PayloadVolume(s.payload)) * s.sea.gravity_mps2;
 }
@@ -69,6 +72,19 @@ nlohmann::ordered_json LiftJson(const Model& model, const RunStatistics& stats) 
   j["tension_max_N"] = st.slack.max_tension_N;
   j["tension_min_N"] = st.slack.min_tension_N;
   j["dynamic_amplification_factor"] = st.slack.max_tension_N / weight;
+  if (s.rope.axial_stiffness_N <= 0.0 && st.slack.snap_loads > 0) {
+    // the inextensible rope re-tautens within one physics step: its snap is an impulse J,
+    // and the tension of that step, J / dt, is no force (it doubles when dt halves). The
+    // force J gives on a wire of stiffness K = EA / L is DNV-RP-N103's snap load
+    // F = v_snap sqrt(K (M + A)) with v_snap = J / (M + A); here on the 16 mm wire
+    // (kWireAxialStiffnessN), L the initial rope length and A = 0 (the load in air), both
+    // of which make F larger than a longer rope or a wet load would
+    const double dt = model.rates.physics_dt_s;
+    const double impulse_Ns = st.slack.snap_peak_N * dt;
+    const double stiffness_Npm = kWireAxialStiffnessN / s.rope.length_m;
+    j["snap_impulse_peak_Ns"] = impulse_Ns;
+    j["snap_load_on_16mm_wire_N"] = impulse_Ns * std::sqrt(stiffness_Npm / s.payload.mass_kg);
+  }
   if (!model.engine.load_hydrodynamics) return j;
   j["splash_zone_time_s"] = stats.splash_zone_time_s;
   j["simulated_peak_hydrodynamic_force_N"] = st.splash_peak_hydro_force_N;

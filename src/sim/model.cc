@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "hydro/bem_import.h"
@@ -124,6 +125,16 @@ std::shared_ptr<const Model> CompileModel(const Scenario& scenario, const Compil
                                                             : DisplacedPose(m->rest_pose, scenario.hull);
   m->engine = MakeEngineDef(scenario, m->hull, m->initial_pose);
   m->limits = FaultLimitsFor(scenario);
+  // a passive pre-run is the reference of a driven run, not a lift of its own: a rope that
+  // would part there (the passive case's own run says so) still gives the boom tip's and
+  // the swing's motion to compensate. Its tension and stretch are then no result either,
+  // so their guards give way to the checks that see a blow-up in the state itself
+  // (non-finite, energy); without a breaking load the guards stay
+  if (options.force_passive && m->limits.mbl_N > 0.0) {
+    m->limits.mbl_N = 0.0;
+    m->limits.max_tension_N = std::numeric_limits<double>::infinity();
+    m->limits.max_stretch_fraction = std::numeric_limits<double>::infinity();
+  }
   m->stretch_factor = StaticStretchFactor(scenario);
   m->driven = scenario.control.mode != WinchMode::kPassive && !options.force_passive;
   if (m->driven)

@@ -27,6 +27,12 @@ void WriteJson(const std::string& path, const nlohmann::ordered_json& json);
 /// The progress callback of long commands: simulated time and total duration.
 using ProgressFn = std::function<void(double t_s, double duration_s)>;
 
+/// The exit codes of a run that stopped before its end (0 complete, 1 internal error, 2
+/// bad input): a numerical fault (NaN, inf, blow-up), and a rope that parted (a physical
+/// outcome of the lift, not a failure of the simulation).
+inline constexpr int kExitNumericalFault = 3;
+inline constexpr int kExitRopeParted = 4;
+
 /// A numerical fault found during a run (NaN, inf, blow-up).
 struct RunFault {
   bool failed = false;

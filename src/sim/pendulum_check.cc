@@ -81,7 +81,7 @@ PendulumCheckResult RunPendulumCheck(const Scenario& scenario, const std::string
   recorder.Keep(data);
   PendulumCheckResult result;
   const RunOutcome outcome = Run(*model, data, &recorder);
-  if (outcome.faulted) result.exit_code = 3;
+  result.exit_code = ExitCodeOf(outcome);
   // the row of a faulted state has no recorded suspension, so no analytic counterpart
   while (recorder.engine_rows.size() > (recorder.tips.size() - 1) / output_every + 1) recorder.engine_rows.pop_back();
   const std::vector<Vec3>& tips = recorder.tips;
@@ -126,8 +126,7 @@ PendulumCheckResult RunPendulumCheck(const Scenario& scenario, const std::string
 
   nlohmann::ordered_json summary;
   summary["scenario"] = ScenarioIdentity(scenario);
-  summary["status"] = result.exit_code == 0 ? "ok" : "failed";
-  if (outcome.faulted) summary["reason"] = outcome.reason;
+  AddOutcome(outcome, model->limits.mbl_N, &summary);
   summary["model"] = "Formula (9) re-derived, RK4 at the physics step, driven by the engine's boom tip";
   auto block = [](const DiffStats& d, const char* unit) {
     nlohmann::ordered_json j;

@@ -18,6 +18,21 @@
 
 namespace heavesim {
 
+int ExitCodeOf(const RunOutcome& outcome) {
+  if (!outcome.faulted) return 0;
+  return outcome.rope_parted ? kExitRopeParted : kExitNumericalFault;
+}
+
+void AddOutcome(const RunOutcome& outcome, double mbl_N, nlohmann::ordered_json* summary) {
+  nlohmann::ordered_json& j = *summary;
+  j["status"] = !outcome.faulted ? "ok" : outcome.rope_parted ? "rope_parted" : "failed";
+  if (!outcome.faulted) return;
+  j["reason"] = outcome.reason;
+  j["stopped_at_s"] = outcome.stop_time_s;
+  if (outcome.rope_parted)
+    j["rope_parted"] = {{"time_s", outcome.stop_time_s}, {"tension_N", outcome.tension_N}, {"mbl_N", mbl_N}};
+}
+
 nlohmann::ordered_json ScenarioIdentity(const Scenario& s) {
   nlohmann::ordered_json j;
   j["name"] = s.name;
@@ -100,8 +115,7 @@ nlohmann::ordered_json Summary(const Model& model, const Data& data, const RunOu
   const RunStatistics& st = data.stats;
   nlohmann::ordered_json summary;
   summary["scenario"] = ScenarioIdentity(scenario);
-  summary["status"] = outcome.faulted ? "failed" : "ok";
-  if (outcome.faulted) summary["reason"] = outcome.reason;
+  AddOutcome(outcome, model.limits.mbl_N, &summary);
   summary["steps"] = data.step();
   summary["simulated_s"] = data.time_s();
   summary["output_rows"] = st.load_heave_m.count();
@@ -251,11 +265,16 @@ RunResult RunScenario(const Scenario& scenario, const RunOptions& options) {
   if (!outcome.faulted) outcome = Run(*model, data, &writer);
   writer.Close();
   if (!writer.sizing_warned()) writer.WarnSizing(*model);
+  // CE and the oracle read the passive pre-run to its end: one that a fault stopped
+  // leaves this run without its reference
+  if (!outcome.faulted && model->passive && !model->passive->stopped_by().empty())
+    outcome = {true, "the passive pre-run (the reference of CE and the oracle) stopped: " + model->passive->stopped_by(),
+               false, data.time_s(), data.engine_state().rope_tension_N};
 
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   RunResult result;
   result.fault = {outcome.faulted, outcome.reason};
-  result.exit_code = outcome.faulted ? 3 : 0;
+  result.exit_code = ExitCodeOf(outcome);
   result.summary = Summary(*model, data, outcome, wall_s);
   result.passive = model->passive;
   // where the passive pre-run came from: made for this run, or handed in (compare's

@@ -35,7 +35,7 @@ struct RunOptions {
 };
 
 struct RunResult {
-  int exit_code = 0;  // 0 complete, 3 stopped by a numerical fault
+  int exit_code = 0;  // ExitCodeOf the run's outcome
   RunFault fault;
   nlohmann::ordered_json summary;  // what summary.json holds
   std::shared_ptr<const PassiveRun> passive;  // the passive pre-run the run read (driven runs)
@@ -45,6 +45,15 @@ struct RunResult {
 /// and summary.json then says "failed" and why. Throws CheckpointError / PluginError
 /// for a checkpoint that cannot be written or resumed (the command exits 2).
 RunResult RunScenario(const Scenario& scenario, const RunOptions& options);
+
+/// 0 complete, kExitNumericalFault (3) stopped by a numerical fault, kExitRopeParted (4)
+/// stopped where the rope parted.
+int ExitCodeOf(const RunOutcome& outcome);
+
+/// summary.json's account of how a run ended, the same for every command: status ok,
+/// failed (a numerical fault) or rope_parted; for a stop, reason and stopped_at_s, and
+/// for a parted rope rope_parted {time_s, tension_N, mbl_N}.
+void AddOutcome(const RunOutcome& outcome, double mbl_N, nlohmann::ordered_json* summary);
 
 /// Scenario identity block shared by every summary.json.
 nlohmann::ordered_json ScenarioIdentity(const Scenario& scenario);

@@ -143,12 +143,12 @@ RunOutcome Run(const Model& model, Data& data, RunObserver* observer, long stop_
     try {
       Step(model, data);
     } catch (const std::runtime_error& e) {
-      outcome = {true, e.what()};
+      outcome = {true, e.what(), false, data.time_s(), data.engine_state().rope_tension_N};
       break;
     }
-    // one fault policy for every command: NaN / inf, tension, stretch, energy
-    if (const auto bad = CheckState(data.engine_state(), model.limits)) {
-      outcome = {true, *bad};
+    // one fault policy for every command: NaN / inf, parting, tension, stretch, energy
+    if (const auto stop = CheckState(data.engine_state(), model.limits)) {
+      outcome = {true, stop->message, stop->kind == StopKind::kRopeParted, stop->time_s, stop->tension_N};
       output();  // the state that tripped the check, for the post-mortem
       break;
     }

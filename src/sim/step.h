@@ -39,9 +39,14 @@ class RunObserver {
   virtual SampleParts sample_parts() const { return SampleParts::kAll; }
 };
 
+/// faulted: the run stopped before its end, on a numerical fault or, with rope_parted,
+/// on the rope parting (a physical outcome, sim/fault_monitor.h).
 struct RunOutcome {
   bool faulted = false;
-  std::string reason;  // the fault, e.g. "rope tension ... at t = 3.2 s (step 3200)"
+  std::string reason;  // e.g. "rope tension ... at t = 3.2 s (step 3200)"
+  bool rope_parted = false;
+  double stop_time_s = 0.0;   // simulated time of the step that stopped the run
+  double tension_N = 0.0;     // the rope's tension then
 };
 
 /// Steps until data reaches `stop_step` (negative: rates.total_steps) or a fault. A

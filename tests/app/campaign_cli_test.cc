@@ -170,6 +170,30 @@ TEST(CampaignCommand, ACaseThatBlowsUpIsAFailedCaseNotAFailedCampaign) {
   EXPECT_EQ(rows[2][Column(rows[0], "status")], "ok");
 }
 
+TEST(CampaignCommand, ARopeThatPartsIsAFailingCaseOfACampaignThatRan) {
+  const fs::path dir = TempDir("campaign_parted");
+  // 1 t on 9.81 kN of the 16 mm wire: a breaking load of 1.0e4 N parts at the first waves,
+  // 0 checks nothing
+  const fs::path file = WriteCampaign(dir,
+                                      "set: {duration_s: 6, control.controller: none, rope.axial_stiffness_N: 1.2e7}\n"
+                                      "axes:\n  rope.mbl_N: [1.0e4, 0]\n"
+                                      "criteria: {daf_max: 1.3}\n");
+  const CommandResult c = Heavesim("campaign " + file.string() + " --out " + (dir / "out").string());
+  EXPECT_EQ(c.exit_code, 0) << c.output;  // a physical outcome, not a failed run
+  const nlohmann::json s = Json(dir / "out" / "summary.json");
+  EXPECT_EQ(s["failed_cases"].size(), 0u);
+  ASSERT_EQ(s["rope_parted_cases"].size(), 1u);
+  EXPECT_NE(s["rope_parted_cases"][0]["reason"].get<std::string>().find("rope parted"), std::string::npos);
+  EXPECT_EQ(s["cases"]["ran"], 2);
+  EXPECT_EQ(s["cases"]["rope_parted"], 1);
+  const auto rows = Rows(dir / "out" / "cells.csv");
+  ASSERT_EQ(rows.size(), 3u);
+  EXPECT_EQ(rows[1][Column(rows[0], "status")], "rope_parted");
+  EXPECT_EQ(rows[1][Column(rows[0], "pass")], "no");
+  EXPECT_EQ(rows[1][Column(rows[0], "governing")], "rope_parted");
+  EXPECT_EQ(rows[2][Column(rows[0], "status")], "ok");
+}
+
 TEST(CampaignCommand, ABadCampaignExitsTwoAndWritesNothing) {
   const fs::path dir = TempDir("campaign_bad");
   const fs::path file = WriteCampaign(dir, "axes:\n  sea.period_s: [7, -9]\n");

@@ -225,3 +225,121 @@ TEST(CliTest, PlotOfARealRunDrawsEveryFigureItsSummaryAllows) {
 }
 
 }  // namespace
+
+// One fault policy: every command that simulates reports a numerical fault as `run` does
+// (exit 3, the files written so far complete, summary.json failed with the reason and the
+// time), and a rope past its minimum breaking load parts (exit 4, status rope_parted).
+namespace {
+
+// a 1e9 N rope at a 100 Hz step: omega dt = 2, the explicit rope spring diverges
+const std::string kBlowUp = " --set rope.axial_stiffness_N=1e9 --set physics.rate_Hz=100 --set duration_s=20";
+
+nlohmann::json Summary(const fs::path& dir) { return nlohmann::json::parse(ReadFile(dir / "summary.json")); }
+
+void ExpectFailedSummary(const fs::path& dir, const std::string& what) {
+  const nlohmann::json s = Summary(dir);
+  EXPECT_EQ(s["status"], "failed") << what;
+  const std::string reason = s.value("reason", "");
+  EXPECT_NE(reason.find(" at t = "), std::string::npos) << what << ": " << reason;
+  ASSERT_TRUE(s.contains("stopped_at_s")) << what;
+  EXPECT_GT(s["stopped_at_s"].get<double>(), 0.0) << what;
+  EXPECT_LT(s["stopped_at_s"].get<double>(), 20.0) << what;
+  // nothing half-written is left behind
+  for (const auto& f : fs::directory_iterator(dir)) EXPECT_NE(f.path().extension(), ".partial") << f.path();
+}
+
+TEST(CliFaultPolicy, RunForcesAndPendulumStopWithExit3AndSayWhy) {
+  for (const std::string command : {"run", "forces", "pendulum"}) {
+    const fs::path dir = TempDir("fault_" + command);
+    const auto r = Heavesim(command + " " + Scenario("scenarios/paper/case1.yaml") + kBlowUp +
+                            " --set control.controller=none --out " + (dir / "out").string());
+    EXPECT_EQ(r.exit_code, 3) << command << ": " << r.output;
+    ExpectFailedSummary(dir / "out", command);
+    if (command == "forces") {
+      // no amplitude of a part of the fit window
+      const nlohmann::json s = Summary(dir / "out");
+      EXPECT_TRUE(s["amplitudes"].is_null() || s["amplitudes"].empty()) << s.dump();
+      EXPECT_FALSE(s.contains("heave_amplitude_ratio"));
+      EXPECT_TRUE(fs::exists(dir / "out" / "forces.csv"));
+      EXPECT_NE(r.output.find("FAILED"), std::string::npos) << r.output;
+    }
+    fs::remove_all(dir);
+  }
+}
+
+TEST(CliFaultPolicy, SizeAndValidateStopWhenThePassiveRunFaults) {
+  for (const std::string command : {"size", "validate"}) {
+    const auto r = Heavesim(command + " " + Scenario("scenarios/paper/case1.yaml") + kBlowUp);
+    EXPECT_EQ(r.exit_code, 3) << command << ": " << r.output;
+    EXPECT_NE(r.output.find("the passive run that sizing reads stopped: "), std::string::npos) << r.output;
+    EXPECT_EQ(r.output.find("ok ("), std::string::npos) << r.output;
+  }
+}
+
+TEST(CliFaultPolicy, CompareMarksAFailedCellWithItsFaultAndTime) {
+  const fs::path dir = TempDir("fault_compare");
+  std::ofstream(dir / "blowup.yaml") << "extends: " << Scenario("scenarios/paper/case1.yaml")
+                                     << "\nrope: {axial_stiffness_N: 1e9}\nphysics: {rate_Hz: 100}\nduration_s: 20\n";
+  std::ofstream(dir / "short.yaml") << "extends: " << Scenario("scenarios/paper/case1.yaml") << "\nduration_s: 3\n";
+  const auto r = Heavesim("compare " + (dir / "blowup.yaml").string() + " " + (dir / "short.yaml").string() +
+                          " --controllers pi --jobs 2 --out " + (dir / "out").string());
+  EXPECT_EQ(r.exit_code, 3) << r.output;
+  const nlohmann::json table = nlohmann::json::parse(ReadFile(dir / "out" / "table.json"));
+  ASSERT_EQ(table.size(), 2u);
+  // the blow-up: no CE of the seconds before it, its reason and time instead
+  EXPECT_EQ(table[0]["status"], "failed");
+  EXPECT_FALSE(table[0].contains("ce_percent")) << table[0].dump();
+  EXPECT_TRUE(table[0].contains("stopped_at_s"));
+  EXPECT_NE(table[0]["reason"].get<std::string>().find(" at t = "), std::string::npos) << table[0].dump();
+  EXPECT_EQ(table[1]["status"], "ok");
+  EXPECT_TRUE(table[1].contains("ce_percent"));
+  const std::string md = ReadFile(dir / "out" / "table.md");
+  const auto blowup_row = md.find("| blowup |");
+  ASSERT_NE(blowup_row, std::string::npos) << md;
+  const std::string row = md.substr(blowup_row, md.find('\n', blowup_row) - blowup_row);
+  EXPECT_NE(row.find("FAILED at "), std::string::npos) << row;
+  EXPECT_EQ(row.find("**"), std::string::npos) << row;  // no CE of a failed run
+  EXPECT_NE(md.find("| short | **"), std::string::npos) << md;
+  fs::remove_all(dir);
+}
+
+TEST(CliFaultPolicy, ARopePastItsBreakingLoadPartsWithStatusTimeAndTension) {
+  const fs::path dir = TempDir("rope_parted");
+  // 1 t hangs on 9.81 kN of the 16 mm wire; Case 1's first waves add more than 2 % of it
+  const std::string wire = " --set rope.axial_stiffness_N=1.2e7 --set control.controller=none --set duration_s=20";
+  const auto r = Heavesim("run " + Scenario("scenarios/paper/case1.yaml") + wire + " --set rope.mbl_N=1.0e4 --out " +
+                          (dir / "run").string());
+  EXPECT_EQ(r.exit_code, 4) << r.output;
+  EXPECT_NE(r.output.find("ROPE PARTED"), std::string::npos) << r.output;
+  const nlohmann::json s = Summary(dir / "run");
+  EXPECT_EQ(s["status"], "rope_parted");
+  ASSERT_TRUE(s.contains("rope_parted")) << s.dump();
+  EXPECT_GT(s["rope_parted"]["tension_N"].get<double>(), 1.0e4);
+  EXPECT_EQ(s["rope_parted"]["mbl_N"].get<double>(), 1.0e4);
+  const double t = s["rope_parted"]["time_s"].get<double>();
+  EXPECT_GT(t, 0.0);
+  EXPECT_LT(t, 20.0);
+  EXPECT_NEAR(s["simulated_s"].get<double>(), t, 1e-9);  // the run stops there
+  // the same rope without a breaking load runs to its end
+  EXPECT_EQ(Heavesim("run " + Scenario("scenarios/paper/case1.yaml") + wire + " --out " + (dir / "whole").string())
+                .exit_code,
+            0);
+  // a breaking load on the inextensible rope is refused at its key: its snap has no force
+  const auto rigid = Heavesim("validate " + Scenario("scenarios/paper/case1.yaml") + " --set rope.mbl_N=1.0e4");
+  EXPECT_EQ(rigid.exit_code, 2) << rigid.output;
+  EXPECT_NE(rigid.output.find("rope.mbl_N: a breaking load needs an elastic rope"), std::string::npos) << rigid.output;
+  // compare: the cell says where the rope parted, and the command exits 4
+  std::ofstream(dir / "weak.yaml") << "extends: " << Scenario("scenarios/paper/case1.yaml")
+                                   << "\nrope: {axial_stiffness_N: 1.2e7, mbl_N: 1.0e4}\nduration_s: 20\n";
+  const auto c = Heavesim("compare " + (dir / "weak.yaml").string() + " --controllers pi --out " +
+                          (dir / "cmp").string());
+  EXPECT_EQ(c.exit_code, 4) << c.output;
+  const std::string md = ReadFile(dir / "cmp" / "table.md");
+  EXPECT_NE(md.find("| weak | rope parted at "), std::string::npos) << md;
+  const nlohmann::json table = nlohmann::json::parse(ReadFile(dir / "cmp" / "table.json"));
+  EXPECT_EQ(table[0]["status"], "rope_parted");
+  EXPECT_FALSE(table[0].contains("ce_percent"));
+  fs::remove_all(dir);
+}
+
+}  // namespace

@@ -133,6 +133,11 @@ TEST(DrumCouplingTest, RigidAndElasticRopesRunWithEveryController) {
       for (const char* k : {"duration_s=10", "physics.fixed_hull=true", "rope.speed_mps=0.8", "rope.speed_ramp_s=0",
                             "drive.speed_loop.max_acceleration_mps2=0"})
         step.emplace_back(k);
+      // the passive pre-run follows that step kinematically: on the inextensible rope the
+      // load's catching up is an impulse over one step, J / dt = 74 m g, which the pre-run's
+      // tension guard stops at 50 m g (and a driven run without its reference fails); the
+      // driven run's own stability is the question here
+      if (std::string(ea) == "0") step.emplace_back("physics.max_tension_factor=1000");
       ScenarioLoad b = LoadScenario(case1, step);
       ASSERT_TRUE(b.ok());
       const auto slack = RunSummary(*b.scenario, "slack_" + name);

@@ -3,6 +3,7 @@
 // parameter drift) leave the run stable and are reported in summary.json.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -13,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "scenario/scenario_loader.h"
+#include "sim/fault_monitor.h"
 #include "sim/run.h"
 
 namespace heavesim {
@@ -75,6 +77,60 @@ TEST(FaultsTest, BlowUpStopsWithExit3AndKeepsReadableFiles) {
     ++rows;
   }
   EXPECT_GT(rows, 1);
+}
+
+TEST(FaultsTest, ATensionPastTheBreakingLoadPartsTheRopeBeforeItIsABlowUp) {
+  FaultLimits limits;
+  limits.max_tension_N = 4.905e5;  // 50 x 1 t
+  limits.max_load_speed_mps = 100.0;
+  limits.elastic_rope = true;
+  limits.mbl_N = 1.786e5;
+  EngineState e;
+  e.time_s = 12.5;
+  e.steps = 12500;
+  e.rope_length_m = e.winch_length_m = 25.0;
+  e.rope_tension_N = 1.7e5;
+  EXPECT_FALSE(CheckState(e, limits));
+  // past the MBL and past 50 m g in the same step: the rope parted on its way there
+  for (double tension : {1.8e5, 6.0e5}) {
+    e.rope_tension_N = tension;
+    const auto stop = CheckState(e, limits);
+    ASSERT_TRUE(stop);
+    EXPECT_EQ(stop->kind, StopKind::kRopeParted);
+    EXPECT_EQ(stop->time_s, 12.5);
+    EXPECT_EQ(stop->tension_N, tension);
+    EXPECT_NE(stop->message.find("rope parted"), std::string::npos) << stop->message;
+  }
+  // no breaking load: the same tension is the blow-up check's
+  limits.mbl_N = 0.0;
+  const auto blow_up = CheckState(e, limits);
+  ASSERT_TRUE(blow_up);
+  EXPECT_EQ(blow_up->kind, StopKind::kNumericalFault);
+  // a state that is not finite is a fault whatever the tension
+  limits.mbl_N = 1.786e5;
+  e.load.position_m.x() = std::nan("");
+  const auto nan = CheckState(e, limits);
+  ASSERT_TRUE(nan);
+  EXPECT_EQ(nan->kind, StopKind::kNumericalFault);
+  EXPECT_NE(nan->message.find("NaN"), std::string::npos) << nan->message;
+}
+
+TEST(FaultsTest, ADrivenRunWhosePassivePreRunFaultedHasNoReferenceAndFails) {
+  // a pay-out step of 0.8 m/s without a ramp on a held crane: the passive pre-run follows
+  // it kinematically and the inextensible rope's catching up is an impulse past 50 m g;
+  // the driven run (the drive ramps) holds, but CE and the oracle read that pre-run
+  const Outcome o = RunCase(Load("scenarios/paper/case1.yaml",
+                                 {"control.controller=pi", "duration_s=10", "physics.fixed_hull=true",
+                                  "rope.speed_mps=0.8", "rope.speed_ramp_s=0",
+                                  "drive.speed_loop.max_acceleration_mps2=0"}),
+                            "prerun");
+  EXPECT_EQ(o.exit_code, 3);
+  EXPECT_EQ(o.summary["status"], "failed");
+  const std::string reason = o.summary["reason"];
+  EXPECT_NE(reason.find("the passive pre-run (the reference of CE and the oracle) stopped: rope tension"),
+            std::string::npos)
+      << reason;
+  EXPECT_NE(reason.find("inextensible rope"), std::string::npos) << reason;
 }
 
 TEST(FaultsTest, SensorDropoutHoldsTheLastValue) {
