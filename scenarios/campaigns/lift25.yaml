@@ -19,3 +19,6 @@ rope:
   # the 16 mm wire (scenarios/README.md): a slack rope that re-tautens gives a finite
   # snap load that the criteria can judge, where the inextensible rope gives an impulse
   axial_stiffness_N: 1.2e7
+  # its minimum breaking load (6x36WS-IWRC, grade 1960, EN 12385-4: 0.356 d^2 R_r): a
+  # tension above it parts the rope, a case that fails (status rope_parted)
+  mbl_N: 1.786e5

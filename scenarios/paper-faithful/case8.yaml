@@ -22,6 +22,12 @@ payload:
   size_m: [1, 1, 1]
   hydrodynamics: false
 
+# the paper's inextensible rope (its pendulum), not the 16 mm wire of the strict Case 2 it extends; the
+# gravity-only load does not go slack, so no re-tautening asks for the wire's stiffness
+rope:
+  axial_stiffness_N: 0
+  mbl_N: 0
+
 # the oracle knows the future of the compensated run, not of the passive one: under
 # compensation the rope's length changes and the swing with it (predict.oracle_record)
 predict:

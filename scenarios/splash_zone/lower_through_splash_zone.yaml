@@ -29,8 +29,10 @@ payload:
 rope:
   length_m: 29.5
   speed_mps: 0.25
-  # the 16 mm wire (scenarios/README.md)
+  # the 16 mm wire (scenarios/README.md) and its minimum breaking load (6x36WS-IWRC,
+  # grade 1960, EN 12385-4): 178.6 kN, 3.6 x the module's 49 kN in air
   axial_stiffness_N: 1.2e7
+  mbl_N: 1.786e5
 
 # the default drive holds 1 t: geared 4 x lower it holds the 5 t module at 65 % of
 # its current limit (33 A of 50 A), for 0.41 m/s of rope speed instead of 1 m/s; the
