@@ -199,7 +199,7 @@ bool MakeCampaignFigures(const std::string& in_dir, const std::string& out_dir, 
          "title 'run failed (numerical fault): no result', \\\n"
          "     $passed using 1:2 with points pt 7 ps 1.2 lc rgb 'black' title 'pass', \\\n"
          "     $failed using 1:2 with points pt 2 ps 1.2 lw 2 lc rgb 'black' title 'fail', \\\n"
-         "     $parted using 1:2 with points pt 3 ps 1.6 lw 2 lc rgb 'black' title 'fail: rope parted', \\\n"
+         "     $parted using 1:2 with points pt 6 ps 2.4 lw 2 lc rgb 'black' title 'fail: rope parted (circled)', \\\n"
          "     $limit using 1:2 with linespoints lw 3 pt 9 lc rgb '#2040a0' title 'limiting Hs (bisection)'\n";
     if (!RunGnuplot(gnuplot, s, png, &result->error)) return false;
     result->written.push_back(png);

@@ -97,6 +97,15 @@ TEST(ShippedScenariosTest, PaperCasesDifferAsSection5Says) {
     const bool noisy = n >= 4 && n <= 6;
     EXPECT_EQ(s.sensors.noise_sigma_m, noisy ? 0.05 : 0.0) << "case " << n;
     EXPECT_EQ(s.sensors.noise_fraction, noisy ? 0.05 : 0.0) << "case " << n;
+    // the module goes slack in the splash zone of the lowering cases: there it hangs on the
+    // 16 mm wire and its breaking load (scenarios/README.md, "A snap on the inextensible
+    // rope"); the faithful reading keeps the paper's inextensible rope throughout
+    const bool wire = n == 2 || n == 5 || n == 7 || n == 8;
+    EXPECT_EQ(s.rope.axial_stiffness_N, wire ? 1.2e7 : 0.0) << "case " << n;
+    EXPECT_EQ(s.rope.mbl_N, wire ? 1.786e5 : 0.0) << "case " << n;
+    const Scenario faithful = LoadShipped("paper-faithful/case" + std::to_string(n) + ".yaml");
+    EXPECT_EQ(faithful.rope.axial_stiffness_N, 0.0) << "case " << n;
+    EXPECT_EQ(faithful.rope.mbl_N, 0.0) << "case " << n;
   }
   const Scenario case7 = LoadShipped("paper/case7.yaml");
   ASSERT_EQ(case7.sea.changes.size(), 1u);
@@ -118,7 +127,8 @@ TEST(ShippedScenariosTest, DefaultRunIsCase1) {
 
 TEST(ShippedScenariosTest, SetOnCase1GivesCase2) {
   const ScenarioLoad set =
-      LoadScenario((kScenarios / "paper/case1.yaml").string(), {"rope.speed_mps=0.2"});
+      LoadScenario((kScenarios / "paper/case1.yaml").string(),
+                   {"rope.speed_mps=0.2", "rope.axial_stiffness_N=1.2e7", "rope.mbl_N=1.786e5"});
   const ScenarioLoad case2 = LoadScenario((kScenarios / "paper/case2.yaml").string());
   ASSERT_TRUE(set.ok() && case2.ok()) << Joined(set) << Joined(case2);
   EXPECT_EQ(set.scenario->content_hash, case2.scenario->content_hash);
