@@ -65,3 +65,31 @@ target_compile_definitions(scenario_fuzzer PRIVATE
 
 # libFuzzer writes the inputs it finds into the first corpus folder it is given
 file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/corpus)
+
+# the mesh files a scenario names are read by heavesim-import.so (src/hydro/import_module.h),
+# which the blocks open beside the running program: built here from the same sources,
+# instrumented, so that the fuzzers reach assimp's side (its library is not instrumented)
+file(GLOB import_sources CONFIGURE_DEPENDS ${HEAVESIM_ROOT}/src/hydro/import/*.cc)
+add_library(heavesim_fuzz_import MODULE ${import_sources})
+target_compile_options(heavesim_fuzz_import PRIVATE -fsanitize=fuzzer-no-link)
+target_link_libraries(heavesim_fuzz_import PRIVATE heavesim_fuzz_blocks)
+target_link_options(heavesim_fuzz_import PRIVATE -Wl,--exclude-libs,ALL)
+set_target_properties(heavesim_fuzz_import PROPERTIES
+  PREFIX "" OUTPUT_NAME heavesim-import LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}
+  CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+add_dependencies(scenario_fuzzer heavesim_fuzz_import)
+
+# campaign files (src/scenario/campaign_file.h), read as if in scenarios/campaigns/
+add_executable(campaign_file_fuzzer campaign_file_fuzzer.cc)
+target_compile_options(campaign_file_fuzzer PRIVATE -fsanitize=fuzzer)
+target_link_options(campaign_file_fuzzer PRIVATE -fsanitize=fuzzer ${HEAVESIM_FUZZ_FLAGS})
+target_link_libraries(campaign_file_fuzzer PRIVATE heavesim_fuzz_blocks)
+target_compile_definitions(campaign_file_fuzzer PRIVATE
+  HEAVESIM_FUZZ_CAMPAIGN_PATH="${HEAVESIM_ROOT}/scenarios/campaigns/fuzz.campaign.yaml")
+
+# mesh files through the loader's check (src/hydro/hull_mesh.h ReadClosedMesh)
+add_executable(mesh_fuzzer mesh_fuzzer.cc)
+target_compile_options(mesh_fuzzer PRIVATE -fsanitize=fuzzer)
+target_link_options(mesh_fuzzer PRIVATE -fsanitize=fuzzer ${HEAVESIM_FUZZ_FLAGS})
+target_link_libraries(mesh_fuzzer PRIVATE heavesim_fuzz_blocks)
+add_dependencies(mesh_fuzzer heavesim_fuzz_import)
