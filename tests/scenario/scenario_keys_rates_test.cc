@@ -70,5 +70,12 @@ TEST(ScenarioKeysRatesTest, DurationIsAWholeNumberOfSteps) {
   EXPECT_EQ(MustLoad("duration_s: 86400\nphysics: {rate_Hz: 100000, output_rate_Hz: 1}\n").duration_s, 86400.0);
 }
 
+TEST(ScenarioKeysRatesTest, TheSpeedLoopsRatioIsBoundedBeforeTheDriveConvertsIt) {
+  // 1e4 / 1e-300 = 1e304 is "whole" in a double, and no int holds it
+  EXPECT_EQ(OnlyError("drive:\n  speed_loop:\n    rate_Hz: 1e-300\n"),
+            "case.yaml:3:14: drive.speed_loop.rate_Hz: must be current_loop.rate_Hz / an integer >= 1, got 1e-300");
+  EXPECT_EQ(MustLoad("drive:\n  speed_loop:\n    rate_Hz: 1000\n").drive.speed_loop.rate_Hz, 1000.0);
+}
+
 }  // namespace
 }  // namespace heavesim
