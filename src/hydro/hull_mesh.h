@@ -24,8 +24,9 @@ HullMesh MakeBoxHull(double length_m, double beam_m, double depth_m, double pane
 
 /// The most triangles a mesh may have, as read and after refinement: the bound of the
 /// generated box's panels (src/scenario/scenario_keys_hull.cc), 1000 x its default 976.
-/// The pressure integration keeps a few hundred bytes per triangle and visits every one
-/// at each hydro step, so 1e6 is ~0.5 GB and seconds of compile before the first step.
+/// The pressure integration visits every triangle at each hydro step and the compile
+/// bisects the waterline over all of them: the raked barge scaled 30x at 5 m panels, under
+/// the bound, took 12 s and 200 MB for 20 steps on 2 busy cores.
 constexpr std::size_t kMaxMeshTriangles = 1000000;
 /// The largest mesh file read: an ASCII STL of 1e6 triangles is ~250 MB.
 constexpr std::uintmax_t kMaxMeshFileBytes = 256u << 20;

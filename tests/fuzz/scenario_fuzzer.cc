@@ -91,6 +91,11 @@ const std::vector<std::string>& SettableKeys() {
 
 }  // namespace
 
+// the meshes an input names are read by assimp (heavesim-import.so, built beside this
+// target), the system library, which leaks part of a scene when one of its readers throws
+// half-way through a file (a scenario named as a mesh); HeaveSim's own code stays watched
+extern "C" const char* __lsan_default_suppressions() { return "leak:libassimp.so\n"; }
+
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
   Check(LoadScenarioFromString(text, kPath));
