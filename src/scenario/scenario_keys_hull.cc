@@ -6,6 +6,7 @@
 #include <string>
 
 #include "hydro/bem_import.h"
+#include "hydro/hull_forces.h"
 #include "hydro/hull_mesh.h"
 #include "scenario/scenario_keys_sections.h"
 
@@ -72,10 +73,23 @@ void CheckMeshHull(ReadContext& ctx, const YNode& node, const SeaParams& sea, Hu
   const YNode* given_mass = ctx.Given("hull.mass_kg");
   if (!given_mass || !p->mass_kg || ctx.HadError("hull.mass_kg")) return;
   const double full_kg = sea.water_density_kgpm3 * volume_m3;
-  if (*p->mass_kg >= full_kg)
+  if (*p->mass_kg >= full_kg) {
     ctx.Error(given_mass->pos, "hull.mass_kg",
               "must be below the mesh's full displacement rho V = " + Approx(full_kg) + " kg (V = " +
                   Approx(volume_m3) + " m^3), got " + given_mass->text);
+    return;
+  }
+  if (ctx.HadErrorIn("hull") || ctx.HadErrorIn("sea")) return;
+  // the rest of what the hull block refuses: a hull that does not float upright (its
+  // stiffness at the equilibrium), at the centre of gravity when it was given
+  try {
+    BuildHullModel(*p, sea.water_density_kgpm3, sea.gravity_mps2);
+  } catch (const std::exception& e) {
+    std::string what = e.what();
+    if (what.rfind(p->mesh_path + ": ", 0) == 0) what.erase(0, p->mesh_path.size() + 2);
+    const YNode* cog = ctx.Given("hull.cog_m");
+    ctx.Error(cog ? cog->pos : node.pos, cog ? "hull.cog_m" : "hull.mesh", what);
+  }
 }
 
 // hull.database: none, strip_theory (the default), or a BEM file read here, so that a

@@ -30,8 +30,10 @@ std::set<std::string> Listing(const fs::path& dir) {
   return out;
 }
 
+// a folder of each test's own: ctest runs the tests of this file side by side
 struct Scratch {
-  fs::path dir = heavesim::testing::TempDir("output_paths");
+  fs::path dir = heavesim::testing::TempDir(std::string("output_paths_") +
+                                            ::testing::UnitTest::GetInstance()->current_test_info()->name());
   fs::path file = dir / "a_file";
   fs::path folder = dir / "a_folder";
   Scratch() {

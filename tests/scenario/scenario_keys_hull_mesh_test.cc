@@ -62,6 +62,16 @@ TEST(ScenarioKeysHullMeshTest, AClosedBoxLoadsAndTheMassMustFloatOnIt) {
   EXPECT_TRUE(LoadScenario(dir.Write("run.yaml", "hull:\n  mesh: hull.obj\n  mass_kg: 3.27e6\n")).ok());
 }
 
+TEST(ScenarioKeysHullMeshTest, AHullThatCapsizesIsAnErrorAtItsCentreOfGravity) {
+  ScratchDir dir;
+  dir.Write("hull.obj", BoxObj(40, 16, 5));
+  // 1.1e6 kg floats the box at T = 1.68 m: the metacentre is KB + B^2 / (12 T) = 13.5 m
+  // above the keel, so a centre of gravity 50 m up rolls it over; 5 m up it is stable
+  const std::string e = OnlyErrorIn(dir, "hull:\n  mesh: hull.obj\n  mass_kg: 1.1e6\n  cog_m: [0, 0, 50]\n");
+  EXPECT_TRUE(Contains(e, ":4:10: hull.cog_m: the hull is not stable at its equilibrium: stiffness heave ")) << e;
+  EXPECT_TRUE(LoadScenario(dir.Write("run.yaml", "hull:\n  mesh: hull.obj\n  mass_kg: 1.1e6\n  cog_m: [0, 0, 5]\n")).ok());
+}
+
 TEST(ScenarioKeysHullMeshTest, RefinementPastTheTriangleBoundIsAnErrorAtThePanelSize) {
   ScratchDir dir;
   dir.Write("hull.obj", BoxObj(40, 16, 5));
