@@ -172,12 +172,12 @@ void BindData(py::module_& m) {
         const RunOutcome outcome = RunReleased(*model.model, data, nullptr, stop);
         if (outcome.faulted) {
           data.fault = outcome.reason;
-          RaiseNumericalFault(outcome.reason);
+          RaiseStop(outcome);
         }
       },
       py::arg("model"), py::arg("data"), py::arg("n") = 1,
       "n physics steps through the command line's Run (fault checks and statistics included), "
-      "with the GIL released; NumericalFault when the fault policy stops it, KeyboardInterrupt on Ctrl-C, "
+      "with the GIL released; NumericalFault when the fault policy stops it, RopeParted when the rope parts, KeyboardInterrupt on Ctrl-C, "
       "RuntimeError when the Data (or the Model's Python controller) is in use by another thread or by "
       "the run in progress");
 }

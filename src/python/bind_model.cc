@@ -15,7 +15,7 @@ namespace py = pybind11;
 namespace heavesim {
 namespace {
 
-py::handle g_scenario_error, g_numerical_fault;  // made once by BindErrors, never freed
+py::handle g_scenario_error, g_numerical_fault, g_rope_parted;  // made once by BindErrors, never freed
 
 py::list DiagnosticList(const std::vector<Diagnostic>& diagnostics) {
   py::list out;
@@ -83,6 +83,17 @@ void RaiseNumericalFault(const std::string& reason, py::object result) {
   throw py::error_already_set();
 }
 
+void RaiseStop(const RunOutcome& outcome, py::object result) {
+  if (!outcome.rope_parted) RaiseNumericalFault(outcome.reason, std::move(result));
+  py::object error = py::reinterpret_borrow<py::object>(g_rope_parted)(outcome.reason);
+  error.attr("reason") = outcome.reason;
+  error.attr("time_s") = outcome.stop_time_s;
+  error.attr("tension_N") = outcome.tension_N;
+  error.attr("result") = std::move(result);
+  PyErr_SetObject(g_rope_parted.ptr(), error.ptr());
+  throw py::error_already_set();
+}
+
 void BindErrors(py::module_& m) {
   g_scenario_error = PyErr_NewExceptionWithDoc(
       "heavesim.ScenarioError",
@@ -94,7 +105,15 @@ void BindErrors(py::module_& m) {
       "A run stopped by the fault policy (NaN, inf, tension, stretch, energy): .reason, and .result "
       "for run() (the columns up to the fault).",
       PyExc_RuntimeError, nullptr);
+  // a parted rope is an outcome of the physics, not a numerical fault: its own type, so that
+  // `except NumericalFault` does not take a lift that failed for a result that blew up
+  g_rope_parted = PyErr_NewExceptionWithDoc(
+      "heavesim.RopeParted",
+      "A run stopped because the rope's tension passed rope.mbl_N (summary.json status rope_parted): "
+      ".reason, .time_s, .tension_N, and .result for run() (the columns up to the parting).",
+      PyExc_RuntimeError, nullptr);
   m.attr("ScenarioError") = g_scenario_error;
+  m.attr("RopeParted") = g_rope_parted;
   m.attr("NumericalFault") = g_numerical_fault;
 
   py::class_<Diagnostic>(m, "Diagnostic", "One problem in a scenario (line and column count from 1).")

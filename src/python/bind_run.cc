@@ -81,14 +81,15 @@ void BindRun(py::module_& m) {
         py::dict columns = collector.Take();
         if (outcome.faulted) {
           data->fault = outcome.reason;
-          RaiseNumericalFault(outcome.reason, columns);
+          RaiseStop(outcome, columns);
         }
         return columns;
       },
       py::arg("model"), py::arg("data") = py::none(), py::arg("until_s") = py::none(),
       "Runs to the scenario's duration_s (or until_s) from a new Data, or continues `data`; returns "
       "{column: numpy array} with the columns of timeseries.csv, one row per output step. "
-      "NumericalFault (.result the columns up to the fault) when the fault policy stops it, "
+      "NumericalFault (.result the columns up to the fault) when the fault policy stops it, RopeParted "
+      "(.result likewise) when the rope parts, "
       "KeyboardInterrupt on Ctrl-C.");
 
   m.def(

@@ -16,6 +16,7 @@
 #include "sim/data.h"
 #include "sim/model.h"
 #include "sim/step.h"
+#include "sim/step.h"
 
 namespace heavesim {
 
@@ -66,6 +67,9 @@ class InUse {
 [[noreturn]] void RaiseScenarioError(const std::vector<Diagnostic>& diagnostics);
 /// heavesim.NumericalFault (a RuntimeError) with .reason; `result` is attached as .result.
 [[noreturn]] void RaiseNumericalFault(const std::string& reason, pybind11::object result = pybind11::none());
+/// RopeParted for a run that stopped on its rope parting (a physical outcome, not a fault),
+/// NumericalFault for any other stop; `result` goes to the exception's .result.
+[[noreturn]] void RaiseStop(const RunOutcome& outcome, pybind11::object result = pybind11::none());
 
 /// sim/step.h's Run with the GIL released, looking for signals (Ctrl-C) at least every
 /// 20 ms of wall time: a Python signal handler's exception (KeyboardInterrupt) is raised

@@ -75,7 +75,9 @@ TEST(OutputPathsTest, ADirectoryWhereAFileIsNeeded) {
   EXPECT_EQ(OutputFileFault((s.dir / "out" / "x.ckpt").string(), (s.dir / "out").string()), "");
   EXPECT_EQ(OutputFileFault((s.dir / "out").string(), (s.dir / "out").string()),
             (s.dir / "out").string() + " is the output directory; give a file name");
-  if (fs::exists("/dev/null")) EXPECT_EQ(OutputFileFault("/dev/null"), "/dev/null is not a regular file");
+  if (fs::exists("/dev/null")) {
+    EXPECT_EQ(OutputFileFault("/dev/null"), "/dev/null is not a regular file");
+  }
 }
 
 TEST(OutputPathsTest, RunRefusesBadPathsBeforeWritingAnything) {

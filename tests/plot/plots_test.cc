@@ -176,10 +176,11 @@ TEST(Plots, CampaignDirectoryGivesAMapPerGroupAndTheLimits) {
       for (int hs : {1, 2, 3}) {
         const double u = hs * (c[0] == 'n' ? 0.6 : 0.4);
         const bool steep = tp == 6 && hs == 3;
-        cells += "c" + std::to_string(n++) + ",grid," + c + "," + std::to_string(tp) + "," + std::to_string(hs) +
+        const int id = n++;
+        cells += "c" + std::to_string(id) + ",grid," + c + "," + std::to_string(tp) + "," + std::to_string(hs) +
                  ",1,1,0.01," + (steep ? "too_steep,no,steepness,,,," : std::string("ok,") + (u <= 1 ? "yes" : "no") +
                                                                           ",daf," + std::to_string(u) + ",1,1,") +
-                 (n == 3 ? "\"a, quoted \"\"reason\"\"\"" : "") + "\n";
+                 (id == 2 ? "\"a, quoted \"\"reason\"\"\"" : "") + "\n";
       }
   Write(dir / "cells.csv", cells);
   Write(dir / "limits.csv",

@@ -83,3 +83,32 @@ def test_ce_percent_of_a_faulted_run_raises():
     ok = heavesim.Data(fine)
     heavesim.step(fine, ok, fine.total_steps)
     assert 0 < heavesim.ce_percent(fine, ok) < 100
+
+
+# Case 1's passive lift on the 16 mm wire with a breaking load below its first wave's
+# tension: the rope parts (the command line exits 4), a physical outcome, not a fault
+PARTS = {"duration_s": 20, "rope.axial_stiffness_N": 1.2e7, "control.controller": "none", "rope.mbl_N": 1.0e4}
+
+
+def test_a_parted_rope_is_rope_parted_not_a_numerical_fault(tmp_path, heavesim_binary):
+    args = [heavesim_binary, "run", str(CASE1), "--out", str(tmp_path / "run")]
+    for k, v in PARTS.items():
+        args += ["--set", f"{k}={v}"]
+    assert subprocess.run(args, capture_output=True).returncode == 4
+    model = heavesim.Model.from_yaml(CASE1, overrides=PARTS)
+    with pytest.raises(heavesim.RopeParted) as e:
+        heavesim.run(model)
+    assert not isinstance(e.value, heavesim.NumericalFault)
+    assert e.value.tension_N > 1.0e4
+    assert 0.0 < e.value.time_s < 20.0
+    assert e.value.result["time_s"][-1] <= e.value.time_s + 1e-9
+    data = heavesim.Data(model)
+    with pytest.raises(heavesim.RopeParted):
+        heavesim.step(model, data, model.total_steps)
+    assert data.step < model.total_steps
+
+
+def test_compare_returns_a_parted_rope_as_a_cell_of_its_table(tmp_path):
+    table = heavesim.compare([CASE1], tmp_path / "cmp", controllers=["pi"], overrides=dict(PARTS, **{"control.controller": "pi"}))
+    assert [row["status"] for row in table] == ["rope_parted"]
+    assert "ce_percent" not in table[0]

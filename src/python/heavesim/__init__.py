@@ -22,6 +22,7 @@ from heavesim._heavesim import (  # noqa: F401  (the public names)
     Model,
     NumericalFault,
     PluginError,
+    RopeParted,
     ScenarioError,
     StateError,
     ce_percent,
@@ -34,7 +35,7 @@ from heavesim._heavesim import _HEAVESIM_BINARY, _campaign, _compare
 from heavesim._scenario_text import override_strings, to_yaml
 
 __all__ = [
-    "ControlInput", "Data", "Diagnostic", "Model", "NumericalFault", "PluginError", "ScenarioError",
+    "ControlInput", "Data", "Diagnostic", "Model", "NumericalFault", "PluginError", "RopeParted", "ScenarioError",
     "StateError", "campaign", "ce_percent", "compare", "limit_command", "run", "step", "timeseries_columns",
     "to_yaml",
 ]
@@ -80,18 +81,19 @@ def _fault(reason, result):
 def compare(scenarios, out_dir, controllers=ALL_CONTROLLERS, jobs=1, overrides=None):
     """`heavesim compare`: every scenario file with every controller, `jobs` runs at a
     time, into out_dir (table.md, table.json, a run directory per pair). Returns the
-    parsed table.json. Raises ScenarioError before running anything if one is invalid,
-    and NumericalFault (.result the parsed table.json, .reason each failed pair's) when
-    a run stopped on a fault, where `heavesim compare` exits 3."""
+    parsed table.json, where a pair whose rope parted (`heavesim compare` exits 4) is a cell
+    with status rope_parted, a result of the lift. Raises ScenarioError before running
+    anything if one is invalid, and NumericalFault (.result the parsed table.json, .reason
+    each failed pair's) when a run stopped on a fault, where `heavesim compare` exits 3."""
     if isinstance(scenarios, (str, os.PathLike)):
         scenarios = [scenarios]
     code = _compare([os.fspath(s) for s in scenarios], list(controllers), override_strings(overrides), int(jobs),
                     os.fspath(out_dir))
     with open(os.path.join(os.fspath(out_dir), "table.json"), encoding="utf-8") as f:
         table = json.load(f)
-    if code != 0:
+    if code not in (0, 4):
         failed = [f"{row.get('scenario')} / {row.get('controller')}: {row.get('reason', row.get('status'))}"
-                  for row in table if row.get("status") != "ok"]
+                  for row in table if row.get("status") not in ("ok", "rope_parted")]
         raise _fault("compare: " + ("; ".join(failed) or f"exit code {code}"), table)
     return table
 
