@@ -2,6 +2,8 @@
 #include <btBulletDynamicsCommon.h>
 
 #include <cmath>
+#include <string>
+#include <vector>
 
 #include "engine/engine.h"
 #include "engine/engine_impl.h"
@@ -49,40 +51,132 @@ void Engine::SaveState(StateWriter& out) const {
   if (m.def.seabed.enabled) out.Put(state_.load_contact_force_N);
 }
 
+namespace {
+
+// A restored double goes into Bullet's solver and the next step: a NaN, an infinity or a
+// value no run reaches does not end in a fault there but may never end (a 6x6 solve of
+// garbage), so each is refused as it is read.
+double Finite(StateReader& in, const char* what) {
+  const double v = in.Get<double>();
+  if (!std::isfinite(v)) throw StateError(std::string("checkpoint state: ") + what + " is " + std::to_string(v) + ", not finite");
+  return v;
+}
+double Bounded(StateReader& in, double bound, const char* what) {
+  const double v = Finite(in, what);
+  if (!(std::abs(v) <= bound))
+    throw StateError(std::string("checkpoint state: ") + what + " is " + std::to_string(v) + ", beyond +-" + std::to_string(bound));
+  return v;
+}
+Vec3 BoundedVec(StateReader& in, double bound, const char* what) {
+  Vec3 v;
+  for (int i = 0; i < 3; ++i) v[i] = Bounded(in, bound, what);
+  return v;
+}
+void CheckUnit(double norm, const char* what) {
+  // Bullet keeps its quaternions normalised to rounding; a looser tolerance still
+  // refuses any quaternion a flipped bit makes
+  if (!(std::abs(norm - 1.0) <= 1e-6)) throw StateError(std::string("checkpoint state: ") + what + " has norm " + std::to_string(norm) + ", not 1");
+}
+
+// bounds far beyond any run's (a hull a thousand kilometres off, a body at a kilometre a
+// second): what a run never reaches, its step could not handle either
+constexpr double kPositionBound_m = 1e7;
+constexpr double kSpeedBound_mps = 1e4;      // and rad/s
+constexpr double kForceBound_N = 1e15;       // and N m
+constexpr double kAccelerationBound_mps2 = 1e8;
+
+}  // namespace
+
 void Engine::LoadState(StateReader& in) {
   Impl& m = *impl_;
   btMultiBody& mb = *m.body;
   in.ExpectTag(0x454e4732, "the engine");
+  // every value is read and checked before any is applied: a refused buffer leaves the
+  // engine as it was
   double b[13];
-  for (double& x : b) in.Get(x);
+  for (int i = 0; i < 3; ++i) b[i] = Bounded(in, kPositionBound_m, "the hull's position");
+  for (int i = 3; i < 7; ++i) b[i] = Finite(in, "the hull's orientation");
+  CheckUnit(std::sqrt(b[3] * b[3] + b[4] * b[4] + b[5] * b[5] + b[6] * b[6]), "the hull's orientation");
+  for (int i = 7; i < 13; ++i) b[i] = Bounded(in, kSpeedBound_mps, "the hull's velocity");
+  struct Joint {
+    btScalar q[4] = {0, 0, 0, 0}, v[3] = {0, 0, 0};
+  };
+  std::vector<Joint> joints(static_cast<std::size_t>(mb.getNumLinks()));
+  for (int link = 0; link < mb.getNumLinks(); ++link) {
+    Joint& j = joints[static_cast<std::size_t>(link)];
+    const int n_q = mb.getLink(link).m_posVarCount;
+    for (int i = 0; i < n_q; ++i) j.q[i] = Bounded(in, kPositionBound_m, "a joint coordinate");
+    if (n_q == 4) CheckUnit(std::sqrt(j.q[0] * j.q[0] + j.q[1] * j.q[1] + j.q[2] * j.q[2] + j.q[3] * j.q[3]), "the rope's direction");
+    for (int i = 0; i < mb.getLink(link).m_dofCount; ++i) j.v[i] = Bounded(in, kSpeedBound_mps, "a joint rate");
+  }
+  double drum_length_m = 0.0, drum_rate_mps = 0.0;
+  if (m.drum) {
+    drum_length_m = Bounded(in, kPositionBound_m, "the drum's paid-out length");
+    drum_rate_mps = Bounded(in, kSpeedBound_mps, "the drum's rate");
+  }
+  Wrench hull_wrench;
+  hull_wrench.force_N = BoundedVec(in, kForceBound_N, "the hull's wrench");
+  hull_wrench.moment_Nm = BoundedVec(in, kForceBound_N, "the hull's wrench");
+  const double winch_length_m = Bounded(in, kPositionBound_m, "the winch's length");
+  const double winch_rate_mps = Bounded(in, kSpeedBound_mps, "the winch's rate");
+  const double winch_force_N = Bounded(in, kForceBound_N, "the winch's force");
+  // the elastic rope's stiffness is EA / l: a length that is not positive has none
+  if (!m.winch && !((m.drum ? drum_length_m : winch_length_m) > 0.0))
+    throw StateError("checkpoint state: the paid-out rope length is not positive");
+  const Vec3 previous_velocity = BoundedVec(in, kSpeedBound_mps, "the hull's previous velocity");
+  const double last_tension_N = Bounded(in, kForceBound_N, "the rope's tension");
+  const double time_s = Finite(in, "the engine's time");
+  const long steps = in.GetIndex<long>(0, long{1} << 48, "the engine's step count");
+  // the time is the sum of the steps: within half a step of their product
+  const double dt = m.def.time_step_s;
+  if (!(time_s >= 0.0) || !(std::abs(time_s - double(steps) * dt) <= 0.5 * dt))
+    throw StateError("checkpoint state: the engine's time " + std::to_string(time_s) + " s is not " + std::to_string(steps) +
+                     " steps of " + std::to_string(dt) + " s");
+  const Vec3 acceleration = BoundedVec(in, kAccelerationBound_mps2, "the hull's acceleration");
+  LoadWater water = m.load_water;
+  double previous_added_mass_kg = m.previous_added_mass_kg;
+  bool hydro_started = m.hydro_started;
+  double submerged_m3 = state_.load_submerged_volume_m3, added_mass_kg = state_.load_added_mass_kg;
+  Vec3 hydro_force_N = state_.load_hydro_force_N;
+  if (m.def.load_hydrodynamics) {
+    water.elevation_m = Bounded(in, kPositionBound_m, "the water at the load");
+    water.velocity_mps = BoundedVec(in, kSpeedBound_mps, "the water at the load");
+    water.acceleration_mps2 = BoundedVec(in, kAccelerationBound_mps2, "the water at the load");
+    previous_added_mass_kg = Finite(in, "the load's added mass");
+    in.Get(hydro_started);
+    submerged_m3 = Finite(in, "the load's submerged volume");
+    if (submerged_m3 < 0.0) throw StateError("checkpoint state: the load's submerged volume is negative");
+    added_mass_kg = Finite(in, "the load's added mass");
+    hydro_force_N = BoundedVec(in, kForceBound_N, "the load's hydrodynamic force");
+  }
+  // the Bullet mass the saved engine carried into its next step
+  const double mass_kg = m.def.payload_mass_kg + added_mass_kg;
+  if (m.def.load_hydrodynamics && !(mass_kg > 0.0))
+    throw StateError("checkpoint state: the load's mass with its added mass is " + std::to_string(mass_kg) + " kg");
+  Vec3 contact_force_N = state_.load_contact_force_N;
+  if (m.def.seabed.enabled) contact_force_N = BoundedVec(in, kForceBound_N, "the seabed's force on the load");
+
   mb.setBasePos(btVector3(b[0], b[1], b[2]));
   mb.setWorldToBaseRot(btQuaternion(b[3], b[4], b[5], b[6]));
   mb.setBaseVel(btVector3(b[7], b[8], b[9]));
   mb.setBaseOmega(btVector3(b[10], b[11], b[12]));
   for (int link = 0; link < mb.getNumLinks(); ++link) {
-    btScalar jq[4] = {0, 0, 0, 0}, jv[3] = {0, 0, 0};
-    for (int i = 0; i < mb.getLink(link).m_posVarCount; ++i) jq[i] = in.Get<double>();
-    for (int i = 0; i < mb.getLink(link).m_dofCount; ++i) jv[i] = in.Get<double>();
-    mb.setJointPosMultiDof(link, jq);
-    mb.setJointVelMultiDof(link, jv);
+    mb.setJointPosMultiDof(link, joints[static_cast<std::size_t>(link)].q);
+    mb.setJointVelMultiDof(link, joints[static_cast<std::size_t>(link)].v);
   }
   if (m.drum) {
-    m.drum->length_m = in.Get<double>();
-    m.drum->rate_mps = in.Get<double>();
+    m.drum->length_m = drum_length_m;
+    m.drum->rate_mps = drum_rate_mps;
   }
-  in.Get(m.hull_wrench);
-  in.Get(m.winch_length_m);
-  in.Get(m.winch_rate_mps);
-  in.Get(m.winch_force_N);
+  m.hull_wrench = hull_wrench;
+  m.winch_length_m = winch_length_m;
+  m.winch_rate_mps = winch_rate_mps;
+  m.winch_force_N = winch_force_N;
   // the cached link transforms follow the restored coordinates
   UpdateCachedTransforms(mb);
-  Vec3 previous_velocity;
-  in.Get(previous_velocity);
-  in.Get(m.last_tension_N);
-  in.Get(state_.time_s);
-  state_.steps = in.GetIndex<long>(0, long{1} << 48, "the engine's step count");
-  Vec3 acceleration;
-  in.Get(acceleration);
+  m.last_tension_N = last_tension_N;
+  state_.time_s = time_s;
+  state_.steps = steps;
   // ReadState derives the acceleration from the previous velocity: give it the saved one
   // that ReadState of the saved step used, then put the saved values back exactly
   m.previous_hull_velocity = previous_velocity;
@@ -90,21 +184,15 @@ void Engine::LoadState(StateReader& in) {
   m.previous_hull_velocity = previous_velocity;
   state_.hull_acceleration_mps2 = acceleration;
   if (m.def.load_hydrodynamics) {
-    in.Get(m.load_water.elevation_m);
-    in.Get(m.load_water.velocity_mps);
-    in.Get(m.load_water.acceleration_mps2);
-    in.Get(m.previous_added_mass_kg);
-    in.Get(m.hydro_started);
-    in.Get(state_.load_submerged_volume_m3);
-    in.Get(state_.load_added_mass_kg);
-    in.Get(state_.load_hydro_force_N);
-    // the Bullet mass the saved engine carried into its next step
-    const double mass_kg = m.def.payload_mass_kg + state_.load_added_mass_kg;
-    if (!std::isfinite(mass_kg) || !(mass_kg > 0.0))
-      throw StateError("checkpoint state: the load's mass with its added mass is " + std::to_string(mass_kg) + " kg");
+    m.load_water = water;
+    m.previous_added_mass_kg = previous_added_mass_kg;
+    m.hydro_started = hydro_started;
+    state_.load_submerged_volume_m3 = submerged_m3;
+    state_.load_added_mass_kg = added_mass_kg;
+    state_.load_hydro_force_N = hydro_force_N;
     mb.getLink(kLoadLink).m_mass = mass_kg;
   }
-  if (m.def.seabed.enabled) in.Get(state_.load_contact_force_N);
+  if (m.def.seabed.enabled) state_.load_contact_force_N = contact_force_N;
 }
 
 double Engine::LoadEnergy() const {
