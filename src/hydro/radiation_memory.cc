@@ -244,6 +244,9 @@ void RadiationMemory::LoadState(StateReader& in) {
   in.GetVector(history);
   if (history.size() != history_.size() || head < 0 || head >= kernel_.samples)
     throw StateError("radiation memory: the checkpoint's window is not this scenario's");
+  // the window's velocities go into the next step's convolution, and from there into the hull
+  for (const double v : history)
+    if (!std::isfinite(v)) throw StateError("radiation memory: a velocity of the checkpoint's window is not finite");
   head_ = head;
   history_ = std::move(history);
 }

@@ -2,6 +2,8 @@
 
 #include "sim/lift_summary.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <new>
@@ -99,6 +101,23 @@ void CheckStatistics(const RunStatistics& st) {
     CheckCount(n, "a drive count");
 }
 
+double GetFinite(StateReader& r, const char* what) {
+  const double v = r.Get<double>();
+  if (!std::isfinite(v)) throw StateError(std::string("saved state: ") + what + " is " + std::to_string(v) + ", not finite");
+  return v;
+}
+
+// the winch's pay-out profile keeps its length within the rope's limits (from the
+// initial length on) and its rate within the pay-out speed (sim/payout.cc)
+void CheckPayout(const RopeParams& rope, const PayoutState& p) {
+  const double lo = std::min(rope.min_length_m, rope.length_m), hi = std::max(rope.max_length_m, rope.length_m);
+  if (!(p.length_m >= lo && p.length_m <= hi))
+    throw StateError("saved state: the paid-out length " + std::to_string(p.length_m) + " m is outside the rope's " +
+                     std::to_string(lo) + ".." + std::to_string(hi) + " m");
+  if (!(std::abs(p.rate_mps) <= std::abs(rope.speed_mps)))
+    throw StateError("saved state: the pay-out rate " + std::to_string(p.rate_mps) + " m/s is beyond rope.speed_mps");
+}
+
 }  // namespace
 
 std::string ScenarioHashWithoutDuration(const Scenario& s) {
@@ -150,17 +169,21 @@ void RestoreData(const Model& model, Data& data, const std::vector<std::uint8_t>
     throw StateError("saved state is of another Model (scenario hash " + model_hash.substr(0, 16) + ", this Model's " +
                      ScenarioHashWithoutDuration(model.scenario) + ")");
   data.engine->LoadState(r);
-  for (Wrench* w : {&data.hydro.last, &data.hydro.previous, &data.hydro.applied}) r.Get(*w);
+  for (Wrench* w : {&data.hydro.last, &data.hydro.previous, &data.hydro.applied}) {
+    r.Get(*w);
+    if (!w->force_N.allFinite() || !w->moment_Nm.allFinite()) throw StateError("saved state: a hull wrench is not finite");
+  }
   r.Get(data.hydro.has_previous);
   r.Get(data.hydro.updates);
   CheckCount(data.hydro.updates, "hydro.updates");
   if ((r.Get<std::uint8_t>() != 0) != bool(data.cummins))
     throw StateError("checkpoint and scenario disagree on whether the hull has a radiation memory");
   if (data.cummins) data.cummins->LoadState(r);
-  data.payout.set_state(r.Get<PayoutState>());
-  r.Get(data.load_z0_m);
-  r.Get(data.tip_z0_m);
-  r.Get(data.hull_start_m);
+  const PayoutState payout = r.Get<PayoutState>();
+  CheckPayout(model.scenario.rope, payout);
+  data.payout.set_state(payout);
+  for (double* z : {&data.load_z0_m, &data.tip_z0_m}) *z = GetFinite(r, "a start height");
+  for (int i = 0; i < 3; ++i) data.hull_start_m[i] = GetFinite(r, "the hull's start");
   RunStatistics stats = r.Get<RunStatistics>();
   CheckStatistics(stats);
   std::memcpy(static_cast<void*>(&data.stats), &stats, sizeof stats);

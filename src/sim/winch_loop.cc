@@ -179,6 +179,10 @@ void WinchLoop::LoadState(StateReader& in) {
   in.Get(preview_sq_sum_);
   in.Get(preview_n_);
   if (preview_n_ < 0) throw StateError("checkpoint state: preview count " + std::to_string(preview_n_) + " < 0");
+  for (const double v : preview_)
+    if (!std::isfinite(v)) throw StateError("checkpoint state: a preview value is " + std::to_string(v) + ", not finite");
+  if (!std::isfinite(measured_reference_m_) || !(preview_sq_sum_ >= 0.0) || !std::isfinite(preview_sq_sum_))
+    throw StateError("checkpoint state: the measured reference or the preview's error sum is not finite");
   const std::string name = in.GetString();
   const auto format = in.Get<std::uint32_t>();
   if (name != plugin_->name() || format != plugin_->state_format_version())
