@@ -44,11 +44,14 @@ class AdrcController final : public PositionController {
     memory_.Save(out);
   }
   void LoadState(StateReader& in) override {
-    in.Get(z1_);
-    in.Get(z2_);
-    in.Get(v1_);
-    in.Get(v2_);
+    double z[4];
+    for (double& x : z)
+      if (!std::isfinite(x = in.Get<double>())) throw StateError("checkpoint state: the ADRC's observer or differentiator is not finite");
     memory_.Load(in);
+    z1_ = z[0];
+    z2_ = z[1];
+    v1_ = z[2];
+    v2_ = z[3];
   }
 
  private:

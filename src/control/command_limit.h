@@ -56,9 +56,14 @@ struct CommandMemory {
     out.Put(previous_reference_step_rad);
   }
   void Load(StateReader& in) {
-    in.Get(started);
-    in.Get(previous_command_rad_s);
-    in.Get(previous_reference_step_rad);
+    const bool was_started = in.Get<bool>();
+    const double command = in.Get<double>(), reference_step = in.Get<double>();
+    // a command is finite; the reference step is NaN until a preview has been seen
+    if (!std::isfinite(command) || std::isinf(reference_step))
+      throw StateError("checkpoint state: a controller's last command or reference step is not finite");
+    started = was_started;
+    previous_command_rad_s = command;
+    previous_reference_step_rad = reference_step;
   }
 
   void Start(const PositionControlInput& in, const ControlLimits& lim) {

@@ -35,6 +35,7 @@ class MpcController final : public PositionController {
     memory_.Load(in);
     in.Get(has_plan_);
     in.GetMatrix(plan_);
+    if (!plan_.allFinite()) throw StateError("checkpoint state: the MPC's plan is not finite");
   }
 
  private:

@@ -25,8 +25,10 @@ class PiController final : public PositionController {
     memory_.Save(out);
   }
   void LoadState(StateReader& in) override {
-    in.Get(integral_);
+    const double integral = in.Get<double>();
+    if (!std::isfinite(integral)) throw StateError("checkpoint state: the PI controller's integral is not finite");
     memory_.Load(in);
+    integral_ = integral;
   }
 
  private:

@@ -89,6 +89,8 @@ class ArPredictor final : public ReferencePredictor {
     in.GetMatrix(recent_);
     in.Get(mean_);
     in.Get(y_now_);
+    if (!theta_.allFinite() || !P_.allFinite() || !recent_.allFinite() || !std::isfinite(mean_) || !std::isfinite(y_now_))
+      throw StateError("checkpoint state: the AR predictor's model is not finite");
     const long big = long{1} << 48;  // k + horizon never overflows
     const long k_now = in.GetIndex<long>(0, big, "the AR predictor's tick");
     const long last = in.GetIndex<long>(0, k_now, "the AR predictor's last decimated tick");

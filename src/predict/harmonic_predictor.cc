@@ -144,6 +144,7 @@ class HarmonicPredictor final : public ReferencePredictor {
   void LoadState(StateReader& in) override {
     in.GetMatrix(x_);
     in.GetMatrix(P_);
+    if (!x_.allFinite() || !P_.allFinite()) throw StateError("checkpoint state: the harmonic predictor's filter is not finite");
     k_now_ = in.GetIndex<long>(0, long{1} << 48, "the harmonic predictor's tick");
     in.Get(observed_);
   }

@@ -88,6 +88,8 @@ class OraclePredictor final : public ReferencePredictor {
     in.Get(error_);
     in.Get(last_t_s_);
     in.Get(observed_);
+    if (!std::isfinite(offset_) || !std::isfinite(error_) || !std::isfinite(last_t_s_))
+      throw StateError("checkpoint state: the oracle's offset or error is not finite");
   }
 
  private:

@@ -7,6 +7,7 @@
 // the oldest fed value stands in. Dropout windows are [from_s, to_s).
 #pragma once
 
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <deque>
@@ -57,16 +58,23 @@ class SensorChannel {
     out.Put(dropped_);
   }
   void LoadState(StateReader& in) {
-    in.Get(params_.noise_sigma);
+    const double noise_sigma = in.Get<double>();
     in.Get(rng_);
-    in.Get(next_sample_s_);
+    const double next_sample_s = in.Get<double>();
+    if (!(noise_sigma >= 0.0 && std::isfinite(noise_sigma)) || !std::isfinite(next_sample_s))
+      throw StateError("checkpoint state: a sensor's noise or next sample time is not finite");
+    params_.noise_sigma = noise_sigma;
+    next_sample_s_ = next_sample_s;
     std::deque<std::pair<double, double>> history;
     in.GetDeque(history);
+    for (const auto& [t, v] : history)
+      if (!std::isfinite(t) || !std::isfinite(v)) throw StateError("checkpoint state: a sensor's history is not finite");
     // the delay's interpolation searches the history by time: it must be in order
     for (std::size_t i = 1; i < history.size(); ++i)
       if (!(history[i - 1].first <= history[i].first)) throw StateError("checkpoint state: a sensor's history is out of order");
     history_ = std::move(history);
     in.Get(held_);
+    if (!std::isfinite(held_)) throw StateError("checkpoint state: a sensor's held value is not finite");
     in.Get(has_value_);
     dropped_ = in.GetIndex<long>(0, std::numeric_limits<long>::max(), "a sensor's dropped sample count");
   }

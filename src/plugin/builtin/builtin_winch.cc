@@ -156,6 +156,17 @@ void CheckDriveState(const DriveState& s, const DriveParams& params) {
                      std::to_string(params.schedule.size()) + " (the motor parameter changes)");
   if (s.tick < 0 || s.voltage_limit_count < 0 || s.current_limit_count < 0)
     throw StateError("saved drive state: a negative step count");
+  // each value goes into the next sub-step's integration, and from there into the engine
+  const double values[] = {s.motor.i_d_A, s.motor.i_q_A, s.motor.speed_rad_s, s.motor.angle_rad,
+                           s.current_loop.integral_d_V, s.current_loop.integral_q_V, s.speed_loop.integral_A,
+                           s.speed_loop.reference_lag_rad_s, s.speed_loop.ramped_reference_rad_s, s.u_d_V, s.u_q_V,
+                           s.i_q_ref_A, s.load_torque_Nm, s.step_mean_torque_Nm, s.unsimulated_s};
+  for (const double v : values)
+    if (!std::isfinite(v)) throw StateError("saved drive state: a value is " + std::to_string(v) + ", not finite");
+  if (!(s.electrical.R_s_ohm > 0.0 && s.electrical.L_d_H > 0.0 && s.electrical.L_q_H > 0.0) ||
+      !std::isfinite(s.electrical.R_s_ohm + s.electrical.L_d_H + s.electrical.L_q_H))
+    throw StateError("saved drive state: the motor's resistance and inductances must be finite and > 0");
+  if (s.unsimulated_s < 0.0) throw StateError("saved drive state: a negative unsimulated time");
 }
 
 int RestoreState(void* state, const void* buffer, size_t bytes, char* error, size_t error_bytes) {
@@ -168,6 +179,7 @@ int RestoreState(void* state, const void* buffer, size_t bytes, char* error, siz
     b->controller->LoadState(r);
     r.GetVectorOfSize(b->reference_rad, "the saved horizon");
     r.Get(b->speed_command_rad_s);
+    if (!std::isfinite(b->speed_command_rad_s)) return Fail(error, error_bytes, "saved state: the speed command is not finite");
     r.Get(b->saturated);
     r.Get(b->last);
     if (!r.AtEnd()) return Fail(error, error_bytes, "saved state is longer than this plugin writes");
