@@ -142,9 +142,23 @@ class PythonController final : public PositionController {
     out.PutVector(std::vector<std::uint8_t>(bytes.begin(), bytes.end()));
   }
   void LoadState(StateReader& in) override {
-    in.Get(memory_);
+    // restored as the struct's bytes (SaveState): its flag's byte must be one a bool has,
+    // its last command a speed within the bound the host applies (LimitCommand)
+    const CommandMemory memory = in.Get<CommandMemory>();
+    unsigned char started;
+    std::memcpy(&started, &memory.started, 1);
+    if (started > 1)
+      throw StateError("checkpoint state: Python controller " + name_ + ": started is " + std::to_string(started) + ", not a flag");
+    if (!(std::abs(memory.previous_command_rad_s) <= limits_.speed_bound()))
+      throw StateError("checkpoint state: Python controller " + name_ + ": the last command " +
+                       FormatDouble(memory.previous_command_rad_s) + " rad/s is beyond its bound " +
+                       FormatDouble(limits_.speed_bound()) + " rad/s");
+    // NaN until a preview has been seen (control/command_limit.h), else finite
+    if (std::isinf(memory.previous_reference_step_rad))
+      throw StateError("checkpoint state: Python controller " + name_ + ": the last reference step is infinite");
     std::vector<std::uint8_t> bytes;
     in.GetVector(bytes);
+    memory_ = memory;
     py::gil_scoped_acquire gil;
     callable_->attr("load_state")(py::bytes(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
   }

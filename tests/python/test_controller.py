@@ -2,6 +2,7 @@
 
 import math
 import random
+import struct
 
 import numpy as np
 import pytest
@@ -96,6 +97,44 @@ def test_python_controller_checkpoint():
     stateless = heavesim.Model.from_yaml(CASE1, overrides=SETS, controller=lambda inp: 0.0)
     with pytest.raises(heavesim.PluginError):
         heavesim.Data(stateless).save()
+
+
+class Marked:
+    """A stateless controller whose saved state is a marker, to find its place in a blob."""
+    MARK = b"MARKED-STATE-0123456789"
+
+    def __call__(self, inp):
+        return 0.0
+
+    def save_state(self):
+        return self.MARK
+
+    def load_state(self, state):
+        assert state == self.MARK
+
+
+def test_a_python_controllers_restored_memory_is_checked():
+    # the host's memory of the controller (control/command_limit.h CommandMemory) is
+    # saved as its 24 bytes before the controller's own: started, W(k-1), W_r(k-1)
+    model = heavesim.Model.from_yaml(CASE1, overrides=SETS, controller=Marked())
+    d = heavesim.Data(model)
+    heavesim.step(model, d, 500)
+    saved = d.save()
+    at = saved.find(Marked.MARK)
+    assert at > 0 and saved.find(Marked.MARK, at + 1) == -1
+    memory = at - 8 - 24
+    assert struct.unpack_from("<Q", saved, at - 8)[0] == len(Marked.MARK)
+    assert saved[memory] == 1  # started, a bool's byte
+    for what, offset, value, message in [("flag", 0, b"\x02", "started is 2, not a flag"),
+                                         ("W(k-1)", 8, struct.pack("<d", math.nan), "the last command"),
+                                         ("W(k-1)", 8, struct.pack("<d", 1e6), "beyond its bound"),
+                                         ("W_r(k-1)", 16, struct.pack("<d", math.inf), "reference step is infinite")]:
+        bad = bytearray(saved)
+        bad[memory + offset:memory + offset + len(value)] = value
+        with pytest.raises(heavesim.StateError, match=message):
+            d.restore(bytes(bad))
+        d.restore(saved)
+        assert d.save() == saved, what
 
 
 class Diverging:
