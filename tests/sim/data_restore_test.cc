@@ -9,6 +9,8 @@
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
+#include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <typeinfo>
 #include <string>
@@ -95,6 +97,14 @@ TEST(DataRestoreTest, MutatedBlobsRestoreOrThrowStateErrorNeverCrash) {
     } catch (const std::exception& e) {
       ADD_FAILURE() << "blob " << i << ": " << typeid(e).name() << ": " << e.what();
     }
+    // whatever the blob left behind, the good bytes restore and give the saved state back
+    try {
+      RestoreData(*saved.model, data, good);
+      if (SaveData(*saved.model, data) != good) ADD_FAILURE() << "blob " << i << ": the good bytes restored another state";
+    } catch (const std::exception& e) {
+      ADD_FAILURE() << "blob " << i << ": then the good bytes were refused: " << e.what();
+      data = Data(*saved.model);
+    }
   }
   EXPECT_EQ(restored + refused, blobs);
   EXPECT_GT(refused, blobs / 4);
@@ -139,6 +149,108 @@ TEST(DataRestoreTest, BytesOfAnotherModelAreRefused) {
   // a longer run of the same scenario is the same Model's (a checkpoint resumed further)
   const Saved longer = SavedAfter("paper/case4.yaml", {"duration_s=5", "control.controller=mpc", "predict.mode=combined"}, 100);
   EXPECT_NO_THROW(RestoreData(*case4.model, data, longer.bytes));
+}
+
+// where `value`'s bytes are in `bytes`, the only place
+template <typename T>
+std::size_t OffsetOf(const std::vector<std::uint8_t>& bytes, const T& value) {
+  std::uint8_t raw[sizeof(T)];
+  std::memcpy(raw, &value, sizeof(T));
+  const auto found = std::search(bytes.begin(), bytes.end(), raw, raw + sizeof(T));
+  EXPECT_NE(found, bytes.end());
+  EXPECT_EQ(std::search(found + 1, bytes.end(), raw, raw + sizeof(T)), bytes.end()) << "not unique";
+  return static_cast<std::size_t>(found - bytes.begin());
+}
+
+template <typename T>
+std::vector<std::uint8_t> With(std::vector<std::uint8_t> bytes, std::size_t at, const T& value) {
+  std::memcpy(bytes.data() + at, &value, sizeof(T));
+  return bytes;
+}
+
+// a crafted buffer is refused with a message that has `expected` in it, and the Data then
+// takes the good bytes back exactly
+void ExpectRefused(const Saved& saved, Data& data, const std::vector<std::uint8_t>& bad, const std::string& expected) {
+  try {
+    RestoreData(*saved.model, data, bad);
+    ADD_FAILURE() << "restored; expected a StateError with \"" << expected << "\"";
+  } catch (const StateError& e) {
+    EXPECT_NE(std::string(e.what()).find(expected), std::string::npos) << e.what();
+  }
+  RestoreData(*saved.model, data, saved.bytes);
+  EXPECT_EQ(SaveData(*saved.model, data), saved.bytes);
+}
+
+TEST(DataRestoreTest, TheEnginesTimeAndStepsMustBeFiniteAndAgree) {
+  // the hang: random bytes over the engine's time, step count and hull
+  // acceleration restored, and the next step never ended inside Bullet's solve
+  const Saved saved = SavedAfter("paper/case4.yaml", kCase4, 700);
+  Data data(*saved.model);
+  RestoreData(*saved.model, data, saved.bytes);
+  const EngineState& e = data.engine->state();
+  struct TimeAndSteps {
+    double time_s;
+    long steps;
+  } const pair{e.time_s, e.steps};
+  static_assert(sizeof pair == 16);
+  const std::size_t at = OffsetOf(saved.bytes, pair);
+  const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
+  for (const double t : {nan, inf, -inf, -0.7, 1e300, e.time_s + 0.01})
+    ExpectRefused(saved, data, With(saved.bytes, at, t), t == e.time_s + 0.01 ? "is not 700 steps" : "the engine's time");
+  ExpectRefused(saved, data, With(saved.bytes, at + 8, long{701}), "is not 701 steps");
+  // the hull's acceleration follows them
+  ExpectRefused(saved, data, With(saved.bytes, at + 16, nan), "the hull's acceleration");
+  ExpectRefused(saved, data, With(saved.bytes, at + 24, 1e300), "the hull's acceleration");
+}
+
+TEST(DataRestoreTest, TheEnginesBodiesMustBeFiniteWithUnitQuaternions) {
+  const Saved saved = SavedAfter("paper/case4.yaml", kCase4, 300);
+  Data data(*saved.model);
+  // the engine's block starts with its tag, then the hull's position, orientation (x y z w), velocities
+  const std::uint32_t tag = 0x454e4732;
+  const std::size_t at = OffsetOf(saved.bytes, tag) + sizeof tag;
+  const auto value = [&](int i) {
+    double v;
+    std::memcpy(&v, saved.bytes.data() + at + 8 * i, 8);
+    return v;
+  };
+  ExpectRefused(saved, data, With(saved.bytes, at, std::numeric_limits<double>::quiet_NaN()), "the hull's position");
+  ExpectRefused(saved, data, With(saved.bytes, at + 16, 1e300), "the hull's position");
+  ExpectRefused(saved, data, With(saved.bytes, at + 8 * 6, value(6) * 1.01), "the hull's orientation has norm");
+  ExpectRefused(saved, data, With(saved.bytes, at + 8 * 9, std::numeric_limits<double>::infinity()), "the hull's velocity");
+  // the spherical joint's quaternion: the four doubles after the base's thirteen
+  ExpectRefused(saved, data, With(saved.bytes, at + 8 * 13, value(13) + 0.5), "the rope's direction has norm");
+}
+
+TEST(DataRestoreTest, ThePayoutMustStayWithinTheRopesLimits) {
+  const Saved saved = SavedAfter("paper/case4.yaml", kCase4, 300);
+  Data data(*saved.model);
+  RestoreData(*saved.model, data, saved.bytes);
+  // the engine holds the same length and rate: the start height after them is the Data's
+  struct PayoutThenStart {
+    PayoutState payout;
+    double load_z0_m;
+  } const saved_values{data.payout.state(), data.load_z0_m};
+  static_assert(sizeof saved_values == 24);
+  const std::size_t at = OffsetOf(saved.bytes, saved_values);
+  const RopeParams& rope = saved.model->scenario.rope;
+  ExpectRefused(saved, data, With(saved.bytes, at, rope.max_length_m + 1.0), "outside the rope's");
+  ExpectRefused(saved, data, With(saved.bytes, at, std::numeric_limits<double>::quiet_NaN()), "outside the rope's");
+  ExpectRefused(saved, data, With(saved.bytes, at + 8, std::abs(rope.speed_mps) + 1.0), "beyond rope.speed_mps");
+}
+
+TEST(DataRestoreTest, ARefusedRestoreLeavesTheDataRestorable) {
+  // each refusal of the engine's checks comes before any value is applied; the
+  // restore of the good bytes afterwards must give the saved state exactly, whatever
+  // part of the bad buffer a block took in before the refusal
+  const Saved saved = SavedAfter("paper/case4.yaml", kCase4, 500);
+  Data data(*saved.model);
+  std::vector<std::uint8_t> late = saved.bytes;
+  late.resize(late.size() - 5);  // everything read, the end tag cut
+  ExpectRefused(saved, data, late, "ends early");
+  std::vector<std::uint8_t> longer = saved.bytes;
+  longer.push_back(0);
+  ExpectRefused(saved, data, longer, "too many");
 }
 
 }  // namespace
