@@ -77,6 +77,14 @@ void CheckCount(long n, const char* what) {
   if (n < 0) throw StateError(std::string("saved state: ") + what + " is " + std::to_string(n) + ", a count must be >= 0");
 }
 
+// a statistic with samples has finite ones (summary.json's figures come from them)
+void CheckRunningStats(const RunningStats& r, const char* what) {
+  CheckCount(r.count(), what);
+  if (r.count() > 0 && !(std::isfinite(r.mean()) && std::isfinite(r.stddev()) && std::isfinite(r.min()) &&
+                         std::isfinite(r.max()) && r.min() <= r.max()))
+    throw StateError(std::string("saved state: ") + what + " is not finite");
+}
+
 // the statistics are restored as their bytes: their flags and counts must be ones a run makes
 void CheckStatistics(const RunStatistics& st) {
   CheckFlag(st.rope.slack, "rope.slack");
@@ -90,8 +98,8 @@ void CheckStatistics(const RunStatistics& st) {
   if (st.last_output_step < -1) throw StateError("saved state: last_output_step is " + std::to_string(st.last_output_step));
   for (const RunningStats* r : {&st.load_heave_m, &st.tip_heave_m, &st.hull_heave_m, &st.tension_N, &st.alpha_rad,
                                 &st.beta_rad, &st.waves_m, &st.load_error_m, &st.drift_m})
-    CheckCount(r->count(), "a statistic's sample count");
-  for (const RunningStats& r : st.load_error_by_window_m) CheckCount(r.count(), "a window's sample count");
+    CheckRunningStats(*r, "a statistic's samples");
+  for (const RunningStats& r : st.load_error_by_window_m) CheckRunningStats(r, "a window's samples");
   const WinchLimitCounter& w = st.winch;
   for (const long n : {w.periods, w.w_violations, w.dw_violations, w.w_over, w.dw_over, w.w_cap_violations, w.dw_cap_violations})
     CheckCount(n, "a winch limit count");

@@ -151,14 +151,14 @@ TEST(DataRestoreTest, BytesOfAnotherModelAreRefused) {
   EXPECT_NO_THROW(RestoreData(*case4.model, data, longer.bytes));
 }
 
-// where `value`'s bytes are in `bytes`, the only place
+// where `value`'s bytes are in `bytes`: the only place, or the first
 template <typename T>
-std::size_t OffsetOf(const std::vector<std::uint8_t>& bytes, const T& value) {
+std::size_t OffsetOf(const std::vector<std::uint8_t>& bytes, const T& value, bool unique = true) {
   std::uint8_t raw[sizeof(T)];
   std::memcpy(raw, &value, sizeof(T));
   const auto found = std::search(bytes.begin(), bytes.end(), raw, raw + sizeof(T));
   EXPECT_NE(found, bytes.end());
-  EXPECT_EQ(std::search(found + 1, bytes.end(), raw, raw + sizeof(T)), bytes.end()) << "not unique";
+  if (unique) EXPECT_EQ(std::search(found + 1, bytes.end(), raw, raw + sizeof(T)), bytes.end()) << "not unique";
   return static_cast<std::size_t>(found - bytes.begin());
 }
 
@@ -237,6 +237,24 @@ TEST(DataRestoreTest, ThePayoutMustStayWithinTheRopesLimits) {
   ExpectRefused(saved, data, With(saved.bytes, at, rope.max_length_m + 1.0), "outside the rope's");
   ExpectRefused(saved, data, With(saved.bytes, at, std::numeric_limits<double>::quiet_NaN()), "outside the rope's");
   ExpectRefused(saved, data, With(saved.bytes, at + 8, std::abs(rope.speed_mps) + 1.0), "beyond rope.speed_mps");
+}
+
+TEST(DataRestoreTest, AStatisticsSamplesMustBeFinite) {
+  // summary.json's figures come from the run's statistics, restored as their bytes
+  const Saved saved = SavedAfter("paper/case4.yaml", kCase4, 300);
+  Data data(*saved.model);
+  RestoreData(*saved.model, data, saved.bytes);
+  const RunningStats& heave = data.stats.load_heave_m;
+  ASSERT_GT(heave.count(), 0);
+  struct CountAndMean {
+    long n;
+    double mean;
+  } const values{heave.count(), heave.mean()};
+  // the lift's statistics may hold the same samples: either copy is checked
+  const std::size_t at = OffsetOf(saved.bytes, values, false);
+  ExpectRefused(saved, data, With(saved.bytes, at + 8, std::numeric_limits<double>::quiet_NaN()), "samples is not finite");
+  ExpectRefused(saved, data, With(saved.bytes, at + 16, -1.0), "samples is not finite");  // m2 < 0: no deviation
+  ExpectRefused(saved, data, With(saved.bytes, at + 24, heave.max() + 1.0), "samples is not finite");  // min > max
 }
 
 TEST(DataRestoreTest, ARefusedRestoreLeavesTheDataRestorable) {
