@@ -78,12 +78,92 @@ void CheckUnit(double norm, const char* what) {
   if (!(std::abs(norm - 1.0) <= 1e-6)) throw StateError(std::string("checkpoint state: ") + what + " has norm " + std::to_string(norm) + ", not 1");
 }
 
-// bounds far beyond any run's (a hull a thousand kilometres off, a body at a kilometre a
-// second): what a run never reaches, its step could not handle either
+// bounds far beyond any run's (a hull ten thousand kilometres off, a body at ten
+// kilometres a second): what a run never reaches, its step could not handle either
 constexpr double kPositionBound_m = 1e7;
-constexpr double kSpeedBound_mps = 1e4;      // and rad/s
-constexpr double kForceBound_N = 1e15;       // and N m
+constexpr double kSpeedBound_mps = 1e4;  // and rad/s
+constexpr double kForceBound_N = 1e15;   // and N m
 constexpr double kAccelerationBound_mps2 = 1e8;
+
+// the engine's saved values, in SaveState's order, each checked as it is read
+struct SavedEngine {
+  double base[13];  // position, world-to-base rotation (x y z w), linear and angular velocity
+  struct Joint {
+    btScalar q[4] = {0, 0, 0, 0}, v[3] = {0, 0, 0};
+  };
+  std::vector<Joint> joints;
+  double drum_length_m = 0.0, drum_rate_mps = 0.0;
+  Wrench hull_wrench;
+  double winch_length_m = 0.0, winch_rate_mps = 0.0, winch_force_N = 0.0;
+  Vec3 previous_velocity, acceleration;
+  double last_tension_N = 0.0, time_s = 0.0;
+  long steps = 0;
+  LoadWater water;
+  double previous_added_mass_kg = 0.0;
+  bool hydro_started = false;
+  double submerged_m3 = 0.0, added_mass_kg = 0.0;
+  Vec3 hydro_force_N = Vec3::Zero(), contact_force_N = Vec3::Zero();
+};
+
+void ReadBodies(StateReader& in, const btMultiBody& mb, SavedEngine& s) {
+  double* b = s.base;
+  for (int i = 0; i < 3; ++i) b[i] = Bounded(in, kPositionBound_m, "the hull's position");
+  for (int i = 3; i < 7; ++i) b[i] = Finite(in, "the hull's orientation");
+  CheckUnit(std::sqrt(b[3] * b[3] + b[4] * b[4] + b[5] * b[5] + b[6] * b[6]), "the hull's orientation");
+  for (int i = 7; i < 13; ++i) b[i] = Bounded(in, kSpeedBound_mps, "the hull's velocity");
+  s.joints.resize(static_cast<std::size_t>(mb.getNumLinks()));
+  for (int link = 0; link < mb.getNumLinks(); ++link) {
+    SavedEngine::Joint& j = s.joints[static_cast<std::size_t>(link)];
+    const int n_q = mb.getLink(link).m_posVarCount;
+    for (int i = 0; i < n_q; ++i) j.q[i] = Bounded(in, kPositionBound_m, "a joint coordinate");
+    if (n_q == 4) CheckUnit(std::sqrt(j.q[0] * j.q[0] + j.q[1] * j.q[1] + j.q[2] * j.q[2] + j.q[3] * j.q[3]), "the rope's direction");
+    for (int i = 0; i < mb.getLink(link).m_dofCount; ++i) j.v[i] = Bounded(in, kSpeedBound_mps, "a joint rate");
+  }
+}
+
+SavedEngine ReadSavedEngine(StateReader& in, const btMultiBody& mb, const EngineDef& def, bool drum, bool kinematic_winch) {
+  SavedEngine s;
+  ReadBodies(in, mb, s);
+  if (drum) {
+    s.drum_length_m = Bounded(in, kPositionBound_m, "the drum's paid-out length");
+    s.drum_rate_mps = Bounded(in, kSpeedBound_mps, "the drum's rate");
+  }
+  s.hull_wrench.force_N = BoundedVec(in, kForceBound_N, "the hull's wrench");
+  s.hull_wrench.moment_Nm = BoundedVec(in, kForceBound_N, "the hull's wrench");
+  s.winch_length_m = Bounded(in, kPositionBound_m, "the winch's length");
+  s.winch_rate_mps = Bounded(in, kSpeedBound_mps, "the winch's rate");
+  s.winch_force_N = Bounded(in, kForceBound_N, "the winch's force");
+  // the elastic rope's stiffness is EA / l: a length that is not positive has none
+  if (!kinematic_winch && !((drum ? s.drum_length_m : s.winch_length_m) > 0.0))
+    throw StateError("checkpoint state: the paid-out rope length is not positive");
+  s.previous_velocity = BoundedVec(in, kSpeedBound_mps, "the hull's previous velocity");
+  s.last_tension_N = Bounded(in, kForceBound_N, "the rope's tension");
+  s.time_s = Finite(in, "the engine's time");
+  s.steps = in.GetIndex<long>(0, long{1} << 48, "the engine's step count");
+  // the time is the sum of the steps: within half a step of their product
+  const double dt = def.time_step_s;
+  if (!(s.time_s >= 0.0) || !(std::abs(s.time_s - double(s.steps) * dt) <= 0.5 * dt))
+    throw StateError("checkpoint state: the engine's time " + std::to_string(s.time_s) + " s is not " + std::to_string(s.steps) +
+                     " steps of " + std::to_string(dt) + " s");
+  s.acceleration = BoundedVec(in, kAccelerationBound_mps2, "the hull's acceleration");
+  if (def.load_hydrodynamics) {
+    s.water.elevation_m = Bounded(in, kPositionBound_m, "the water at the load");
+    s.water.velocity_mps = BoundedVec(in, kSpeedBound_mps, "the water at the load");
+    s.water.acceleration_mps2 = BoundedVec(in, kAccelerationBound_mps2, "the water at the load");
+    s.previous_added_mass_kg = Finite(in, "the load's added mass");
+    in.Get(s.hydro_started);
+    s.submerged_m3 = Finite(in, "the load's submerged volume");
+    if (s.submerged_m3 < 0.0) throw StateError("checkpoint state: the load's submerged volume is negative");
+    s.added_mass_kg = Finite(in, "the load's added mass");
+    s.hydro_force_N = BoundedVec(in, kForceBound_N, "the load's hydrodynamic force");
+    // the Bullet mass the saved engine carried into its next step
+    const double mass_kg = def.payload_mass_kg + s.added_mass_kg;
+    if (!std::isfinite(mass_kg) || !(mass_kg > 0.0))
+      throw StateError("checkpoint state: the load's mass with its added mass is " + std::to_string(mass_kg) + " kg");
+  }
+  if (def.seabed.enabled) s.contact_force_N = BoundedVec(in, kForceBound_N, "the seabed's force on the load");
+  return s;
+}
 
 }  // namespace
 
@@ -93,106 +173,45 @@ void Engine::LoadState(StateReader& in) {
   in.ExpectTag(0x454e4732, "the engine");
   // every value is read and checked before any is applied: a refused buffer leaves the
   // engine as it was
-  double b[13];
-  for (int i = 0; i < 3; ++i) b[i] = Bounded(in, kPositionBound_m, "the hull's position");
-  for (int i = 3; i < 7; ++i) b[i] = Finite(in, "the hull's orientation");
-  CheckUnit(std::sqrt(b[3] * b[3] + b[4] * b[4] + b[5] * b[5] + b[6] * b[6]), "the hull's orientation");
-  for (int i = 7; i < 13; ++i) b[i] = Bounded(in, kSpeedBound_mps, "the hull's velocity");
-  struct Joint {
-    btScalar q[4] = {0, 0, 0, 0}, v[3] = {0, 0, 0};
-  };
-  std::vector<Joint> joints(static_cast<std::size_t>(mb.getNumLinks()));
-  for (int link = 0; link < mb.getNumLinks(); ++link) {
-    Joint& j = joints[static_cast<std::size_t>(link)];
-    const int n_q = mb.getLink(link).m_posVarCount;
-    for (int i = 0; i < n_q; ++i) j.q[i] = Bounded(in, kPositionBound_m, "a joint coordinate");
-    if (n_q == 4) CheckUnit(std::sqrt(j.q[0] * j.q[0] + j.q[1] * j.q[1] + j.q[2] * j.q[2] + j.q[3] * j.q[3]), "the rope's direction");
-    for (int i = 0; i < mb.getLink(link).m_dofCount; ++i) j.v[i] = Bounded(in, kSpeedBound_mps, "a joint rate");
-  }
-  double drum_length_m = 0.0, drum_rate_mps = 0.0;
-  if (m.drum) {
-    drum_length_m = Bounded(in, kPositionBound_m, "the drum's paid-out length");
-    drum_rate_mps = Bounded(in, kSpeedBound_mps, "the drum's rate");
-  }
-  Wrench hull_wrench;
-  hull_wrench.force_N = BoundedVec(in, kForceBound_N, "the hull's wrench");
-  hull_wrench.moment_Nm = BoundedVec(in, kForceBound_N, "the hull's wrench");
-  const double winch_length_m = Bounded(in, kPositionBound_m, "the winch's length");
-  const double winch_rate_mps = Bounded(in, kSpeedBound_mps, "the winch's rate");
-  const double winch_force_N = Bounded(in, kForceBound_N, "the winch's force");
-  // the elastic rope's stiffness is EA / l: a length that is not positive has none
-  if (!m.winch && !((m.drum ? drum_length_m : winch_length_m) > 0.0))
-    throw StateError("checkpoint state: the paid-out rope length is not positive");
-  const Vec3 previous_velocity = BoundedVec(in, kSpeedBound_mps, "the hull's previous velocity");
-  const double last_tension_N = Bounded(in, kForceBound_N, "the rope's tension");
-  const double time_s = Finite(in, "the engine's time");
-  const long steps = in.GetIndex<long>(0, long{1} << 48, "the engine's step count");
-  // the time is the sum of the steps: within half a step of their product
-  const double dt = m.def.time_step_s;
-  if (!(time_s >= 0.0) || !(std::abs(time_s - double(steps) * dt) <= 0.5 * dt))
-    throw StateError("checkpoint state: the engine's time " + std::to_string(time_s) + " s is not " + std::to_string(steps) +
-                     " steps of " + std::to_string(dt) + " s");
-  const Vec3 acceleration = BoundedVec(in, kAccelerationBound_mps2, "the hull's acceleration");
-  LoadWater water = m.load_water;
-  double previous_added_mass_kg = m.previous_added_mass_kg;
-  bool hydro_started = m.hydro_started;
-  double submerged_m3 = state_.load_submerged_volume_m3, added_mass_kg = state_.load_added_mass_kg;
-  Vec3 hydro_force_N = state_.load_hydro_force_N;
-  if (m.def.load_hydrodynamics) {
-    water.elevation_m = Bounded(in, kPositionBound_m, "the water at the load");
-    water.velocity_mps = BoundedVec(in, kSpeedBound_mps, "the water at the load");
-    water.acceleration_mps2 = BoundedVec(in, kAccelerationBound_mps2, "the water at the load");
-    previous_added_mass_kg = Finite(in, "the load's added mass");
-    in.Get(hydro_started);
-    submerged_m3 = Finite(in, "the load's submerged volume");
-    if (submerged_m3 < 0.0) throw StateError("checkpoint state: the load's submerged volume is negative");
-    added_mass_kg = Finite(in, "the load's added mass");
-    hydro_force_N = BoundedVec(in, kForceBound_N, "the load's hydrodynamic force");
-  }
-  // the Bullet mass the saved engine carried into its next step
-  const double mass_kg = m.def.payload_mass_kg + added_mass_kg;
-  if (m.def.load_hydrodynamics && !(mass_kg > 0.0))
-    throw StateError("checkpoint state: the load's mass with its added mass is " + std::to_string(mass_kg) + " kg");
-  Vec3 contact_force_N = state_.load_contact_force_N;
-  if (m.def.seabed.enabled) contact_force_N = BoundedVec(in, kForceBound_N, "the seabed's force on the load");
-
+  const SavedEngine s = ReadSavedEngine(in, mb, m.def, m.drum != nullptr, m.winch != nullptr);
+  const double* b = s.base;
   mb.setBasePos(btVector3(b[0], b[1], b[2]));
   mb.setWorldToBaseRot(btQuaternion(b[3], b[4], b[5], b[6]));
   mb.setBaseVel(btVector3(b[7], b[8], b[9]));
   mb.setBaseOmega(btVector3(b[10], b[11], b[12]));
   for (int link = 0; link < mb.getNumLinks(); ++link) {
-    mb.setJointPosMultiDof(link, joints[static_cast<std::size_t>(link)].q);
-    mb.setJointVelMultiDof(link, joints[static_cast<std::size_t>(link)].v);
+    mb.setJointPosMultiDof(link, s.joints[static_cast<std::size_t>(link)].q);
+    mb.setJointVelMultiDof(link, s.joints[static_cast<std::size_t>(link)].v);
   }
   if (m.drum) {
-    m.drum->length_m = drum_length_m;
-    m.drum->rate_mps = drum_rate_mps;
+    m.drum->length_m = s.drum_length_m;
+    m.drum->rate_mps = s.drum_rate_mps;
   }
-  m.hull_wrench = hull_wrench;
-  m.winch_length_m = winch_length_m;
-  m.winch_rate_mps = winch_rate_mps;
-  m.winch_force_N = winch_force_N;
+  m.hull_wrench = s.hull_wrench;
+  m.winch_length_m = s.winch_length_m;
+  m.winch_rate_mps = s.winch_rate_mps;
+  m.winch_force_N = s.winch_force_N;
   // the cached link transforms follow the restored coordinates
   UpdateCachedTransforms(mb);
-  m.last_tension_N = last_tension_N;
-  state_.time_s = time_s;
-  state_.steps = steps;
+  m.last_tension_N = s.last_tension_N;
+  state_.time_s = s.time_s;
+  state_.steps = s.steps;
   // ReadState derives the acceleration from the previous velocity: give it the saved one
   // that ReadState of the saved step used, then put the saved values back exactly
-  m.previous_hull_velocity = previous_velocity;
+  m.previous_hull_velocity = s.previous_velocity;
   ReadState();
-  m.previous_hull_velocity = previous_velocity;
-  state_.hull_acceleration_mps2 = acceleration;
+  m.previous_hull_velocity = s.previous_velocity;
+  state_.hull_acceleration_mps2 = s.acceleration;
   if (m.def.load_hydrodynamics) {
-    m.load_water = water;
-    m.previous_added_mass_kg = previous_added_mass_kg;
-    m.hydro_started = hydro_started;
-    state_.load_submerged_volume_m3 = submerged_m3;
-    state_.load_added_mass_kg = added_mass_kg;
-    state_.load_hydro_force_N = hydro_force_N;
-    mb.getLink(kLoadLink).m_mass = mass_kg;
+    m.load_water = s.water;
+    m.previous_added_mass_kg = s.previous_added_mass_kg;
+    m.hydro_started = s.hydro_started;
+    state_.load_submerged_volume_m3 = s.submerged_m3;
+    state_.load_added_mass_kg = s.added_mass_kg;
+    state_.load_hydro_force_N = s.hydro_force_N;
+    mb.getLink(kLoadLink).m_mass = m.def.payload_mass_kg + s.added_mass_kg;
   }
-  if (m.def.seabed.enabled) state_.load_contact_force_N = contact_force_N;
+  if (m.def.seabed.enabled) state_.load_contact_force_N = s.contact_force_N;
 }
 
 double Engine::LoadEnergy() const {
