@@ -46,7 +46,8 @@ class AdrcController final : public PositionController {
   void LoadState(StateReader& in) override {
     double z[4];
     for (double& x : z)
-      if (!std::isfinite(x = in.Get<double>())) throw StateError("checkpoint state: the ADRC's observer or differentiator is not finite");
+      if (!std::isfinite(x = in.Get<double>()))
+        throw StateError("checkpoint state: the ADRC's observer or differentiator is not finite");
     memory_.Load(in);
     z1_ = z[0];
     z2_ = z[1];

@@ -75,7 +75,8 @@ Vec3 BoundedVec(StateReader& in, double bound, const char* what) {
 void CheckUnit(double norm, const char* what) {
   // Bullet keeps its quaternions normalised to rounding; a looser tolerance still
   // refuses any quaternion a flipped bit makes
-  if (!(std::abs(norm - 1.0) <= 1e-6)) throw StateError(std::string("checkpoint state: ") + what + " has norm " + std::to_string(norm) + ", not 1");
+  if (!(std::abs(norm - 1.0) <= 1e-6))
+    throw StateError(std::string("checkpoint state: ") + what + " has norm " + std::to_string(norm) + ", not 1");
 }
 
 // bounds far beyond any run's (a hull ten thousand kilometres off, a body at ten
@@ -116,7 +117,8 @@ void ReadBodies(StateReader& in, const btMultiBody& mb, SavedEngine& s) {
     SavedEngine::Joint& j = s.joints[static_cast<std::size_t>(link)];
     const int n_q = mb.getLink(link).m_posVarCount;
     for (int i = 0; i < n_q; ++i) j.q[i] = Bounded(in, kPositionBound_m, "a joint coordinate");
-    if (n_q == 4) CheckUnit(std::sqrt(j.q[0] * j.q[0] + j.q[1] * j.q[1] + j.q[2] * j.q[2] + j.q[3] * j.q[3]), "the rope's direction");
+    if (n_q == 4)
+      CheckUnit(std::sqrt(j.q[0] * j.q[0] + j.q[1] * j.q[1] + j.q[2] * j.q[2] + j.q[3] * j.q[3]), "the rope's direction");
     for (int i = 0; i < mb.getLink(link).m_dofCount; ++i) j.v[i] = Bounded(in, kSpeedBound_mps, "a joint rate");
   }
 }
