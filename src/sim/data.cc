@@ -2,6 +2,8 @@
 
 #include "sim/lift_summary.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <new>
@@ -75,6 +77,14 @@ void CheckCount(long n, const char* what) {
   if (n < 0) throw StateError(std::string("saved state: ") + what + " is " + std::to_string(n) + ", a count must be >= 0");
 }
 
+// a statistic with samples has finite ones (summary.json's figures come from them)
+void CheckRunningStats(const RunningStats& r, const char* what) {
+  CheckCount(r.count(), what);
+  if (r.count() > 0 && !(std::isfinite(r.mean()) && std::isfinite(r.stddev()) && std::isfinite(r.min()) &&
+                         std::isfinite(r.max()) && r.min() <= r.max()))
+    throw StateError(std::string("saved state: ") + what + " is not finite");
+}
+
 // the statistics are restored as their bytes: their flags and counts must be ones a run makes
 void CheckStatistics(const RunStatistics& st) {
   CheckFlag(st.rope.slack, "rope.slack");
@@ -88,8 +98,8 @@ void CheckStatistics(const RunStatistics& st) {
   if (st.last_output_step < -1) throw StateError("saved state: last_output_step is " + std::to_string(st.last_output_step));
   for (const RunningStats* r : {&st.load_heave_m, &st.tip_heave_m, &st.hull_heave_m, &st.tension_N, &st.alpha_rad,
                                 &st.beta_rad, &st.waves_m, &st.load_error_m, &st.drift_m})
-    CheckCount(r->count(), "a statistic's sample count");
-  for (const RunningStats& r : st.load_error_by_window_m) CheckCount(r.count(), "a window's sample count");
+    CheckRunningStats(*r, "a statistic's samples");
+  for (const RunningStats& r : st.load_error_by_window_m) CheckRunningStats(r, "a window's samples");
   const WinchLimitCounter& w = st.winch;
   for (const long n : {w.periods, w.w_violations, w.dw_violations, w.w_over, w.dw_over, w.w_cap_violations, w.dw_cap_violations})
     CheckCount(n, "a winch limit count");
@@ -97,6 +107,23 @@ void CheckStatistics(const RunStatistics& st) {
   CheckFlag(w.has_w, "winch.has_w");
   for (const long n : {st.drive.control_steps, st.drive.w_reported_violations, st.drive.dw_reported_violations})
     CheckCount(n, "a drive count");
+}
+
+double GetFinite(StateReader& r, const char* what) {
+  const double v = r.Get<double>();
+  if (!std::isfinite(v)) throw StateError(std::string("saved state: ") + what + " is " + std::to_string(v) + ", not finite");
+  return v;
+}
+
+// the winch's pay-out profile keeps its length within the rope's limits (from the
+// initial length on) and its rate within the pay-out speed (sim/payout.cc)
+void CheckPayout(const RopeParams& rope, const PayoutState& p) {
+  const double lo = std::min(rope.min_length_m, rope.length_m), hi = std::max(rope.max_length_m, rope.length_m);
+  if (!(p.length_m >= lo && p.length_m <= hi))
+    throw StateError("saved state: the paid-out length " + std::to_string(p.length_m) + " m is outside the rope's " +
+                     std::to_string(lo) + ".." + std::to_string(hi) + " m");
+  if (!(std::abs(p.rate_mps) <= std::abs(rope.speed_mps)))
+    throw StateError("saved state: the pay-out rate " + std::to_string(p.rate_mps) + " m/s is beyond rope.speed_mps");
 }
 
 }  // namespace
@@ -150,17 +177,21 @@ void RestoreData(const Model& model, Data& data, const std::vector<std::uint8_t>
     throw StateError("saved state is of another Model (scenario hash " + model_hash.substr(0, 16) + ", this Model's " +
                      ScenarioHashWithoutDuration(model.scenario) + ")");
   data.engine->LoadState(r);
-  for (Wrench* w : {&data.hydro.last, &data.hydro.previous, &data.hydro.applied}) r.Get(*w);
+  for (Wrench* w : {&data.hydro.last, &data.hydro.previous, &data.hydro.applied}) {
+    r.Get(*w);
+    if (!w->force_N.allFinite() || !w->moment_Nm.allFinite()) throw StateError("saved state: a hull wrench is not finite");
+  }
   r.Get(data.hydro.has_previous);
   r.Get(data.hydro.updates);
   CheckCount(data.hydro.updates, "hydro.updates");
   if ((r.Get<std::uint8_t>() != 0) != bool(data.cummins))
     throw StateError("checkpoint and scenario disagree on whether the hull has a radiation memory");
   if (data.cummins) data.cummins->LoadState(r);
-  data.payout.set_state(r.Get<PayoutState>());
-  r.Get(data.load_z0_m);
-  r.Get(data.tip_z0_m);
-  r.Get(data.hull_start_m);
+  const PayoutState payout = r.Get<PayoutState>();
+  CheckPayout(model.scenario.rope, payout);
+  data.payout.set_state(payout);
+  for (double* z : {&data.load_z0_m, &data.tip_z0_m}) *z = GetFinite(r, "a start height");
+  for (int i = 0; i < 3; ++i) data.hull_start_m[i] = GetFinite(r, "the hull's start");
   RunStatistics stats = r.Get<RunStatistics>();
   CheckStatistics(stats);
   std::memcpy(static_cast<void*>(&data.stats), &stats, sizeof stats);
