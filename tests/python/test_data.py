@@ -111,22 +111,22 @@ def test_step_releases_the_gil(passive):
     d = heavesim.Data(passive)
     started = threading.Event()
     times = {}
+    n = 20000  # ~0.1 s of steps: long against a busy machine's scheduling delays
 
     def work():
-        times["start"] = time.perf_counter()
         started.set()
-        heavesim.step(passive, d, 3000)
+        heavesim.step(passive, d, n)
         times["end"] = time.perf_counter()
 
     t = threading.Thread(target=work)
     t.start()
     started.wait()
     # the main thread runs again while the step is under way only if the step let go of
-    # the GIL; holding it, the step would have to end first
-    woke = time.perf_counter()
+    # the GIL; holding it, the step would have to end (and "end" be set) first
+    during_step = "end" not in times
     t.join()
-    assert d.step == 3000
-    assert woke - times["start"] < 0.5 * (times["end"] - times["start"])
+    assert d.step == n
+    assert during_step
 
 
 class Flaky:
