@@ -56,7 +56,9 @@ class PreRunRecord::Recorder final : public RunObserver {
 
 PreRunRecord::PreRunRecord(long capacity) : reference_(static_cast<std::size_t>(capacity)) {}
 
-PreRunRecord::~PreRunRecord() {
+PreRunRecord::~PreRunRecord() { StopAndJoin(); }
+
+void PreRunRecord::StopAndJoin() {
   cancel_.store(true, std::memory_order_relaxed);
   if (thread_.joinable()) thread_.join();
 }

@@ -44,6 +44,10 @@ class PreRunRecord : public RecordedReference {
 
  protected:
   explicit PreRunRecord(long capacity);
+  // stops a pre-run still going and joins its thread: a derived record's destructor calls
+  // it first, so that the thread neither writes the derived members once they are gone
+  // nor calls OnFinish while the object is being destroyed (ThreadSanitizer's finding)
+  void StopAndJoin();
   void WaitForEnd() const;  // rethrows what the pre-run threw
   // the finished record's first n values, before readers learn it is done
   virtual void OnFinish(long n) { (void)n; }
@@ -77,6 +81,7 @@ class PreRunRecord : public RecordedReference {
 /// statistics of h over the run's duration. record() and stats() wait for the end.
 class PassiveRun final : public PreRunRecord {
  public:
+  ~PassiveRun() override { StopAndJoin(); }
   const PassiveRecord& record() const;  // the whole record
   const PassiveStats& stats() const;
 
