@@ -13,19 +13,45 @@ endif()
 
 option(HEAVESIM_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(HEAVESIM_BUILD_BENCH "Build the Google Benchmark programs" ON)
-option(HEAVESIM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+# OFF; ON: AddressSanitizer + UndefinedBehaviorSanitizer over everything (with clang, also
+# its float-cast-overflow and implicit-conversion checks); thread: ThreadSanitizer, for the
+# threaded tests (tests/CMakeLists.txt builds only those programs and registers only those
+# tests, label `threaded`). .ci/run builds both with clang.
+set(HEAVESIM_SANITIZE OFF CACHE STRING "Sanitizers: OFF, ON (address + undefined) or thread")
+set_property(CACHE HEAVESIM_SANITIZE PROPERTY STRINGS OFF ON thread)
 option(HEAVESIM_BUILD_PYTHON "Build the Python module heavesim (pybind11, /usr/bin/python3)" ON)
 if(HEAVESIM_SANITIZE AND HEAVESIM_BUILD_PYTHON)
   # a sanitized extension cannot be loaded into a plain interpreter: no module, no
   # python tests in the sanitizer build (a normal variable, so the cache keeps ON)
-  message(STATUS "HEAVESIM_SANITIZE=ON: the Python module and its tests are not built")
+  message(STATUS "HEAVESIM_SANITIZE=${HEAVESIM_SANITIZE}: the Python module and its tests are not built")
   set(HEAVESIM_BUILD_PYTHON OFF)
 endif()
-if(HEAVESIM_SANITIZE)
+# a shared module may leave no symbol undefined (-z defs), except under clang's sanitizers,
+# whose runtime is linked into the program that loads the module, not into the module
+set(HEAVESIM_MODULE_LINK_CHECK -Wl,-z,defs)
+if(HEAVESIM_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  set(HEAVESIM_MODULE_LINK_CHECK)
+endif()
+if(HEAVESIM_SANITIZE STREQUAL "thread")
+  # -O1 -g1 (line tables) after the build type's flags, as below
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer -O1 -g1)
+  add_link_options(-fsanitize=thread)
+elseif(HEAVESIM_SANITIZE)
+  # GCC's -fsanitize=undefined leaves float-cast-overflow out, and GCC has no
+  # implicit-conversion check. implicit-conversion is not undefined behaviour: a value an
+  # integer conversion changes, which in HeaveSim's code is a bug or wants a cast that says
+  # so; the library headers' own (hashes, random engines) are in tests/ubsan_ignorelist.txt.
+  set(HEAVESIM_SANITIZERS address,undefined,float-cast-overflow)
+  set(HEAVESIM_SANITIZER_FLAGS)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    set(HEAVESIM_SANITIZERS address,undefined,implicit-conversion)
+    set(HEAVESIM_SANITIZER_FLAGS -fsanitize-ignorelist=${CMAKE_SOURCE_DIR}/tests/ubsan_ignorelist.txt)
+  endif()
   # -O1 -g1 (line tables) after the build type's flags: the sanitizers' reports keep their
   # file:line stacks, and a file compiles in half the time -O2 -g takes under them
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined -O1 -g1)
-  add_link_options(-fsanitize=address,undefined)
+  add_compile_options(-fsanitize=${HEAVESIM_SANITIZERS} ${HEAVESIM_SANITIZER_FLAGS} -fno-omit-frame-pointer
+                      -fno-sanitize-recover=all -O1 -g1)
+  add_link_options(-fsanitize=${HEAVESIM_SANITIZERS})
 endif()
 
 find_package(PkgConfig REQUIRED)
@@ -95,7 +121,7 @@ heavesim_block(hydro DEPS heavesim_sea PRIVATE_DEPS PkgConfig::SLEEF)
 file(GLOB HEAVESIM_IMPORT_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/hydro/import/*.cc)
 add_library(heavesim_import MODULE ${HEAVESIM_IMPORT_SOURCES})
 target_link_libraries(heavesim_import PRIVATE heavesim_hydro assimp::assimp HDF5::HDF5)
-target_link_options(heavesim_import PRIVATE -Wl,--exclude-libs,ALL -Wl,-z,defs)
+target_link_options(heavesim_import PRIVATE -Wl,--exclude-libs,ALL ${HEAVESIM_MODULE_LINK_CHECK})
 set_target_properties(heavesim_import PROPERTIES
   PREFIX "" OUTPUT_NAME heavesim-import LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}
   CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
@@ -146,7 +172,7 @@ add_dependencies(heavesim ideal_winch heavesim_render_commands heavesim_import)
 # symbols kept local (--exclude-libs), and only the entry point is exported.
 add_library(heavesim_render_commands MODULE src/app/render_command.cc src/app/progress.cc)
 target_link_libraries(heavesim_render_commands PRIVATE heavesim_sim heavesim_render heavesim_plot)
-target_link_options(heavesim_render_commands PRIVATE -Wl,--exclude-libs,ALL -Wl,-z,defs)
+target_link_options(heavesim_render_commands PRIVATE -Wl,--exclude-libs,ALL ${HEAVESIM_MODULE_LINK_CHECK})
 set_target_properties(heavesim_render_commands PROPERTIES
   PREFIX "" OUTPUT_NAME heavesim-render LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}
   CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)

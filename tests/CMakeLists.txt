@@ -3,6 +3,27 @@ set(HEAVESIM_TEST_TMPDIR ${CMAKE_BINARY_DIR}/test-tmp)
 file(MAKE_DIRECTORY ${HEAVESIM_TEST_TMPDIR})
 include(GoogleTest)
 
+# The threaded tests, by program (a GoogleTest filter each): the passive pre-run and the
+# oracle's passes on threads of their own, the CSV writer's thread (BackgroundCsvWriter),
+# compare's workers, a campaign's cases sharing pre-runs, the hull database's two
+# threads, and what the Python module runs with the GIL released (ModelThreads: a
+# TSan-built extension cannot load into a plain interpreter, so its C++ calls). They carry
+# the label `threaded` (ctest -L threaded); HEAVESIM_SANITIZE=thread builds these programs
+# alone and registers these tests alone.
+set(HEAVESIM_THREADED_TESTS_sim
+    "BackgroundCsvWriter.*:PassiveRunTest.*:OracleRecordTest.*:ClosedLoopTest.CompareGivesTheSameBytesOnOneOrTwoWorkers:ModelThreads.*")
+set(HEAVESIM_THREADED_TESTS_hydro "RadiationKernel.*:StripTheory.*")
+set(HEAVESIM_THREADED_TESTS_campaign "CaseRun.*")
+# the files those tests are in: all the ThreadSanitizer build compiles
+set(HEAVESIM_THREADED_SOURCES_sim recorder_test.cc passive_run_test.cc oracle_record_test.cc closed_loop_test.cc
+    model_threads_test.cc)
+set(HEAVESIM_THREADED_SOURCES_hydro strip_theory_test.cc cummins_test.cc)
+set(HEAVESIM_THREADED_SOURCES_campaign case_run_test.cc)
+set(HEAVESIM_TSAN OFF)
+if(HEAVESIM_SANITIZE STREQUAL "thread")
+  set(HEAVESIM_TSAN ON)
+endif()
+
 # one binary per block keeps rebuilds small; each mirrors a folder of src/
 file(GLOB HEAVESIM_TEST_DIRS LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*)
 foreach(dir ${HEAVESIM_TEST_DIRS})
@@ -12,6 +33,12 @@ foreach(dir ${HEAVESIM_TEST_DIRS})
       set(block heavesim_sim)
     else()
       set(block heavesim_${dir})
+    endif()
+    if(HEAVESIM_TSAN)
+      if(NOT DEFINED HEAVESIM_THREADED_TESTS_${dir})
+        continue()
+      endif()
+      list(TRANSFORM HEAVESIM_THREADED_SOURCES_${dir} PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/ OUTPUT_VARIABLE test_sources)
     endif()
     if(test_sources AND TARGET ${block})
       set(target ${dir}_tests)
@@ -30,13 +57,25 @@ foreach(dir ${HEAVESIM_TEST_DIRS})
         HEAVESIM_BINARY="${CMAKE_BINARY_DIR}/heavesim"
         HEAVESIM_BUILD_DIR_FOR_TESTS="${CMAKE_BINARY_DIR}")
       add_dependencies(${target} heavesim_import)  # meshes and BEMIO files (src/hydro/import_module.h)
+      if(dir STREQUAL "app" OR (dir STREQUAL "sim" AND NOT HEAVESIM_TSAN))
+        add_dependencies(${target} heavesim)
+      endif()
       if(dir STREQUAL "app" OR dir STREQUAL "sim")
-        add_dependencies(${target} heavesim ideal_winch reckless_v1_plugin drum_hold_plugin)
+        add_dependencies(${target} ideal_winch reckless_v1_plugin drum_hold_plugin)
       endif()
       # each build tree's tests keep their files in a temp folder of their own, so two
       # suites (a sanitizer build beside a release build) never share a file name
-      gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60
-                           PROPERTIES TIMEOUT 900 ENVIRONMENT "TMPDIR=${HEAVESIM_TEST_TMPDIR}")
+      set(properties TIMEOUT 900 ENVIRONMENT "TMPDIR=${HEAVESIM_TEST_TMPDIR}")
+      if(DEFINED HEAVESIM_THREADED_TESTS_${dir})
+        gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 TEST_FILTER "${HEAVESIM_THREADED_TESTS_${dir}}"
+                             PROPERTIES ${properties} LABELS threaded)
+        if(NOT HEAVESIM_TSAN)
+          gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 TEST_FILTER "-${HEAVESIM_THREADED_TESTS_${dir}}"
+                               PROPERTIES ${properties})
+        endif()
+      else()
+        gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES ${properties})
+      endif()
     endif()
   endif()
 endforeach()
