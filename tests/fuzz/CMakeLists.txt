@@ -9,7 +9,8 @@
 #       -rss_limit_mb=2048 -dict=tests/fuzz/scenario.dict -artifact_prefix=build-fuzz/ \
 #       build-fuzz/corpus scenarios tests/bad_scenarios
 #
-# or tests/fuzz/run_fuzz.sh SECONDS, which does all of it. See docs/fuzzing.md.
+# or tests/fuzz/run_fuzz.sh SECONDS, which does all of it for every target here, each for
+# its share of SECONDS. See docs/fuzzing.md.
 cmake_minimum_required(VERSION 3.25)
 # C: FindHDF5 (the hydro block reads BEMIO files) probes the library with a C compile
 project(HeaveSimFuzz LANGUAGES C CXX)
@@ -56,12 +57,19 @@ target_compile_options(heavesim_fuzz_blocks PUBLIC ${HEAVESIM_FUZZ_FLAGS}
                        PRIVATE -fsanitize=fuzzer-no-link)
 target_link_libraries(heavesim_fuzz_blocks PUBLIC Eigen3::Eigen yaml-cpp assimp::assimp HDF5::HDF5 PkgConfig::SLEEF)
 
-add_executable(scenario_fuzzer scenario_fuzzer.cc)
-target_compile_options(scenario_fuzzer PRIVATE -fsanitize=fuzzer)
-target_link_options(scenario_fuzzer PRIVATE -fsanitize=fuzzer ${HEAVESIM_FUZZ_FLAGS})
-target_link_libraries(scenario_fuzzer PRIVATE heavesim_fuzz_blocks)
-target_compile_definitions(scenario_fuzzer PRIVATE
-  HEAVESIM_FUZZ_PATH="${HEAVESIM_ROOT}/scenarios/paper/fuzz.yaml")
+# heavesim_fuzzer(NAME [LIBRARIES lib...] [DEFINITIONS def...]): the target NAME_fuzzer
+# from NAME_fuzzer.cc, linked with the instrumented blocks (and LIBRARIES). run_fuzz.sh
+# runs every tests/fuzz/*_fuzzer.cc's program, with NAME.dict, NAME.seeds and NAME.flags.
+function(heavesim_fuzzer name)
+  cmake_parse_arguments(F "" "" "LIBRARIES;DEFINITIONS" ${ARGN})
+  add_executable(${name}_fuzzer ${name}_fuzzer.cc)
+  target_compile_options(${name}_fuzzer PRIVATE -fsanitize=fuzzer)
+  target_link_options(${name}_fuzzer PRIVATE -fsanitize=fuzzer ${HEAVESIM_FUZZ_FLAGS})
+  target_link_libraries(${name}_fuzzer PRIVATE heavesim_fuzz_blocks ${F_LIBRARIES})
+  target_compile_definitions(${name}_fuzzer PRIVATE ${F_DEFINITIONS})
+endfunction()
+
+heavesim_fuzzer(scenario DEFINITIONS HEAVESIM_FUZZ_PATH="${HEAVESIM_ROOT}/scenarios/paper/fuzz.yaml")
 
 # libFuzzer writes the inputs it finds into the first corpus folder it is given
 file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/corpus)
