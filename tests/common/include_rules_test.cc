@@ -37,7 +37,10 @@ const std::map<std::string, std::vector<std::string>> kAllowed = {
     {"sensors", {"common"}},
     {"scenario",
      {"common", "drive", "control", "predict", "sea/sea_params.h", "hydro/hull_params.h",
-      "hydro/hull_mesh.h", "hydro/bem_import.h", "engine/rig_params.h", "sensors/sensors_params.h"}},
+      "hydro/hull_mesh.h", "hydro/bem_import.h", "engine/rig_params.h", "sensors/sensors_params.h",
+      // a mesh hull is built at load (BuildHullModel), so that validate refuses one that
+      // capsizes as run does
+      "hydro/hull_forces.h"}},
     // heavesim/ is the plugin's public C ABI (src/plugin/include/heavesim/)
     {"plugin", {"common", "drive", "control"}},  // the built-in winch: typed config, no loader
     {"plot", {"common"}},
