@@ -19,6 +19,7 @@
 #pragma once
 
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <istream>
 #include <ostream>
@@ -30,9 +31,23 @@
 
 namespace heavesim {
 
-/// FNV-1a, 64 bit (offset basis 14695981039346656037, prime 1099511628211).
+/// FNV-1a, 64 bit (offset basis 14695981039346656037, prime 1099511628211): the hash h of
+/// bytes already hashed, carried on over n more (start from kFnv1a64Basis). The names of the
+/// random streams and the integrity of saved files (checkpoints, pre-run caches, a plugin
+/// library's bytes) use it; it detects damage, it is no defence against a forged file.
+constexpr std::uint64_t kFnv1a64Basis = 0xcbf29ce484222325ULL;
+constexpr std::uint64_t Fnv1a64Update(std::uint64_t h, const unsigned char* bytes, std::size_t n) {
+  for (std::size_t i = 0; i < n; ++i) {
+    h ^= bytes[i];
+    h *= 0x100000001b3ULL;
+  }
+  return h;
+}
+inline std::uint64_t Fnv1a64(const void* bytes, std::size_t n) {
+  return Fnv1a64Update(kFnv1a64Basis, static_cast<const unsigned char*>(bytes), n);
+}
 constexpr std::uint64_t Fnv1a64(std::string_view text) {
-  std::uint64_t h = 0xcbf29ce484222325ULL;
+  std::uint64_t h = kFnv1a64Basis;
   for (const char c : text) {
     h ^= static_cast<unsigned char>(c);
     h *= 0x100000001b3ULL;

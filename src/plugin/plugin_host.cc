@@ -10,6 +10,8 @@
 #include <filesystem>
 #include <fstream>
 
+#include "common/random.h"
+
 namespace heavesim {
 
 namespace {
@@ -103,16 +105,13 @@ std::string PluginLibraryHash(const std::string& path) {
   const std::uintmax_t size = std::filesystem::file_size(path, ec);
   if (ec || size > kMaxBytes) throw PluginError(path + ": plugin file is larger than 1 GiB");
   std::ifstream in(path, std::ios::binary);
-  std::uint64_t h = 0xcbf29ce484222325ULL;
+  std::uint64_t h = kFnv1a64Basis;
   std::vector<char> chunk(1 << 16);
   std::uintmax_t read = 0;
   while (in && read <= kMaxBytes) {
     in.read(chunk.data(), static_cast<std::streamsize>(chunk.size()));
     const std::streamsize n = in.gcount();
-    for (std::streamsize i = 0; i < n; ++i) {
-      h ^= static_cast<unsigned char>(chunk[static_cast<std::size_t>(i)]);
-      h *= 0x100000001b3ULL;
-    }
+    h = Fnv1a64Update(h, reinterpret_cast<const unsigned char*>(chunk.data()), static_cast<std::size_t>(n));
     read += static_cast<std::uintmax_t>(n);
   }
   if (in.bad() || read > kMaxBytes) throw PluginError(path + ": cannot read the plugin file");

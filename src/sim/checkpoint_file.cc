@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "common/random.h"
 #include "common/state_archive.h"
 
 namespace heavesim {
@@ -14,15 +15,6 @@ namespace {
 constexpr char kMagic[] = "HEAVESIM-CHECKPOINT\n";
 constexpr std::size_t kMagicBytes = sizeof(kMagic) - 1;
 constexpr const char* kVersion = "heavesim 0.1.0";
-
-std::uint64_t Fnv1a64(const std::uint8_t* p, std::size_t n) {
-  std::uint64_t h = 0xcbf29ce484222325ULL;
-  for (std::size_t i = 0; i < n; ++i) {
-    h ^= p[i];
-    h *= 0x100000001b3ULL;
-  }
-  return h;
-}
 
 }  // namespace
 

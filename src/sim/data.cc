@@ -1,5 +1,6 @@
 #include "sim/data.h"
 
+#include "common/random.h"
 #include "sim/lift_summary.h"
 
 #include <algorithm>
@@ -56,15 +57,6 @@ Data& Data::operator=(Data&&) noexcept = default;
 namespace {
 constexpr std::uint32_t kDataTag = 0x44415441;  // "DATA"
 constexpr std::uint32_t kEndTag = 0x454e4421;   // "END!"
-
-std::uint64_t Fnv1a64(const std::string& s) {
-  std::uint64_t h = 0xcbf29ce484222325ULL;
-  for (const char c : s) {
-    h ^= static_cast<unsigned char>(c);
-    h *= 0x100000001b3ULL;
-  }
-  return h;
-}
 
 // a bool's byte as it was saved (a struct's bools are restored with its bytes)
 void CheckFlag(const bool& flag, const char* what) {

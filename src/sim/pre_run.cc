@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "common/random.h"
 #include "common/state_archive.h"
 #include "sim/data.h"
 #include "sim/model.h"
@@ -199,14 +200,7 @@ constexpr std::uint32_t kPassiveRunVersion = 2;  // 2: the checksum at the end
 constexpr std::uint32_t kPassiveRunEnd = 0x454e4421;  // "END!"
 
 // FNV-1a 64 of the bytes before it (a cache's integrity, not a security hash)
-std::uint64_t PassiveRunChecksum(const std::uint8_t* p, std::size_t n) {
-  std::uint64_t h = 0xcbf29ce484222325ULL;
-  for (std::size_t i = 0; i < n; ++i) {
-    h ^= p[i];
-    h *= 0x100000001b3ULL;
-  }
-  return h;
-}
+std::uint64_t PassiveRunChecksum(const std::uint8_t* p, std::size_t n) { return Fnv1a64(p, n); }
 }  // namespace
 
 std::vector<std::uint8_t> SavePassiveRun(const PassiveRun& run) {
