@@ -7,6 +7,8 @@
 #include <fstream>
 #include <system_error>
 
+#include "common/random.h"
+
 namespace heavesim::scenario_detail {
 
 namespace fs = std::filesystem;
@@ -62,13 +64,8 @@ bool ReadFileText(const fs::path& path, std::string* text, std::string* why) {
 }
 
 std::string Fnv1a64Hex(std::string_view bytes) {
-  std::uint64_t h = 14695981039346656037ull;
-  for (unsigned char c : bytes) {
-    h ^= c;
-    h *= 1099511628211ull;
-  }
   char hex[17];
-  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(Fnv1a64(bytes)));
   return hex;
 }
 

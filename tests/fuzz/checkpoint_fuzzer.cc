@@ -14,6 +14,7 @@
 #include <cstring>
 #include <string>
 
+#include "common/random.h"
 #include "sim/checkpoint_file.h"
 
 namespace {
@@ -23,14 +24,7 @@ namespace {
   std::abort();
 }
 
-std::uint64_t Fnv1a64(const std::string& s, std::size_t n) {
-  std::uint64_t h = 0xcbf29ce484222325ULL;
-  for (std::size_t i = 0; i < n; ++i) {
-    h ^= static_cast<unsigned char>(s[i]);
-    h *= 0x100000001b3ULL;
-  }
-  return h;
-}
+std::uint64_t Fnv1a64(const std::string& s, std::size_t n) { return heavesim::Fnv1a64(s.data(), n); }
 
 bool Same(const heavesim::Checkpoint& a, const heavesim::Checkpoint& b) {
   return a.heavesim_version == b.heavesim_version && a.scenario_yaml == b.scenario_yaml &&
