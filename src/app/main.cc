@@ -339,8 +339,11 @@ int main(int argc, char** argv) {
       if (code == kExitRopeParted)
         std::cerr << "ROPE PARTED (" << ReadStatusReason(dir) << "): results to that time in " << dir
                   << "/timeseries.csv and summary.json\n";
+      else if (code != 0)
+        std::cerr << "FAILED (" << ReadStatusReason(dir) << "): results to that time in " << dir
+                  << "/timeseries.csv and summary.json\n";
       else
-        std::cerr << (code == 0 ? "wrote " : "FAILED, partial results in ") << dir << "/timeseries.csv and summary.json\n";
+        std::cerr << "wrote " << dir << "/timeseries.csv and summary.json\n";
       return code;
     }
     if (forces->parsed()) {

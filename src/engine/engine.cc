@@ -24,6 +24,10 @@ Vec3 RopeVectorFromAngles(double length_m, const SwingAngles& a) {
                          -std::cos(a.alpha_rad) * std::cos(a.beta_rad));
 }
 
+double RopeAxialStepLimit(double damping_ratio) {
+  return 2.0 * (std::sqrt(1.0 + damping_ratio * damping_ratio) - damping_ratio);
+}
+
 namespace {
 
 constexpr double kMaxCoordinateVelocity_mps = 1e4;
@@ -236,6 +240,24 @@ void Engine::ReadState() {
   state_.winch_rate_mps = m.paid_out_rate_mps();
   state_.rope_tension_N = m.last_tension_N;
   state_.rope_slack = m.last_tension_N <= 0.0;
+  ReadRopeAxialMode();
+}
+
+void Engine::ReadRopeAxialMode() {
+  const Impl& m = *impl_;
+  const double l = m.paid_out_m();
+  if (m.def.rope_axial_stiffness_N <= 0.0 || !(l > 0.0)) return;
+  // the spring of Step's winch law between the load (its added mass rides in the link's
+  // mass) and the drum: the relative coordinate's mass is the pair's reduced mass
+  const double stiffness = m.def.rope_axial_stiffness_N / l;
+  const double load_kg = m.def.payload_mass_kg + state_.load_added_mass_kg;
+  const double drum_kg = m.drum ? m.def.drum.reflected_mass_kg : 0.0;
+  const double mode_kg = m.drum ? load_kg * drum_kg / (load_kg + drum_kg) : load_kg;
+  const double damping = 2.0 * m.def.rope_axial_damping_ratio * std::sqrt(stiffness * m.def.payload_mass_kg);
+  const double omega = std::sqrt(stiffness / mode_kg);
+  const double zeta = damping / (2.0 * std::sqrt(stiffness * mode_kg));
+  state_.rope_axial_mode_rad_s = omega;
+  state_.rope_axial_step_ratio = omega * m.def.time_step_s / RopeAxialStepLimit(zeta);
 }
 
 void Engine::ApplyLoadHydro() {

@@ -106,7 +106,20 @@ struct EngineState {
   Vec3 load_hydro_force_N = Vec3::Zero();
   // the seabed's force on the load in the last step (zero without a seabed or contact)
   Vec3 load_contact_force_N = Vec3::Zero();
+  // the elastic rope's axial mode at the paid-out length (zero on the inextensible rope):
+  // the load with its added mass against the drum, and omega dt as a share of the step's
+  // stability limit (RopeAxialStepLimit): above 1 the explicit rope spring diverges
+  double rope_axial_mode_rad_s = 0.0;
+  double rope_axial_step_ratio = 0.0;
 };
+
+/// The largest omega dt at which Bullet's semi-implicit Euler step (velocity from the
+/// forces at the step's start, then position from the new velocity) keeps a spring of
+/// damping ratio zeta, with the damper on the start velocity, from growing:
+/// 2 (sqrt(1 + zeta^2) - zeta). Its amplification matrix on (x, v dt) has trace
+/// 2 - W^2 - 2 zeta W and determinant 1 - 2 zeta W (W = omega dt); the Jury condition
+/// 1 + trace + determinant > 0 gives the bound, the others hold below it.
+double RopeAxialStepLimit(double damping_ratio);
 
 class Engine {
  public:
@@ -148,6 +161,7 @@ class Engine {
   std::unique_ptr<Impl> impl_;
   EngineState state_;
   void ReadState();
+  void ReadRopeAxialMode();
   void ApplyLoadHydro();
   void ApplySeabedContact();
 };

@@ -15,6 +15,7 @@ FaultLimits FaultLimitsFor(const Scenario& s) {
   f.max_load_speed_mps = 10.0 * std::sqrt(2.0 * s.sea.gravity_mps2 * std::max(s.crane.boom_tip_m.z(), 1.0));
   f.elastic_rope = s.rope.axial_stiffness_N > 0.0;
   f.mbl_N = s.rope.mbl_N;
+  f.time_step_s = 1.0 / s.physics.rate_hz;
   return f;
 }
 
@@ -38,7 +39,18 @@ std::optional<StateStop> CheckState(const EngineState& e, const FaultLimits& lim
     return StateStop{kind, what + where, e.time_s, e.rope_tension_N};
   };
   if (const auto bad = NonFiniteQuantity(e)) return at(*bad + " became NaN or inf");
-  char message[256];
+  char message[384];
+  // a step that cannot resolve the rope's axial mode diverges: whatever tension that gives
+  // is the integration's, not the rope's, so this comes before the breaking load
+  if (e.rope_axial_step_ratio > 1.0) {
+    std::snprintf(message, sizeof message,
+                  "the rope's axial mode (%.4g rad/s on %.4g m of rope) is faster than the physics step resolves "
+                  "(omega dt = %.3g, %.3g x the step's stability limit; physics.rate_Hz >= %.4g or a lower "
+                  "rope.axial_stiffness_N resolves it)",
+                  e.rope_axial_mode_rad_s, e.winch_length_m, e.rope_axial_mode_rad_s * limits.time_step_s,
+                  e.rope_axial_step_ratio, std::ceil(e.rope_axial_step_ratio / limits.time_step_s));
+    return at(message);
+  }
   if (limits.mbl_N > 0.0 && e.rope_tension_N > limits.mbl_N) {
     std::snprintf(message, sizeof message, "rope parted: tension %.4g N above its minimum breaking load rope.mbl_N = %.4g N",
                   e.rope_tension_N, limits.mbl_N);

@@ -19,6 +19,7 @@ struct FaultLimits {
   double max_load_speed_mps = 0.0;    // a load this fast has gained energy from nowhere
   bool elastic_rope = false;
   double mbl_N = 0.0;                 // rope.mbl_N; 0: no parting check
+  double time_step_s = 1e-3;          // 1 / physics.rate_Hz
 };
 
 FaultLimits FaultLimitsFor(const Scenario& scenario);

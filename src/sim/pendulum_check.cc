@@ -88,8 +88,13 @@ PendulumCheckResult RunPendulumCheck(const Scenario& scenario, const std::string
   const std::vector<double>& lengths = recorder.lengths;
   const std::vector<SimSample>& engine_rows = recorder.engine_rows;
 
-  const SuspensionTrack track(model->rates.physics_dt_s, tips, lengths);
-  const std::vector<PendulumState> analytic = IntegrateAlong(track, initial, scenario.sea.gravity_mps2);
+  // a run stopped within its first steps leaves no track to integrate along: its rows
+  // are written without a comparison, and summary.json says why it stopped
+  const bool comparable = tips.size() >= 3;
+  std::vector<PendulumState> analytic;
+  if (comparable)
+    analytic = IntegrateAlong(SuspensionTrack(model->rates.physics_dt_s, tips, lengths), initial,
+                              scenario.sea.gravity_mps2);
 
   const std::filesystem::path dir(out_dir);
   CsvWriter csv((dir / "pendulum.csv").string(),
@@ -97,7 +102,7 @@ PendulumCheckResult RunPendulumCheck(const Scenario& scenario, const std::string
                  "load_z_engine_m", "load_z_analytic_m", "swing_heave_engine_m", "swing_heave_analytic_m"});
   DiffStats alpha, beta, load_z;
   CsvLine line;
-  for (std::size_t i = 0; i < engine_rows.size(); ++i) {
+  for (std::size_t i = 0; comparable && i < engine_rows.size(); ++i) {
     const SimSample& e = engine_rows[i];
     const std::size_t k = std::min<std::size_t>(i * output_every, analytic.size() - 1);
     const PendulumState& a = analytic[k];
@@ -136,9 +141,11 @@ PendulumCheckResult RunPendulumCheck(const Scenario& scenario, const std::string
     j["rms_diff_over_amplitude"] = d.amplitude > 0 ? d.rms() / d.amplitude : 0.0;
     return j;
   };
-  summary["alpha"] = block(alpha, "rad");
-  summary["beta"] = block(beta, "rad");
-  summary["load_z"] = block(load_z, "m");
+  if (comparable) {
+    summary["alpha"] = block(alpha, "rad");
+    summary["beta"] = block(beta, "rad");
+    summary["load_z"] = block(load_z, "m");
+  }
   WriteJson((dir / "summary.json").string(), summary);
   return result;
 }

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Dense>
+
 #include <cmath>
 #include <vector>
 
@@ -99,6 +101,47 @@ TEST(EngineTest, ElasticRopeTensionAtRestIsWeight) {
   EXPECT_NEAR(engine.state().rope_tension_N / (1.0e4 * kG), 1.0, 5e-3);
   // static stretch m g / (EA / L)
   EXPECT_NEAR(engine.state().rope_length_m - 25.0, 1.0e4 * kG * 25.0 / 1.0e8, 1e-4);
+}
+
+TEST(EngineTest, RopeAxialStepLimitIsWhereTheStepsAmplificationReachesOne) {
+  // independent: the spectral radius of semi-implicit Euler's matrix on (x, v dt) for
+  // x'' + 2 zeta w x' + w^2 x = 0, from Eigen's eigenvalues; 1e-3 either side of the limit
+  auto radius = [](double w_dt, double zeta) {
+    Eigen::Matrix2d a;
+    a << 1.0 - w_dt * w_dt, 1.0 - 2.0 * zeta * w_dt, -w_dt * w_dt, 1.0 - 2.0 * zeta * w_dt;
+    return a.eigenvalues().cwiseAbs().maxCoeff();
+  };
+  for (double zeta : {0.0, 0.05, 0.5, 1.0, 3.0}) {
+    const double limit = RopeAxialStepLimit(zeta);
+    EXPECT_LE(radius(0.999 * limit, zeta), 1.0 + 1e-12) << zeta;
+    EXPECT_GT(radius(1.001 * limit, zeta), 1.0) << zeta;
+  }
+  EXPECT_DOUBLE_EQ(RopeAxialStepLimit(0.0), 2.0);
+}
+
+TEST(EngineTest, AnElasticRopeDivergesJustPastItsStepLimitAndHoldsJustBelow) {
+  // Bullet's step is the semi-implicit Euler of RopeAxialStepLimit: a 0.01 mm pay-out step
+  // rings the rope's axial mode (4 kN against a 98 kN weight: taut, linear), which decays
+  // at 0.95 x the limit (|lambda| = 0.90 per step) and grows at 1.05 x (1.24 per step)
+  for (double share : {0.95, 1.05}) {
+    EngineDef def = FixedCraneDef(25.0, 0.0);
+    def.rope_axial_damping_ratio = 0.05;
+    def.time_step_s = 0.01;
+    const double omega = share * RopeAxialStepLimit(0.05) / def.time_step_s;
+    def.rope_axial_stiffness_N = omega * omega * def.payload_mass_kg * def.rope_length_m;
+    Engine engine(def);
+    EXPECT_NEAR(engine.state().rope_axial_mode_rad_s / omega, 1.0, 1e-12);
+    EXPECT_NEAR(engine.state().rope_axial_step_ratio, share, 1e-12);
+    engine.SetWinch(25.0 + 1e-5, 0.0);
+    double late_swing_N = 0.0;
+    for (int i = 0; i < 300 && std::isfinite(engine.state().rope_tension_N); ++i) {
+      engine.Step();
+      if (i >= 200) late_swing_N = std::max(late_swing_N, std::abs(engine.state().rope_tension_N - 1.0e4 * kG));
+    }
+    const double step_swing_N = def.rope_axial_stiffness_N / 25.0 * 1e-5;  // the first ring's size
+    if (share < 1.0) EXPECT_LT(late_swing_N, 0.1 * step_swing_N);
+    else EXPECT_TRUE(!(late_swing_N < 10.0 * step_swing_N)) << late_swing_N;  // NaN counts as grown
+  }
 }
 
 TEST(EngineTest, FreeSwingEnergyDrift) {

@@ -115,6 +115,42 @@ TEST(FaultsTest, ATensionPastTheBreakingLoadPartsTheRopeBeforeItIsABlowUp) {
   EXPECT_NE(nan->message.find("NaN"), std::string::npos) << nan->message;
 }
 
+TEST(FaultsTest, AnUnresolvedRopeModeIsABlowUpEvenPastTheBreakingLoad) {
+  FaultLimits limits;
+  limits.max_tension_N = 4.905e5;
+  limits.max_load_speed_mps = 100.0;
+  limits.elastic_rope = true;
+  limits.mbl_N = 1.786e5;
+  limits.time_step_s = 0.01;
+  EngineState e;
+  e.rope_length_m = e.winch_length_m = 25.0;
+  e.rope_tension_N = 6.0e5;
+  e.rope_axial_mode_rad_s = 200.0;
+  e.rope_axial_step_ratio = 1.05;
+  const auto stop = CheckState(e, limits);
+  ASSERT_TRUE(stop);
+  EXPECT_EQ(stop->kind, StopKind::kNumericalFault) << stop->message;
+  // the rate that resolves it: omega / limit = ratio / dt = 105 Hz
+  EXPECT_NE(stop->message.find("physics.rate_Hz >= 105"), std::string::npos) << stop->message;
+  // resolved, the same tension parts the rope
+  e.rope_axial_step_ratio = 0.5;
+  EXPECT_EQ(CheckState(e, limits)->kind, StopKind::kRopeParted);
+}
+
+TEST(FaultsTest, AStiffRopeWithABreakingLoadStopsWithExit3NotAsAPartedRope) {
+  // the strict Case 2's 16 mm wire (rope.mbl_N 178.6 kN) made 1e9 N at a 100 Hz step: its
+  // axial mode, sqrt(EA / (l m)) = 200 rad/s on 25 m with 1 t, needs omega dt < 1.90
+  const Outcome o = RunCase(Load("scenarios/paper/case2.yaml", {"control.controller=none", "rope.axial_stiffness_N=1e9",
+                                                           "physics.rate_Hz=100", "duration_s=20"}),
+                            "stiff_mbl");
+  EXPECT_EQ(o.exit_code, 3);
+  EXPECT_EQ(o.summary["status"], "failed");
+  const std::string reason = o.summary["reason"];
+  EXPECT_NE(reason.find("axial mode"), std::string::npos) << reason;
+  EXPECT_NE(reason.find("physics.rate_Hz >= "), std::string::npos) << reason;
+  EXPECT_FALSE(o.summary.contains("rope_parted"));
+}
+
 TEST(FaultsTest, ADrivenRunWhosePassivePreRunFaultedHasNoReferenceAndFails) {
   // a pay-out step of 0.8 m/s without a ramp on a held crane: the passive pre-run follows
   // it kinematically and the inextensible rope's catching up is an impulse past 50 m g;
