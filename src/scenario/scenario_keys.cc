@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <limits>
 #include <system_error>
 
 #include "scenario/scenario_keys_sections.h"
@@ -27,19 +28,21 @@ void CheckOrder(ReadContext& ctx, const std::string& lo_path, double lo, const s
   }
 }
 
-namespace {
+bool IsWholeStepCount(double steps, double max_steps) {
+  const double whole = std::round(steps);
+  return whole >= 1.0 && whole <= max_steps && std::abs(steps - whole) <= 1e-9 * steps;
+}
 
-// how close a ratio of rates must come to a whole number, relative to it (as
-// control.period_s in scenario_keys_control.cc)
-constexpr double kWholeRatioTolerance = 1e-9;
-// the multi-rate loop counts steps between events in an int (sim/model.h)
-constexpr double kMaxStepsBetween = 2147483647.0;
-
-std::string Ratio(double v) {
+std::string FormatStepCount(double steps) {
   char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
+  std::snprintf(buf, sizeof buf, "%.6g", steps);
   return buf;
 }
+
+namespace {
+
+// the multi-rate loop counts steps between events in an int (sim/model.h)
+constexpr double kMaxStepsBetween = 2147483647.0;
 
 // The loop in sim/ runs an event every n physics steps, n whole: `n = physics rate /
 // rate` must be a whole number from 1 to 2^31 - 1 (`duration x physics rate` from 1 on: a
@@ -48,15 +51,13 @@ std::string Ratio(double v) {
 void CheckWholeRatio(ReadContext& ctx, const std::string& path, double steps, const std::string& what,
                      const std::string& physics_path, const std::string& physics_what, bool int_steps = true) {
   if (ctx.HadError(path) || ctx.HadError(physics_path)) return;
-  const double whole = std::round(steps);
-  const bool in_range = whole >= 1.0 && (!int_steps || whole <= kMaxStepsBetween);
-  if (in_range && std::abs(steps - whole) <= kWholeRatioTolerance * steps) return;
+  if (IsWholeStepCount(steps, int_steps ? kMaxStepsBetween : std::numeric_limits<double>::infinity())) return;
   const std::string range = int_steps ? " a whole number from 1 to 2147483647 (within 1e-9 relative), got "
                                       : " a whole number, at least 1 (within 1e-9 relative), got ";
   if (const YNode* n = ctx.Given(path)) {
-    ctx.Error(n->pos, path, "must make " + what + range + n->text + " (" + Ratio(steps) + ")");
+    ctx.Error(n->pos, path, "must make " + what + range + n->text + " (" + FormatStepCount(steps) + ")");
   } else if (const YNode* m = ctx.Given(physics_path)) {
-    ctx.Error(m->pos, physics_path, "must make " + physics_what + range + m->text + " (" + Ratio(steps) + ")");
+    ctx.Error(m->pos, physics_path, "must make " + physics_what + range + m->text + " (" + FormatStepCount(steps) + ")");
   }
 }
 

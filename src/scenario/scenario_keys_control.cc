@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <optional>
 
 #include "scenario/scenario_keys_sections.h"
@@ -12,36 +13,26 @@
 namespace heavesim::scenario_detail {
 namespace {
 
-// how close period_s * rate_hz must come to a whole number, relative to it
-constexpr double kWholeStepTolerance = 1e-9;
-
 // particle evaluations of pso-mptp per control period: 550 x the default 30 x 61
 constexpr double kMaxPsoEvaluations = 1e6;
-
-std::string Steps(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
-}
 
 // the loop in sim/ starts a control period on a physics step: T = n / rate, n >= 1
 void CheckWholeSteps(ReadContext& ctx, double period_s, double rate_hz) {
   if (ctx.HadError("control.period_s") || ctx.HadError("physics.rate_Hz")) return;
   const double steps = period_s * rate_hz;
-  const double whole = std::round(steps);
-  if (whole >= 1.0 && std::abs(steps - whole) <= kWholeStepTolerance * steps) return;
+  if (IsWholeStepCount(steps, std::numeric_limits<double>::infinity())) return;
   const std::string step = "the physics step 1/physics.rate_Hz = " + FormatNumber(1.0 / rate_hz) +
                            " s (within 1e-9 relative)";
   if (const YNode* n = ctx.Given("control.period_s")) {
     ctx.Error(n->pos, "control.period_s",
-              "must be a whole multiple of " + step + ", got " + n->text + " (" + Steps(steps) +
+              "must be a whole multiple of " + step + ", got " + n->text + " (" + FormatStepCount(steps) +
                   " steps)");
   } else if (const YNode* m = ctx.Given("physics.rate_Hz")) {
     ctx.Error(m->pos, "physics.rate_Hz",
               "must make control.period_s (" + FormatNumber(period_s) +
                   ") a whole multiple of the physics step 1/physics.rate_Hz (within 1e-9 "
                   "relative), got " +
-                  m->text + " (" + Steps(steps) + " steps)");
+                  m->text + " (" + FormatStepCount(steps) + " steps)");
   }
 }
 

@@ -19,6 +19,12 @@ namespace heavesim::scenario_detail {
 void CheckOrder(ReadContext& ctx, const std::string& lo_path, double lo, const std::string& hi_path,
                 double hi, bool allow_equal);
 
+/// Whether `steps`, a count of physics steps between two events as a double, is a whole
+/// number from 1 to max_steps within 1e-9 relative (the loop in sim/ runs an event every n
+/// steps), and the count as an error message shows it.
+bool IsWholeStepCount(double steps, double max_steps);
+std::string FormatStepCount(double steps);
+
 /// True when the map `item` has a key that is not in `keys` (it is reported as unknown).
 template <size_t N>
 bool HasOtherKeys(const YNode& item, const char* const (&keys)[N]) {

@@ -53,38 +53,51 @@ Outcome RunCase(const Scenario& s, const std::string& name) {
 }
 
 TEST(FaultsTest, BlowUpStopsWithExit3AndKeepsReadableFiles) {
-  // a 1e9 N rope at a 100 Hz step: omega dt = 2, the explicit rope spring diverges
-  const Outcome o = RunCase(Load("scenarios/paper/case1.yaml", {"control.controller=none", "rope.axial_stiffness_N=1e9",
-                                                           "physics.rate_Hz=100", "duration_s=20"}),
-                        "blowup");
-  EXPECT_EQ(o.exit_code, 3);
-  EXPECT_EQ(o.summary["status"], "failed");
-  const std::string reason = o.summary["reason"];
-  EXPECT_NE(reason.find("rope"), std::string::npos) << reason;
-  EXPECT_NE(reason.find(" at t = "), std::string::npos) << reason;
-  EXPECT_NE(reason.find("(step "), std::string::npos) << reason;
-  EXPECT_LT(o.summary["simulated_s"].get<double>(), 20.0);
-  // every row written is complete: as many fields as the header, and a final newline
-  ASSERT_FALSE(o.csv.empty());
-  EXPECT_EQ(o.csv.back(), '\n');
-  std::istringstream lines(o.csv);
-  std::string header, line;
-  std::getline(lines, header);
-  const auto fields = std::count(header.begin(), header.end(), ',');
-  int rows = 0;
-  while (std::getline(lines, line)) {
-    EXPECT_EQ(std::count(line.begin(), line.end(), ','), fields);
-    ++rows;
+  // a 1e9 N rope at a 100 Hz step: omega dt >= 2 against the limit 1.90 at zeta 0.05, the
+  // explicit rope spring diverges; Case 2's 16 mm wire has a breaking load (rope.mbl_N
+  // 178.6 kN) that the diverging tension passes: still a blow-up, not a parted rope
+  for (const char* scenario : {"scenarios/paper/case1.yaml", "scenarios/paper/case2.yaml"}) {
+    SCOPED_TRACE(scenario);
+    const Outcome o = RunCase(Load(scenario, {"control.controller=none", "rope.axial_stiffness_N=1e9",
+                                             "physics.rate_Hz=100", "duration_s=20"}),
+                          "blowup");
+    EXPECT_EQ(o.exit_code, 3);
+    EXPECT_EQ(o.summary["status"], "failed");
+    EXPECT_FALSE(o.summary.contains("rope_parted"));
+    const std::string reason = o.summary["reason"];
+    EXPECT_NE(reason.find("axial mode"), std::string::npos) << reason;
+    EXPECT_NE(reason.find("physics.rate_Hz >= "), std::string::npos) << reason;
+    EXPECT_NE(reason.find(" at t = "), std::string::npos) << reason;
+    EXPECT_NE(reason.find("(step "), std::string::npos) << reason;
+    EXPECT_LT(o.summary["simulated_s"].get<double>(), 20.0);
+    // every row written is complete: as many fields as the header, and a final newline
+    ASSERT_FALSE(o.csv.empty());
+    EXPECT_EQ(o.csv.back(), '\n');
+    std::istringstream lines(o.csv);
+    std::string header, line;
+    std::getline(lines, header);
+    const auto fields = std::count(header.begin(), header.end(), ',');
+    int rows = 0;
+    while (std::getline(lines, line)) {
+      EXPECT_EQ(std::count(line.begin(), line.end(), ','), fields);
+      ++rows;
+    }
+    EXPECT_GT(rows, 1);
   }
-  EXPECT_GT(rows, 1);
 }
 
-TEST(FaultsTest, ATensionPastTheBreakingLoadPartsTheRopeBeforeItIsABlowUp) {
+// the 16 mm wire's limits with 1 t: 50 m g and its breaking load
+FaultLimits WireLimits() {
   FaultLimits limits;
-  limits.max_tension_N = 4.905e5;  // 50 x 1 t
+  limits.max_tension_N = 4.905e5;
   limits.max_load_speed_mps = 100.0;
   limits.elastic_rope = true;
   limits.mbl_N = 1.786e5;
+  return limits;
+}
+
+TEST(FaultsTest, ATensionPastTheBreakingLoadPartsTheRopeBeforeItIsABlowUp) {
+  FaultLimits limits = WireLimits();
   EngineState e;
   e.time_s = 12.5;
   e.steps = 12500;
@@ -116,11 +129,7 @@ TEST(FaultsTest, ATensionPastTheBreakingLoadPartsTheRopeBeforeItIsABlowUp) {
 }
 
 TEST(FaultsTest, AnUnresolvedRopeModeIsABlowUpEvenPastTheBreakingLoad) {
-  FaultLimits limits;
-  limits.max_tension_N = 4.905e5;
-  limits.max_load_speed_mps = 100.0;
-  limits.elastic_rope = true;
-  limits.mbl_N = 1.786e5;
+  FaultLimits limits = WireLimits();
   limits.time_step_s = 0.01;
   EngineState e;
   e.rope_length_m = e.winch_length_m = 25.0;
@@ -135,20 +144,6 @@ TEST(FaultsTest, AnUnresolvedRopeModeIsABlowUpEvenPastTheBreakingLoad) {
   // resolved, the same tension parts the rope
   e.rope_axial_step_ratio = 0.5;
   EXPECT_EQ(CheckState(e, limits)->kind, StopKind::kRopeParted);
-}
-
-TEST(FaultsTest, AStiffRopeWithABreakingLoadStopsWithExit3NotAsAPartedRope) {
-  // the strict Case 2's 16 mm wire (rope.mbl_N 178.6 kN) made 1e9 N at a 100 Hz step: its
-  // axial mode, sqrt(EA / (l m)) = 200 rad/s on 25 m with 1 t, needs omega dt < 1.90
-  const Outcome o = RunCase(Load("scenarios/paper/case2.yaml", {"control.controller=none", "rope.axial_stiffness_N=1e9",
-                                                           "physics.rate_Hz=100", "duration_s=20"}),
-                            "stiff_mbl");
-  EXPECT_EQ(o.exit_code, 3);
-  EXPECT_EQ(o.summary["status"], "failed");
-  const std::string reason = o.summary["reason"];
-  EXPECT_NE(reason.find("axial mode"), std::string::npos) << reason;
-  EXPECT_NE(reason.find("physics.rate_Hz >= "), std::string::npos) << reason;
-  EXPECT_FALSE(o.summary.contains("rope_parted"));
 }
 
 TEST(FaultsTest, ADrivenRunWhosePassivePreRunFaultedHasNoReferenceAndFails) {
