@@ -136,7 +136,10 @@ heavesim_block(sensors)
 # validation and defaults. Of sea, hydro, engine and sensors it reads only the plain
 # parameter headers, so it links none of them (nor assimp or Bullet).
 heavesim_block(scenario DEPS heavesim_drive heavesim_control heavesim_predict PRIVATE_DEPS heavesim_hydro yaml-cpp)
-heavesim_block(plugin PRIVATE_DEPS ${CMAKE_DL_LIBS})
+# Nettle's SHA-256 names a plugin library by its bytes (a checkpoint records it): a
+# collision-resistant hash, so a library made to match a recorded one is out of reach
+pkg_check_modules(NETTLE REQUIRED IMPORTED_TARGET nettle)
+heavesim_block(plugin PRIVATE_DEPS ${CMAKE_DL_LIBS} PkgConfig::NETTLE)
 target_include_directories(heavesim_plugin PUBLIC ${CMAKE_SOURCE_DIR}/src/plugin/include)
 # HeaveSim's own winch (drive + controllers): the plugin ABI's table, compiled in and
 # configured with typed parameters (it links no scenario loader)

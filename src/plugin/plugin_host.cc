@@ -1,6 +1,7 @@
 #include "plugin/plugin_host.h"
 
 #include <dlfcn.h>
+#include <nettle/sha2.h>
 
 #include <cctype>
 #include <cmath>
@@ -9,8 +10,6 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-
-#include "common/random.h"
 
 namespace heavesim {
 
@@ -105,18 +104,25 @@ std::string PluginLibraryHash(const std::string& path) {
   const std::uintmax_t size = std::filesystem::file_size(path, ec);
   if (ec || size > kMaxBytes) throw PluginError(path + ": plugin file is larger than 1 GiB");
   std::ifstream in(path, std::ios::binary);
-  std::uint64_t h = kFnv1a64Basis;
+  sha256_ctx sha;
+  sha256_init(&sha);
   std::vector<char> chunk(1 << 16);
   std::uintmax_t read = 0;
   while (in && read <= kMaxBytes) {
     in.read(chunk.data(), static_cast<std::streamsize>(chunk.size()));
     const std::streamsize n = in.gcount();
-    h = Fnv1a64Update(h, reinterpret_cast<const unsigned char*>(chunk.data()), static_cast<std::size_t>(n));
+    sha256_update(&sha, static_cast<std::size_t>(n), reinterpret_cast<const std::uint8_t*>(chunk.data()));
     read += static_cast<std::uintmax_t>(n);
   }
   if (in.bad() || read > kMaxBytes) throw PluginError(path + ": cannot read the plugin file");
-  char hex[17];
-  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
+  std::uint8_t digest[SHA256_DIGEST_SIZE];
+  sha256_digest(&sha, sizeof digest, digest);
+  std::string hex(2 * sizeof digest, '0');
+  static const char kHex[] = "0123456789abcdef";
+  for (std::size_t i = 0; i < sizeof digest; ++i) {
+    hex[2 * i] = kHex[digest[i] >> 4];
+    hex[2 * i + 1] = kHex[digest[i] & 15];
+  }
   return hex;
 }
 

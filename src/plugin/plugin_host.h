@@ -23,7 +23,7 @@ class PluginError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-/// The FNV-1a 64 hash of a plugin library's bytes, 16 hex digits (what a checkpoint
+/// The SHA-256 of a plugin library's bytes, 64 hex digits (what a checkpoint
 /// records of the library its run loaded). Throws PluginError when the path is not a
 /// regular file of at most 1 GiB or cannot be read.
 std::string PluginLibraryHash(const std::string& path);
@@ -77,7 +77,7 @@ class WinchPlugin {
 
   const std::string& name() const { return name_; }
   /// The library's file (or the built-in plugin's name) and, for a library, the
-  /// FNV-1a 64 hash of its bytes as 16 hex digits as they were when it was loaded.
+  /// SHA-256 of its bytes as 64 hex digits as they were when it was loaded.
   const std::string& where() const { return where_; }
   const std::string& library_hash() const { return library_hash_; }
   std::uint32_t abi_version() const { return table_.abi_version; }

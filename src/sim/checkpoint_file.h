@@ -4,7 +4,7 @@
 //   "HEAVESIM-CHECKPOINT\n"  magic (20 bytes)
 //   u32 format version, string heavesim version,
 //   string resolved scenario YAML, string its source path, string its hash without
-//   duration_s, string the winch plugin library's path and string its FNV-1a 64 hash
+//   duration_s, string the winch plugin library's path and string its SHA-256
 //   (both empty for the built-in winch), i64 step, bytes Data (sim/data.h SaveData),
 //   u64 FNV-1a 64 of everything before it
 // A truncated, corrupted, other-version, oversized or non-regular file is refused with a
@@ -27,7 +27,7 @@ class CheckpointError : public std::runtime_error {
 
 // 2: the drum joint; 3: the host's deviation limits; 4: peak power; 5: the radiation
 // memory; 6: the plugin library's hash, the Data's model identity
-inline constexpr std::uint32_t kCheckpointFormatVersion = 6;
+inline constexpr std::uint32_t kCheckpointFormatVersion = 7;
 /// The largest checkpoint file read (a real one is kilobytes to a few megabytes).
 inline constexpr std::size_t kCheckpointMaxBytes = std::size_t{256} << 20;
 

@@ -11,6 +11,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <limits>
 #include <string>
 #include <vector>
@@ -199,10 +200,28 @@ TEST(PluginTableTest, AVersionOneTableIsReadOnlyAsFarAsItGoes) {
   EXPECT_EQ(t.state_format_version, 0u);
 }
 
+TEST(PluginTableTest, LibraryHashIsTheFilesSha256) {
+  // oracle: FIPS 180-2's test vectors, "abc" and the empty message, and one longer than
+  // the hash's 64 KiB read chunk (a million 'a', FIPS 180-2 appendix B.3)
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / "heavesim_sha256_test";
+  fs::create_directories(dir);
+  const std::pair<std::string, std::string> vectors[] = {
+      {"abc", "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad"},
+      {"", "e3b0c44298fc1c149afbf4c8996fb92427ae41e4649b934ca495991b7852b855"},
+      {std::string(1000000, 'a'), "cdc76e5c9914fb9281a1c7e284d73e67f1809a48a497200e046d39ccc7112cd0"}};
+  for (const auto& [text, sha256] : vectors) {
+    const fs::path file = dir / "bytes";
+    std::ofstream(file, std::ios::binary) << text;
+    EXPECT_EQ(PluginLibraryHash(file.string()), sha256) << text.size() << " bytes";
+  }
+  fs::remove_all(dir);
+}
+
 TEST(PluginTableTest, LibraryHashIsOfTheFileAndRefusesAnother) {
   const std::string ideal = Built("libideal_winch.so"), v1 = Built("tests/libreckless_v1_plugin.so");
   const std::string h = PluginLibraryHash(ideal);
-  EXPECT_EQ(h.size(), 16u);
+  EXPECT_EQ(h.size(), 64u);
   EXPECT_EQ(h, PluginLibraryHash(ideal));
   EXPECT_NE(h, PluginLibraryHash(v1));
   EXPECT_EQ(WinchPlugin::Load(ideal, h)->library_hash(), h);
