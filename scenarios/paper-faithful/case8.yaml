@@ -28,7 +28,7 @@ rope:
   axial_stiffness_N: 0
   mbl_N: 0
 
-# the oracle knows the future of the compensated run, not of the passive one: under
-# compensation the rope's length changes and the swing with it (predict.oracle_record)
-predict:
-  oracle_record: closed_loop
+# the oracle reads the passive run's record, as the paper computes its reference one way
+# from the crane model (Formula 10) and never from the compensated run (the default
+# predict.oracle_record: passive). HeaveSim's own non-causal bound, the compensated run's
+# future by fixed-point iteration: --set predict.oracle_record=closed_loop

@@ -167,7 +167,7 @@ FAITHFUL_CASE1 = CASE1.parents[1] / "paper-faithful" / "case1.yaml"
 def test_closed_loop_oracle_passes_call_a_python_controller_one_at_a_time():
     # predict.oracle_record: closed_loop runs the closed loop in passes (sim/oracle_record.h),
     # each calling the controller; one PI object shared by them must see one pass at a time
-    sets = dict(SETS, duration_s=20)
+    sets = dict(SETS, duration_s=20, **{"predict.oracle_record": "closed_loop"})
     runs = []
     for _ in range(3):
         model = heavesim.Model.from_yaml(FAITHFUL_CASE1, overrides=sets, controller=PI(20.0, 100.0))

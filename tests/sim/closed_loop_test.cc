@@ -59,14 +59,15 @@ TEST(ClosedLoopTest, MptpWithOracleCompensatesAFeasibleCase1) {
 }
 
 TEST(ClosedLoopTest, FaithfulCase1CompensatesWithEveryController) {
-  // the faithful reading (scenarios/README.md): limits on W~, a drive sized by the rule,
-  // the oracle reading the compensated run's future. The reference then never asks for
-  // more than the drive gives, and every controller must remove nearly all of the load's
-  // heave; the host measures |W~| <= 1 m/s for the MPTPs and the speed cap for all.
-  // A floor, not the measured values (README.md's faithful table: 99.2-99.98 %): 99 % is
-  // std(d) <= 7.5 mm of std(h) = 0.75 m.
+  // the faithful reading (scenarios/README.md): limits on W~, a drive sized by the rule;
+  // with the oracle reading the compensated run's future (HeaveSim's bound) the reference
+  // never asks for more than the drive gives, and every controller must remove nearly all
+  // of the load's heave; the host measures |W~| <= 1 m/s for the MPTPs and the speed cap
+  // for all. A floor, not the measured values (README.md's bound table: 99.2-99.98 %):
+  // 99 % is std(d) <= 7.5 mm of std(h) = 0.75 m.
   for (const char* controller : {"pi", "adrc", "mptp", "pso-mptp", "mpc"}) {
-    const auto j = RunAndRead(Case1({std::string("control.controller=") + controller}, "paper-faithful"),
+    const auto j = RunAndRead(Case1({std::string("control.controller=") + controller, "predict.oracle_record=closed_loop"},
+                                    "paper-faithful"),
                               std::string("faithful_") + controller);
     const auto& c = j["compensation"];
     EXPECT_EQ(c["predictor"], "oracle");

@@ -18,7 +18,9 @@ namespace heavesim {
 namespace {
 
 Scenario FaithfulCase1(double duration_s, const std::vector<std::string>& sets) {
-  std::vector<std::string> all = {"duration_s=" + std::to_string(duration_s)};
+  // the closed-loop record: HeaveSim's bound, which the faithful cases offer beside the
+  // paper's passive one (README.md, "HeaveSim's bound")
+  std::vector<std::string> all = {"duration_s=" + std::to_string(duration_s), "predict.oracle_record=closed_loop"};
   all.insert(all.end(), sets.begin(), sets.end());
   ScenarioLoad load = LoadScenario(std::string(HEAVESIM_SOURCE_DIR) + "/scenarios/paper-faithful/case1.yaml", all);
   if (!load.ok()) throw std::runtime_error(load.errors.front().Format());
@@ -48,7 +50,7 @@ TEST(OracleRecordTest, ThePassesConvergeOnTheRunsOwnFuture) {
   for (const char* controller : {"mptp", "mpc"}) {
     const Scenario s = FaithfulCase1(30.0, {std::string("control.controller=") + controller,
                                             "predict.oracle_iterations=3"});
-    ASSERT_EQ(s.predict.oracle_record, OracleRecord::kClosedLoop);  // as the faithful case ships
+    ASSERT_EQ(s.predict.oracle_record, OracleRecord::kClosedLoop);
     const auto model = CompileModel(s);
     ASSERT_TRUE(model->oracle_record);
     const OracleRecordReport r = ReportOraclePasses(*model);
