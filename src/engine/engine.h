@@ -128,6 +128,17 @@ class Engine {
   bool has_drum() const;
   /// Advances one fixed step of EngineDef::time_step_s.
   void Step();
+  /// State set from outside between steps (engine_set.cc): each goes into the Bullet
+  /// bodies and the state is read back, so the next Step starts from it. The hull's pose
+  /// carries the crane with it and keeps the rope's direction and length in the world
+  /// (the load moves with the boom tip); its twist keeps the rope's rates relative to the
+  /// hull. SetPaidOut pays the rope out to `length_m` at once, the load on it (a taut
+  /// rope, an elastic one stretched by the load's weight), the rope's rate kept.
+  /// Throws std::invalid_argument for a value that is not finite, a quaternion far from
+  /// unit norm, or a length that is not positive.
+  void SetHullPose(const Pose& pose);
+  void SetHullTwist(const Twist& twist);
+  void SetPaidOut(double length_m);
 
   const EngineState& state() const { return state_; }
   /// The bodies' coordinates and velocities, bit for bit, and what the next step reads
@@ -148,6 +159,7 @@ class Engine {
   std::unique_ptr<Impl> impl_;
   EngineState state_;
   void ReadState();
+  void ReadStateAfterSet();
   void ApplyLoadHydro();
   void ApplySeabedContact();
 };

@@ -1,0 +1,79 @@
+// Engine: state set from outside between steps (the Python module's Data setters).
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "engine/engine.h"
+#include "engine/engine_impl.h"
+
+namespace heavesim {
+
+namespace {
+
+void RequireFinite(const Vec3& v, const char* what) {
+  if (!v.allFinite()) throw std::invalid_argument(std::string(what) + " must be finite");
+}
+
+}  // namespace
+
+void Engine::ReadStateAfterSet() {
+  Impl& m = *impl_;
+  // what the last step measured stays: a set is not an acceleration (the next step's
+  // added-mass correction reads the hull's) and the tension is that step's (the
+  // payload's weight before the first)
+  const Vec3 acceleration = state_.hull_acceleration_mps2;
+  const double tension_N = state_.rope_tension_N;
+  m.previous_hull_velocity = FromBt(m.body->getBaseVel());
+  ReadState();
+  state_.hull_acceleration_mps2 = acceleration;
+  state_.rope_tension_N = tension_N;
+}
+
+void Engine::SetHullPose(const Pose& pose) {
+  Impl& m = *impl_;
+  btMultiBody& mb = *m.body;
+  RequireFinite(pose.position_m, "the hull's position");
+  const double norm = pose.orientation.norm();
+  if (!std::isfinite(norm) || std::abs(norm - 1.0) > 1e-6)
+    throw std::invalid_argument("the hull's orientation must be a unit quaternion, its norm is " + std::to_string(norm));
+  const Quat hull = pose.orientation.normalized();
+  // the rope link's world orientation (hull * joint) stays: its joint is hull-relative
+  const btScalar* jq = mb.getJointPosMultiDof(kRopeLink);
+  const Quat rope_world = state_.hull_cog.orientation * Quat(jq[3], jq[0], jq[1], jq[2]);
+  const Quat joint = (hull.conjugate() * rope_world).normalized();
+  const btScalar joint_xyzw[4] = {joint.x(), joint.y(), joint.z(), joint.w()};
+  mb.setBasePos(ToBt(pose.position_m));
+  mb.setWorldToBaseRot(ToBt(hull.conjugate()));
+  mb.setJointPosMultiDof(kRopeLink, joint_xyzw);
+  UpdateCachedTransforms(mb);
+  ReadStateAfterSet();
+}
+
+void Engine::SetHullTwist(const Twist& twist) {
+  Impl& m = *impl_;
+  btMultiBody& mb = *m.body;
+  RequireFinite(twist.linear_mps, "the hull's velocity");
+  RequireFinite(twist.angular_rad_s, "the hull's angular velocity");
+  mb.setBaseVel(ToBt(twist.linear_mps));
+  mb.setBaseOmega(ToBt(twist.angular_rad_s));
+  ReadStateAfterSet();
+}
+
+void Engine::SetPaidOut(double length_m) {
+  Impl& m = *impl_;
+  btMultiBody& mb = *m.body;
+  if (!std::isfinite(length_m) || !(length_m > 0.0))
+    throw std::invalid_argument("the paid-out rope length must be finite and > 0, got " + std::to_string(length_m));
+  // the load where the constructor puts it for this length (engine.cc)
+  const double stretch = m.def.rope_axial_stiffness_N > 0.0
+                             ? m.def.payload_mass_kg * m.def.gravity_mps2 * length_m / m.def.rope_axial_stiffness_N
+                             : 0.0;
+  mb.setJointPos(kLoadLink, length_m + stretch);
+  if (m.drum) m.drum->length_m = length_m;
+  m.winch_length_m = length_m;
+  if (m.winch) m.winch->SetTarget(length_m, m.winch_rate_mps);
+  UpdateCachedTransforms(mb);
+  ReadStateAfterSet();
+}
+
+}  // namespace heavesim
