@@ -17,7 +17,8 @@ pybind11_add_module(_heavesim MODULE NO_EXTRAS ${binding_sources})
 target_link_libraries(_heavesim PRIVATE heavesim_sim heavesim_campaign)
 heavesim_pch(_heavesim HEADERS ${HEAVESIM_PCH_LIBRARY} <pybind11/pybind11.h> <pybind11/stl.h> <pybind11/numpy.h>)
 # campaign() starts `heavesim campaign-case` for each case: the command line of this build
-target_compile_definitions(_heavesim PRIVATE HEAVESIM_PYTHON_CLI_BINARY="$<TARGET_FILE:heavesim>")
+target_compile_definitions(_heavesim PRIVATE HEAVESIM_PYTHON_CLI_BINARY="$<TARGET_FILE:heavesim>"
+                                             HEAVESIM_VERSION="${PROJECT_VERSION}")
 add_dependencies(_heavesim heavesim)
 set_target_properties(_heavesim PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${HEAVESIM_PYTHON_DIR}/heavesim)
 

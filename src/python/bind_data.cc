@@ -59,8 +59,8 @@ void BindData(py::module_& m) {
   py::register_exception<PluginError>(m, "PluginError", PyExc_RuntimeError);
   py::register_exception<StateError>(m, "StateError", PyExc_ValueError);
 
-  py::class_<PyData>(m, "Data", "The changing state of a run made from a Model (which it keeps alive).")
-      .def(py::init([](const PyModel& model) {
+  py::class_<PyData> data(m, "Data", "The changing state of a run made from a Model (which it keeps alive).");
+  data.def(py::init([](const PyModel& model) {
              // a new Data resets its Model's Python controller: not under a run using it
              InUse controller(model.controller_user.get(), nullptr, "Data");
              PyData d;
@@ -69,40 +69,55 @@ void BindData(py::module_& m) {
              d.data = std::make_unique<Data>(*model.model);
              return d;
            }),
-           py::arg("model"))
-      .def_property_readonly("time_s", [](const PyData& d) { return d.data->time_s(); })
-      .def_property_readonly("step", [](const PyData& d) { return d.data->step(); }, "physics steps taken")
+           py::arg("model"), "a run's state at t = 0 made from `model` (kept alive by the Data)")
+      .def_property_readonly("time_s", [](const PyData& d) { return d.data->time_s(); },
+                             "simulated time, s (step_count physics steps)")
+      .def_property_readonly("step_count", [](const PyData& d) { return d.data->step(); },
+                             "physics steps taken since t = 0")
       .def_property_readonly("hull_position_m", [](py::object self) { return View(E(self).hull_cog.position_m, self); },
                              "hull CoG, world frame (x east, y north, z up)")
       .def_property_readonly("hull_quaternion_wxyz",
                              [](const PyData& d) {
                                const Quat& q = E(d).hull_cog.orientation;
                                return Copy({q.w(), q.x(), q.y(), q.z()});
-                             })
+                             },
+                             "hull orientation, body to world, (w, x, y, z); a copy")
       .def_property_readonly("hull_roll_pitch_yaw_rad",
                              [](const PyData& d) {
                                const Vec3 rpy = RollPitchYaw(E(d).hull_cog.orientation);
                                return Copy({rpy.x(), rpy.y(), rpy.z()});
-                             })
-      .def_property_readonly("hull_velocity_mps", [](py::object self) { return View(E(self).hull_twist.linear_mps, self); })
+                             },
+                             "hull roll, pitch, yaw, rad (R = Rz(yaw) Ry(pitch) Rx(roll)); a copy")
+      .def_property_readonly("hull_velocity_mps", [](py::object self) { return View(E(self).hull_twist.linear_mps, self); },
+                             "hull CoG velocity, m/s")
       .def_property_readonly("hull_angular_velocity_rad_s",
-                             [](py::object self) { return View(E(self).hull_twist.angular_rad_s, self); })
-      .def_property_readonly("boom_tip_m", [](py::object self) { return View(E(self).boom_tip_m, self); })
-      .def_property_readonly("boom_tip_velocity_mps", [](py::object self) { return View(E(self).boom_tip_velocity_mps, self); })
-      .def_property_readonly("load_position_m", [](py::object self) { return View(E(self).load.position_m, self); })
-      .def_property_readonly("load_velocity_mps", [](py::object self) { return View(E(self).load_twist.linear_mps, self); })
-      .def_property_readonly("rope_length_m", [](const PyData& d) { return E(d).rope_length_m; }, "boom tip to load centre")
-      .def_property_readonly("rope_rate_mps", [](const PyData& d) { return E(d).rope_rate_mps; })
+                             [](py::object self) { return View(E(self).hull_twist.angular_rad_s, self); },
+                             "hull angular velocity, world frame, rad/s")
+      .def_property_readonly("boom_tip_m", [](py::object self) { return View(E(self).boom_tip_m, self); },
+                             "boom tip (hoisting point A), m")
+      .def_property_readonly("boom_tip_velocity_mps", [](py::object self) { return View(E(self).boom_tip_velocity_mps, self); },
+                             "boom tip velocity, m/s")
+      .def_property_readonly("load_position_m", [](py::object self) { return View(E(self).load.position_m, self); },
+                             "load centre, m")
+      .def_property_readonly("load_velocity_mps", [](py::object self) { return View(E(self).load_twist.linear_mps, self); },
+                             "load velocity, m/s")
+      .def_property_readonly("rope_length_m", [](const PyData& d) { return E(d).rope_length_m; }, "boom tip to load centre, m")
+      .def_property_readonly("rope_rate_mps", [](const PyData& d) { return E(d).rope_rate_mps; },
+                             "d rope_length_m / dt, m/s")
       .def_property_readonly("winch_length_m", [](const PyData& d) { return E(d).winch_length_m; },
-                             "rope paid out (unstretched)")
-      .def_property_readonly("winch_rate_mps", [](const PyData& d) { return E(d).winch_rate_mps; })
-      .def_property_readonly("rope_tension_N", [](const PyData& d) { return E(d).rope_tension_N; })
-      .def_property_readonly("alpha_rad", [](const PyData& d) { return Swing(d).alpha_rad; }, "inner swing angle (Formula 4)")
-      .def_property_readonly("beta_rad", [](const PyData& d) { return Swing(d).beta_rad; }, "outer swing angle")
+                             "rope paid out (unstretched), m")
+      .def_property_readonly("winch_rate_mps", [](const PyData& d) { return E(d).winch_rate_mps; },
+                             "the winch's pay-out rate, m/s")
+      .def_property_readonly("rope_tension_N", [](const PyData& d) { return E(d).rope_tension_N; },
+                             "rope tension at the last step, N")
+      .def_property_readonly("alpha_rad", [](const PyData& d) { return Swing(d).alpha_rad; }, "inner swing angle (Formula 4), rad")
+      .def_property_readonly("beta_rad", [](const PyData& d) { return Swing(d).beta_rad; }, "outer swing angle (Formula 4), rad")
       .def_property_readonly("motor_speed_rad_s", [](PyData& d) { return Telemetry(d, "motor_speed_rad_s"); },
                              "the drive's shaft speed (None without HeaveSim's drive)")
-      .def_property_readonly("i_d_A", [](PyData& d) { return Telemetry(d, "i_d_A"); })
-      .def_property_readonly("i_q_A", [](PyData& d) { return Telemetry(d, "i_q_A"); })
+      .def_property_readonly("i_d_A", [](PyData& d) { return Telemetry(d, "i_d_A"); },
+                             "the drive's d-axis current, A (None without HeaveSim's drive)")
+      .def_property_readonly("i_q_A", [](PyData& d) { return Telemetry(d, "i_q_A"); },
+                             "the drive's q-axis current, A (None without HeaveSim's drive)")
       .def_property_readonly("telemetry",
                              [](PyData& d) {
                                py::dict out;
@@ -160,26 +175,7 @@ void BindData(py::module_& m) {
       .def("__repr__", [](const PyData& d) {
         return "<heavesim.Data '" + d.model->scenario.name + "' step " + std::to_string(d.data->step()) + ">";
       });
-
-  m.def(
-      "step",
-      [](const PyModel& model, PyData& data, long n) {
-        RequireSameModel(model, data);
-        if (n < 0) throw py::value_error("step: n must be >= 0, got " + std::to_string(n));
-        InUse use(model.controller_user.get(), &data, "step");
-        const long stop = n > std::numeric_limits<long>::max() - data.data->step() ? std::numeric_limits<long>::max()
-                                                                                   : data.data->step() + n;
-        const RunOutcome outcome = RunReleased(*model.model, data, nullptr, stop);
-        if (outcome.faulted) {
-          data.fault = outcome.reason;
-          RaiseStop(outcome);
-        }
-      },
-      py::arg("model"), py::arg("data"), py::arg("n") = 1,
-      "n physics steps through the command line's Run (fault checks and statistics included), "
-      "with the GIL released; NumericalFault when the fault policy stops it, RopeParted when the rope parts, KeyboardInterrupt on Ctrl-C, "
-      "RuntimeError when the Data (or the Model's Python controller) is in use by another thread or by "
-      "the run in progress");
+  BindDataViews(data);
 }
 
 }  // namespace heavesim

@@ -117,12 +117,12 @@ void BindErrors(py::module_& m) {
   m.attr("NumericalFault") = g_numerical_fault;
 
   py::class_<Diagnostic>(m, "Diagnostic", "One problem in a scenario (line and column count from 1).")
-      .def_readonly("file", &Diagnostic::file)
-      .def_readonly("line", &Diagnostic::line)
-      .def_readonly("column", &Diagnostic::column)
-      .def_readonly("key", &Diagnostic::key)
-      .def_readonly("message", &Diagnostic::message)
-      .def("__str__", &Diagnostic::Format)
+      .def_readonly("file", &Diagnostic::file, "the scenario file")
+      .def_readonly("line", &Diagnostic::line, "line, from 1")
+      .def_readonly("column", &Diagnostic::column, "column, from 1")
+      .def_readonly("key", &Diagnostic::key, "the key's dotted path (rope.length_m)")
+      .def_readonly("message", &Diagnostic::message, "what is wrong")
+      .def("__str__", &Diagnostic::Format, "FILE:LINE:COLUMN: KEY: message, as heavesim validate prints it")
       .def("__repr__", [](const Diagnostic& d) { return "<Diagnostic " + d.Format() + ">"; });
 }
 
@@ -139,24 +139,31 @@ void BindModel(py::module_& m) {
           [](const std::string& path, const std::vector<std::string>& overrides, py::object controller) {
             return Compile(LoadScenario(path, overrides), std::move(controller));
           },
-          py::arg("path"), py::arg("overrides"), py::arg("controller"))
+          py::arg("path"), py::arg("overrides"), py::arg("controller"),
+          "the compiled scenario file `path` (Model.from_yaml's C++ side: overrides as a.b=v strings)")
       .def_static(
           "_from_text",
           [](const std::string& text, const std::string& virtual_path, const std::vector<std::string>& overrides,
              py::object controller) {
             return Compile(LoadScenarioFromString(text, virtual_path, overrides), std::move(controller));
           },
-          py::arg("text"), py::arg("virtual_path"), py::arg("overrides"), py::arg("controller"))
-      .def_property_readonly("name", [](const PyModel& m) { return S(m).name; })
-      .def_property_readonly("source_path", [](const PyModel& m) { return S(m).source_path; })
-      .def_property_readonly("content_hash", [](const PyModel& m) { return S(m).content_hash; })
+          py::arg("text"), py::arg("virtual_path"), py::arg("overrides"), py::arg("controller"),
+          "the compiled scenario `text`, named `virtual_path` in errors (Model.from_dict's C++ side)")
+      .def_property_readonly("name", [](const PyModel& m) { return S(m).name; }, "the scenario's name")
+      .def_property_readonly("source_path", [](const PyModel& m) { return S(m).source_path; },
+                             "the scenario file it was loaded from (\"<dict>\" for from_dict)")
+      .def_property_readonly("content_hash", [](const PyModel& m) { return S(m).content_hash; },
+                             "hash of the resolved scenario (summary.json's scenario_hash)")
       .def_property_readonly("resolved_yaml", [](const PyModel& m) { return S(m).resolved_yaml; },
                              "the merged scenario text (extends and overrides applied)")
-      .def_property_readonly("seed", [](const PyModel& m) { return S(m).seed; })
-      .def_property_readonly("duration_s", [](const PyModel& m) { return S(m).duration_s; })
-      .def_property_readonly("physics_dt_s", [](const PyModel& m) { return m.model->rates.physics_dt_s; })
-      .def_property_readonly("total_steps", [](const PyModel& m) { return m.model->rates.total_steps; })
-      .def_property_readonly("control_period_s", [](const PyModel& m) { return S(m).control.period_s; })
+      .def_property_readonly("seed", [](const PyModel& m) { return S(m).seed; }, "the scenario's seed (sea and sensors)")
+      .def_property_readonly("duration_s", [](const PyModel& m) { return S(m).duration_s; }, "the run's length, s")
+      .def_property_readonly("physics_dt_s", [](const PyModel& m) { return m.model->rates.physics_dt_s; },
+                             "the physics step, s")
+      .def_property_readonly("total_steps", [](const PyModel& m) { return m.model->rates.total_steps; },
+                             "physics steps in duration_s")
+      .def_property_readonly("control_period_s", [](const PyModel& m) { return S(m).control.period_s; },
+                             "the position loop's period T, s")
       .def_property_readonly("control_every", [](const PyModel& m) { return m.model->rates.control_every; },
                              "physics steps per control period")
       .def_property_readonly("output_every", [](const PyModel& m) { return m.model->rates.output_every; },
@@ -170,7 +177,8 @@ void BindModel(py::module_& m) {
                                if (c.mode == WinchMode::kPlugin) return "plugin";
                                if (c.controller.external) return "python";
                                return ControllerKindName(c.controller.kind);
-                             })
+                             },
+                             "the position loop: none (passive), plugin, python, or a built-in kind (pi, adrc, ...)")
       .def_property_readonly("rope_per_motor_rad",
                              [](const PyModel& m) { return RopePerMotorRadian(S(m).drive.winch); },
                              "r / G: metres of rope per radian of the motor shaft (the drive's drum and gearbox)")
@@ -191,6 +199,10 @@ void BindModel(py::module_& m) {
                                return py::float_(m.model->passive->stats().load_error_m.stddev());
                              },
                              "std(h) of Formula 41 from the passive pre-run (driven runs; None otherwise)")
+      .def_property_readonly("body_names", [](const PyModel&) { return BodyNames(); },
+                             "the names Data.body takes")
+      .def_property_readonly("site_names", [](const PyModel&) { return SiteNames(); },
+                             "the names Data.site takes")
       .def("__repr__", [](const PyModel& m) {
         return "<heavesim.Model '" + S(m).name + "' " + std::to_string(S(m).duration_s) + " s>";
       });

@@ -16,7 +16,6 @@
 #include "sim/data.h"
 #include "sim/model.h"
 #include "sim/step.h"
-#include "sim/step.h"
 
 namespace heavesim {
 
@@ -90,6 +89,13 @@ void BindErrors(pybind11::module_& m);
 void BindModel(pybind11::module_& m);
 void BindData(pybind11::module_& m);
 void BindRun(pybind11::module_& m);
+void BindStep(pybind11::module_& m);
+void BindViews(pybind11::module_& m);
+/// data.body(name), data.site(name), data.rope, data.drive (bind_views.cc).
+void BindDataViews(pybind11::class_<PyData>& data);
+/// The names data.body and data.site take.
+std::vector<std::string> BodyNames();
+std::vector<std::string> SiteNames();
 
 }  // namespace heavesim
 

@@ -45,7 +45,8 @@ InUse::InUse(UserSlot* controller_user, PyData* data, const char* what) {
     RaiseInUse(std::string(what) + ": steps nested " + std::to_string(t_nested_steps) +
                " deep (a controller stepping a Data from inside its own call); at most " +
                std::to_string(kMaxNestedSteps));
-  if (data != nullptr && !data->broken.empty() && std::string(what) != "restore")
+  if (data != nullptr && !data->broken.empty() && std::string(what) != "restore" &&
+      std::string(what) != "reset")
     RaiseInUse(std::string(what) + ": " + data->broken +
                "; restore() a state save() gave, or make a new Data");
   if (data != nullptr) {

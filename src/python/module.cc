@@ -4,9 +4,13 @@
 
 PYBIND11_MODULE(_heavesim, m) {
   m.doc() = "HeaveSim's simulation core: Model, Data, step, run, compare (see heavesim/__init__.py)";
+  // the project's version (CMake's project(VERSION)), one place for the CLI and the module
+  m.attr("__version__") = HEAVESIM_VERSION;
   heavesim::BindErrors(m);
   heavesim::BindModel(m);
+  heavesim::BindViews(m);
   heavesim::BindData(m);
+  heavesim::BindStep(m);
   heavesim::BindController(m);
   heavesim::BindRun(m);
 }

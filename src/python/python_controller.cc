@@ -184,16 +184,16 @@ ControllerFactory MakePythonControllerFactory(py::object callable) {
 void BindController(py::module_& m) {
   py::class_<ControlInput>(m, "ControlInput",
                            "What a Python position loop gets once per control period (motor-shaft units).")
-      .def_readonly("time_s", &ControlInput::time_s)
-      .def_readonly("period_s", &ControlInput::period_s)
-      .def_readonly("motor_angle_rad", &ControlInput::motor_angle_rad)
-      .def_readonly("motor_speed_rad_s", &ControlInput::motor_speed_rad_s)
-      .def_readonly("drive_saturated", &ControlInput::drive_saturated)
-      .def_readonly("projection", &ControlInput::projection)
-      .def_readonly("reference_rad", &ControlInput::reference_rad)
-      .def_readonly("previous_command_rad_s", &ControlInput::previous_command_rad_s)
-      .def_readonly("speed_bound_rad_s", &ControlInput::speed_bound_rad_s)
-      .def_readonly("increment_bound_rad_s", &ControlInput::increment_bound_rad_s);
+      .def_readonly("time_s", &ControlInput::time_s, "time of this call, s")
+      .def_readonly("period_s", &ControlInput::period_s, "T: the time until the next call, s")
+      .def_readonly("motor_angle_rad", &ControlInput::motor_angle_rad, "theta_m(k), the measured motor angle, rad")
+      .def_readonly("motor_speed_rad_s", &ControlInput::motor_speed_rad_s, "the measured motor speed, rad/s")
+      .def_readonly("drive_saturated", &ControlInput::drive_saturated, "True when the drive met its voltage or current limit in the last period")
+      .def_readonly("projection", &ControlInput::projection, "c in (0, 1]: 1 when theta is the motor angle itself")
+      .def_readonly("reference_rad", &ControlInput::reference_rad, "theta_r(k .. k+Np), the reference over the horizon, rad (a read-only copy)")
+      .def_readonly("previous_command_rad_s", &ControlInput::previous_command_rad_s, "W(k-1), the last command, rad/s")
+      .def_readonly("speed_bound_rad_s", &ControlInput::speed_bound_rad_s, "|W| <= this, rad/s")
+      .def_readonly("increment_bound_rad_s", &ControlInput::increment_bound_rad_s, "|W - W(k-1)| <= this, rad/s");
   m.def(
       "limit_command",
       [](double candidate, double previous, double speed_bound, double increment_bound) {

@@ -32,7 +32,7 @@ def test_views_are_read_only_and_follow_the_data(passive):
     # the same array now shows the state 0.5 s later: the barge moved the boom tip
     assert not np.array_equal(before, tip)
     assert np.array_equal(tip, d.boom_tip_m)
-    assert d.step == 500 and d.time_s == pytest.approx(0.5, abs=1e-12)
+    assert d.step_count == 500 and d.time_s == pytest.approx(0.5, abs=1e-12)
     # the rope is the distance from the boom tip to the load centre (independent check)
     assert d.rope_length_m == pytest.approx(np.linalg.norm(load - tip), rel=1e-9)
     q = d.hull_quaternion_wxyz
@@ -52,7 +52,7 @@ def test_a_view_keeps_its_data_alive(passive):
 def same_state(a, b):
     """Every column of the present row and the velocities equal to the bit (the saved
     bytes themselves hold wall-clock timings and struct padding, so they may differ)."""
-    assert a.step == b.step
+    assert a.step_count == b.step_count
     assert a.sample() == b.sample()
     for name in ("hull_velocity_mps", "hull_angular_velocity_rad_s", "load_velocity_mps", "boom_tip_velocity_mps"):
         assert np.array_equal(getattr(a, name), getattr(b, name)), name
@@ -86,13 +86,13 @@ def test_checkpoint_resumes_exactly(driven):
     state = half.save()
     resumed = heavesim.Data(driven)
     resumed.restore(state)
-    assert resumed.step == 500
+    assert resumed.step_count == 500
     heavesim.step(driven, resumed, 500)
     assert same_state(resumed, straight)
     c = half.copy()
     heavesim.step(driven, c, 500)
     assert same_state(c, straight)
-    assert half.step == 500  # the copy is independent
+    assert half.step_count == 500  # the copy is independent
 
 
 def test_wrong_model_and_bad_state_are_refused(passive, driven):
@@ -125,7 +125,7 @@ def test_step_releases_the_gil(passive):
     # the GIL; holding it, the step would have to end (and "end" be set) first
     during_step = "end" not in times
     t.join()
-    assert d.step == n
+    assert d.step_count == n
     assert during_step
 
 

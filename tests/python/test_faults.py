@@ -26,7 +26,7 @@ def test_step_raises(controller):
     with pytest.raises(heavesim.NumericalFault) as e:
         heavesim.step(model, data, model.total_steps)
     assert e.value.reason and str(e.value) == e.value.reason
-    assert data.step < model.total_steps
+    assert data.step_count < model.total_steps
 
 
 @pytest.mark.parametrize("controller", ["none", "pi"])
@@ -105,7 +105,7 @@ def test_a_parted_rope_is_rope_parted_not_a_numerical_fault(tmp_path, heavesim_b
     data = heavesim.Data(model)
     with pytest.raises(heavesim.RopeParted):
         heavesim.step(model, data, model.total_steps)
-    assert data.step < model.total_steps
+    assert data.step_count < model.total_steps
 
 
 def test_compare_returns_a_parted_rope_as_a_cell_of_its_table(tmp_path):

@@ -54,7 +54,7 @@ def test_objects_made_without_init_raise():
         print("raised", len(calls))
         # the real objects still work beside them
         heavesim.step(model, data, 10)
-        assert data.step == 10
+        assert data.step_count == 10
     """))
     assert "raised" in out
 
@@ -166,8 +166,8 @@ def test_a_data_in_use_by_one_thread_raises_in_another():
         assert None not in seen.values(), seen
         # the worker's run went on undisturbed: the state of one thread's steps
         alone = heavesim.Data(model)
-        heavesim.step(model, alone, data.step)
-        assert data.step >= steps and alone.sample() == data.sample()
+        heavesim.step(model, alone, data.step_count)
+        assert data.step_count >= steps and alone.sample() == data.sample()
         print("refused", sorted(seen))
     """))
     assert "refused ['copy', 'read', 'restore', 'step']" in out

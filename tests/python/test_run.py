@@ -83,4 +83,4 @@ def test_a_fault_stops_the_run_as_the_cli_does(tmp_path, heavesim_binary):
     data = heavesim.Data(model)
     with pytest.raises(heavesim.NumericalFault):
         heavesim.step(model, data, model.total_steps)
-    assert data.step == summary["steps"]
+    assert data.step_count == summary["steps"]

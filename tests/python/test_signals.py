@@ -29,12 +29,12 @@ try:
     print("returned", flush=True)
 except KeyboardInterrupt:
     took = time.monotonic() - start
-    print("interrupted", took, data.step, flush=True)
+    print("interrupted", took, data.step_count, flush=True)
 # the Data is a whole step's, a Python controller's too (the signal is taken between
 # steps, not inside its call): its clock agrees, and it goes on exactly as a Data never stopped
-assert abs(data.time_s - data.step * model.physics_dt_s) < 1e-9
+assert abs(data.time_s - data.step_count * model.physics_dt_s) < 1e-9
 alone = heavesim.Data(model)
-heavesim.step(model, alone, data.step)
+heavesim.step(model, alone, data.step_count)
 heavesim.step(model, data, 250)
 heavesim.step(model, alone, 250)
 assert alone.sample() == data.sample()

@@ -16,34 +16,41 @@ import json
 import os
 
 from heavesim._heavesim import (  # noqa: F401  (the public names)
+    BodyView,
     ControlInput,
     Data,
     Diagnostic,
+    DriveView,
     Model,
     NumericalFault,
     PluginError,
     RopeParted,
+    RopeView,
     ScenarioError,
+    SiteView,
     StateError,
+    __version__,
     ce_percent,
     limit_command,
+    reset,
     run,
     step,
+    step_many,
     timeseries_columns,
 )
 from heavesim._heavesim import _HEAVESIM_BINARY, _campaign, _compare
 from heavesim._scenario_text import override_strings, to_yaml
 
 __all__ = [
-    "ControlInput", "Data", "Diagnostic", "Model", "NumericalFault", "PluginError", "RopeParted", "ScenarioError",
-    "StateError", "campaign", "ce_percent", "compare", "limit_command", "run", "step", "timeseries_columns",
-    "to_yaml",
+    "ALL_CONTROLLERS", "BodyView", "ControlInput", "Data", "Diagnostic", "DriveView", "Model", "NumericalFault",
+    "PluginError", "RopeParted", "RopeView", "ScenarioError", "SiteView", "StateError", "__version__", "campaign",
+    "ce_percent", "compare", "limit_command", "reset", "run", "step", "step_many", "timeseries_columns", "to_yaml",
 ]
 
 ALL_CONTROLLERS = ("pi", "adrc", "mptp", "pso-mptp", "mpc")
 
 
-def _from_yaml(cls, path, overrides=None, controller=None):
+def from_yaml(cls, path, overrides=None, controller=None):
     """Loads a scenario file, validated exactly as `heavesim run` validates it.
 
     overrides: {"a.b": value}, the command line's --set a.b=value (value a Python value).
@@ -54,7 +61,7 @@ def _from_yaml(cls, path, overrides=None, controller=None):
     return cls._from_yaml(os.fspath(path), override_strings(overrides), controller)
 
 
-def _from_dict(cls, scenario, overrides=None, controller=None, base_dir=None):
+def from_dict(cls, scenario, overrides=None, controller=None, base_dir=None):
     """A scenario given as a dict, written as YAML and loaded like a file named
     "<dict>" (ScenarioError's .file); relative paths in it (extends, hull.mesh) resolve
     against base_dir, by default the working directory."""
@@ -67,8 +74,12 @@ def _from_dict(cls, scenario, overrides=None, controller=None, base_dir=None):
         raise
 
 
-Model.from_yaml = classmethod(_from_yaml)
-Model.from_dict = classmethod(_from_dict)
+# defined here, named as the methods they become: help(Model.from_yaml) shows from_yaml
+from_yaml.__qualname__ = "Model.from_yaml"
+from_dict.__qualname__ = "Model.from_dict"
+Model.from_yaml = classmethod(from_yaml)
+Model.from_dict = classmethod(from_dict)
+del from_yaml, from_dict
 
 
 def _fault(reason, result):

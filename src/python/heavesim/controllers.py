@@ -43,6 +43,7 @@ class PI:
         self.integral_rad_s = 0.0
 
     def reset(self):
+        """Zeroes the integral (Data(model) calls it at the run's start)."""
         self.integral_rad_s = 0.0
 
     def __call__(self, inp):
@@ -57,7 +58,9 @@ class PI:
         return w
 
     def save_state(self):
+        """The integral as 8 bytes, for a checkpoint (Data.save)."""
         return struct.pack("<d", self.integral_rad_s)
 
     def load_state(self, state):
+        """The integral back from save_state's bytes (Data.restore)."""
         (self.integral_rad_s,) = struct.unpack("<d", state)

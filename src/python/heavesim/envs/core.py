@@ -31,6 +31,7 @@ class Env:
     _np_random_seed = None
 
     def reset(self, *, seed=None, options=None):
+        """Reseeds np_random from `seed` (an int >= 0) when one is given, as gymnasium.Env.reset."""
         if seed is not None:
             self._np_random, self._np_random_seed = np_random(seed)
 
@@ -55,10 +56,12 @@ class Env:
 
     @property
     def unwrapped(self):
+        """The env itself (no wrappers here)."""
         return self
 
     def render(self):
+        """None: an env without render modes draws nothing."""
         return None
 
     def close(self):
-        pass
+        """Nothing to free."""

@@ -177,7 +177,7 @@ class HeaveCompensationEnv(_Base):
         reward = -(d * d) - self.action_penalty * (excess / self._action_bound) ** 2
         if abs((self._loop.last.reference_rad[0] - self._loop.last.motor_angle_rad) * self._r) > self.error_limit_m:
             terminated = True
-        truncated = not terminated and self.data.step >= self.model.total_steps
+        truncated = not terminated and self.data.step_count >= self.model.total_steps
         if terminated:
             reward -= self.termination_penalty
         if fault:
