@@ -29,5 +29,12 @@ foreach(f ${package_files})
   configure_file(${f} ${HEAVESIM_PYTHON_DIR}/${f} COPYONLY)
 endforeach()
 
+# heavesim._render: frames for the environment's rgb_array mode, an extension apart so that
+# `import heavesim` does not load OSMesa (src/python/frames/frames_module.cc says why);
+# in_use.cc for the checks every Data passes before C++ reads it
+pybind11_add_module(_render MODULE NO_EXTRAS frames/frames_module.cc in_use.cc)
+target_link_libraries(_render PRIVATE heavesim_sim heavesim_render)
+set_target_properties(_render PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${HEAVESIM_PYTHON_DIR}/heavesim)
+
 # one name for "the package is built" (tests/python, bench)
-add_custom_target(heavesim_python ALL DEPENDS _heavesim)
+add_custom_target(heavesim_python ALL DEPENDS _heavesim _render)

@@ -52,10 +52,11 @@ const std::map<std::string, std::vector<std::string>> kAllowed = {
     {"app",
      {"common", "sea", "hydro", "engine", "pendulum", "drive", "control", "predict", "sensors",
       "scenario", "plugin", "plot", "render", "sim", "campaign"}},
-    // the Python module (pybind11 is included only here)
+    // the Python module (pybind11 is included only here); render for the env's frames
+    // (src/python/frames/frames_module.cc, an extension of its own)
     {"python",
      {"common", "sea", "hydro", "engine", "pendulum", "drive", "control", "predict", "sensors",
-      "scenario", "plugin", "sim", "campaign"}},
+      "scenario", "plugin", "sim", "campaign", "render"}},
 };
 
 // The include prefixes of the plugin's ABI header, which belong to the plugin block.

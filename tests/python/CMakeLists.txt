@@ -13,7 +13,17 @@ set(suites
   python_in_use:test_in_use.py
   python_signals:test_signals.py
   python_faults:test_faults.py
-  python_restore_fuzz:test_restore_fuzz.py)
+  python_restore_fuzz:test_restore_fuzz.py
+  python_state:test_state.py)
+# gymnasium's env checker, only where gymnasium can be imported (it is not in Debian 12):
+# elsewhere the suite is not registered at all, so nothing skipped is counted as passing
+execute_process(COMMAND ${Python3_EXECUTABLE} -c "import gymnasium" RESULT_VARIABLE gymnasium_missing
+                OUTPUT_QUIET ERROR_QUIET)
+if(gymnasium_missing EQUAL 0)
+  list(APPEND suites python_gymnasium:test_gymnasium.py)
+else()
+  message(STATUS "gymnasium is not importable by ${Python3_EXECUTABLE}: python_gymnasium (env_checker) not run")
+endif()
 foreach(suite ${suites})
   string(REPLACE ":" ";" parts ${suite})
   list(GET parts 0 name)

@@ -197,3 +197,79 @@ def test_with_gymnasium_reset_goes_through_gymnasium_env(tmp_path):
     seeds, sea = out.stdout.split("] ")
     assert seeds + "]" == "[7, None]"
     assert int(sea) == int(np.random.default_rng(7).integers(1, 2**31 - 1))
+
+
+def test_action_shape_is_checked(env):
+    env.reset(seed=5)
+    for bad in (np.zeros(2), np.zeros((1, 1)), np.float64(0.1), [0.1, 0.2]):
+        with pytest.raises(ValueError, match=r"shape \(1,\)"):
+            env.step(bad)
+    env.step([0.1])  # a list of the box's shape is an action
+    env.step(np.zeros(1, dtype=np.float32))
+
+
+def test_metadata_and_render_modes():
+    assert HeaveCompensationEnv.metadata["render_modes"] == ["rgb_array"]
+    e = HeaveCompensationEnv(episode_s=0.2)
+    assert e.metadata["render_fps"] == pytest.approx(1.0 / e.model.control_period_s)
+    with pytest.raises(ValueError, match="off-screen"):
+        HeaveCompensationEnv(episode_s=0.2, render_mode="human")
+    with pytest.raises(ValueError, match="rgb_array"):
+        HeaveCompensationEnv(episode_s=0.2, render_mode="ansi")
+
+
+def test_no_display_is_named_when_human_is_asked():
+    code = ("import heavesim.envs as e\n"
+            "try:\n"
+            "    e.HeaveCompensationEnv(episode_s=0.1, render_mode='human')\n"
+            "except ValueError as x:\n"
+            "    print(x)\n")
+    env = {k: v for k, v in os.environ.items() if k not in ("DISPLAY", "WAYLAND_DISPLAY")}
+    out = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True, timeout=300)
+    assert "no display" in out.stdout and "rgb_array" in out.stdout, out.stdout + out.stderr
+
+
+def test_rgb_array_frames_from_the_osmesa_renderer():
+    e = HeaveCompensationEnv(episode_s=1.0, render_mode="rgb_array", render_size=(320, 180))
+    e.reset(seed=3)
+    first = e.render()
+    assert first.dtype == np.uint8 and first.shape == (180, 320, 3)
+    # a picture: sky above, sea below, not one colour
+    assert first.std() > 10 and not np.array_equal(first[5], first[-5])
+    for _ in range(40):
+        e.step(np.zeros(1))
+    later = e.render()
+    assert later.shape == first.shape and not np.array_equal(first, later)  # the sea moved
+    # a new episode (a new Model, a new sea) renders with the same renderer
+    e.reset(seed=4)
+    assert e.render().shape == (180, 320, 3)
+    # the same state, the same frame
+    e2 = HeaveCompensationEnv(episode_s=1.0, render_mode="rgb_array", render_size=(320, 180))
+    e2.reset(seed=4)
+    assert np.array_equal(e.render(), e2.render())
+
+
+def test_vector_env_is_its_envs_stepped_alone():
+    from heavesim.envs import HeaveCompensationVectorEnv
+
+    vec = HeaveCompensationVectorEnv(num_envs=3, episode_s=0.3)
+    assert vec.action_space.shape == (3, 1) and vec.observation_space.shape == (3, 5)
+    obs, infos = vec.reset(seed=10)
+    alone = [HeaveCompensationEnv(episode_s=0.3) for _ in range(3)]
+    alone_obs = [a.reset(seed=10 + i)[0] for i, a in enumerate(alone)]
+    assert np.array_equal(obs, np.stack(alone_obs))
+    assert list(infos["sea_seed"]) == [a.model.seed for a in alone]
+    rng = np.random.default_rng(0)
+    for k in range(29):
+        actions = rng.uniform(-0.3, 0.3, size=(3, 1))
+        obs, rewards, terminated, truncated, infos = vec.step(actions)
+        for i, a in enumerate(alone):
+            o, r, te, tr, _ = a.step(actions[i])
+            assert np.array_equal(obs[i], o) and rewards[i] == r and (terminated[i], truncated[i]) == (te, tr)
+    assert truncated.all()  # 0.3 s: the episode's end
+    # next-step autoreset: the step after the end resets, its action ignored
+    obs, rewards, terminated, truncated, infos = vec.step(np.zeros((3, 1)))
+    assert not terminated.any() and not truncated.any() and not rewards.any()
+    assert all(env.data.step_count == env.model.control_every for env in vec.envs)
+    with pytest.raises(ValueError, match=r"shape \(3, 1\)"):
+        vec.step(np.zeros(3))

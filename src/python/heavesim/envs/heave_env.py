@@ -34,10 +34,17 @@ Reward per step: -(d / 1 m)^2, d = z_load - z* the compensation error of Formula
 the end of the period, minus action_penalty * (excess / bound)^2 for an action outside
 the action box by `excess`, minus termination_penalty once when the episode terminates.
 Terminated: |tracking error| > error_limit_m, or the run's fault policy stopped it
-(NaN, rope tension, energy). Truncated: episode_s reached.
+(NaN, rope tension, energy) or the rope parted. Truncated: episode_s reached.
+
+Rendering: render_mode="rgb_array" makes render() return the frame of the present
+state, a uint8 array (height, width, 3), drawn off-screen by HeaveSim's own OSMesa
+renderer (render/, through heavesim._render), as `heavesim run --render` draws a run;
+metadata["render_fps"] is one frame per env step (1 / T). "human" is refused: HeaveSim
+draws off-screen only and opens no window (show the rgb_array frames yourself).
 """
 
 import math
+import os
 
 import numpy as np
 
@@ -72,21 +79,47 @@ class _AgentLoop:
     """The position loop the Model calls: records what it is given, returns the command."""
 
     def __init__(self):
+        """Holds W = 0 until the env sets a command."""
         self.command_rad_s = 0.0
         self.last = None
 
     def __call__(self, inp):
+        """Records the loop's input and returns the command the env set."""
         self.last = inp
         return self.command_rad_s
 
 
+RENDER_MODES = ("rgb_array",)
+
+
+def _check_render_mode(render_mode):
+    if render_mode is None or render_mode in RENDER_MODES:
+        return
+    if render_mode == "human":
+        display = os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")
+        where = "" if display else " (and this process has no display: DISPLAY and WAYLAND_DISPLAY are unset)"
+        raise ValueError("render_mode='human' is not offered: HeaveSim renders off-screen (OSMesa) and opens no "
+                         f"window{where}; use render_mode='rgb_array' and show the frames it returns")
+    raise ValueError(f"render_mode is None or one of {list(RENDER_MODES)}, got {render_mode!r}")
+
+
 class HeaveCompensationEnv(_Base):
-    metadata = {"render_modes": []}
+    """Active heave compensation as a Gymnasium environment: the agent is the drive's
+    position loop (the module's docstring has the action, observation, reward and
+    termination). Works with gymnasium (it subclasses gymnasium.Env) or without it."""
+
+    metadata = {"render_modes": list(RENDER_MODES), "render_fps": 100}
     render_mode = None
     spec = None
 
     def __init__(self, scenario=None, overrides=None, episode_s=20.0, action_mode="speed",
-                 error_limit_m=2.0, action_penalty=1.0, termination_penalty=100.0, base_dir=None):
+                 error_limit_m=2.0, action_penalty=1.0, termination_penalty=100.0, base_dir=None,
+                 render_mode=None, render_size=(640, 360), camera="side"):
+        _check_render_mode(render_mode)
+        self.render_mode = render_mode
+        self._render_size = (int(render_size[0]), int(render_size[1]))
+        self._camera = camera
+        self._renderer = None
         if action_mode not in ("speed", "increment"):
             raise ValueError(f"action_mode is 'speed' or 'increment', got {action_mode!r}")
         if not episode_s > 0:
@@ -112,6 +145,8 @@ class HeaveCompensationEnv(_Base):
             np.array([self.error_limit_m, speed, speed, self.model.speed_bound_mps, 1.0]),
             shape=(5,), dtype=np.float64)
         self._r = r
+        # one frame per env step
+        self.metadata = dict(type(self).metadata, render_fps=1.0 / self.model.control_period_s)
 
     def _compile(self, seed):
         scenario = dict(self._scenario, seed=int(seed))
@@ -130,7 +165,7 @@ class HeaveCompensationEnv(_Base):
         return {"time_s": self.data.time_s, "sea_seed": self.model.seed,
                 "load_error_m": self.data.sample()["load_error_m"], "rope_tension_N": self.data.rope_tension_N}
 
-    def reset(self, seed=None, options=None):
+    def reset(self, *, seed=None, options=None):
         """A new episode on a newly seeded sea: (observation, info). seed reseeds the
         env's generator, which draws the sea's seed; options={"sea_seed": n} names the
         sea itself (evaluation on a fixed sea) without drawing from the generator."""
@@ -156,25 +191,40 @@ class HeaveCompensationEnv(_Base):
         return self._observation(), self._info()
 
     def step(self, action):
-        """One control period: (observation, reward, terminated, truncated, info)."""
+        """One control period: (observation, reward, terminated, truncated, info).
+        action: shape (1,) (action_space.shape); another shape raises ValueError."""
+        excess = self._apply_action(action)
+        fault = None
+        try:
+            heavesim.step(self.model, self.data, self.model.control_every)
+        except (heavesim.NumericalFault, heavesim.RopeParted) as e:
+            fault = e.reason
+        return self._finish_step(excess, fault)
+
+    def _apply_action(self, action):
+        """Checks `action` and hands its command to the position loop; returns how far
+        it lies outside the action box (m/s)."""
         if self.data is None or self._done:
             raise RuntimeError("HeaveCompensationEnv.step: call reset() first (the episode is over)")
-        a = float(np.asarray(action, dtype=np.float64).reshape(-1)[0])
+        a = np.asarray(action, dtype=np.float64)
+        if a.shape != self.action_space.shape:
+            raise ValueError(f"action must have shape {self.action_space.shape} (action_space), got shape {a.shape}")
+        a = float(a[0])
         if not math.isfinite(a):
             raise ValueError(f"action must be finite, got {a}")
         clipped = min(max(a, -self._action_bound), self._action_bound)
-        excess = abs(a - clipped)
         command_mps = clipped if self.action_mode == "speed" else self._loop.last.previous_command_rad_s * self._r + clipped
         self._loop.command_rad_s = command_mps / self._r
-        terminated, fault = False, None
-        try:
-            heavesim.step(self.model, self.data, self.model.control_every)
-        except heavesim.NumericalFault as e:
-            terminated, fault = True, e.reason
+        return abs(a - clipped)
+
+    def _finish_step(self, excess, fault):
+        """The step's (observation, reward, terminated, truncated, info) once the period
+        has run; `fault` the reason the run stopped, or None."""
         obs = self._observation()
         info = self._info()
         d = info["load_error_m"]
         reward = -(d * d) - self.action_penalty * (excess / self._action_bound) ** 2
+        terminated = fault is not None
         if abs((self._loop.last.reference_rad[0] - self._loop.last.motor_angle_rad) * self._r) > self.error_limit_m:
             terminated = True
         truncated = not terminated and self.data.step_count >= self.model.total_steps
@@ -185,5 +235,20 @@ class HeaveCompensationEnv(_Base):
         self._done = terminated or truncated
         return obs, float(reward), terminated, truncated, info
 
+    def render(self):
+        """The present frame for render_mode "rgb_array": uint8 (height, width, 3) from
+        HeaveSim's OSMesa renderer; None when render_mode is None (as gymnasium.Env)."""
+        if self.render_mode is None:
+            return None
+        if self.data is None:
+            raise RuntimeError("HeaveCompensationEnv.render: call reset() first")
+        if self._renderer is None:
+            from heavesim import _render  # OSMesa is loaded only here
+
+            self._renderer = _render.FrameRenderer(self.model, self._render_size[0], self._render_size[1], self._camera)
+        return self._renderer.render(self.data)
+
     def close(self):
+        """Drops the episode's Data and the renderer."""
         self.data = None
+        self._renderer = None
