@@ -36,5 +36,10 @@ pybind11_add_module(_render MODULE NO_EXTRAS frames/frames_module.cc in_use.cc)
 target_link_libraries(_render PRIVATE heavesim_sim heavesim_render)
 set_target_properties(_render PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${HEAVESIM_PYTHON_DIR}/heavesim)
 
+# the stubs and the PEP 561 marker, beside the .py files
+foreach(f _heavesim.pyi _render.pyi py.typed)
+  configure_file(heavesim/${f} ${HEAVESIM_PYTHON_DIR}/heavesim/${f} COPYONLY)
+endforeach()
+
 # one name for "the package is built" (tests/python, bench)
 add_custom_target(heavesim_python ALL DEPENDS _heavesim _render)

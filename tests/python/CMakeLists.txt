@@ -14,7 +14,8 @@ set(suites
   python_signals:test_signals.py
   python_faults:test_faults.py
   python_restore_fuzz:test_restore_fuzz.py
-  python_state:test_state.py)
+  python_state:test_state.py
+  python_api:test_api.py)
 # gymnasium's env checker, only where gymnasium can be imported (it is not in Debian 12):
 # elsewhere the suite is not registered at all, so nothing skipped is counted as passing
 execute_process(COMMAND ${Python3_EXECUTABLE} -c "import gymnasium" RESULT_VARIABLE gymnasium_missing
