@@ -12,5 +12,6 @@ PYBIND11_MODULE(_heavesim, m) {
   heavesim::BindData(m);
   heavesim::BindStep(m);
   heavesim::BindController(m);
+  heavesim::BindHeldCommand(m);
   heavesim::BindRun(m);
 }

@@ -173,6 +173,7 @@ class PythonController final : public PositionController {
 }  // namespace
 
 ControllerFactory MakePythonControllerFactory(py::object callable) {
+  if (std::optional<ControllerFactory> held = MakeHeldCommandFactory(callable)) return *held;
   if (!PyCallable_Check(callable.ptr())) throw py::type_error("controller must be callable: controller(input) -> W");
   std::string name = CallableName(callable);
   std::shared_ptr<py::object> held = HoldWithGil(std::move(callable));

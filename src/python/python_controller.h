@@ -10,6 +10,8 @@
 
 #include <pybind11/pybind11.h>
 
+#include <optional>
+
 #include "control/position_controller.h"
 
 namespace heavesim {
@@ -22,5 +24,10 @@ ControllerFactory MakePythonControllerFactory(pybind11::object callable);
 
 /// ControlInput, limit_command.
 void BindController(pybind11::module_& m);
+
+/// The factory of a heavesim.HeldCommand (held_command.cc), nullopt for any other object.
+std::optional<ControllerFactory> MakeHeldCommandFactory(const pybind11::object& controller);
+/// HeldCommand.
+void BindHeldCommand(pybind11::module_& m);
 
 }  // namespace heavesim

@@ -286,3 +286,35 @@ def test_step_many_with_python_controllers_matches_step():
     assert heavesim.step_many(models2, together, 300) == [None, None]
     for a, b in zip(alone, together):
         assert np.array_equal(physics(a), physics(b))
+
+
+def test_held_command_is_the_python_loop_returning_the_same():
+    # a HeldCommand holding W and a Python callable returning W: the same run, and the
+    # same input recorded as the callable is given
+    seen = {}
+
+    def constant(inp):
+        seen["inp"] = inp
+        return 3.0
+
+    held = heavesim.HeldCommand()
+    assert not held.seen
+    with pytest.raises(ValueError, match="not run yet"):
+        held.motor_angle_rad
+    with pytest.raises(ValueError, match="finite"):
+        held.command_rad_s = math.nan
+    held.command_rad_s = 3.0
+    over = {"duration_s": 1, "control.controller": "pi"}
+    a = heavesim.Model.from_yaml(CASE1, overrides=over, controller=held)
+    b = heavesim.Model.from_yaml(CASE1, overrides=over, controller=constant)
+    da, db = heavesim.Data(a), heavesim.Data(b)
+    heavesim.step(a, da, 250)
+    heavesim.step(b, db, 250)
+    assert np.array_equal(physics(da), physics(db)) and da.sample() == db.sample()
+    inp = seen["inp"]
+    assert held.seen and held.time_s == inp.time_s and held.motor_angle_rad == inp.motor_angle_rad
+    assert held.reference_rad == list(inp.reference_rad)
+    assert held.previous_command_rad_s == inp.previous_command_rad_s
+    assert held.speed_bound_rad_s == inp.speed_bound_rad_s
+    with pytest.raises(heavesim.PluginError):  # its agent's state is not in it
+        da.save()

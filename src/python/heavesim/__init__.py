@@ -21,6 +21,7 @@ from heavesim._heavesim import (  # noqa: F401  (the public names)
     Data,
     Diagnostic,
     DriveView,
+    HeldCommand,
     Model,
     NumericalFault,
     PluginError,
@@ -42,7 +43,7 @@ from heavesim._heavesim import _HEAVESIM_BINARY, _campaign, _compare
 from heavesim._scenario_text import override_strings, to_yaml
 
 __all__ = [
-    "ALL_CONTROLLERS", "BodyView", "ControlInput", "Data", "Diagnostic", "DriveView", "Model", "NumericalFault",
+    "ALL_CONTROLLERS", "BodyView", "ControlInput", "Data", "Diagnostic", "DriveView", "HeldCommand", "Model", "NumericalFault",
     "PluginError", "RopeParted", "RopeView", "ScenarioError", "SiteView", "StateError", "__version__", "campaign",
     "ce_percent", "compare", "limit_command", "reset", "run", "step", "step_many", "timeseries_columns", "to_yaml",
 ]

@@ -75,20 +75,6 @@ DEFAULT_SCENARIO = {
 }
 
 
-class _AgentLoop:
-    """The position loop the Model calls: records what it is given, returns the command."""
-
-    def __init__(self):
-        """Holds W = 0 until the env sets a command."""
-        self.command_rad_s = 0.0
-        self.last = None
-
-    def __call__(self, inp):
-        """Records the loop's input and returns the command the env set."""
-        self.last = inp
-        return self.command_rad_s
-
-
 RENDER_MODES = ("rgb_array",)
 
 
@@ -132,7 +118,9 @@ class HeaveCompensationEnv(_Base):
         self.error_limit_m = float(error_limit_m)
         self.action_penalty = float(action_penalty)
         self.termination_penalty = float(termination_penalty)
-        self._loop = _AgentLoop()
+        # the position loop: the action's command, held and read by C++ without the GIL
+        # (so that step_many's threads do not queue for it), and the loop's last input
+        self._loop = heavesim.HeldCommand()
         self.model = self._compile(seed=1)  # the spaces' bounds; validates the scenario now
         self.data = None
         r = self.model.rope_per_motor_rad
@@ -154,7 +142,7 @@ class HeaveCompensationEnv(_Base):
                                         base_dir=self._base_dir)
 
     def _observation(self):
-        inp = self._loop.last
+        inp = self._loop
         r, ref = self._r, inp.reference_rad
         rate = (ref[1] - ref[0]) / inp.period_s if len(ref) > 1 else 0.0
         obs = np.array([(ref[0] - inp.motor_angle_rad) * r, rate * r, inp.motor_speed_rad_s * r,
@@ -184,7 +172,6 @@ class HeaveCompensationEnv(_Base):
         self.model = self._compile(sea_seed)
         self.data = heavesim.Data(self.model)
         self._loop.command_rad_s = 0.0
-        self._loop.last = None
         # the first control period: the loop measures and holds the drum still
         heavesim.step(self.model, self.data, self.model.control_every)
         self._done = False
@@ -213,7 +200,7 @@ class HeaveCompensationEnv(_Base):
         if not math.isfinite(a):
             raise ValueError(f"action must be finite, got {a}")
         clipped = min(max(a, -self._action_bound), self._action_bound)
-        command_mps = clipped if self.action_mode == "speed" else self._loop.last.previous_command_rad_s * self._r + clipped
+        command_mps = clipped if self.action_mode == "speed" else self._loop.previous_command_rad_s * self._r + clipped
         self._loop.command_rad_s = command_mps / self._r
         return abs(a - clipped)
 
@@ -225,7 +212,7 @@ class HeaveCompensationEnv(_Base):
         d = info["load_error_m"]
         reward = -(d * d) - self.action_penalty * (excess / self._action_bound) ** 2
         terminated = fault is not None
-        if abs((self._loop.last.reference_rad[0] - self._loop.last.motor_angle_rad) * self._r) > self.error_limit_m:
+        if abs((self._loop.reference_rad[0] - self._loop.motor_angle_rad) * self._r) > self.error_limit_m:
             terminated = True
         truncated = not terminated and self.data.step_count >= self.model.total_steps
         if terminated:
