@@ -17,13 +17,57 @@ namespace py = pybind11;
 
 namespace heavesim {
 namespace {
+// a view's Data: the caster checks it was made by __init__ and is not in use elsewhere
+PyData& D(const py::object& data) { return data.cast<PyData&>(); }
+const EngineState& E(const py::object& data) { return D(data).data->engine_state(); }
+}  // namespace
+
+struct BodyView {
+  py::object data;
+  std::string name;
+  bool hull() const { return name == "hull"; }
+  const Pose& pose() const { return hull() ? E(data).hull_cog : E(data).load; }
+  const Twist& twist() const { return hull() ? E(data).hull_twist : E(data).load_twist; }
+  void RequireHull(const char* what) const {
+    if (!hull())
+      throw py::value_error(std::string("the load's ") + what +
+                            " follows the rope: set data.rope.paid_out_m, or the hull's pose or twist");
+  }
+};
+
+struct SiteView {
+  py::object data;
+  std::string name;
+};
+
+struct RopeView {
+  py::object data;
+};
+
+struct DriveView {
+  py::object data;
+};
+
+}  // namespace heavesim
+
+namespace pybind11::detail {
+// a view made without __init__ raises as every bound class does (python/bindings.h)
+template <>
+class type_caster<heavesim::BodyView> : public initialised_caster<heavesim::BodyView> {};
+template <>
+class type_caster<heavesim::SiteView> : public initialised_caster<heavesim::SiteView> {};
+template <>
+class type_caster<heavesim::RopeView> : public initialised_caster<heavesim::RopeView> {};
+template <>
+class type_caster<heavesim::DriveView> : public initialised_caster<heavesim::DriveView> {};
+}  // namespace pybind11::detail
+
+namespace heavesim {
+namespace {
 
 const std::vector<std::string> kBodies = {"hull", "load"};
 const std::vector<std::string> kSites = {"boom_tip"};
 
-// a view's Data: the caster checks it was made by __init__ and is not in use elsewhere
-PyData& D(const py::object& data) { return data.cast<PyData&>(); }
-const EngineState& E(const py::object& data) { return D(data).data->engine_state(); }
 
 py::array ReadOnly(py::array a) {
   py::detail::array_proxy(a.ptr())->flags &= ~py::detail::npy_api::NPY_ARRAY_WRITEABLE_;
@@ -55,32 +99,6 @@ void Set(const py::object& data, F&& apply) {
   InUse use(nullptr, &d, "set");
   apply(d);
 }
-
-struct BodyView {
-  py::object data;
-  std::string name;
-  bool hull() const { return name == "hull"; }
-  const Pose& pose() const { return hull() ? E(data).hull_cog : E(data).load; }
-  const Twist& twist() const { return hull() ? E(data).hull_twist : E(data).load_twist; }
-  void RequireHull(const char* what) const {
-    if (!hull())
-      throw py::value_error(std::string("the load's ") + what +
-                            " follows the rope: set data.rope.paid_out_m, or the hull's pose or twist");
-  }
-};
-
-struct SiteView {
-  py::object data;
-  std::string name;
-};
-
-struct RopeView {
-  py::object data;
-};
-
-struct DriveView {
-  py::object data;
-};
 
 py::object TelemetryValue(PyData& d, const char* name) {
   if (!d.data->winch) return py::none();
@@ -254,8 +272,20 @@ void BindDataViews(py::class_<PyData>& data) {
             throw py::key_error("no site '" + name + "' (sites: " + Names(kSites) + ")");
           },
           py::arg("name"), "the site `name` (Model.site_names: boom_tip) as a SiteView; KeyError for another name")
-      .def_property_readonly("rope", [](py::object self) { return RopeView{self}; }, "the rope and winch, a RopeView")
-      .def_property_readonly("drive", [](py::object self) { return DriveView{self}; }, "the winch drive, a DriveView");
+      .def_property_readonly(
+          "rope",
+          [](py::object self) {
+            self.cast<PyData&>();
+            return RopeView{self};
+          },
+          "the rope and winch, a RopeView")
+      .def_property_readonly(
+          "drive",
+          [](py::object self) {
+            self.cast<PyData&>();
+            return DriveView{self};
+          },
+          "the winch drive, a DriveView");
 }
 
 std::vector<std::string> BodyNames() { return kBodies; }

@@ -10,6 +10,7 @@ from child import require_clean_exit, run_child
 def test_objects_made_without_init_raise():
     out = require_clean_exit(run_child("""
         from heavesim._heavesim import ControlInput
+        import heavesim._render
         model = heavesim.Model.from_yaml(CASE1, overrides={"duration_s": 1, "control.controller": "none"})
         data = heavesim.Data(model)
         bare_model = heavesim.Model.__new__(heavesim.Model)
@@ -21,7 +22,8 @@ def test_objects_made_without_init_raise():
 
         # every property and method of every bound class, on an instance without __init__
         calls = []
-        for cls in (heavesim.Model, heavesim.Data, heavesim.Diagnostic, ControlInput):
+        for cls in (heavesim.Model, heavesim.Data, heavesim.Diagnostic, ControlInput, heavesim.BodyView,
+                    heavesim.SiteView, heavesim.RopeView, heavesim.DriveView, heavesim.HeldCommand):
             bare = cls.__new__(cls)
             for name, attr in vars(cls).items():
                 if isinstance(attr, property):
@@ -41,6 +43,16 @@ def test_objects_made_without_init_raise():
             ("run(bare Data)", lambda: heavesim.run(model, bare_data)),
             ("ce_percent", lambda: heavesim.ce_percent(model, bare_data)),
             ("subclass without Data.__init__", lambda: Lazy().time_s),
+            ("Data.body", lambda: bare_data.body("hull")),
+            ("Data.site", lambda: bare_data.site("boom_tip")),
+            ("reset(bare Data)", lambda: heavesim.reset(model, bare_data)),
+            ("step_many(bare Data)", lambda: heavesim.step_many(model, [bare_data], 1)),
+            ("Model(controller=bare HeldCommand)", lambda: heavesim.Model.from_yaml(
+                CASE1, overrides={"duration_s": 1}, controller=heavesim.HeldCommand.__new__(heavesim.HeldCommand))),
+            ("FrameRenderer.render", lambda: heavesim._render.FrameRenderer.__new__(
+                heavesim._render.FrameRenderer).render(data)),
+            ("set on a bare BodyView", lambda: setattr(heavesim.BodyView.__new__(heavesim.BodyView),
+                                                       "position_m", [0, 0, 0])),
         ]
         assert len(calls) > 40, len(calls)
         for what, call in calls:

@@ -24,9 +24,8 @@
 namespace py = pybind11;
 
 namespace heavesim {
-namespace {
 
-render::Vec3d V(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
+inline render::Vec3d V(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
 
 class PyFrameRenderer {
  public:
@@ -103,8 +102,13 @@ class PyFrameRenderer {
   double slack_threshold_N_ = 0.0;
 };
 
-}  // namespace
 }  // namespace heavesim
+
+namespace pybind11::detail {
+// a FrameRenderer made without __init__ raises as every bound class does (python/bindings.h)
+template <>
+class type_caster<heavesim::PyFrameRenderer> : public initialised_caster<heavesim::PyFrameRenderer> {};
+}  // namespace pybind11::detail
 
 PYBIND11_MODULE(_render, m) {
   m.doc() = "HeaveSim's OSMesa renderer for Python: frames of a Data as RGB arrays (heavesim.envs' rgb_array)";

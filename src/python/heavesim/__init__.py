@@ -6,6 +6,9 @@ Gymnasium-style environment (heavesim.envs). Units are SI, names carry them.
     model = heavesim.Model.from_yaml("scenarios/paper/case1.yaml", overrides={"duration_s": 5})
     data = heavesim.Data(model)
     heavesim.step(model, data, n=100)       # 100 physics steps, GIL released
+    data.body("load").position_m            # state by name (numpy views that follow the Data)
+    data.body("hull").position_m = [0, 0, 3.5]   # set through the engine: the next step starts there
+    heavesim.reset(model, data)             # back to t = 0
     columns = heavesim.run(model)           # {column: numpy array}, timeseries.csv's columns
 
 docs/python.md has the rest. Build with the repository's CMake (the module is built by
