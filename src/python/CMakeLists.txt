@@ -17,7 +17,8 @@ pybind11_add_module(_heavesim MODULE NO_EXTRAS ${binding_sources})
 target_link_libraries(_heavesim PRIVATE heavesim_sim heavesim_campaign)
 heavesim_pch(_heavesim HEADERS ${HEAVESIM_PCH_LIBRARY} <pybind11/pybind11.h> <pybind11/stl.h> <pybind11/numpy.h>)
 # campaign() starts `heavesim campaign-case` for each case: the command line of this build
-target_compile_definitions(_heavesim PRIVATE HEAVESIM_PYTHON_CLI_BINARY="$<TARGET_FILE:heavesim>")
+target_compile_definitions(_heavesim PRIVATE HEAVESIM_PYTHON_CLI_BINARY="$<TARGET_FILE:heavesim>"
+                                             HEAVESIM_VERSION="${PROJECT_VERSION}")
 add_dependencies(_heavesim heavesim)
 set_target_properties(_heavesim PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${HEAVESIM_PYTHON_DIR}/heavesim)
 
@@ -28,5 +29,17 @@ foreach(f ${package_files})
   configure_file(${f} ${HEAVESIM_PYTHON_DIR}/${f} COPYONLY)
 endforeach()
 
+# heavesim._render: frames for the environment's rgb_array mode, an extension apart so that
+# `import heavesim` does not load OSMesa (src/python/frames/frames_module.cc says why);
+# in_use.cc for the checks every Data passes before C++ reads it
+pybind11_add_module(_render MODULE NO_EXTRAS frames/frames_module.cc in_use.cc)
+target_link_libraries(_render PRIVATE heavesim_sim heavesim_render)
+set_target_properties(_render PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${HEAVESIM_PYTHON_DIR}/heavesim)
+
+# the stubs and the PEP 561 marker, beside the .py files
+foreach(f _heavesim.pyi _render.pyi py.typed)
+  configure_file(heavesim/${f} ${HEAVESIM_PYTHON_DIR}/heavesim/${f} COPYONLY)
+endforeach()
+
 # one name for "the package is built" (tests/python, bench)
-add_custom_target(heavesim_python ALL DEPENDS _heavesim)
+add_custom_target(heavesim_python ALL DEPENDS _heavesim _render)
