@@ -93,12 +93,17 @@ void CheckStatistics(const RunStatistics& st) {
     CheckRunningStats(*r, "a statistic's samples");
   for (const RunningStats& r : st.load_error_by_window_m) CheckRunningStats(r, "a window's samples");
   const WinchLimitCounter& w = st.winch;
-  for (const long n : {w.periods, w.w_violations, w.dw_violations, w.w_over, w.dw_over, w.w_cap_violations, w.dw_cap_violations})
+  for (const long n : {w.periods, w.w_violations, w.dw_violations, w.w_over, w.dw_over, w.w_cap_violations,
+                       w.dw_cap_violations, w.increments})
     CheckCount(n, "a winch limit count");
   CheckFlag(w.has_length, "winch.has_length");
   CheckFlag(w.has_w, "winch.has_w");
   for (const long n : {st.drive.control_steps, st.drive.w_reported_violations, st.drive.dw_reported_violations})
     CheckCount(n, "a drive count");
+  // the sums of squares the rms figures are made of
+  for (const double v : {w.increment_rate_sq_sum_m2ps4, st.drive.current_sq_integral_A2s, st.drive.time_s,
+                         st.drive.command_increment_rate_sq_sum_m2ps4})
+    if (!(std::isfinite(v) && v >= 0.0)) throw StateError("saved state: a sum of squares is " + std::to_string(v));
 }
 
 double GetFinite(StateReader& r, const char* what) {

@@ -66,6 +66,9 @@ void WinchLimitCounter::AddTick(double length_m, double reference_m, double peri
       if (Violates(w - last_w_mps, lim.increment_cap_mps)) ++dw_cap_violations;
       peak_dw_mps = std::max(peak_dw_mps, std::abs(dw));
       peak_increment_mps = std::max(peak_increment_mps, std::abs(w - last_w_mps));
+      const double rate = (w - last_w_mps) / period_s;
+      ++increments;
+      increment_rate_sq_sum_m2ps4 += rate * rate;
     }
     last_w_mps = w;
     last_bounded_w_mps = bounded;
@@ -96,11 +99,15 @@ nlohmann::ordered_json WinchLimitCounter::Json(const WinchLimits& lim) const {
   j["dW_cap_violations"] = dw_cap_violations;
   j["speed_peak_mps"] = peak_speed_mps;
   j["increment_peak_mps"] = peak_increment_mps;
+  j["rms_dW_dt_mps2"] = increments ? std::sqrt(increment_rate_sq_sum_m2ps4 / double(increments)) : 0.0;
   return j;
 }
 
-DriveMetrics::DriveMetrics(const std::vector<std::string>& names, const WinchLimits& limits)
-    : names_(names), speed_max_(limits.command_speed_bound()), increment_max_(limits.command_increment_bound()) {
+DriveMetrics::DriveMetrics(const std::vector<std::string>& names, const WinchLimits& limits, double period_s)
+    : names_(names),
+      speed_max_(limits.command_speed_bound()),
+      increment_max_(limits.command_increment_bound()),
+      period_s_(period_s) {
   i_w_ = Index("speed_command_mps");
   i_dw_ = Index("speed_increment_mps");
   i_id_ = Index("i_d_A");
@@ -124,12 +131,17 @@ void DriveMetrics::Add(const std::vector<double>& v, bool control_due, double dt
     ++s.control_steps;
     if (i_w_ >= 0 && Over(at(i_w_), speed_max_)) ++s.w_reported_violations;
     if (i_dw_ >= 0 && Over(at(i_dw_), increment_max_)) ++s.dw_reported_violations;
+    const double command_rate = at(i_dw_) / period_s_;
+    s.command_increment_rate_sq_sum_m2ps4 += command_rate * command_rate;
     if (i_solve_ >= 0) {
       s.solve_sum += at(i_solve_);
       s.solve_worst = std::max(s.solve_worst, at(i_solve_));
     }
   }
-  s.peak_current = std::max(s.peak_current, std::hypot(at(i_id_), at(i_iq_)));
+  const double current = std::hypot(at(i_id_), at(i_iq_));
+  s.peak_current = std::max(s.peak_current, current);
+  s.current_sq_integral_A2s += current * current * dt_s;
+  s.time_s += dt_s;
   s.peak_voltage = std::max(s.peak_voltage, std::hypot(at(i_ud_), at(i_uq_)));
   s.peak_torque = std::max(s.peak_torque, std::abs(at(i_torque_)));
   const double p = at(i_power_);
@@ -150,6 +162,15 @@ nlohmann::ordered_json DriveMetrics::Json(const Sums& s) const {
   j["peak_power_kW"] = 1e-3 * s.peak_power;  // |electrical power|, motoring or regenerating
   j["electrical_energy_J"] = s.energy;
   j["regenerated_energy_J"] = s.regenerated;
+  // effort over the run: rms of |i_dq| in time, and the energy drawn from the bus
+  // (motoring power only; what regeneration returns is regenerated_energy_J) per minute
+  j["rms_current_A"] = s.time_s > 0 ? std::sqrt(s.current_sq_integral_A2s / s.time_s) : 0.0;
+  j["energy_per_min_kJ"] = s.time_s > 0 ? 1e-3 * (s.energy + s.regenerated) * 60.0 / s.time_s : 0.0;
+  // the controller's commanded rope acceleration, dW / T per control period (the rope's
+  // own, after the speed loop, is limits.rms_dW_dt_mps2)
+  if (i_dw_ >= 0)
+    j["rms_command_dW_dt_mps2"] =
+        s.control_steps ? std::sqrt(s.command_increment_rate_sq_sum_m2ps4 / double(s.control_steps)) : 0.0;
   return j;
 }
 

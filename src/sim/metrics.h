@@ -76,6 +76,10 @@ struct WinchLimitCounter {
   long w_cap_violations = 0, dw_cap_violations = 0;  // |W|, |dW| above the caps (1 + tolerance)
   double peak_w_mps = 0.0, peak_dw_mps = 0.0;          // of the bounded quantity
   double peak_speed_mps = 0.0, peak_increment_mps = 0.0;  // of W and dW themselves
+  // the rope's acceleration over each period, dW / T of W itself (the effort a rope
+  // speed change asks of the drive in both modes), for its rms
+  long increments = 0;
+  double increment_rate_sq_sum_m2ps4 = 0.0;
   double last_length_m = 0.0, last_reference_m = 0.0, last_w_mps = 0.0, last_bounded_w_mps = 0.0;
   bool has_length = false, has_w = false;
   /// At every control tick: the paid-out length and the true reference now.
@@ -92,9 +96,13 @@ class DriveMetrics {
     long control_steps = 0, w_reported_violations = 0, dw_reported_violations = 0;
     double peak_current = 0, peak_voltage = 0, peak_torque = 0, peak_power = 0, energy = 0, regenerated = 0;
     double solve_sum = 0, solve_worst = 0;
+    // the integral of |i_dq|^2 and the time it covers, for the rms current; the sum of
+    // the commanded (dW / T)^2 over the control periods, for its rms
+    double current_sq_integral_A2s = 0, time_s = 0, command_increment_rate_sq_sum_m2ps4 = 0;
   };
-  /// The reported W and dW are checked against limits.command_*_bound().
-  DriveMetrics(const std::vector<std::string>& telemetry_names, const WinchLimits& limits);
+  /// The reported W and dW are checked against limits.command_*_bound(); dW is per
+  /// control period `period_s`.
+  DriveMetrics(const std::vector<std::string>& telemetry_names, const WinchLimits& limits, double period_s);
   /// Every physics step; `control_due` marks a control period's first step.
   void Add(const std::vector<double>& telemetry, bool control_due, double dt_s, Sums& sums) const;
   nlohmann::ordered_json Json(const Sums& sums) const;
@@ -104,7 +112,7 @@ class DriveMetrics {
  private:
   int Index(const char* name) const;
   std::vector<std::string> names_;
-  double speed_max_, increment_max_;
+  double speed_max_, increment_max_, period_s_;
   int i_w_, i_dw_, i_id_, i_iq_, i_ud_, i_uq_, i_torque_, i_power_, i_solve_;
 };
 

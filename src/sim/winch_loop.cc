@@ -69,7 +69,7 @@ WinchLoop::WinchLoop(const Scenario& s, const RecordedReference* recorded, doubl
       heave_(Channel(s.sensors, HeaveNoiseSigma(s, passive_reference_std_m)), StreamKey(s.seed, streams::kSensorsHeave)),
       alpha_(Channel(s.sensors, DegToRad(s.sensors.angle_noise_sigma_deg)), StreamKey(s.seed, streams::kSensorsAlpha)),
       beta_(Channel(s.sensors, DegToRad(s.sensors.angle_noise_sigma_deg)), StreamKey(s.seed, streams::kSensorsBeta)),
-      metrics_(plugin_->telemetry_names(), HostLimits(s.control)),
+      metrics_(plugin_->telemetry_names(), HostLimits(s.control), s.control.period_s),
       control_every_(rates.control_every),
       dt_(rates.physics_dt_s),
       stretch_factor_(StaticStretchFactor(s)),
