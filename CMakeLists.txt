@@ -66,6 +66,9 @@ find_package(assimp REQUIRED)
 find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(Threads REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
+# Boost.Math, header-only: the Student t quantile of compare --seeds (sim/seed_statistics.cc)
+# and Brent's minimiser of tune (sim/tune.cc)
+find_package(Boost 1.74 REQUIRED)
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 include(cmake/precompiled_headers.cmake)
@@ -143,7 +146,8 @@ target_include_directories(heavesim_plugin PUBLIC ${CMAKE_SOURCE_DIR}/src/plugin
 add_library(heavesim_builtin_winch STATIC src/plugin/builtin/builtin_winch.cc)
 target_link_libraries(heavesim_builtin_winch PUBLIC heavesim_plugin heavesim_drive heavesim_control)
 heavesim_block(sim DEPS heavesim_sea heavesim_hydro heavesim_engine heavesim_pendulum heavesim_plugin heavesim_builtin_winch
-               heavesim_sensors heavesim_predict heavesim_scenario nlohmann_json::nlohmann_json Threads::Threads)
+               heavesim_sensors heavesim_predict heavesim_scenario nlohmann_json::nlohmann_json Threads::Threads
+               PRIVATE_DEPS Boost::headers)
 
 # campaigns: many runs of one scenario over axes of its keys, judged by criteria, run by
 # local workers or as Slurm job arrays

@@ -7,7 +7,7 @@ cd "$(dirname "$0")/.."
 packages=(
   build-essential cmake pkg-config
   libbullet-dev libbullet-extras-dev libeigen3-dev libassimp-dev libyaml-cpp-dev libcli11-dev
-  nlohmann-json3-dev libhdf5-dev libsleef-dev libpng-dev libosmesa6-dev ffmpeg libavcodec-dev libavformat-dev libswscale-dev
+  nlohmann-json3-dev libboost-dev libhdf5-dev libsleef-dev libpng-dev libosmesa6-dev ffmpeg libavcodec-dev libavformat-dev libswscale-dev
   gnuplot-nox libgtest-dev libgmock-dev libbenchmark-dev libmujoco-dev clang libclang-rt-14-dev
   slurmctld slurmd slurm-client
   python3-dev pybind11-dev python3-pybind11 python3-numpy python3-pandas python3-matplotlib python3-pytest

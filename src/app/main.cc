@@ -91,7 +91,17 @@ bool RefusePath(const char* option, const std::string& fault) {
 
 // Validates every scenario with every controller before running any of them.
 int RunCompareCommand(const std::vector<std::string>& paths, const std::string& controller_list,
-                      const std::vector<std::string>& sets, int jobs, const std::string& out_dir) {
+                      const std::vector<std::string>& sets, int jobs, const std::string& out_dir,
+                      const std::string& seeds_text) {
+  std::optional<SeedRange> seeds;
+  if (!seeds_text.empty()) {
+    std::string error;
+    seeds = ParseSeedRange(seeds_text, &error);
+    if (!seeds) {
+      std::cerr << "--seeds: " << error << "\n";
+      return kExitBadInput;
+    }
+  }
   std::vector<std::string> controllers;
   std::stringstream list(controller_list);
   for (std::string c; std::getline(list, c, ',');) {
@@ -108,17 +118,27 @@ int RunCompareCommand(const std::vector<std::string>& paths, const std::string& 
     for (const auto& c : controllers) {
       std::vector<std::string> with = sets;
       with.push_back("control.controller=" + c);
-      auto scenario = LoadOrReport(path, with);
-      if (!scenario) {
-        bad = true;
-        break;
+      // one run per seed: the seed draws the sea's phases and the sensors' noise alike
+      const std::uint64_t n = seeds ? seeds->count() : 1;
+      for (std::uint64_t k = 0; k < n && !bad; ++k) {
+        std::vector<std::string> seeded = with;
+        if (seeds) seeded.push_back("seed=" + std::to_string(seeds->first + k));
+        auto scenario = LoadOrReport(path, seeded);
+        if (!scenario) {
+          bad = true;
+          break;
+        }
+        std::optional<std::uint64_t> seed;
+        if (seeds) seed = seeds->first + k;
+        work.push_back({std::move(*scenario), c, seed});
       }
-      work.push_back({std::move(*scenario), c});
+      if (bad) break;
     }
+    if (bad) break;
   }
   if (bad) return kExitBadInput;
   ProgressBar bar("compare", "runs");
-  CompareOptions options{out_dir, jobs, [&](double done, double total) { bar.Update(done, total); }};
+  CompareOptions options{out_dir, jobs, [&](double done, double total) { bar.Update(done, total); }, seeds};
   const int code = RunCompare(work, options);
   std::ifstream table(out_dir + "/table.md");
   std::cout << table.rdbuf();
@@ -206,6 +226,10 @@ int main(int argc, char** argv) {
   compare->add_option("--set", sets, "override a key in every scenario: a.b=value (repeatable)");
   compare->add_option("--out", out_dir, "output directory")->required();
   compare->add_flag("--force", force, "overwrite an existing output directory");
+  std::string seeds_text;
+  compare->add_option("--seeds", seeds_text,
+                      "N (seeds 1..N) or a..b: every pair once per seed, mean CE with its 95 % interval");
+
 
   CampaignRequest campaign_request;
   campaign_request.jobs = jobs;
@@ -265,7 +289,7 @@ int main(int argc, char** argv) {
     if (case_cmd->parsed()) return RunCampaignCase(case_dir);
     if (compare->parsed()) {
       if (RefusePath("--out", OutputDirectoryFault(out_dir)) || RefuseExisting(out_dir, force)) return kExitBadInput;
-      return RunCompareCommand(compare_paths, controllers, sets, jobs, out_dir);
+      return RunCompareCommand(compare_paths, controllers, sets, jobs, out_dir, seeds_text);
     }
     std::optional<Checkpoint> checkpoint;
     if (run->parsed()) {

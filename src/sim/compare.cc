@@ -12,6 +12,8 @@
 #include <sstream>
 #include <thread>
 
+#include "sim/compare_seeds.h"
+#include "sim/parallel_for.h"
 #include "sim/pre_run.h"
 #include "sim/run.h"
 
@@ -38,18 +40,41 @@ struct JobResult {
   nlohmann::ordered_json summary;
 };
 
-// Runs task(i) for i in [0, n) on `workers` threads, each index once, in any order.
-void ParallelFor(std::size_t n, int workers, const std::function<void(std::size_t)>& task) {
-  std::atomic<std::size_t> next{0};
-  auto worker = [&] {
-    for (std::size_t i = next++; i < n; i = next++) task(i);
-  };
-  workers = std::max(1, std::min<int>(workers, static_cast<int>(n)));
-  std::vector<std::thread> pool;
-  for (int w = 1; w < workers; ++w) pool.emplace_back(worker);
-  worker();
-  for (auto& t : pool) t.join();
+}  // namespace
+
+// "command / rope"; a plugin without the speed_increment_mps channel has no command figure
+std::string DwCell(const nlohmann::ordered_json& figures) {
+  const std::string command =
+      figures.contains("rms_command_dW_dt_mps2") ? Fixed(figures["rms_command_dW_dt_mps2"].get<double>(), 2) : "-";
+  return command + " / " + Fixed(figures["rms_dW_dt_mps2"].get<double>(), 2);
 }
+
+namespace {
+
+// the effort table below the CE table: a row per run, in the jobs' order
+std::string EffortTable(const nlohmann::ordered_json& table) {
+  std::ostringstream md;
+  md << "\n## Effort\n\n"
+     << "Each run's drive effort from its summary.json (docs/comparisons.md): rms and peak motor current\n"
+     << "|i_dq|, peak electrical power, rms dW/dt per control period (the controller's command / the rope's,\n"
+     << "measured by the host), energy drawn from the bus per minute.\n\n"
+     << "| scenario | controller | rms current A | peak current A | peak power kW | rms dW/dt m/s^2 command / rope "
+        "| energy kJ/min |\n"
+     << "|---|---|---|---|---|---|---|\n";
+  for (const auto& row : table) {
+    md << "| " << row["scenario"].get<std::string>() << " | " << row["controller"].get<std::string>() << " |";
+    if (row["status"] != "ok" || !row.contains("rms_current_A")) {
+      md << " " << FailedCell(row) << " | | | | |\n";
+      continue;
+    }
+    md << " " << Fixed(row["rms_current_A"].get<double>(), 1) << " | " << Fixed(row["peak_current_A"].get<double>(), 1)
+       << " | " << Fixed(row["peak_power_kW"].get<double>(), 1) << " | " << DwCell(row) << " | "
+       << Fixed(row["energy_per_min_kJ"].get<double>(), 1) << " |\n";
+  }
+  return md.str();
+}
+
+}  // namespace
 
 std::string Fixed(double v, int digits) {
   char b[32];
@@ -57,8 +82,7 @@ std::string Fixed(double v, int digits) {
   return b;
 }
 
-// A run that did not finish, in its table cell: what stopped it and when, never a
-// partial CE (the pipe would end the cell early)
+// the pipe would end the cell early
 std::string FailedCell(const nlohmann::ordered_json& row) {
   const double t = row.value("stopped_at_s", 0.0);
   if (row["status"] == "rope_parted") {
@@ -74,7 +98,34 @@ std::string FailedCell(const nlohmann::ordered_json& row) {
   return "FAILED at " + Fixed(t, 1) + " s: " + reason;
 }
 
-}  // namespace
+nlohmann::ordered_json CompareRow(const std::string& s, const std::string& c, const nlohmann::ordered_json& sum) {
+  nlohmann::ordered_json row;
+  row["scenario"] = s;
+  row["controller"] = c;
+  row["status"] = sum.value("status", "failed");
+  if (sum.contains("reason")) row["reason"] = sum["reason"];
+  if (sum.contains("stopped_at_s")) row["stopped_at_s"] = sum["stopped_at_s"];
+  if (sum.contains("rope_parted")) row["rope_parted"] = sum["rope_parted"];
+  // the figures of a run that stopped early cover part of it: they are not its result
+  if (row["status"] == "ok" && sum.contains("compensation")) {
+    const auto& comp = sum["compensation"];
+    row["ce_percent"] = comp["ce_percent"];
+    row["ce_paper_literal_percent"] = comp["ce_paper_literal_percent"];
+    row["max_abs_d_m"] = comp["max_abs_d_m"];
+    row["W_violations"] = comp["limits"]["W_violations"];
+    row["dW_violations"] = comp["limits"]["dW_violations"];
+    row["peak_current_A"] = comp["drive"]["peak_current_A"];
+    row["rms_current_A"] = comp["drive"]["rms_current_A"];
+    row["peak_power_kW"] = comp["drive"]["peak_power_kW"];
+    if (comp["drive"].contains("rms_command_dW_dt_mps2"))
+      row["rms_command_dW_dt_mps2"] = comp["drive"]["rms_command_dW_dt_mps2"];
+    row["rms_dW_dt_mps2"] = comp["limits"]["rms_dW_dt_mps2"];
+    row["energy_per_min_kJ"] = comp["drive"]["energy_per_min_kJ"];
+  }
+  const double paper = PaperCe(s, c);
+  if (paper >= 0) row["paper_ce_percent"] = paper;
+  return row;
+}
 
 int RunCompare(const std::vector<CompareJob>& jobs, const CompareOptions& options) {
   EnsureDirectory(options.out_dir);
@@ -110,7 +161,8 @@ int RunCompare(const std::vector<CompareJob>& jobs, const CompareOptions& option
   std::mutex progress_mutex;
   ParallelFor(jobs.size(), options.jobs, [&](std::size_t i) {
     const CompareJob& job = jobs[i];
-    const auto run_dir = dir / SafeName(job.scenario.name) / SafeName(job.controller);
+    auto run_dir = dir / SafeName(job.scenario.name) / SafeName(job.controller);
+    if (job.seed) run_dir /= "seed-" + std::to_string(*job.seed);
     RunOptions run;
     run.out_dir = run_dir.string();
     run.passive = passive[key_of[i]];
@@ -130,42 +182,32 @@ int RunCompare(const std::vector<CompareJob>& jobs, const CompareOptions& option
   });
 
   // the tables, in the order the jobs were given
+  int status = 0;
+  for (const JobResult& r : results) {
+    if (r.exit_code == kExitRopeParted) {
+      if (status == 0) status = kExitRopeParted;
+    } else if (r.exit_code != 0) {
+      status = kExitNumericalFault;
+    }
+  }
+  if (options.seeds) {
+    std::vector<SeedRun> runs;
+    for (std::size_t i = 0; i < jobs.size(); ++i)
+      runs.push_back({jobs[i].scenario.name, jobs[i].controller, jobs[i].seed.value_or(jobs[i].scenario.seed),
+                      CompareRow(jobs[i].scenario.name, jobs[i].controller, results[i].summary)});
+    WriteSeedTables(runs, *options.seeds, options.out_dir);
+    return status;
+  }
   nlohmann::ordered_json table = nlohmann::ordered_json::array();
   std::vector<std::string> scenario_order, controller_order;
   std::map<std::pair<std::string, std::string>, std::size_t> index;
-  int status = 0;
   for (std::size_t i = 0; i < jobs.size(); ++i) {
     const auto& s = jobs[i].scenario.name;
     const auto& c = jobs[i].controller;
     if (std::find(scenario_order.begin(), scenario_order.end(), s) == scenario_order.end()) scenario_order.push_back(s);
     if (std::find(controller_order.begin(), controller_order.end(), c) == controller_order.end()) controller_order.push_back(c);
     index[{s, c}] = i;
-    const nlohmann::ordered_json& sum = results[i].summary;
-    nlohmann::ordered_json row;
-    row["scenario"] = s;
-    row["controller"] = c;
-    row["status"] = sum.value("status", "failed");
-    if (sum.contains("reason")) row["reason"] = sum["reason"];
-    if (sum.contains("stopped_at_s")) row["stopped_at_s"] = sum["stopped_at_s"];
-    if (sum.contains("rope_parted")) row["rope_parted"] = sum["rope_parted"];
-    // the figures of a run that stopped early cover part of it: they are not its result
-    if (row["status"] == "ok" && sum.contains("compensation")) {
-      const auto& comp = sum["compensation"];
-      row["ce_percent"] = comp["ce_percent"];
-      row["ce_paper_literal_percent"] = comp["ce_paper_literal_percent"];
-      row["max_abs_d_m"] = comp["max_abs_d_m"];
-      row["W_violations"] = comp["limits"]["W_violations"];
-      row["dW_violations"] = comp["limits"]["dW_violations"];
-      row["peak_current_A"] = comp["drive"]["peak_current_A"];
-    }
-    const double paper = PaperCe(s, c);
-    if (paper >= 0) row["paper_ce_percent"] = paper;
-    table.push_back(row);
-    if (results[i].exit_code == kExitRopeParted) {
-      if (status == 0) status = kExitRopeParted;
-    } else if (results[i].exit_code != 0) {
-      status = kExitNumericalFault;
-    }
+    table.push_back(CompareRow(s, c, results[i].summary));
   }
   WriteJson((dir / "table.json").string(), table);
 
@@ -198,6 +240,7 @@ int RunCompare(const std::vector<CompareJob>& jobs, const CompareOptions& option
     }
     md << "\n";
   }
+  md << EffortTable(table);
   WriteFileAtomically((dir / "table.md").string(), md.str());
   return status;
 }
