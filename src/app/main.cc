@@ -1,4 +1,4 @@
-// The heavesim command line: run, validate, size, forces, pendulum, compare, render, plot.
+// The heavesim command line: run, validate, size, forces, pendulum, compare, tune, render, plot.
 // Exit codes: 0 ok, 1 internal error, 2 bad input (scenario or usage), 3 numerical fault,
 // 4 the rope parted (a physical outcome: rope.mbl_N; sim/output.h).
 #include <CLI/CLI.hpp>
@@ -28,6 +28,7 @@
 #include "sim/checkpoint.h"
 #include "sim/run.h"
 #include "sim/sizing.h"
+#include "sim/tune.h"
 
 namespace heavesim {
 namespace {
@@ -145,6 +146,40 @@ int RunCompareCommand(const std::vector<std::string>& paths, const std::string& 
   return code;
 }
 
+// `heavesim tune`: the arguments checked, then the search; the fragment is written whole
+// once the search has found gains, or not at all.
+int RunTuneCommand(TuneRequest request, const std::string& seeds_text) {
+  ControllerKind kind;
+  if (!ParseControllerKind(request.controller, &kind)) {
+    std::cerr << "--controller: unknown controller '" << request.controller << "' (pi, adrc, mptp, pso-mptp, mpc)\n";
+    return kExitBadInput;
+  }
+  std::string error;
+  const auto seeds = ParseSeedRange(seeds_text, &error);
+  if (!seeds) {
+    std::cerr << "--seeds: " << error << "\n";
+    return kExitBadInput;
+  }
+  request.seeds = *seeds;
+  if (!request.fragment_path.empty() && RefusePath("--out", OutputFileFault(request.fragment_path)))
+    return kExitBadInput;
+  if (!LoadOrReport(request.scenario_path, request.sets)) return kExitBadInput;
+  ProgressBar bar("tune " + request.controller, "evaluations");
+  request.progress = [&](double done, double total) { bar.Update(done, total); };
+  const TuneResult r = Tune(request);
+  if (r.exit_code != 0) {
+    std::cerr << r.error;
+    return r.exit_code;
+  }
+  if (request.fragment_path.empty()) {
+    std::cout << r.fragment;
+  } else {
+    WriteFileAtomically(request.fragment_path, r.fragment);
+    std::cerr << "wrote " << request.fragment_path << "\n";
+  }
+  return 0;
+}
+
 }  // namespace
 }  // namespace heavesim
 
@@ -230,6 +265,16 @@ int main(int argc, char** argv) {
   compare->add_option("--seeds", seeds_text,
                       "N (seeds 1..N) or a..b: every pair once per seed, mean CE with its 95 % interval");
 
+  TuneRequest tune_request;
+  std::string tune_seeds = "1..5";
+  CLI::App* tune_cmd = app.add_subcommand(
+      "tune", "search a controller's gains on training seeds; write them as a scenario fragment");
+  tune_cmd->add_option("scenario", tune_request.scenario_path, "scenario YAML file")->required();
+  tune_cmd->add_option("--controller", tune_request.controller, "pi, adrc, mptp, pso-mptp or mpc")->required();
+  tune_cmd->add_option("--seeds", tune_seeds, "the training seeds: N (1..N) or a..b (default 1..5)");
+  tune_cmd->add_option("--out", tune_request.fragment_path, "the fragment FILE.yaml (default: standard output)");
+  tune_cmd->add_option("--jobs", jobs, "parallel runs (default: cores)")->check(CLI::PositiveNumber);
+  tune_cmd->add_option("--set", sets, "override a key in every run: a.b=value (repeatable)");
 
   CampaignRequest campaign_request;
   campaign_request.jobs = jobs;
@@ -287,6 +332,11 @@ int main(int argc, char** argv) {
       return RunCampaignCommand(campaign_request);
     }
     if (case_cmd->parsed()) return RunCampaignCase(case_dir);
+    if (tune_cmd->parsed()) {
+      tune_request.sets = sets;
+      tune_request.jobs = jobs;
+      return RunTuneCommand(tune_request, tune_seeds);
+    }
     if (compare->parsed()) {
       if (RefusePath("--out", OutputDirectoryFault(out_dir)) || RefuseExisting(out_dir, force)) return kExitBadInput;
       return RunCompareCommand(compare_paths, controllers, sets, jobs, out_dir, seeds_text);
