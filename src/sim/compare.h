@@ -22,14 +22,14 @@ namespace heavesim {
 struct CompareJob {
   Scenario scenario;       // already loaded with its controller set
   std::string controller;  // "pi", "adrc", "mptp", "pso-mptp"
-  std::optional<std::uint64_t> seed;  // the scenario's seed, when compare runs over seeds
+  std::optional<std::uint64_t> seed = std::nullopt;  // the scenario's seed, when compare runs over seeds
 };
 
 struct CompareOptions {
   std::string out_dir;
   int jobs = 1;
   ProgressFn progress;  // called with (jobs done, jobs total)
-  std::optional<SeedRange> seeds;  // set: the tables over seeds (every job has its seed)
+  std::optional<SeedRange> seeds = std::nullopt;  // set: the tables over seeds (every job has its seed)
 };
 
 /// The paper's CE (%) for case1..case8 and a controller, or a negative value if the

@@ -1,6 +1,6 @@
 // `heavesim compare --seeds` as a user runs it: a row per seed in each cell's per-seed
-// detail and their mean, a bad range refused; and compare without --seeds keeps its CE
-// table with the effort table after it.
+// detail and their mean, the same bytes on one or two workers, a bad range refused; and
+// compare without --seeds keeps its CE table with the effort table after it.
 // Oracle: the per-seed rows' own CEs (their mean and t interval computed here).
 #include <gtest/gtest.h>
 
@@ -56,6 +56,12 @@ TEST(CompareSeedsCli, ThreeSeedsGiveThreeRowsPerCellAndTheirMean) {
   }
   const std::string md = ReadFile(dir / "out" / "table.md");
   EXPECT_NE(md.find("over seeds 1..3"), std::string::npos) << md;
+  // the same bytes on one worker
+  const auto one = Heavesim("compare " + s.string() + " --controllers pi,mptp --seeds 3 --jobs 1 --out " +
+                            (dir / "one").string());
+  ASSERT_EQ(one.exit_code, 0) << one.output;
+  EXPECT_EQ(ReadFile(dir / "one" / "table.json"), ReadFile(dir / "out" / "table.json"));
+  EXPECT_EQ(ReadFile(dir / "one" / "table.md"), md);
   EXPECT_NE(md.find("| short | pi | **"), std::string::npos) << md;
   EXPECT_NE(md.find(" | 3 / 0 | "), std::string::npos) << md;
 }
