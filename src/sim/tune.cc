@@ -169,6 +169,21 @@ std::string GainsText(const std::vector<TunedGain>& gains, const std::vector<dou
   return t;
 }
 
+// the tuned scenario as the fragment's extends: relative to the fragment's directory when
+// both are under one top-level directory (a project moved whole keeps working), else absolute
+std::string ExtendsPath(const std::string& scenario_path, const std::string& fragment_path) {
+  const fs::path scenario = fs::absolute(scenario_path).lexically_normal();
+  // a fragment on standard output: relative to the current directory
+  const fs::path dir = fragment_path.empty() ? fs::current_path().lexically_normal()
+                                             : fs::absolute(fragment_path).lexically_normal().parent_path();
+  auto top = [](const fs::path& p) {
+    auto it = p.begin();
+    return it == p.end() || ++it == p.end() ? fs::path() : *it;  // the component after the root
+  };
+  if (top(scenario) != top(dir)) return scenario.generic_string();
+  return scenario.lexically_relative(dir).generic_string();
+}
+
 std::string Fragment(const TuneRequest& req, const Scenario& s, const TuneResult& r) {
   const TuneEvaluation& best = r.evaluations[r.best];
   std::ostringstream y;
@@ -200,8 +215,7 @@ std::string Fragment(const TuneRequest& req, const Scenario& s, const TuneResult
   y << ")\n"
     << "# use: heavesim run THIS_FILE, or on another scenario";
   for (std::size_t k = 0; k < r.gains.size(); ++k) y << " --set " << r.gains[k].key << "=" << Exact(best.gains[k]);
-  const fs::path target = fs::absolute(fs::path(req.fragment_path)).parent_path();
-  y << "\nextends: " << fs::relative(fs::absolute(req.scenario_path), target).generic_string() << "\n"
+  y << "\nextends: " << ExtendsPath(req.scenario_path, req.fragment_path) << "\n"
     << "control:\n  controller: " << req.controller << "\n";
   // the gains under their sections, in the order GainsOf gives them
   std::string section;

@@ -43,7 +43,8 @@ struct TuneRequest {
   std::string controller;         // a ControllerKind name
   SeedRange seeds{1, 5};
   int jobs = 1;
-  std::string fragment_path;      // where the fragment will be written (its extends is relative to it)
+  std::string fragment_path;      // where the fragment will be written (its extends is relative to
+                                  // it); empty: standard output, relative to the current directory
   ProgressFn progress;            // (evaluations done, evaluations planned)
 };
 

@@ -78,6 +78,16 @@ TEST(TuneCli, SameFragmentOnOneOrTwoJobsAndItBeatsTheBadPi) {
   EXPECT_GT(tuned_sum, bad_sum);
 }
 
+TEST(TuneCli, WithoutOutTheFragmentGoesToStandardOutput) {
+  const fs::path dir = heavesim::testing::TempDir("tune_stdout");
+  const fs::path bad = WriteBadPi(dir);
+  const auto r = Heavesim("tune " + bad.string() + " --controller mptp --seeds 1 --jobs 2");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("# training seeds: 1..1"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("\ncontrol:\n  controller: mptp\n  mptp:\n    r_weight: "), std::string::npos) << r.output;
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 1);  // bad_pi.yaml alone
+}
+
 TEST(TuneCli, BadArgumentsAreExitTwoWithAMessage) {
   const fs::path dir = heavesim::testing::TempDir("tune_bad");
   const fs::path bad = WriteBadPi(dir);
