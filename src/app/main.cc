@@ -19,6 +19,7 @@
 #include "app/campaign_command.h"
 #include "app/output_paths.h"
 #include "app/render_command.h"
+#include "app/tune_command.h"
 #include "plot/plots.h"
 #include "scenario/scenario_loader.h"
 #include "plugin/plugin_host.h"
@@ -28,7 +29,6 @@
 #include "sim/checkpoint.h"
 #include "sim/run.h"
 #include "sim/sizing.h"
-#include "sim/tune.h"
 
 namespace heavesim {
 namespace {
@@ -144,40 +144,6 @@ int RunCompareCommand(const std::vector<std::string>& paths, const std::string& 
   std::ifstream table(out_dir + "/table.md");
   std::cout << table.rdbuf();
   return code;
-}
-
-// `heavesim tune`: the arguments checked, then the search; the fragment is written whole
-// once the search has found gains, or not at all.
-int RunTuneCommand(TuneRequest request, const std::string& seeds_text) {
-  ControllerKind kind;
-  if (!ParseControllerKind(request.controller, &kind)) {
-    std::cerr << "--controller: unknown controller '" << request.controller << "' (pi, adrc, mptp, pso-mptp, mpc)\n";
-    return kExitBadInput;
-  }
-  std::string error;
-  const auto seeds = ParseSeedRange(seeds_text, &error);
-  if (!seeds) {
-    std::cerr << "--seeds: " << error << "\n";
-    return kExitBadInput;
-  }
-  request.seeds = *seeds;
-  if (!request.fragment_path.empty() && RefusePath("--out", OutputFileFault(request.fragment_path)))
-    return kExitBadInput;
-  if (!LoadOrReport(request.scenario_path, request.sets)) return kExitBadInput;
-  ProgressBar bar("tune " + request.controller, "evaluations");
-  request.progress = [&](double done, double total) { bar.Update(done, total); };
-  const TuneResult r = Tune(request);
-  if (r.exit_code != 0) {
-    std::cerr << r.error;
-    return r.exit_code;
-  }
-  if (request.fragment_path.empty()) {
-    std::cout << r.fragment;
-  } else {
-    WriteFileAtomically(request.fragment_path, r.fragment);
-    std::cerr << "wrote " << request.fragment_path << "\n";
-  }
-  return 0;
 }
 
 }  // namespace
