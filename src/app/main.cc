@@ -1,4 +1,4 @@
-// The heavesim command line: run, validate, size, forces, pendulum, compare, render, plot.
+// The heavesim command line: run, validate, size, forces, pendulum, compare, tune, render, plot.
 // Exit codes: 0 ok, 1 internal error, 2 bad input (scenario or usage), 3 numerical fault,
 // 4 the rope parted (a physical outcome: rope.mbl_N; sim/output.h).
 #include <CLI/CLI.hpp>
@@ -19,6 +19,7 @@
 #include "app/campaign_command.h"
 #include "app/output_paths.h"
 #include "app/render_command.h"
+#include "app/tune_command.h"
 #include "plot/plots.h"
 #include "scenario/scenario_loader.h"
 #include "plugin/plugin_host.h"
@@ -91,7 +92,17 @@ bool RefusePath(const char* option, const std::string& fault) {
 
 // Validates every scenario with every controller before running any of them.
 int RunCompareCommand(const std::vector<std::string>& paths, const std::string& controller_list,
-                      const std::vector<std::string>& sets, int jobs, const std::string& out_dir) {
+                      const std::vector<std::string>& sets, int jobs, const std::string& out_dir,
+                      const std::string& seeds_text) {
+  std::optional<SeedRange> seeds;
+  if (!seeds_text.empty()) {
+    std::string error;
+    seeds = ParseSeedRange(seeds_text, &error);
+    if (!seeds) {
+      std::cerr << "--seeds: " << error << "\n";
+      return kExitBadInput;
+    }
+  }
   std::vector<std::string> controllers;
   std::stringstream list(controller_list);
   for (std::string c; std::getline(list, c, ',');) {
@@ -108,17 +119,27 @@ int RunCompareCommand(const std::vector<std::string>& paths, const std::string& 
     for (const auto& c : controllers) {
       std::vector<std::string> with = sets;
       with.push_back("control.controller=" + c);
-      auto scenario = LoadOrReport(path, with);
-      if (!scenario) {
-        bad = true;
-        break;
+      // one run per seed: the seed draws the sea's phases and the sensors' noise alike
+      const std::uint64_t n = seeds ? seeds->count() : 1;
+      for (std::uint64_t k = 0; k < n && !bad; ++k) {
+        std::vector<std::string> seeded = with;
+        if (seeds) seeded.push_back("seed=" + std::to_string(seeds->first + k));
+        auto scenario = LoadOrReport(path, seeded);
+        if (!scenario) {
+          bad = true;
+          break;
+        }
+        std::optional<std::uint64_t> seed;
+        if (seeds) seed = seeds->first + k;
+        work.push_back({std::move(*scenario), c, seed});
       }
-      work.push_back({std::move(*scenario), c});
+      if (bad) break;
     }
+    if (bad) break;
   }
   if (bad) return kExitBadInput;
   ProgressBar bar("compare", "runs");
-  CompareOptions options{out_dir, jobs, [&](double done, double total) { bar.Update(done, total); }};
+  CompareOptions options{out_dir, jobs, [&](double done, double total) { bar.Update(done, total); }, seeds};
   const int code = RunCompare(work, options);
   std::ifstream table(out_dir + "/table.md");
   std::cout << table.rdbuf();
@@ -206,6 +227,20 @@ int main(int argc, char** argv) {
   compare->add_option("--set", sets, "override a key in every scenario: a.b=value (repeatable)");
   compare->add_option("--out", out_dir, "output directory")->required();
   compare->add_flag("--force", force, "overwrite an existing output directory");
+  std::string seeds_text;
+  compare->add_option("--seeds", seeds_text,
+                      "N (seeds 1..N) or a..b: every pair once per seed, mean CE with its 95 % interval");
+
+  TuneRequest tune_request;
+  std::string tune_seeds = "1..5";
+  CLI::App* tune_cmd = app.add_subcommand(
+      "tune", "search a controller's gains on training seeds; write them as a scenario fragment");
+  tune_cmd->add_option("scenario", tune_request.scenario_path, "scenario YAML file")->required();
+  tune_cmd->add_option("--controller", tune_request.controller, "pi, adrc, mptp, pso-mptp or mpc")->required();
+  tune_cmd->add_option("--seeds", tune_seeds, "the training seeds: N (1..N) or a..b (default 1..5)");
+  tune_cmd->add_option("--out", tune_request.fragment_path, "the fragment FILE.yaml (default: standard output)");
+  tune_cmd->add_option("--jobs", jobs, "parallel runs (default: cores)")->check(CLI::PositiveNumber);
+  tune_cmd->add_option("--set", sets, "override a key in every run: a.b=value (repeatable)");
 
   CampaignRequest campaign_request;
   campaign_request.jobs = jobs;
@@ -263,9 +298,14 @@ int main(int argc, char** argv) {
       return RunCampaignCommand(campaign_request);
     }
     if (case_cmd->parsed()) return RunCampaignCase(case_dir);
+    if (tune_cmd->parsed()) {
+      tune_request.sets = sets;
+      tune_request.jobs = jobs;
+      return RunTuneCommand(tune_request, tune_seeds);
+    }
     if (compare->parsed()) {
       if (RefusePath("--out", OutputDirectoryFault(out_dir)) || RefuseExisting(out_dir, force)) return kExitBadInput;
-      return RunCompareCommand(compare_paths, controllers, sets, jobs, out_dir);
+      return RunCompareCommand(compare_paths, controllers, sets, jobs, out_dir, seeds_text);
     }
     std::optional<Checkpoint> checkpoint;
     if (run->parsed()) {
