@@ -161,11 +161,22 @@ set_target_properties(ideal_winch PROPERTIES
 add_subdirectory(render)
 heavesim_block(plot PRIVATE_DEPS nlohmann_json::nlohmann_json)
 
+# `heavesim report`: the run's data into the page that report/ bundles (docs/report.md)
+heavesim_block(report DEPS heavesim_sim heavesim_plot nlohmann_json::nlohmann_json)
+# the pedestal's place on deck as render/ computes it: that one file of render/ (plain
+# arithmetic), not the renderer with OSMesa and FFmpeg
+target_sources(heavesim_report PRIVATE ${CMAKE_SOURCE_DIR}/render/snapshot_util.cc)
+target_include_directories(heavesim_report PRIVATE ${CMAKE_SOURCE_DIR})
+include(cmake/report_page.cmake)
+
 file(GLOB HEAVESIM_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/app/*.cc)
 list(FILTER HEAVESIM_APP_SOURCES EXCLUDE REGEX "/render_command\\.cc$")
 add_executable(heavesim ${HEAVESIM_APP_SOURCES})
-target_link_libraries(heavesim PRIVATE heavesim_sim heavesim_campaign heavesim_plot ${CMAKE_DL_LIBS})
+target_link_libraries(heavesim PRIVATE heavesim_sim heavesim_campaign heavesim_plot heavesim_report ${CMAKE_DL_LIBS})
 add_dependencies(heavesim ideal_winch heavesim_render_commands heavesim_import)
+if(TARGET heavesim_report_page)
+  add_dependencies(heavesim heavesim_report_page)
+endif()
 
 # `heavesim render` and `run --render` in a module beside the program, loaded by them alone
 # (src/app/render_command.h says why). Self-contained: the blocks are linked in again, their

@@ -1,4 +1,4 @@
-// The heavesim command line: run, validate, size, forces, pendulum, compare, render, plot.
+// The heavesim command line: run, validate, size, forces, pendulum, compare, render, plot, report.
 // Exit codes: 0 ok, 1 internal error, 2 bad input (scenario or usage), 3 numerical fault,
 // 4 the rope parted (a physical outcome: rope.mbl_N; sim/output.h).
 #include <CLI/CLI.hpp>
@@ -22,6 +22,7 @@
 #include "plot/plots.h"
 #include "scenario/scenario_loader.h"
 #include "plugin/plugin_host.h"
+#include "report/report.h"
 #include "sim/captive.h"
 #include "sim/compare.h"
 #include "sim/pendulum_check.h"
@@ -186,6 +187,11 @@ int main(int argc, char** argv) {
   std::string plot_in;
   plot_cmd->add_option("dir", plot_in, "RUN_DIR, COMPARE_DIR or CAMPAIGN_DIR")->required();
   plot_cmd->add_option("--out", out_dir, "directory for the PNGs (default DIR/plots)");
+  CLI::App* report_cmd =
+      app.add_subcommand("report", "one self-contained HTML page of a run: 3-D scene, time slider, plots");
+  std::string report_in, report_out;
+  report_cmd->add_option("run_dir", report_in, "a directory written by heavesim run")->required();
+  report_cmd->add_option("--out", report_out, "FILE.html (default RUN_DIR/report.html)");
   CLI::App* validate = app.add_subcommand("validate", "check a scenario file; exit 2 and FILE:LINE:COL messages if bad");
   add_common(validate, false);
   CLI::App* size_cmd =
@@ -257,6 +263,19 @@ int main(int argc, char** argv) {
       for (const auto& k : r.skipped) std::cerr << "skipped " << k << "\n";
       if (!r.ok) std::cerr << "plot: " << r.error << "\n";
       return r.ok ? 0 : 1;
+    }
+    if (report_cmd->parsed()) {
+      // the default, inside RUN_DIR, is checked with the run directory itself
+      if (!report_out.empty() && RefusePath("--out", OutputFileFault(report_out))) return kExitBadInput;
+      ReportOptions options;
+      options.out_path = report_out;
+      const ReportOutcome r = WriteRunReport(report_in, options);
+      if (r.exit_code != 0) {
+        std::cerr << r.message << "\n";
+        return r.exit_code;
+      }
+      std::cerr << "wrote " << r.message << " (" << (r.bytes + 512) / 1024 << " KiB)\n";
+      return 0;
     }
     if (campaign_cmd->parsed()) {
       if (RefusePath("--out", OutputDirectoryFault(campaign_request.out_dir))) return kExitBadInput;

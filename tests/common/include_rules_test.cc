@@ -49,9 +49,16 @@ const std::map<std::string, std::vector<std::string>> kAllowed = {
      {"common", "sea", "hydro", "engine", "pendulum", "drive", "control", "predict", "sensors",
       "scenario", "plugin"}},
     {"campaign", {"common", "sea", "scenario", "sim"}},
+    // the page's data of a run: its scenario, hull and sea rebuilt as the run built them, the
+    // slack threshold as the run judged it, the CSV through plot's reader, and the
+    // pedestal's place on deck as render/ computes it (that one file is compiled in)
+    {"report",
+     {"common", "sea", "hydro", "scenario", "engine/load_hydro.h", "sim/lift_metrics.h", "plot/csv_table.h",
+      "render/snapshot_util.h"}},
+
     {"app",
      {"common", "sea", "hydro", "engine", "pendulum", "drive", "control", "predict", "sensors",
-      "scenario", "plugin", "plot", "render", "sim", "campaign"}},
+      "scenario", "plugin", "plot", "render", "sim", "campaign", "report"}},
     // the Python module (pybind11 is included only here)
     {"python",
      {"common", "sea", "hydro", "engine", "pendulum", "drive", "control", "predict", "sensors",

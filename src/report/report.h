@@ -1,0 +1,37 @@
+// `heavesim report RUN_DIR`: one self-contained HTML page of a run (docs/report.md). The
+// page (report/, bundled by the build into heavesim-report.html beside the program) holds
+// three.js, the plots and the player; this block reads the run directory and writes the
+// page with the run's data in it: the decimated time series, the hull's mesh, the crane's
+// base, the sea's wave components and the slack and snap events, as base64 Float32 arrays.
+//   inputs: RUN_DIR/scenario.yaml, timeseries.csv, summary.json   output: one .html file
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+namespace heavesim {
+
+/// The rate the time series are decimated to in the page, Hz (a row every
+/// round(output rate / this) rows; every row when the run wrote fewer).
+constexpr double kReportRateHz = 20.0;
+
+struct ReportOptions {
+  std::string out_path;       // empty: RUN_DIR/report.html
+  double rate_hz = kReportRateHz;
+  std::string template_path;  // empty: FindReportTemplate()
+};
+
+struct ReportOutcome {
+  int exit_code = 0;       // 0, or 2 for a run directory or template that cannot be read
+  std::string message;     // the error, or the path written
+  std::uintmax_t bytes = 0;
+};
+
+/// Writes the page (as OUT.partial, then renamed into place: nothing half-written).
+ReportOutcome WriteRunReport(const std::string& run_dir, const ReportOptions& options);
+
+/// heavesim-report.html beside the running program, else in the build directory
+/// (HEAVESIM_MODULE_DIR); empty if neither exists.
+std::string FindReportTemplate();
+
+}  // namespace heavesim

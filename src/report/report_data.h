@@ -1,0 +1,44 @@
+// What the page embeds of a run (internal to report/): the JSON object the page reads
+// from its <script id="heavesim-data"> element (report/src/data.js decodes it).
+#pragma once
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace heavesim {
+
+/// A run directory that cannot be made into a report; what() names the file.
+class ReportError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// The time series columns the page reads, those the run has (a passive run has no winch).
+extern const std::vector<std::string> kReportColumns;
+
+/// Standard base64 (RFC 4648, padded) of the bytes of little-endian floats.
+std::string Base64Floats(const std::vector<float>& values);
+
+/// A slack event (taut -> slack) or the snap that ends it (slack -> taut), found in the
+/// rows as sim/lift_metrics.h counts them: slack is T < threshold; a snap's peak is the
+/// largest tension within snap_window_s after re-tautening.
+struct LiftEvent {
+  enum Kind { kSlack, kSnap } kind = kSlack;
+  double time_s = 0.0;
+  double tension_N = 0.0;  // the tension at the slack row, the peak of a snap
+  double duration_s = 0.0; // of a slack event: until re-tautening (or the run's end)
+};
+std::vector<LiftEvent> FindLiftEvents(const std::vector<double>& time_s, const std::vector<double>& tension_N,
+                                      double threshold_N, double snap_window_s);
+
+/// The rows kept at rate_hz: every k-th, k = max(1, round(row_rate / rate_hz)), and the
+/// last row.
+std::vector<std::size_t> DecimatedRows(const std::vector<double>& time_s, double rate_hz);
+
+/// The page's data of RUN_DIR. Throws ReportError.
+nlohmann::json RunReportData(const std::string& run_dir, double rate_hz);
+
+}  // namespace heavesim
