@@ -129,3 +129,19 @@ endif()
 if(TARGET app_tests)
   target_sources(app_tests PRIVATE ${CMAKE_SOURCE_DIR}/src/app/output_paths.cc)
 endif()
+
+# the report page's own tests (report/test/unit, node's test runner) and `heavesim report`
+# in a real browser (report/test/browser: headless Chromium over the DevTools pipe, about
+# 25 s), label `browser`. Not in a sanitizer build: the page is the same, and the C++ that
+# writes it runs under the sanitizers in report_tests.
+if(TARGET heavesim_report_page AND NOT HEAVESIM_SANITIZE)
+  add_test(NAME report.page_unit COMMAND ${HEAVESIM_NODE} --test ${CMAKE_SOURCE_DIR}/report/test/unit/)
+  find_program(HEAVESIM_CHROMIUM NAMES chromium chromium-browser)
+  if(NOT HEAVESIM_CHROMIUM)
+    # registered all the same: a machine without the browser fails the test, not skips it
+    set(HEAVESIM_CHROMIUM /usr/bin/chromium)
+  endif()
+  add_test(NAME report.browser COMMAND ${HEAVESIM_NODE} --test ${CMAKE_SOURCE_DIR}/report/test/browser/)
+  set_tests_properties(report.browser PROPERTIES LABELS browser TIMEOUT 300 ENVIRONMENT
+    "TMPDIR=${HEAVESIM_TEST_TMPDIR};HEAVESIM_BINARY=$<TARGET_FILE:heavesim>;HEAVESIM_CHROMIUM=${HEAVESIM_CHROMIUM}")
+endif()

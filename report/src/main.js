@@ -48,7 +48,7 @@ function header(run) {
   parts.push(`slack ${s.slack_events ?? 0}, snaps ${s.snap_loads ?? 0}`);
   document.getElementById('title').textContent = parts.join(' · ');
   document.title = `HeaveSim report: ${d.scenario.name}`;
-  document.getElementById('rate').textContent = String(d.rate_hz);
+  document.getElementById('rate').textContent = Number(d.rate_hz.toPrecision(4)).toString();
   if (d.status !== 'ok') {
     const banner = document.getElementById('failed');
     banner.hidden = false;

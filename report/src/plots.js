@@ -115,8 +115,10 @@ export class Plot {
   cursor(i) {
     const g = this.overlay.getContext('2d'), x = this.x(this.time[i]);
     g.clearRect(0, 0, this.w, this.h);
-    g.strokeStyle = '#0050d0'; g.lineWidth = 1.5;
-    g.beginPath(); g.moveTo(x, MARGIN.top); g.lineTo(x, this.h - MARGIN.bottom); g.stroke();
+    // on a pixel's centre: a crisp line two pixels wide
+    const px = Math.round(x) + 0.5;
+    g.strokeStyle = '#0050d0'; g.lineWidth = 2;
+    g.beginPath(); g.moveTo(px, MARGIN.top); g.lineTo(px, this.h - MARGIN.bottom); g.stroke();
     g.font = '11px sans-serif'; g.fillStyle = '#0050d0';
     const text = this.spec.series.map((s) => `${s.label} ${formatValue(s.values[i])}`).join('  ');
     const tw = g.measureText(text).width;

@@ -65,11 +65,13 @@ export class Scene {
     for (let v = 0; v < p.count; v++) { xs[v] = p.getX(v); ys[v] = p.getY(v); }
     this.sea = new SeaGrid(waveSets, xs, ys);
     this.scene.add(new THREE.Mesh(this.seaGeometry, new THREE.MeshStandardMaterial({
-      color: 0x1f5f8b, roughness: 0.35, metalness: 0.1, transparent: true, opacity: 0.82, side: THREE.DoubleSide })));
+      color: 0x1f5f8b, roughness: 0.35, metalness: 0.1, transparent: true, opacity: 0.72, side: THREE.DoubleSide })));
 
-    // the camera looks at the hull from its side, the whole rig in view
-    const target = new THREE.Vector3(c.hull_x_m[0], c.hull_y_m[0], 0.5 * (c.boom_tip_z_m[0] + c.load_z_m[0]) * 0.6);
-    this.camera.position.set(target.x + 0.2 * half, target.y - 0.9 * half, target.z + 0.35 * half);
+    // the camera looks at the rig from the side and a little above, boom tip to load in view
+    const rig = Math.max(run.data.hull.length_m, c.boom_tip_z_m[0] - Math.min(0, c.load_z_m[0]));
+    const target = new THREE.Vector3(0.5 * (c.hull_x_m[0] + c.boom_tip_x_m[0]), 0.5 * (c.hull_y_m[0] + c.boom_tip_y_m[0]),
+      0.35 * c.boom_tip_z_m[0]);
+    this.camera.position.set(target.x + 0.8 * rig, target.y - 2.3 * rig, target.z + 0.7 * rig);
     this.controls = new OrbitControls(this.camera, canvas);
     this.controls.target.copy(target);
     this.controls.addEventListener('change', () => this.render());

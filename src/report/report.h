@@ -11,8 +11,8 @@
 
 namespace heavesim {
 
-/// The rate the time series are decimated to in the page, Hz (a row every
-/// round(output rate / this) rows; every row when the run wrote fewer).
+/// The least rate of the time series in the page, Hz: a row every floor(output rate /
+/// this) rows (a run's 50 Hz rows give 25 Hz), every row when the run wrote fewer.
 constexpr double kReportRateHz = 20.0;
 
 struct ReportOptions {

@@ -34,9 +34,11 @@ struct LiftEvent {
 std::vector<LiftEvent> FindLiftEvents(const std::vector<double>& time_s, const std::vector<double>& tension_N,
                                       double threshold_N, double snap_window_s);
 
-/// The rows kept at rate_hz: every k-th, k = max(1, round(row_rate / rate_hz)), and the
-/// last row.
-std::vector<std::size_t> DecimatedRows(const std::vector<double>& time_s, double rate_hz);
+/// Every how many rows one is kept for at least rate_hz: k = max(1, floor(row rate /
+/// rate_hz)), the row rate from the first and last times.
+std::size_t DecimationStride(const std::vector<double>& time_s, double rate_hz);
+/// Rows 0, k, 2k, ... and the last row.
+std::vector<std::size_t> DecimatedRows(std::size_t row_count, std::size_t stride);
 
 /// The page's data of RUN_DIR. Throws ReportError.
 nlohmann::json RunReportData(const std::string& run_dir, double rate_hz);

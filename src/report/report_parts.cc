@@ -31,16 +31,17 @@ std::string Base64Floats(const std::vector<float>& values) {
   return out;
 }
 
-std::vector<std::size_t> DecimatedRows(const std::vector<double>& time_s, double rate_hz) {
+std::size_t DecimationStride(const std::vector<double>& time_s, double rate_hz) {
+  if (time_s.size() < 2 || !(rate_hz > 0) || !(time_s.back() > time_s.front())) return 1;
+  const double row_rate_hz = double(time_s.size() - 1) / (time_s.back() - time_s.front());
+  return static_cast<std::size_t>(std::max(1.0, std::floor(row_rate_hz / rate_hz + 1e-9)));
+}
+
+std::vector<std::size_t> DecimatedRows(std::size_t row_count, std::size_t stride) {
   std::vector<std::size_t> rows;
-  if (time_s.empty()) return rows;
-  std::size_t stride = 1;
-  if (time_s.size() > 1 && rate_hz > 0) {
-    const double row_rate_hz = double(time_s.size() - 1) / std::max(time_s.back() - time_s.front(), 1e-12);
-    stride = static_cast<std::size_t>(std::max(1.0, std::round(row_rate_hz / rate_hz)));
-  }
-  for (std::size_t r = 0; r < time_s.size(); r += stride) rows.push_back(r);
-  if (rows.back() != time_s.size() - 1) rows.push_back(time_s.size() - 1);
+  if (row_count == 0) return rows;
+  for (std::size_t r = 0; r < row_count; r += std::max<std::size_t>(stride, 1)) rows.push_back(r);
+  if (rows.back() != row_count - 1) rows.push_back(row_count - 1);
   return rows;
 }
 

@@ -133,7 +133,11 @@ nlohmann::json RunReportData(const std::string& run_dir, double rate_hz) {
   if (table.rows() == 0) throw ReportError((dir / "timeseries.csv").string() + ": no rows");
 
   const std::vector<double>& time = table.Column("time_s");
-  const std::vector<std::size_t> rows = DecimatedRows(time, rate_hz);
+  const std::size_t stride = DecimationStride(time, rate_hz);
+  const std::vector<std::size_t> rows = DecimatedRows(time.size(), stride);
+  // the rate the page has: the run's row rate over the stride
+  const double span_s = time.back() - time.front();
+  const double kept_rate_hz = span_s > 0 ? double(time.size() - 1) / span_s / double(stride) : rate_hz;
   // column after column, each rows.size() floats
   std::vector<std::string> names;
   std::vector<float> series;
@@ -160,7 +164,7 @@ nlohmann::json RunReportData(const std::string& run_dir, double rate_hz) {
                    {"controller", summary.value(nlohmann::json::json_pointer("/compensation/controller"), std::string("passive"))}};
   j["status"] = summary.value("status", std::string("failed"));
   j["reason"] = summary.value("reason", std::string());
-  j["rate_hz"] = rate_hz;
+  j["rate_hz"] = kept_rate_hz;
   j["rows"] = rows.size();
   j["csv_rows"] = table.rows();
   j["row_index"] = rows;  // the CSV data row (from 0) each kept row is
