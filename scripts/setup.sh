@@ -11,7 +11,12 @@ packages=(
   gnuplot-nox libgtest-dev libgmock-dev libbenchmark-dev libmujoco-dev clang libclang-rt-14-dev
   slurmctld slurmd slurm-client
   python3-dev pybind11-dev python3-pybind11 python3-numpy python3-pandas python3-matplotlib python3-pytest
+  chromium
 )
+# node and npm bundle the report page (report/, docs/report.md); a node that is already
+# there (with its own npm) is used as it is, not replaced by Debian's
+command -v node > /dev/null || packages+=(nodejs)
+command -v npm > /dev/null || packages+=(npm)
 
 missing=()
 for p in "${packages[@]}"; do
@@ -23,6 +28,12 @@ if [ ${#missing[@]} -gt 0 ]; then
   [ "$(id -u)" -eq 0 ] || sudo="sudo"
   $sudo env DEBIAN_FRONTEND=noninteractive apt-get update -qq
   $sudo env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
+
+# three.js and esbuild at the versions report/package-lock.json pins, when they change
+if [ ! -f report/node_modules/.package-lock.json ] || [ report/package-lock.json -nt report/node_modules/.package-lock.json ]; then
+  echo "setup: npm ci in report/"
+  (cd report && npm ci --no-audit --no-fund --loglevel=error)
 fi
 
 jobs=$(nproc 2>/dev/null || echo 2)
