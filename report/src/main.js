@@ -1,6 +1,7 @@
-// The page: reads the embedded run, builds the scene, the plots and the player, and keeps
-// them on one row. URL hash: #t=SECONDS opens at that time; #selftest also writes what the
-// browser test (test/browser.test.mjs) reads into <pre id="heavesim-selftest">.
+// The page: reads the embedded run (or a compare directory's runs), builds the scene, the
+// plots and the player, and keeps them on one row. URL hash: #t=SECONDS opens at that time,
+// #run=I a compare page's I-th run; #selftest also writes what the browser test
+// (test/browser/report.test.mjs) reads into <pre id="heavesim-selftest">.
 import { readRun, rowAtTime, parseHash } from './data.js';
 import { WaveSets } from './sea.js';
 import { Plot, formatValue } from './plots.js';
@@ -40,99 +41,184 @@ function plotSpecs(run) {
   return specs.filter((s) => s.series.length > 0);
 }
 
-function header(run) {
+function header(run, prefix = '') {
   const d = run.data, s = d.summary, parts = [`${d.scenario.name}`, `controller ${d.scenario.controller}`, `seed ${d.scenario.seed}`];
   if (s.ce_percent != null) parts.push(`CE ${s.ce_percent.toFixed(1)} %`);
   if (s.tension_max_N != null) parts.push(`T max ${(s.tension_max_N / 1e3).toFixed(1)} kN`);
   if (s.daf != null) parts.push(`DAF ${s.daf.toFixed(2)}`);
   parts.push(`slack ${s.slack_events ?? 0}, snaps ${s.snap_loads ?? 0}`);
-  document.getElementById('title').textContent = parts.join(' · ');
+  document.getElementById('title').textContent = prefix + parts.join(' · ');
   document.title = `HeaveSim report: ${d.scenario.name}`;
   document.getElementById('rate').textContent = Number(d.rate_hz.toPrecision(4)).toString();
-  if (d.status !== 'ok') {
-    const banner = document.getElementById('failed');
-    banner.hidden = false;
-    banner.textContent = `This run did not finish (${d.status}): ${d.reason || 'no reason recorded'}. ` +
-      'What is shown is its record up to the stop, not a result.';
-  }
+  const banner = document.getElementById('failed');
+  banner.hidden = d.status === 'ok';
+  banner.textContent = d.status === 'ok' ? '' : `This run did not finish (${d.status}): ${d.reason || 'no reason recorded'}. ` +
+    'What is shown is its record up to the stop, not a result.';
 }
 
-function main() {
-  const data = JSON.parse(document.getElementById('heavesim-data').textContent);
+// One run on the page: its scene, plots and events, shown row by row. dispose() frees the
+// WebGL context, so a compare page can switch runs without running out of them.
+function mountRun(data) {
   const run = readRun(data), time = run.time;
-  header(run);
+  const box = document.getElementById('scene-box');
+  const canvas = document.createElement('canvas');
+  canvas.id = 'scene';
+  box.replaceChildren(canvas);
+  const plotBox = document.getElementById('plots');
+  plotBox.replaceChildren();
   const waves = new WaveSets(data.waves, run.rows);
-  const scene = new Scene(document.getElementById('scene'), run, waves);
-  const plots = plotSpecs(run).map((spec) => new Plot(document.getElementById('plots'), time, spec, data.events));
-
-  const slider = document.getElementById('slider'), clock = document.getElementById('clock');
-  slider.max = String(run.rows - 1);
-  let row = 0, playing = false, playTime = 0, last = 0;
-  function show(i) {
-    row = Math.max(0, Math.min(run.rows - 1, i));
-    slider.value = String(row);
+  const scene = new Scene(canvas, run, waves);
+  const plots = plotSpecs(run).map((spec) => new Plot(plotBox, time, spec, data.events));
+  const view = { run, waves, time, rows: run.rows, row: 0 };
+  view.show = (i) => {
+    const row = Math.max(0, Math.min(run.rows - 1, i));
+    view.row = row;
     scene.show(row);
     let cursor = 0;
     for (const p of plots) cursor = p.cursor(row);
-    clock.textContent = `t = ${time[row].toFixed(2)} s / ${time[run.rows - 1].toFixed(1)} s  ` +
+    document.getElementById('clock').textContent = `t = ${time[row].toFixed(2)} s / ${time[run.rows - 1].toFixed(1)} s  ` +
       `T = ${formatValue(run.columns.rope_tension_N[row] / 1e3)} kN`;
     document.body.dataset.timeS = String(time[row]);
     document.body.dataset.row = String(row);
     document.body.dataset.cursorPx = cursor.toFixed(2);
-  }
-  slider.addEventListener('input', () => { show(Number(slider.value)); playTime = time[row]; });
+    return row;
+  };
+  view.layout = () => {
+    scene.resize(box.clientWidth, box.clientHeight);
+    for (const p of plots) p.resize();
+  };
+  view.plotAt = (target, clientX) => {
+    const p = plots.find((q) => q.box.contains(target));
+    if (!p) return null;
+    const x = clientX - p.box.getBoundingClientRect().left;
+    const t0 = time[0], t1 = time[run.rows - 1];
+    return rowAtTime(time, t0 + ((x - 54) / (p.w - 62)) * (t1 - t0));
+  };
+  view.dispose = () => {
+    scene.renderer.dispose();
+    scene.renderer.forceContextLoss();
+  };
+  return view;
+}
 
+// The player: the slider, play and pause, the events' buttons, clicks on the plots; all on
+// the view in `current`.
+function player(current, onEvent) {
+  const slider = document.getElementById('slider');
   const play = document.getElementById('play'), speed = document.getElementById('speed');
+  let playing = false, playTime = 0, last = 0;
+  const state = {
+    show(i) { const row = current.view.show(i); slider.value = String(row); playTime = current.view.time[row]; },
+    stop() { playing = false; play.textContent = 'play'; },
+    reset() {
+      const v = current.view;
+      slider.max = String(v.rows - 1);
+      const list = document.getElementById('events');
+      list.replaceChildren();
+      const events = v.run.data.events;
+      if (events.length === 0) list.textContent = 'no slack or snap events';
+      for (const e of events) {
+        const b = document.createElement('button');
+        b.className = `event ${e.kind}`;
+        b.textContent = e.kind === 'slack' ? `slack ${e.time_s.toFixed(2)} s (${e.duration_s.toFixed(2)} s)`
+          : `snap ${e.time_s.toFixed(2)} s, peak ${(e.tension_N / 1e3).toFixed(1)} kN`;
+        b.addEventListener('click', () => { state.stop(); state.show(rowAtTime(v.time, e.time_s)); onEvent?.(e); });
+        list.append(b);
+      }
+    },
+  };
+  slider.addEventListener('input', () => state.show(Number(slider.value)));
   function tick(now) {
     if (!playing) return;
-    playTime += ((now - last) / 1000) * Number(speed.value);
+    const v = current.view, end = v.time[v.rows - 1];
+    const t = playTime + ((now - last) / 1000) * Number(speed.value);
     last = now;
-    if (playTime >= time[run.rows - 1]) { playTime = time[run.rows - 1]; playing = false; play.textContent = 'play'; }
-    show(rowAtTime(time, playTime));
+    state.show(rowAtTime(v.time, Math.min(t, end)));
+    playTime = Math.min(t, end);
+    if (t >= end) state.stop();
     if (playing) requestAnimationFrame(tick);
   }
   play.addEventListener('click', () => {
     playing = !playing;
     play.textContent = playing ? 'pause' : 'play';
-    if (playing) {
-      if (row === run.rows - 1) playTime = time[0];
-      last = performance.now();
-      requestAnimationFrame(tick);
-    }
+    if (!playing) return;
+    const v = current.view;
+    if (current.view.row === v.rows - 1) playTime = v.time[0];
+    last = performance.now();
+    requestAnimationFrame(tick);
   });
-
-  // the events: a list of buttons that move the slider to each
-  const list = document.getElementById('events');
-  if (data.events.length === 0) list.textContent = 'no slack or snap events';
-  for (const e of data.events) {
-    const b = document.createElement('button');
-    b.className = `event ${e.kind}`;
-    b.textContent = e.kind === 'slack' ? `slack ${e.time_s.toFixed(2)} s (${e.duration_s.toFixed(2)} s)`
-      : `snap ${e.time_s.toFixed(2)} s, peak ${(e.tension_N / 1e3).toFixed(1)} kN`;
-    b.addEventListener('click', () => { playing = false; play.textContent = 'play'; show(rowAtTime(time, e.time_s)); playTime = time[row]; });
-    list.append(b);
-  }
   document.getElementById('plots').addEventListener('click', (ev) => {
-    const p = plots.find((q) => q.box.contains(ev.target));
-    if (!p) return;
-    const x = ev.clientX - p.box.getBoundingClientRect().left;
-    const t0 = time[0], t1 = time[run.rows - 1];
-    show(rowAtTime(time, t0 + ((x - 54) / (p.w - 62)) * (t1 - t0)));
+    const row = current.view.plotAt(ev.target, ev.clientX);
+    if (row !== null) state.show(row);
   });
+  return state;
+}
 
-  function layout() {
-    const box = document.getElementById('scene-box');
-    scene.resize(box.clientWidth, box.clientHeight);
-    for (const p of plots) p.resize();
-    show(row);
+// A compare directory's page: the CE table (scenario x controller; a cell selects its run)
+// and a selector over the runs.
+function compareTable(data, select) {
+  const table = document.getElementById('compare');
+  table.hidden = false;
+  const controllers = [...new Set(data.table.map((r) => r.controller))];
+  const scenarios = [...new Set(data.table.map((r) => r.scenario))];
+  const head = document.createElement('tr');
+  head.append(...['scenario', ...controllers].map((c) => Object.assign(document.createElement('th'), { textContent: c })));
+  const rows = [head];
+  for (const s of scenarios) {
+    const tr = document.createElement('tr');
+    tr.append(Object.assign(document.createElement('th'), { textContent: s }));
+    for (const c of controllers) {
+      const row = data.table.find((r) => r.scenario === s && r.controller === c);
+      const td = document.createElement('td');
+      const index = data.runs.findIndex((r) => r.scenario === s && r.controller === c);
+      // a failed run has no CE: its status stands in the cell, never a number
+      td.textContent = !row ? '' : row.status !== 'ok' ? row.status : row.ce_percent != null ? `${row.ce_percent.toFixed(1)} %` : 'ok';
+      if (row && row.status !== 'ok') td.className = 'failed';
+      if (index >= 0) { td.classList.add('run'); td.dataset.run = String(index); td.addEventListener('click', () => select(index)); }
+      tr.append(td);
+    }
+    rows.push(tr);
   }
-  window.addEventListener('resize', layout);
+  table.querySelector('table').replaceChildren(...rows);
+  const picker = document.getElementById('run');
+  picker.hidden = false;
+  picker.replaceChildren(...data.runs.map((r, i) => Object.assign(document.createElement('option'),
+    { value: String(i), textContent: `${r.scenario} / ${r.controller}` })));
+  picker.addEventListener('change', () => select(Number(picker.value)));
+}
+
+function main() {
+  const data = JSON.parse(document.getElementById('heavesim-data').textContent);
   const hash = parseHash(location.hash);
-  layout();
-  show(hash.t !== undefined ? rowAtTime(time, Number(hash.t)) : 0);
-  if (hash.selftest) selftest(run, waves);
+  const current = { view: null };
+  const controls = player(current);
+  const open = (runData, prefix) => {
+    const t = current.view ? current.view.time[current.view.row] : hash.t !== undefined ? Number(hash.t) : 0;
+    current.view?.dispose();
+    current.view = mountRun(runData);
+    header(current.view.run, prefix);
+    controls.stop();
+    controls.reset();
+    current.view.layout();
+    controls.show(rowAtTime(current.view.time, t));
+  };
+  if (data.kind === 'compare') {
+    if (data.runs.length === 0) throw new Error('a compare report with no run');
+    const select = (i) => {
+      document.getElementById('run').value = String(i);
+      document.body.dataset.run = String(i);
+      for (const td of document.querySelectorAll('#compare td.run')) td.classList.toggle('selected', td.dataset.run === String(i));
+      open(data.runs[i].data, 'compare: ');
+    };
+    compareTable(data, select);
+    select(Number(hash.run ?? 0));
+  } else {
+    open(data, '');
+  }
+  window.addEventListener('resize', () => { current.view.layout(); controls.show(current.view.row); });
+  if (hash.selftest) selftest(current.view.run, current.view.waves);
   document.body.dataset.ready = '1';
-  console.log(`heavesim-report: ready, ${run.rows} rows, ${data.events.length} events`);
+  console.log(`heavesim-report: ready, ${current.view.rows} rows, ${current.view.run.data.events.length} events`);
 }
 
 // what the browser test compares with the run's CSV: decoded values at sampled rows, and

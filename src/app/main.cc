@@ -188,10 +188,10 @@ int main(int argc, char** argv) {
   plot_cmd->add_option("dir", plot_in, "RUN_DIR, COMPARE_DIR or CAMPAIGN_DIR")->required();
   plot_cmd->add_option("--out", out_dir, "directory for the PNGs (default DIR/plots)");
   CLI::App* report_cmd =
-      app.add_subcommand("report", "one self-contained HTML page of a run: 3-D scene, time slider, plots");
+      app.add_subcommand("report", "one self-contained HTML page of a run or compare directory: 3-D scene, time slider, plots");
   std::string report_in, report_out;
-  report_cmd->add_option("run_dir", report_in, "a directory written by heavesim run")->required();
-  report_cmd->add_option("--out", report_out, "FILE.html (default RUN_DIR/report.html)");
+  report_cmd->add_option("dir", report_in, "RUN_DIR (heavesim run) or COMPARE_DIR (heavesim compare)")->required();
+  report_cmd->add_option("--out", report_out, "FILE.html (default DIR/report.html)");
   CLI::App* validate = app.add_subcommand("validate", "check a scenario file; exit 2 and FILE:LINE:COL messages if bad");
   add_common(validate, false);
   CLI::App* size_cmd =

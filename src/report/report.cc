@@ -59,7 +59,7 @@ ReportOutcome WriteRunReport(const std::string& run_dir, const ReportOptions& op
 
   nlohmann::json data;
   try {
-    data = RunReportData(run_dir, options.rate_hz);
+    data = IsCompareDirectory(run_dir) ? CompareReportData(run_dir, options.rate_hz) : RunReportData(run_dir, options.rate_hz);
   } catch (const std::exception& e) {  // ReportError, and a hull mesh that no longer reads
     return {2, e.what()};
   }

@@ -27,8 +27,9 @@ struct ReportOutcome {
   std::uintmax_t bytes = 0;
 };
 
-/// Writes the page (as OUT.partial, then renamed into place: nothing half-written).
-ReportOutcome WriteRunReport(const std::string& run_dir, const ReportOptions& options);
+/// Writes the page of a run directory, or of a compare directory (its table.json, a
+/// selector over its runs), as OUT.partial, then renamed into place: nothing half-written.
+ReportOutcome WriteRunReport(const std::string& dir, const ReportOptions& options);
 
 /// heavesim-report.html beside the running program, else in the build directory
 /// (HEAVESIM_MODULE_DIR); empty if neither exists.

@@ -43,4 +43,10 @@ std::vector<std::size_t> DecimatedRows(std::size_t row_count, std::size_t stride
 /// The page's data of RUN_DIR. Throws ReportError.
 nlohmann::json RunReportData(const std::string& run_dir, double rate_hz);
 
+/// Whether DIR is a compare directory (has table.json).
+bool IsCompareDirectory(const std::string& dir);
+/// A compare directory's: {kind: compare, table: table.json, runs: [{scenario, controller,
+/// data: RunReportData}]}, the runs whose directories are there. Throws ReportError.
+nlohmann::json CompareReportData(const std::string& compare_dir, double rate_hz);
+
 }  // namespace heavesim

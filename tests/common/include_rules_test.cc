@@ -50,11 +50,12 @@ const std::map<std::string, std::vector<std::string>> kAllowed = {
       "scenario", "plugin"}},
     {"campaign", {"common", "sea", "scenario", "sim"}},
     // the page's data of a run: its scenario, hull and sea rebuilt as the run built them, the
-    // slack threshold as the run judged it, the CSV through plot's reader, and the
-    // pedestal's place on deck as render/ computes it (that one file is compiled in)
+    // slack threshold as the run judged it, a compare run's folder name (SafeName), the CSV
+    // through plot's reader, and the pedestal's place on deck as render/ computes it (that
+    // one file is compiled in)
     {"report",
-     {"common", "sea", "hydro", "scenario", "engine/load_hydro.h", "sim/lift_metrics.h", "plot/csv_table.h",
-      "render/snapshot_util.h"}},
+     {"common", "sea", "hydro", "scenario", "engine/load_hydro.h", "sim/lift_metrics.h", "sim/output.h",
+      "plot/csv_table.h", "render/snapshot_util.h"}},
 
     {"app",
      {"common", "sea", "hydro", "engine", "pendulum", "drive", "control", "predict", "sensors",

@@ -3,6 +3,7 @@
 // and compared with the run's own files. The page itself is tested in a browser
 // (report/test/browser, ctest label `browser`).
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <cstring>
@@ -84,7 +85,8 @@ TEST(ReportEvents, SlackThenTheSnapThatEndsIt) {
 class ReportOfRun : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    dir_ = new fs::path(fs::temp_directory_path() / "heavesim_report_test");
+    // one folder per test program: ctest runs each test in a process of its own, two at a time
+    dir_ = new fs::path(fs::temp_directory_path() / ("heavesim_report_test_" + std::to_string(getpid())));
     fs::remove_all(*dir_);
     fs::create_directories(*dir_);
     // a short irregular lift on an elastic rope: two sets of components (a heading change)
@@ -203,6 +205,34 @@ TEST_F(ReportOfRun, ATemplateWithoutTheDataSlotIsRefused) {
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.message.find("not a HeaveSim report template"), std::string::npos) << r.message;
   EXPECT_FALSE(fs::exists(*dir_ / "slotless.html"));
+}
+
+TEST_F(ReportOfRun, ACompareDirectoryGivesItsTableAndTheRunsThatAreThere) {
+  // a compare directory as sim/compare.cc lays it out: DIR/<scenario>/<controller>; the
+  // second row's run failed before it wrote a directory
+  const fs::path compare = *dir_ / "compare";
+  fs::create_directories(compare / "report_test");
+  fs::copy(*dir_ / "run", compare / "report_test" / "mptp", fs::copy_options::recursive | fs::copy_options::overwrite_existing);
+  std::ofstream(compare / "table.json")
+      << R"([{"scenario": "report_test", "controller": "mptp", "status": "ok", "ce_percent": 80.5},
+            {"scenario": "report_test", "controller": "pi", "status": "failed", "reason": "numerical fault"}])";
+  const ReportOutcome r = WriteRunReport(compare.string(), Options("compare.html"));
+  ASSERT_EQ(r.exit_code, 0) << r.message;
+  const nlohmann::json j = ReadBack("compare.html");
+  EXPECT_EQ(j["kind"], "compare");
+  ASSERT_EQ(j["table"].size(), 2u);
+  EXPECT_EQ(j["table"][1]["status"], "failed");
+  ASSERT_EQ(j["runs"].size(), 1u);
+  EXPECT_EQ(j["runs"][0]["controller"], "mptp");
+  EXPECT_EQ(j["runs"][0]["data"]["kind"], "run");
+  ASSERT_EQ(WriteRunReport((*dir_ / "run").string(), Options("alone.html")).exit_code, 0);
+  EXPECT_EQ(j["runs"][0]["data"]["series"], ReadBack("alone.html")["series"]);
+
+  std::ofstream(compare / "table.json") << R"({"not": "an array"})";
+  const ReportOutcome bad = WriteRunReport(compare.string(), Options("compare_bad.html"));
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.message.find("table.json: not a JSON array"), std::string::npos) << bad.message;
+  EXPECT_FALSE(fs::exists(*dir_ / "compare_bad.html"));
 }
 
 }  // namespace

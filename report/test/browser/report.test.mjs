@@ -136,3 +136,27 @@ test('the embedded numbers equal timeseries.csv at sampled rows', async () => {
   // the sea rebuilt from the components at the hull, against the run's own elevation there
   for (const { js, csv: recorded } of self.sea) assert.ok(Math.abs(js - recorded) < 2e-3, `eta ${js} vs ${recorded}`);
 });
+
+test('a compare report: the CE table and the selector switch between the controllers', async () => {
+  execFileSync(binary, ['compare', join(dir, 'lift.yaml'), '--controllers', 'pi,mptp', '--set', 'duration_s=4',
+    '--jobs', '2', '--out', join(dir, 'compare')], { stdio: 'ignore' });
+  const page = join(dir, 'compare.html');
+  execFileSync(binary, ['report', join(dir, 'compare'), '--out', page], { stdio: 'ignore' });
+  const table = JSON.parse(readFileSync(join(dir, 'compare', 'table.json'), 'utf8'));
+  const before = browser.console.length;
+  await browser.navigate(`${pathToFileURL(page).href}#run=1`);
+  await browser.waitFor("document.body.dataset.ready === '1' && document.body.dataset.run === '1'");
+  const cells = await browser.evaluate("[...document.querySelectorAll('#compare td.run')].map((td) => td.textContent)");
+  // the table's CE, as table.json has it, one decimal
+  assert.deepEqual(cells, table.map((r) => `${r.ce_percent.toFixed(1)} %`));
+  assert.match(await browser.evaluate("document.getElementById('title').textContent"), new RegExp(`controller ${table[1].controller}`));
+  await browser.evaluate("document.querySelector('#compare td.run[data-run=\"0\"]').click()");
+  assert.equal(await browser.evaluate('document.body.dataset.run'), '0');
+  assert.equal(await browser.evaluate("document.getElementById('run').value"), '0');
+  assert.match(await browser.evaluate("document.getElementById('title').textContent"), new RegExp(`controller ${table[0].controller}`));
+  const shot = decodePng(await browser.screenshot());
+  const [x0, y0, x1, y1] = await browser.evaluate("(() => { const r = document.getElementById('scene-box').getBoundingClientRect(); return [r.left, r.top, r.right, r.bottom].map(Math.round); })()");
+  assert.ok(regionStats(shot, x0, y0, x1, y1).std > 10, 'the switched run\'s scene is drawn');
+  assert.deepEqual(browser.console.slice(before).filter((m) => m.type === 'error'), []);
+  assert.equal(await browser.evaluate("document.body.dataset.errors ?? '0'"), '0');
+});
