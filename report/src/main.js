@@ -43,10 +43,15 @@ function plotSpecs(run) {
 
 function header(run, prefix = '') {
   const d = run.data, s = d.summary, parts = [`${d.scenario.name}`, `controller ${d.scenario.controller}`, `seed ${d.scenario.seed}`];
-  if (s.ce_percent != null) parts.push(`CE ${s.ce_percent.toFixed(1)} %`);
-  if (s.tension_max_N != null) parts.push(`T max ${(s.tension_max_N / 1e3).toFixed(1)} kN`);
-  if (s.daf != null) parts.push(`DAF ${s.daf.toFixed(2)}`);
-  parts.push(`slack ${s.slack_events ?? 0}, snaps ${s.snap_loads ?? 0}`);
+  // a run that stopped has no result: its statistics are not shown as one
+  if (d.status === 'ok') {
+    if (s.ce_percent != null) parts.push(`CE ${s.ce_percent.toFixed(1)} %`);
+    if (s.tension_max_N != null) parts.push(`T max ${(s.tension_max_N / 1e3).toFixed(1)} kN`);
+    if (s.daf != null) parts.push(`DAF ${s.daf.toFixed(2)}`);
+    parts.push(`slack ${s.slack_events ?? 0}, snaps ${s.snap_loads ?? 0}`);
+  } else {
+    parts.push(d.status);
+  }
   document.getElementById('title').textContent = prefix + parts.join(' · ');
   document.title = `HeaveSim report: ${d.scenario.name}`;
   document.getElementById('rate').textContent = Number(d.rate_hz.toPrecision(4)).toString();

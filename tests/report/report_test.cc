@@ -207,6 +207,22 @@ TEST_F(ReportOfRun, ATemplateWithoutTheDataSlotIsRefused) {
   EXPECT_FALSE(fs::exists(*dir_ / "slotless.html"));
 }
 
+TEST_F(ReportOfRun, AStoppedRunCarriesItsStatusAndReason) {
+  // the page shows a banner and no statistics for a run whose status is not ok
+  const fs::path stopped = *dir_ / "stopped";
+  fs::copy(*dir_ / "run", stopped, fs::copy_options::recursive | fs::copy_options::overwrite_existing);
+  std::ifstream in(stopped / "summary.json");
+  nlohmann::json summary = nlohmann::json::parse(in);
+  in.close();
+  summary["status"] = "failed";
+  summary["reason"] = "numerical fault: NaN in the hull pose at t = 3.2 s";
+  std::ofstream(stopped / "summary.json") << summary.dump();
+  ASSERT_EQ(WriteRunReport(stopped.string(), Options("stopped.html")).exit_code, 0);
+  const nlohmann::json j = ReadBack("stopped.html");
+  EXPECT_EQ(j["status"], "failed");
+  EXPECT_EQ(j["reason"], "numerical fault: NaN in the hull pose at t = 3.2 s");
+}
+
 TEST_F(ReportOfRun, ACompareDirectoryGivesItsTableAndTheRunsThatAreThere) {
   // a compare directory as sim/compare.cc lays it out: DIR/<scenario>/<controller>; the
   // second row's run failed before it wrote a directory
