@@ -135,13 +135,15 @@ endif()
 # 25 s), label `browser`. Not in a sanitizer build: the page is the same, and the C++ that
 # writes it runs under the sanitizers in report_tests.
 if(TARGET heavesim_report_page AND NOT HEAVESIM_SANITIZE)
-  add_test(NAME report.page_unit COMMAND ${HEAVESIM_NODE} --test ${CMAKE_SOURCE_DIR}/report/test/unit/)
+  # the files named: node 18 (Debian's) takes a directory, later ones read globs
+  file(GLOB HEAVESIM_REPORT_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/report/test/unit/*.test.mjs)
+  add_test(NAME report.page_unit COMMAND ${HEAVESIM_NODE} --test ${HEAVESIM_REPORT_UNIT_TESTS})
   find_program(HEAVESIM_CHROMIUM NAMES chromium chromium-browser)
   if(NOT HEAVESIM_CHROMIUM)
     # registered all the same: a machine without the browser fails the test, not skips it
     set(HEAVESIM_CHROMIUM /usr/bin/chromium)
   endif()
-  add_test(NAME report.browser COMMAND ${HEAVESIM_NODE} --test ${CMAKE_SOURCE_DIR}/report/test/browser/)
+  add_test(NAME report.browser COMMAND ${HEAVESIM_NODE} --test ${CMAKE_SOURCE_DIR}/report/test/browser/report.test.mjs)
   set_tests_properties(report.browser PROPERTIES LABELS browser TIMEOUT 300 ENVIRONMENT
     "TMPDIR=${HEAVESIM_TEST_TMPDIR};HEAVESIM_BINARY=$<TARGET_FILE:heavesim>;HEAVESIM_CHROMIUM=${HEAVESIM_CHROMIUM}")
 endif()

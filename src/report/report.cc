@@ -60,7 +60,7 @@ ReportOutcome WriteRunReport(const std::string& run_dir, const ReportOptions& op
   nlohmann::json data;
   try {
     data = IsCompareDirectory(run_dir) ? CompareReportData(run_dir, options.rate_hz) : RunReportData(run_dir, options.rate_hz);
-  } catch (const std::exception& e) {  // ReportError, and a hull mesh that no longer reads
+  } catch (const std::exception& e) {  // ReportError, and a hull mesh that cannot be read
     return {2, e.what()};
   }
   html.replace(slot, std::string(kDataSlot).size(), ScriptSafeJson(data));
