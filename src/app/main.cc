@@ -192,6 +192,9 @@ int main(int argc, char** argv) {
   std::string report_in, report_out;
   report_cmd->add_option("dir", report_in, "RUN_DIR (heavesim run) or COMPARE_DIR (heavesim compare)")->required();
   report_cmd->add_option("--out", report_out, "FILE.html (default DIR/report.html)");
+  double report_rate_hz = kReportRateHz;
+  report_cmd->add_option("--rate", report_rate_hz, "least rate of the time series in the page, Hz (default 20)")
+      ->check(CLI::Range(0.01, 10000.0));
   CLI::App* validate = app.add_subcommand("validate", "check a scenario file; exit 2 and FILE:LINE:COL messages if bad");
   add_common(validate, false);
   CLI::App* size_cmd =
@@ -269,6 +272,7 @@ int main(int argc, char** argv) {
       if (!report_out.empty() && RefusePath("--out", OutputFileFault(report_out))) return kExitBadInput;
       ReportOptions options;
       options.out_path = report_out;
+      options.rate_hz = report_rate_hz;
       const ReportOutcome r = WriteRunReport(report_in, options);
       if (r.exit_code != 0) {
         std::cerr << r.message << "\n";

@@ -61,6 +61,14 @@ nlohmann::json NumberAt(const nlohmann::json& summary, const char* pointer) {
   return summary.at(p);
 }
 
+// a string at a JSON pointer of the summary, or `fallback` (a summary is a file the user
+// may have edited: a wrong type is not a crash)
+std::string StringAt(const nlohmann::json& summary, const char* pointer, const std::string& fallback) {
+  const nlohmann::json::json_pointer p(pointer);
+  if (!summary.contains(p) || !summary.at(p).is_string()) return fallback;
+  return summary.at(p).get<std::string>();
+}
+
 std::vector<float> Floats(const Vec3& v) {
   return {static_cast<float>(v.x()), static_cast<float>(v.y()), static_cast<float>(v.z())};
 }
@@ -159,11 +167,13 @@ nlohmann::json RunReportData(const std::string& run_dir, double rate_hz) {
   j["format"] = "heavesim-report-1";
   j["kind"] = "run";
   // the run's own name: scenario.yaml's stem is the copy's, not the scenario's
-  j["scenario"] = {{"name", summary.value(nlohmann::json::json_pointer("/scenario/name"), s.name)},
-                   {"seed", s.seed}, {"duration_s", s.duration_s},
-                   {"controller", summary.value(nlohmann::json::json_pointer("/compensation/controller"), std::string("passive"))}};
-  j["status"] = summary.value("status", std::string("failed"));
-  j["reason"] = summary.value("reason", std::string());
+  j["scenario"] = {{"name", StringAt(summary, "/scenario/name", s.name)},
+                   {"seed", s.seed},
+                   {"duration_s", s.duration_s},
+                   {"controller", StringAt(summary, "/compensation/controller", "passive")}};
+  // no status, or one of another type: not shown as a result
+  j["status"] = StringAt(summary, "/status", "failed");
+  j["reason"] = StringAt(summary, "/reason", summary.contains("status") ? "" : "summary.json has no status");
   j["rate_hz"] = kept_rate_hz;
   j["rows"] = rows.size();
   j["csv_rows"] = table.rows();

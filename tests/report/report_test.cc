@@ -215,12 +215,22 @@ TEST_F(ReportOfRun, AStoppedRunCarriesItsStatusAndReason) {
   nlohmann::json summary = nlohmann::json::parse(in);
   in.close();
   summary["status"] = "failed";
+  summary["scenario"]["name"] = 42;  // a summary edited by hand: a wrong type is not a crash
   summary["reason"] = "numerical fault: NaN in the hull pose at t = 3.2 s";
   std::ofstream(stopped / "summary.json") << summary.dump();
   ASSERT_EQ(WriteRunReport(stopped.string(), Options("stopped.html")).exit_code, 0);
   const nlohmann::json j = ReadBack("stopped.html");
   EXPECT_EQ(j["status"], "failed");
   EXPECT_EQ(j["reason"], "numerical fault: NaN in the hull pose at t = 3.2 s");
+  EXPECT_EQ(j["scenario"]["name"], "report_test");  // then the scenario.yaml copy's own name
+  // a coarser page on request: rows at 5 Hz or more
+  ReportOptions coarse = Options("coarse.html");
+  coarse.rate_hz = 5.0;
+  ASSERT_EQ(WriteRunReport(stopped.string(), coarse).exit_code, 0);
+  const nlohmann::json c = ReadBack("coarse.html");
+  EXPECT_GE(double(c["rate_hz"]), 5.0);
+  EXPECT_LT(double(c["rate_hz"]), 10.0);
+  EXPECT_LT(c["rows"], j["rows"]);
 }
 
 TEST_F(ReportOfRun, ACompareDirectoryGivesItsTableAndTheRunsThatAreThere) {
