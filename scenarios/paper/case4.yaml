@@ -3,8 +3,8 @@
 extends: case1.yaml
 
 # The paper gives no noise level. A motion reference unit's usual heave accuracy is
-# 5 cm or 5 %, whichever is greater: sigma = max(0.05 m, 0.05 x the std of the
-# passive reference).
+# 5 cm or 5 %, whichever is greater, on the paper's white noise on dZ: sigma =
+# max(0.05 m, 0.05 x the std of the passive run's boom-tip heave dZ).
 sensors:
   noise_sigma_m: 0.05
   noise_fraction: 0.05

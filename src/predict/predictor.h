@@ -11,9 +11,12 @@
 //           over the wave band, propagated Np steps ahead
 //   combined: causal; ar and harmonic side by side, their previews weighted by the
 //           inverse of each one's recent prediction error (src/predict/combined_predictor.cc)
+// Any of them behind MakeLatencyCompensated previews from now rather than from the time
+// the measurement refers to (src/predict/latency_shift.cc).
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -52,6 +55,9 @@ struct PredictorParams {
   double harmonic_level_rate_mps = 0.2;  // the level's rate changes by this per coherence time
   // combined: the memory of the prediction errors that weigh ar against harmonic
   double combined_memory_s = 10.0;
+  // the measurement latency the preview is shifted by, s; none: the sensors' own total
+  // latency (sensors.delay_s, plus the MRU's latency with sensors.heave.model: mru)
+  std::optional<double> latency_s;
 
   bool operator==(const PredictorParams&) const = default;
 };
@@ -95,5 +101,15 @@ std::unique_ptr<ReferencePredictor> MakeHarmonicPredictor(const PredictorParams&
 /// Throws std::invalid_argument naming the parameter and its value.
 std::unique_ptr<ReferencePredictor> MakeCombinedPredictor(const PredictorParams& params, double period_s,
                                                           int horizon);
+
+/// out[i] = unshifted(i + shift_periods), i = 0..horizon, linear between whole periods;
+/// `unshifted` holds ShiftedPreviewLength(horizon, shift_periods) values, shift >= 0.
+void ShiftPreview(const double* unshifted, int horizon, double shift_periods, double* out);
+int ShiftedPreviewLength(int horizon, double shift_periods);
+/// `inner` fed measurements `latency_s` old: it observes each at the time it refers to,
+/// and its preview is shifted by latency_s / period_s so that it starts at the time of
+/// the call (horizon <= max_horizon). Throws std::invalid_argument naming a bad value.
+std::unique_ptr<ReferencePredictor> MakeLatencyCompensated(std::unique_ptr<ReferencePredictor> inner,
+                                                           double latency_s, double period_s, int max_horizon);
 
 }  // namespace heavesim

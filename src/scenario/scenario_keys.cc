@@ -263,6 +263,12 @@ void ReadScenario(ReadContext& ctx, const YNode& root, Scenario* s) {
     MapView sensors = top.Section("sensors");
     ReadSensors(ctx, sensors, &s->sensors);
   }
+  // the preview's default shift is the sensors' latency: it has the key's bound too
+  if (!s->predict.latency_s && HeaveLatency(s->sensors) > kMaxPreviewShift_s && !ctx.HadError("sensors.delay_s"))
+    if (const YNode* n = ctx.Given("sensors.delay_s"))
+      ctx.Error(n->pos, "sensors.delay_s",
+                "the preview is shifted by the sensors' latency (predict.latency_s unset), which must be <= " +
+                    FormatNumber(kMaxPreviewShift_s) + " s; got " + n->text + " (set predict.latency_s)");
 
   // the winch limits bracket the start length; the multi-rate loop needs the physics
   // step to be the fastest rate

@@ -234,6 +234,8 @@ void ReadPredict(ReadContext& ctx, MapView& predict, double control_period_s, Pr
   predict.Number("harmonic_noise_m", &p->harmonic_noise_m, Range::Positive());
   predict.Number("harmonic_level_rate_mps", &p->harmonic_level_rate_mps, Range::Positive());
   predict.Number("combined_memory_s", &p->combined_memory_s, Range::Positive());
+  // the preview is computed that much longer (predictor.h, MakeLatencyCompensated)
+  predict.Number("latency_s", &p->latency_s, Range::Closed(0.0, kMaxPreviewShift_s));
   // the oscillator bank as the predictor will check it, reported here at its key
   CheckOrder(ctx, "predict.harmonic_min_radps", p->harmonic_min_radps, "predict.harmonic_max_radps",
              p->harmonic_max_radps, false);

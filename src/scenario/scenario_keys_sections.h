@@ -100,6 +100,9 @@ void ReadControl(ReadContext& ctx, MapView& control, const Scenario& s, const Po
                  ControlParams* p);
 
 void ReadPredict(ReadContext& ctx, MapView& predict, double control_period_s, PredictorParams* p);
+/// The longest latency a preview is shifted by (predict.latency_s), s.
+inline constexpr double kMaxPreviewShift_s = 10.0;
+
 /// sensors.*: noise, delay, rate, and the faults (dropouts, delay changes).
 void ReadSensors(ReadContext& ctx, MapView& sensors, SensorsParams* p);
 

@@ -25,8 +25,9 @@ struct Dropout {
 
 /// The winch's sensors (Cases 4-6: white noise on the measured reference).
 struct SensorsParams {
-  // noise on the measured heave reference: sigma = max(noise_sigma_m, noise_fraction *
-  // std of the passive reference), the motion reference unit's "5 cm or 5 %"
+  // white noise on the measured boom-tip heave dZ: sigma = max(noise_sigma_m,
+  // noise_fraction * std of the passive run's dZ), the motion reference unit's "5 cm or
+  // 5 %" (of the heave, not of the rope length the pay-out ramps)
   double noise_sigma_m = 0.0;
   double noise_fraction = 0.0;
   double angle_noise_sigma_deg = 0.0;  // on the swing angles
@@ -37,5 +38,9 @@ struct SensorsParams {
 
   bool operator==(const SensorsParams&) const = default;
 };
+
+/// The latency of the measured heave at the start of a run (delay changes are faults
+/// that nothing downstream knows of), s.
+inline double HeaveLatency(const SensorsParams& s) { return s.delay_s; }
 
 }  // namespace heavesim

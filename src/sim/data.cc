@@ -36,12 +36,12 @@ Data::Data(const Model& model)
   EngineDef def = model.engine;
   if (model.driven) {
     const InitialRope rope{def.rope_length_m, def.payload_mass_kg * def.gravity_mps2};
-    // only a noise scaled by the passive run's reference waits for that run's end here
+    // only a noise scaled by the passive run's heave dZ waits for that run's end here
     const PassiveRun* passive = model.passive.get();
-    const double reference_std_m =
-        passive && model.scenario.sensors.noise_fraction > 0.0 ? passive->record().reference_std_m : 0.0;
+    const double heave_std_m =
+        passive && model.scenario.sensors.noise_fraction > 0.0 ? passive->stats().boom_tip_heave_m.stddev() : 0.0;
     const RecordedReference* oracle_record = model.oracle_record ? model.oracle_record.get() : passive;
-    winch = std::make_unique<WinchLoop>(model.scenario, oracle_record, reference_std_m, rope, model.rates);
+    winch = std::make_unique<WinchLoop>(model.scenario, oracle_record, heave_std_m, rope, model.rates);
     if (winch->drum()) def.drum = *winch->drum();
   }
   engine = std::make_unique<Engine>(def);

@@ -24,8 +24,11 @@ SensorChannelParams Channel(const SensorsParams& s, double sigma) {
 
 double Projection(double alpha, double beta) { return std::max(0.1, std::cos(alpha) * std::cos(beta)); }
 
-double HeaveNoiseSigma(const Scenario& s, double passive_reference_std_m) {
-  return std::max(s.sensors.noise_sigma_m, s.sensors.noise_fraction * passive_reference_std_m);
+// what the preview is shifted by: the key, or the heave sensor's own latency
+double AssumedLatency(const Scenario& s) { return s.predict.latency_s.value_or(HeaveLatency(s.sensors)); }
+
+double HeaveNoiseSigma(const Scenario& s, double passive_heave_std_m) {
+  return std::max(s.sensors.noise_sigma_m, s.sensors.noise_fraction * passive_heave_std_m);
 }
 
 std::unique_ptr<WinchPlugin> MakePlugin(const Scenario& s, const InitialRope& initial) {
@@ -60,13 +63,13 @@ double StaticStretchFactor(const Scenario& s) {
   return ea > 0.0 ? 1.0 + s.payload.mass_kg * s.sea.gravity_mps2 / ea : 1.0;
 }
 
-WinchLoop::WinchLoop(const Scenario& s, const RecordedReference* recorded, double passive_reference_std_m,
+WinchLoop::WinchLoop(const Scenario& s, const RecordedReference* recorded, double passive_heave_std_m,
                      const InitialRope& initial, const RateTable& rates)
     // every random source from the scenario seed, one named stream per channel
     // (docs/design.md, Seeded random streams)
     : scenario_(s),
       plugin_(MakePlugin(s, initial)),
-      heave_(Channel(s.sensors, HeaveNoiseSigma(s, passive_reference_std_m)), StreamKey(s.seed, streams::kSensorsHeave)),
+      heave_(Channel(s.sensors, HeaveNoiseSigma(s, passive_heave_std_m)), StreamKey(s.seed, streams::kSensorsHeave)),
       alpha_(Channel(s.sensors, DegToRad(s.sensors.angle_noise_sigma_deg)), StreamKey(s.seed, streams::kSensorsAlpha)),
       beta_(Channel(s.sensors, DegToRad(s.sensors.angle_noise_sigma_deg)), StreamKey(s.seed, streams::kSensorsBeta)),
       metrics_(plugin_->telemetry_names(), HostLimits(s.control)),
@@ -74,19 +77,26 @@ WinchLoop::WinchLoop(const Scenario& s, const RecordedReference* recorded, doubl
       dt_(rates.physics_dt_s),
       stretch_factor_(StaticStretchFactor(s)),
       drum_(DrumOf(*plugin_)) {
-  heave_noise_sigma_m_ = HeaveNoiseSigma(s, passive_reference_std_m);
+  heave_noise_sigma_m_ = HeaveNoiseSigma(s, passive_heave_std_m);
   delay_at_end_s_ = s.sensors.delay_s;
   for (const auto& c : s.sensors.delay_changes)
     if (c.at_s <= s.duration_s) delay_at_end_s_ = c.delay_s;
+  // the predictor previews from the time its measurement refers to; behind the latency
+  // shift the controller's preview starts now (predict.latency_s)
+  const int horizon = PreviewHorizon(s.control.controller);
+  const double latency_s = AssumedLatency(s);
+  const int inner_horizon = ShiftedPreviewLength(horizon, latency_s / s.control.period_s) - 1;
   if (s.predict.kind == PredictorKind::kOracle) {
     predictor_ = MakeOraclePredictor(recorded, s.control.period_s, s.predict.oracle_offset_s);
   } else if (s.predict.kind == PredictorKind::kHarmonic) {
     predictor_ = MakeHarmonicPredictor(s.predict, s.control.period_s);
   } else if (s.predict.kind == PredictorKind::kCombined) {
-    predictor_ = MakeCombinedPredictor(s.predict, s.control.period_s, PreviewHorizon(s.control.controller));
+    predictor_ = MakeCombinedPredictor(s.predict, s.control.period_s, inner_horizon);
   } else {
     predictor_ = MakeArPredictor(s.predict, s.control.period_s);
   }
+  if (latency_s > 0.0)
+    predictor_ = MakeLatencyCompensated(std::move(predictor_), latency_s, s.control.period_s, horizon);
   preview_.assign(static_cast<std::size_t>(PreviewHorizon(s.control.controller)) + 1, initial.length_m);
 }
 
@@ -148,7 +158,8 @@ nlohmann::ordered_json WinchLoop::SensorReport() const {
           {"dropped_samples", heave_.dropped_samples()},
           {"dropouts", scenario_.sensors.dropouts.size()},
           {"delay_changes", scenario_.sensors.delay_changes.size()},
-          {"delay_s_at_end", delay_at_end_s_}};
+          {"delay_s_at_end", delay_at_end_s_},
+          {"preview_shift_s", AssumedLatency(scenario_)}};
 }
 
 double WinchLoop::preview_rms_error_m() const { return preview_n_ ? std::sqrt(preview_sq_sum_ / double(preview_n_)) : 0.0; }

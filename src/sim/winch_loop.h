@@ -52,9 +52,10 @@ class WinchLoop {
   /// Loads and initialises the winch plugin: the built-in one with the scenario's typed
   /// drive and control parameters, a user's with the `drive` and `control` sections.
   /// `recorded`: the passive pre-run's reference (the oracle reads it; may be null when
-  /// the scenario's predictor is not the oracle); `passive_reference_std_m`: its standard
-  /// deviation (sensors.noise_fraction scales the heave noise by it).
-  WinchLoop(const Scenario& scenario, const RecordedReference* recorded, double passive_reference_std_m,
+  /// the scenario's predictor is not the oracle); `passive_heave_std_m`: the standard
+  /// deviation of that run's boom-tip heave dZ (sensors.noise_fraction scales the heave
+  /// noise by it).
+  WinchLoop(const Scenario& scenario, const RecordedReference* recorded, double passive_heave_std_m,
             const InitialRope& initial, const RateTable& rates);
   ~WinchLoop();
 

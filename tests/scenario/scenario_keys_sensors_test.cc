@@ -154,5 +154,17 @@ TEST(ScenarioKeysSensorsTest, FaultLimitErrors) {
             "\"physics.max_tension_factor\"?");
 }
 
+TEST(ScenarioKeysSensorsTest, ThePreviewShiftDefaultsToTheSensorsDelayAndIsBounded) {
+  EXPECT_FALSE(MustLoad("sensors:\n  delay_s: 0.02\n").predict.latency_s.has_value());
+  EXPECT_EQ(MustLoad("predict:\n  latency_s: 0.03\n").predict.latency_s, 0.03);
+  EXPECT_EQ(OnlyError("predict:\n  latency_s: -0.01\n").substr(0, 30), "case.yaml:2:14: predict.latenc");
+  EXPECT_EQ(OnlyError("predict:\n  latency_s: 11\n").substr(0, 35), "case.yaml:2:14: predict.latency_s: ");
+  // the default shift has the key's bound: a long delay names both keys
+  const std::string e = OnlyError("sensors:\n  delay_s: 20\n");
+  EXPECT_EQ(e.substr(0, 32), "case.yaml:2:12: sensors.delay_s:") << e;
+  EXPECT_NE(e.find("predict.latency_s"), std::string::npos) << e;
+  EXPECT_EQ(MustLoad("sensors:\n  delay_s: 20\npredict:\n  latency_s: 0.5\n").predict.latency_s, 0.5);
+}
+
 }  // namespace
 }  // namespace heavesim
