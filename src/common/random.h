@@ -61,6 +61,8 @@ inline constexpr std::string_view kSeaSpectrum = "sea.spectrum";   // frequency 
 inline constexpr std::string_view kSensorsHeave = "sensors.heave"; // measured heave reference
 inline constexpr std::string_view kSensorsAlpha = "sensors.alpha"; // swing angle alpha
 inline constexpr std::string_view kSensorsBeta = "sensors.beta";   // swing angle beta
+inline constexpr std::string_view kSensorsMruAccelerometer = "sensors.mru.accelerometer";
+inline constexpr std::string_view kSensorsMruGyro = "sensors.mru.gyro";  // roll, then pitch
 inline constexpr std::string_view kControlPso = "control.pso";     // the swarm's r1, r2 (splitmix64)
 }  // namespace streams
 

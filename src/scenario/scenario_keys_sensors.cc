@@ -102,6 +102,29 @@ void ReadSensors(ReadContext& ctx, MapView& sensors, SensorsParams* p) {
   sensors.Number("rate_Hz", &p->rate_hz, Range::Positive());
   ReadDropouts(ctx, sensors, &p->dropouts);
   ReadDelayChanges(ctx, sensors, &p->delay_changes);
+
+  // sensors.heave: the boom tip's heave, ideal or from a motion reference unit
+  MapView heave = sensors.Section("heave");
+  heave.Enum("model", &p->heave_model, {{"ideal", HeaveModel::kIdeal}, {"mru", HeaveModel::kMru}});
+  MapView mru = heave.Section("mru");
+  MruParams& m = p->mru;
+  mru.Number("rate_Hz", &m.rate_hz, Range::Positive());
+  mru.Number("latency_s", &m.latency_s, Range::Closed(0.0, 1.0));
+  // order 1 would leave one integrator of the accelerometer's bias (sensors/mru.h)
+  mru.Integer("filter_order", &m.filter_order, 2, 8);
+  mru.Number("filter_corner_period_s", &m.filter_corner_period_s, Range::Positive());
+  mru.Number("accelerometer_noise_sigma_mps2", &m.accelerometer_noise_sigma_mps2, Range::NonNegative());
+  mru.Number("accelerometer_bias_mps2", &m.accelerometer_bias_mps2, Range{});
+  mru.Number("gyro_noise_sigma_rad_s", &m.gyro_noise_sigma_rad_s, Range::NonNegative());
+  mru.Number("gyro_bias_rad_s", &m.gyro_bias_rad_s, Range{});
+
+  // sensors.swing: the swing-angle sensor's own noise (SI) and delay
+  MapView swing = sensors.Section("swing");
+  const YNode* swing_sigma = swing.Number("noise_sigma_rad", &p->swing_noise_sigma_rad, Range::NonNegative());
+  swing.Number("delay_s", &p->swing_delay_s, Range::NonNegative());
+  if (swing_sigma && p->swing_noise_sigma_rad && ctx.Given("sensors.angle_noise_sigma_deg"))
+    ctx.Error(swing_sigma->pos, "sensors.swing.noise_sigma_rad",
+              "give the swing angles' noise once: sensors.angle_noise_sigma_deg is given too");
 }
 
 }  // namespace heavesim::scenario_detail

@@ -22,6 +22,23 @@ SensorChannelParams Channel(const SensorsParams& s, double sigma) {
   return p;
 }
 
+// the heave channel carries the MRU's latency on top of the transport delay
+SensorChannelParams HeaveChannel(const SensorsParams& s, double sigma) {
+  SensorChannelParams p = Channel(s, sigma);
+  const double extra_s = HeaveLatency(s) - s.delay_s;
+  p.delay_s += extra_s;
+  for (DelayChange& c : p.delay_changes) c.delay_s += extra_s;
+  return p;
+}
+
+// the swing-angle sensor: its own noise and its delay on top of the transport delay
+SensorChannelParams SwingChannel(const SensorsParams& s) {
+  SensorChannelParams p = Channel(s, s.swing_noise_sigma_rad.value_or(DegToRad(s.angle_noise_sigma_deg)));
+  p.delay_s += s.swing_delay_s;
+  for (DelayChange& c : p.delay_changes) c.delay_s += s.swing_delay_s;
+  return p;
+}
+
 double Projection(double alpha, double beta) { return std::max(0.1, std::cos(alpha) * std::cos(beta)); }
 
 // what the preview is shifted by: the key, or the heave sensor's own latency
@@ -69,14 +86,17 @@ WinchLoop::WinchLoop(const Scenario& s, const RecordedReference* recorded, doubl
     // (docs/design.md, Seeded random streams)
     : scenario_(s),
       plugin_(MakePlugin(s, initial)),
-      heave_(Channel(s.sensors, HeaveNoiseSigma(s, passive_heave_std_m)), StreamKey(s.seed, streams::kSensorsHeave)),
-      alpha_(Channel(s.sensors, DegToRad(s.sensors.angle_noise_sigma_deg)), StreamKey(s.seed, streams::kSensorsAlpha)),
-      beta_(Channel(s.sensors, DegToRad(s.sensors.angle_noise_sigma_deg)), StreamKey(s.seed, streams::kSensorsBeta)),
+      heave_(HeaveChannel(s.sensors, HeaveNoiseSigma(s, passive_heave_std_m)), StreamKey(s.seed, streams::kSensorsHeave)),
+      alpha_(SwingChannel(s.sensors), StreamKey(s.seed, streams::kSensorsAlpha)),
+      beta_(SwingChannel(s.sensors), StreamKey(s.seed, streams::kSensorsBeta)),
       metrics_(plugin_->telemetry_names(), HostLimits(s.control)),
       control_every_(rates.control_every),
       dt_(rates.physics_dt_s),
       stretch_factor_(StaticStretchFactor(s)),
       drum_(DrumOf(*plugin_)) {
+  if (s.sensors.heave_model == HeaveModel::kMru)
+    mru_ = std::make_unique<Mru>(s.sensors.mru, StreamKey(s.seed, streams::kSensorsMruAccelerometer),
+                                 StreamKey(s.seed, streams::kSensorsMruGyro));
   heave_noise_sigma_m_ = HeaveNoiseSigma(s, passive_heave_std_m);
   delay_at_end_s_ = s.sensors.delay_s;
   for (const auto& c : s.sensors.delay_changes)
@@ -106,7 +126,7 @@ hs_winch_command WinchLoop::Command(const EngineState& e, const PayoutState& pay
   const double t = e.time_s;
   const SwingAngles swing = SwingAnglesFromRope(e.load.position_m - e.boom_tip_m);
   // the sensors run every step (they keep their own sample clocks)
-  const double tip_z = heave_.Measure(t, e.boom_tip_m.z());
+  const double tip_z = heave_.Measure(t, mru_ ? MruTipZ(e) : e.boom_tip_m.z());
   const double alpha = alpha_.Measure(t, swing.alpha_rad);
   const double beta = beta_.Measure(t, swing.beta_rad);
 
@@ -149,6 +169,25 @@ hs_winch_command WinchLoop::Command(const EngineState& e, const PayoutState& pay
   return cmd;
 }
 
+double WinchLoop::MruTipZ(const EngineState& e) {
+  if (!mru_mounted_) {
+    mru_cog_z0_m_ = e.hull_cog.position_m.z();
+    mru_attitude0_ = e.hull_cog.orientation;
+    mru_tip_body_m_ = mru_attitude0_.conjugate() * (e.boom_tip_m - e.hull_cog.position_m);
+    mru_mounted_ = true;
+  }
+  // the gyro turns with the hull: its axes are the body's
+  const Vec3 rate_body = e.hull_cog.orientation.conjugate() * e.hull_twist.angular_rad_s;
+  const MruReading r = mru_->Measure(e.time_s, {e.hull_acceleration_mps2.z(), rate_body.x(), rate_body.y()});
+  // the tip from the CoG's heave and the attitude: the mean attitude turned by the
+  // measured small rotation (roll, pitch about the body axes)
+  const Vec3 turn(r.roll_rad, r.pitch_rad, 0.0);
+  const double angle = turn.norm();
+  const Quat attitude =
+      angle > 0.0 ? mru_attitude0_ * Quat(Eigen::AngleAxisd(angle, turn / angle)) : mru_attitude0_;
+  return mru_cog_z0_m_ + r.heave_m + (attitude * mru_tip_body_m_).z();
+}
+
 void WinchLoop::AccumulateTelemetry(bool control_due, double dt_s, DriveMetrics::Sums& sums) {
   metrics_.Add(plugin_->Telemetry(), control_due, dt_s, sums);
 }
@@ -169,6 +208,13 @@ void WinchLoop::SaveState(StateWriter& out) const {
   heave_.SaveState(out);
   alpha_.SaveState(out);
   beta_.SaveState(out);
+  if (mru_) {
+    mru_->SaveState(out);
+    out.Put(mru_mounted_);
+    out.Put(mru_cog_z0_m_);
+    out.Put(mru_attitude0_);
+    out.Put(mru_tip_body_m_);
+  }
   predictor_->SaveState(out);
   out.PutVector(preview_);
   out.Put(measured_reference_m_);
@@ -184,6 +230,16 @@ void WinchLoop::LoadState(StateReader& in) {
   heave_.LoadState(in);
   alpha_.LoadState(in);
   beta_.LoadState(in);
+  if (mru_) {
+    mru_->LoadState(in);
+    in.Get(mru_mounted_);
+    in.Get(mru_cog_z0_m_);
+    in.Get(mru_attitude0_);
+    in.Get(mru_tip_body_m_);
+    if (!std::isfinite(mru_cog_z0_m_) || !mru_attitude0_.coeffs().allFinite() || !mru_tip_body_m_.allFinite() ||
+        std::abs(mru_attitude0_.norm() - 1.0) > 1e-6)
+      throw StateError("checkpoint state: the MRU's mounting is not finite or not a rotation");
+  }
   predictor_->LoadState(in);
   in.GetVectorOfSize(preview_, "the preview horizon");
   in.Get(measured_reference_m_);

@@ -19,6 +19,7 @@
 #include "plugin/plugin_host.h"
 #include "predict/predictor.h"
 #include "scenario/scenario.h"
+#include "sensors/mru.h"
 #include "sensors/sensors.h"
 #include "sim/metrics.h"
 #include "sim/payout.h"
@@ -92,7 +93,16 @@ class WinchLoop {
   const Scenario& scenario_;
   std::unique_ptr<WinchPlugin> plugin_;
   std::unique_ptr<ReferencePredictor> predictor_;
+  // the boom tip's z as the MRU at the hull's CoG gives it (sensors.heave.model: mru)
+  double MruTipZ(const EngineState& e);
   SensorChannel heave_, alpha_, beta_;
+  std::unique_ptr<Mru> mru_;  // null: the ideal heave sensor
+  // the MRU's fixed geometry, from the first step: the CoG's z, the hull's attitude and
+  // the boom tip in the hull's frame
+  bool mru_mounted_ = false;
+  double mru_cog_z0_m_ = 0.0;
+  Quat mru_attitude0_ = Quat::Identity();
+  Vec3 mru_tip_body_m_ = Vec3::Zero();
   DriveMetrics metrics_;
   int control_every_ = 1;
   double dt_ = 1e-3;

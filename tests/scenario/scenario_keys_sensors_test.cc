@@ -166,5 +166,34 @@ TEST(ScenarioKeysSensorsTest, ThePreviewShiftDefaultsToTheSensorsDelayAndIsBound
   EXPECT_EQ(MustLoad("sensors:\n  delay_s: 20\npredict:\n  latency_s: 0.5\n").predict.latency_s, 0.5);
 }
 
+TEST(ScenarioKeysSensorsTest, TheMruAndTheSwingSensorReachSensorsParams) {
+  const Scenario ideal = MustLoad("seed: 1\n");
+  EXPECT_EQ(ideal.sensors.heave_model, HeaveModel::kIdeal);
+  EXPECT_EQ(HeaveLatency(ideal.sensors), 0.0);
+  const Scenario s = MustLoad(R"(
+sensors:
+  delay_s: 0.01
+  heave:
+    model: mru
+    mru: {latency_s: 0.02, filter_order: 4, filter_corner_period_s: 30, accelerometer_bias_mps2: -0.002}
+  swing: {noise_sigma_rad: 0.001, delay_s: 0.05}
+)");
+  EXPECT_EQ(s.sensors.heave_model, HeaveModel::kMru);
+  EXPECT_EQ(s.sensors.mru.filter_order, 4);
+  EXPECT_EQ(s.sensors.mru.filter_corner_period_s, 30.0);
+  EXPECT_EQ(s.sensors.mru.accelerometer_bias_mps2, -0.002);
+  EXPECT_EQ(s.sensors.swing_noise_sigma_rad, 0.001);
+  EXPECT_EQ(s.sensors.swing_delay_s, 0.05);
+  EXPECT_NEAR(HeaveLatency(s.sensors), 0.03, 1e-15);
+  // an order that would leave an integrator of the bias, a typo of the model, the swing
+  // noise given twice
+  EXPECT_EQ(OnlyError("sensors:\n  heave:\n    mru:\n      filter_order: 1\n").substr(0, 50),
+            "case.yaml:4:21: sensors.heave.mru.filter_order: mu");
+  EXPECT_NE(OnlyError("sensors:\n  heave:\n    model: mrU\n").find("sensors.heave.model"), std::string::npos);
+  EXPECT_NE(OnlyError("sensors:\n  angle_noise_sigma_deg: 1\n  swing:\n    noise_sigma_rad: 0.01\n")
+                .find("sensors.swing.noise_sigma_rad: give the swing angles' noise once"),
+            std::string::npos);
+}
+
 }  // namespace
 }  // namespace heavesim
