@@ -76,7 +76,6 @@ IntegratingHighPass::IntegratingHighPass(int order, double corner_period_s, int 
     sec.a[1] = den1 / den0;
     sections_.push_back(sec);
   }
-  // the sections' gains: B_n's product of w_c-scaled factors is w_c^n at s = 0 already
 }
 
 double IntegratingHighPass::Step(double x) {
@@ -105,7 +104,7 @@ Mru::Mru(const MruParams& p, std::uint64_t accelerometer_key, std::uint64_t gyro
     : params_(p),
       accelerometer_rng_(SplitMixStream::FromKey(accelerometer_key)),
       gyro_rng_(SplitMixStream::FromKey(gyro_key)),
-      heave_(p.filter_order, p.filter_corner_period_s, 2, p.rate_hz > 0.0 ? 1.0 / p.rate_hz : -1.0),
+      heave_(p.filter_order, p.filter_corner_period_s, 2, 1.0 / p.rate_hz),
       roll_(p.filter_order, p.filter_corner_period_s, 1, 1.0 / p.rate_hz),
       pitch_(p.filter_order, p.filter_corner_period_s, 1, 1.0 / p.rate_hz) {
   if (p.filter_order < 2) Fail("filter_order must be >= 2 (heave is integrated twice)", p.filter_order);

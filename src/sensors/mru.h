@@ -28,9 +28,9 @@ namespace heavesim {
 /// HP_n(j w) of the MRU's filter: the measured heave (or angle) over the true one.
 std::complex<double> MruTransfer(int order, double corner_period_s, double w_rad_s);
 
-/// G_r(s) = s^(n - r) / B_n(s / w_c) w_c^n ... as a cascade of first- and second-order
-/// sections, each discretised by the bilinear transform at period dt_s. Throws
-/// std::invalid_argument unless 1 <= integrations <= order <= 8.
+/// G_r(s) = HP_n(s) / s^r = s^(n - r) / prod_k (s - w_c p_k), r = `integrations`, as a
+/// cascade of first- and second-order sections, each discretised by the bilinear
+/// transform at period dt_s. Throws std::invalid_argument unless 1 <= r <= n <= 8.
 class IntegratingHighPass {
  public:
   IntegratingHighPass(int order, double corner_period_s, int integrations, double dt_s);

@@ -16,7 +16,10 @@
 
 #include "scenario/scenario_loader.h"
 #include "sensors/mru.h"
+#include "sim/data.h"
+#include "sim/model.h"
 #include "sim/run.h"
+#include "sim/step.h"
 
 namespace heavesim {
 namespace {
@@ -104,6 +107,24 @@ TEST(MruHeaveTest, TheDefaultUnitRunsAndThePreviewShiftIsItsLatency) {
                              "reference_m", 0.0, 60.0);
   EXPECT_NEAR(c.summary["sensors"]["preview_shift_s"].get<double>(), 0.015, 1e-15);
   EXPECT_TRUE(std::isfinite(c.summary["compensation"]["ce_percent"].get<double>()));
+}
+
+TEST(MruHeaveTest, ARestoredRunGoesOnWithTheSameBytes) {
+  // the MRU's filters, sample sums, noise streams and mounting are in the checkpoint:
+  // restored halfway (between two of its samples), the run ends in the same state
+  ScenarioLoad load = LoadScenario(std::string(HEAVESIM_SOURCE_DIR) + "/scenarios/paper-faithful/case1.yaml",
+                                   {"duration_s=4", "control.controller=mpc", "predict.mode=combined",
+                                    "sensors.heave.model=mru", "sensors.delay_s=0.02"});
+  ASSERT_TRUE(load.ok());
+  const auto model = CompileModel(*load.scenario, {});
+  Data straight(*model);
+  ASSERT_FALSE(heavesim::Run(*model, straight, nullptr, 1503).faulted);
+  const std::vector<std::uint8_t> halfway = SaveData(*model, straight);
+  ASSERT_FALSE(heavesim::Run(*model, straight, nullptr, 3000).faulted);
+  Data restored(*model);
+  RestoreData(*model, restored, halfway);
+  ASSERT_FALSE(heavesim::Run(*model, restored, nullptr, 3000).faulted);
+  EXPECT_EQ(SaveData(*model, restored), SaveData(*model, straight));
 }
 
 }  // namespace
