@@ -19,6 +19,7 @@
 #include "plugin/plugin_host.h"
 #include "predict/predictor.h"
 #include "scenario/scenario.h"
+#include "sensors/mru.h"
 #include "sensors/sensors.h"
 #include "sim/metrics.h"
 #include "sim/payout.h"
@@ -52,9 +53,10 @@ class WinchLoop {
   /// Loads and initialises the winch plugin: the built-in one with the scenario's typed
   /// drive and control parameters, a user's with the `drive` and `control` sections.
   /// `recorded`: the passive pre-run's reference (the oracle reads it; may be null when
-  /// the scenario's predictor is not the oracle); `passive_reference_std_m`: its standard
-  /// deviation (sensors.noise_fraction scales the heave noise by it).
-  WinchLoop(const Scenario& scenario, const RecordedReference* recorded, double passive_reference_std_m,
+  /// the scenario's predictor is not the oracle); `passive_heave_std_m`: the standard
+  /// deviation of that run's boom-tip heave dZ (sensors.noise_fraction scales the heave
+  /// noise by it).
+  WinchLoop(const Scenario& scenario, const RecordedReference* recorded, double passive_heave_std_m,
             const InitialRope& initial, const RateTable& rates);
   ~WinchLoop();
 
@@ -91,7 +93,16 @@ class WinchLoop {
   const Scenario& scenario_;
   std::unique_ptr<WinchPlugin> plugin_;
   std::unique_ptr<ReferencePredictor> predictor_;
+  // the boom tip's z as the MRU at the hull's CoG gives it (sensors.heave.model: mru)
+  double MruTipZ(const EngineState& e);
   SensorChannel heave_, alpha_, beta_;
+  std::unique_ptr<Mru> mru_;  // null: the ideal heave sensor
+  // the MRU's fixed geometry, from the first step: the CoG's z, the hull's attitude and
+  // the boom tip in the hull's frame
+  bool mru_mounted_ = false;
+  double mru_cog_z0_m_ = 0.0;
+  Quat mru_attitude0_ = Quat::Identity();
+  Vec3 mru_tip_body_m_ = Vec3::Zero();
   DriveMetrics metrics_;
   int control_every_ = 1;
   double dt_ = 1e-3;
