@@ -154,11 +154,13 @@ TEST(CheckpointTest, DamagedOrForeignFilesAreRefusedWithExitTwo) {
   std::string flipped = good;
   flipped[flipped.size() / 2] ^= 0x10;
   std::string other_version = good;
-  other_version[20] = 9;  // the u32 format version after the 20-byte magic
+  // the u32 format version after the 20-byte magic: the next one
+  const auto next_version = heavesim::kCheckpointFormatVersion + 1;
+  other_version[20] = static_cast<char>(next_version);
   const std::vector<std::pair<std::string, std::string>> cases = {
       {write("truncated.ckpt", good.substr(0, good.size() / 2)), "truncated or corrupted"},
       {write("flipped.ckpt", flipped), "truncated or corrupted"},
-      {write("version.ckpt", other_version), "format version 9"},
+      {write("version.ckpt", other_version), "format version " + std::to_string(next_version)},
       {write("empty.ckpt", ""), "not a HeaveSim checkpoint"},
       {write("text.ckpt", "duration_s: 5\n"), "not a HeaveSim checkpoint"},
       {(dir / "missing.ckpt").string(), "cannot open"},
