@@ -74,12 +74,12 @@ include(cmake/precompiled_headers.cmake)
 add_library(heavesim_common INTERFACE)
 target_include_directories(heavesim_common INTERFACE ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(heavesim_common INTERFACE Eigen3::Eigen)
-# where HeaveSim's shared modules are when they are not beside the program (common/shared_module.h):
-# a generated header, not a definition on every file, so that only the files that include it
-# depend on the build directory's path
-file(CONFIGURE OUTPUT ${CMAKE_BINARY_DIR}/generated/heavesim_module_dir.h
-     CONTENT "#pragma once\n#define HEAVESIM_MODULE_DIR \"${CMAKE_BINARY_DIR}\"\n")
-target_include_directories(heavesim_common INTERFACE ${CMAKE_BINARY_DIR}/generated)
+# the build tree's data directory, laid out as an installed one (share/heavesim/scenarios,
+# assets): links to the sources, found from the programs' own files (common/shared_module.h)
+file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/share/heavesim)
+foreach(d scenarios assets)
+  file(CREATE_LINK ${CMAKE_SOURCE_DIR}/${d} ${CMAKE_BINARY_DIR}/share/heavesim/${d} SYMBOLIC)
+endforeach()
 
 # --- one static library per block of the data flow (src/<block>/), with the blocks
 # it reads from as its only dependencies; tests/<block>/ links just that library.

@@ -12,8 +12,8 @@ endif()
 file(GLOB HEAVESIM_RENDER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
 add_library(heavesim_render STATIC ${HEAVESIM_RENDER_SOURCES})
 target_include_directories(heavesim_render PUBLIC ${CMAKE_SOURCE_DIR})
-target_compile_definitions(heavesim_render PRIVATE
-  GL_GLEXT_PROTOTYPES
-  HEAVESIM_ASSETS_DIR="${CMAKE_SOURCE_DIR}/assets")
-target_link_libraries(heavesim_render PUBLIC Eigen3::Eigen PRIVATE PkgConfig::OSMESA PkgConfig::FFMPEG assimp::assimp PNG::PNG)
+# the assets are found at run time (common/shared_module.h, HeaveSimDataDir): no path of
+# the build is compiled in
+target_compile_definitions(heavesim_render PRIVATE GL_GLEXT_PROTOTYPES)
+target_link_libraries(heavesim_render PUBLIC Eigen3::Eigen PRIVATE heavesim_common PkgConfig::OSMESA PkgConfig::FFMPEG assimp::assimp PNG::PNG)
 heavesim_pch(heavesim_render OWNER heavesim_sea)

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "common/shared_module.h"
 #include "render/camera.h"
 #include "render/gl_util.h"
 #include "render/mesh.h"
@@ -13,10 +14,6 @@
 #include "render/scene_layout.h"
 #include "render/sea_grid.h"
 #include "render/shaders.h"
-
-#ifndef HEAVESIM_ASSETS_DIR
-#define HEAVESIM_ASSETS_DIR "assets"
-#endif
 
 namespace heavesim::render {
 
@@ -175,8 +172,16 @@ FrameRenderer::FrameRenderer(const RenderSettings& settings) : impl_(std::make_u
     r.samples = 0;
   }
 
-  // the meshes: the hull from its file (or a box), the rest from assets/
-  const std::string assets = settings.assets_dir.empty() ? std::string(HEAVESIM_ASSETS_DIR) : settings.assets_dir;
+  // the meshes: the hull from its file (or a box), the rest from the data directory's
+  // assets/ (common/shared_module.h finds it from this module's own file)
+  std::string assets = settings.assets_dir;
+  if (assets.empty()) {
+    const std::string data = HeaveSimDataDir();
+    if (data.empty())
+      throw std::runtime_error("render: no HeaveSim data directory (share/heavesim) beside this program; "
+                               "set HEAVESIM_DATA_DIR");
+    assets = data + "/assets";
+  }
   const Vec3d& box = settings.hull_box_m;
   const CpuMesh hull = settings.hull_mesh_path.empty()
                            ? MakeBoxMesh({float(-box.x / 2), float(-box.y / 2), 0.0f},

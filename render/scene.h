@@ -45,7 +45,7 @@ struct RenderSettings {
   double fps = 30.0;
   std::string camera = "side";  // side | overview | follow-load
   std::string hull_mesh_path;   // OBJ/glTF of the hull (the same one the hydro integrates)
-  std::string assets_dir;       // crane, hook and payload meshes; empty: the source tree's assets/
+  std::string assets_dir;       // crane, hook and payload meshes; empty: the data directory's assets/
   Vec3d payload_size_m{2, 2, 2};
   // additions of the render block (defaults suit the paper's cases)
   Vec3d hull_box_m{40, 16, 5};  // L, B, D of the generated box hull when hull_mesh_path is empty

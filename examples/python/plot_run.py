@@ -14,7 +14,6 @@ import matplotlib.pyplot as plt  # noqa: E402
 
 import heavesim  # noqa: E402
 
-ROOT = pathlib.Path(__file__).resolve().parents[2]
 
 
 def main():
@@ -23,7 +22,8 @@ def main():
     p.add_argument("--out", default="runs/plot_run.png")
     args = p.parse_args()
 
-    model = heavesim.Model.from_yaml(ROOT / "scenarios/paper/case1.yaml", overrides={"duration_s": args.duration})
+    case1 = heavesim.data_path("scenarios", "paper", "case1.yaml")
+    model = heavesim.Model.from_yaml(case1, overrides={"duration_s": args.duration})
     data = heavesim.Data(model)
     cols = heavesim.run(model, data)
     print(f"{model.name}: {len(cols['time_s'])} rows, CE {heavesim.ce_percent(model, data):.1f} % ({model.controller})")

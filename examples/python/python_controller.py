@@ -6,7 +6,6 @@ A controller is any callable(ControlInput) -> W (rad/s at the motor).
 """
 
 import argparse
-import pathlib
 import time
 
 import numpy as np
@@ -14,7 +13,6 @@ import numpy as np
 import heavesim
 from heavesim.controllers import PI
 
-ROOT = pathlib.Path(__file__).resolve().parents[2]
 
 
 class PD:
@@ -33,7 +31,7 @@ def main():
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--duration", type=float, default=20.0)
     args = p.parse_args()
-    case1 = ROOT / "scenarios/paper/case1.yaml"
+    case1 = heavesim.data_path("scenarios", "paper", "case1.yaml")
     sets = {"duration_s": args.duration, "control.controller": "pi"}
 
     for label, controller in [("C++ PI", None), ("Python PI", PI(20.0, 100.0)), ("Python PD + feedforward", PD())]:

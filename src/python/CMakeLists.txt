@@ -5,6 +5,8 @@
 # pybind11, numpy, pandas, matplotlib and pytest (a python3 earlier on PATH may not).
 set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "the interpreter the Python module is built and tested for")
 find_package(Python3 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
+# the .deb's python3 dependency (cmake/install.cmake): the extension's minor version
+set(HEAVESIM_PYTHON_VERSION_MINOR ${Python3_VERSION_MINOR} CACHE INTERNAL "")
 # pybind11's own lookup (FindPython) on the same interpreter
 set(Python_EXECUTABLE ${Python3_EXECUTABLE})
 set(PYBIND11_FINDPYTHON ON)
@@ -16,8 +18,8 @@ file(GLOB binding_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
 pybind11_add_module(_heavesim MODULE NO_EXTRAS ${binding_sources})
 target_link_libraries(_heavesim PRIVATE heavesim_sim heavesim_campaign)
 heavesim_pch(_heavesim HEADERS ${HEAVESIM_PCH_LIBRARY} <pybind11/pybind11.h> <pybind11/stl.h> <pybind11/numpy.h>)
-# campaign() starts `heavesim campaign-case` for each case: the command line of this build
-target_compile_definitions(_heavesim PRIVATE HEAVESIM_PYTHON_CLI_BINARY="$<TARGET_FILE:heavesim>")
+# campaign() starts `heavesim campaign-case` for each case: the package finds the program
+# from its own folder (heavesim/_paths.py), so nothing of the build is compiled in
 add_dependencies(_heavesim heavesim)
 set_target_properties(_heavesim PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${HEAVESIM_PYTHON_DIR}/heavesim)
 

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "campaign/campaign.h"
+#include "common/shared_module.h"
 #include "python/bindings.h"
 #include "sim/run_columns.h"
 #include "sim/compare.h"
@@ -166,7 +167,10 @@ void BindRun(py::module_& m) {
       },
       py::arg("path"), py::arg("out_dir"), py::arg("executor"), py::arg("jobs"), py::arg("chunk"),
       py::arg("sbatch_args"), py::arg("heavesim_exe"), py::arg("reduce_only"));
-  m.attr("_HEAVESIM_BINARY") = HEAVESIM_PYTHON_CLI_BINARY;
+  // the interpreter is no HeaveSim program: the package names the folder of the render and
+  // import modules (heavesim/_paths.py), searched after $HEAVESIM_MODULE_DIR
+  m.def(
+      "_set_module_dir", [](const std::string& dir) { SharedModuleDirOverride() = dir; }, py::arg("dir"));
 }
 
 }  // namespace heavesim

@@ -8,8 +8,8 @@ Gymnasium-style environment (heavesim.envs). Units are SI, names carry them.
     heavesim.step(model, data, n=100)       # 100 physics steps, GIL released
     columns = heavesim.run(model)           # {column: numpy array}, timeseries.csv's columns
 
-docs/python.md has the rest. Build with the repository's CMake (the module is built by
-default) and import with PYTHONPATH=build/python under Debian's /usr/bin/python3.
+docs/python.md has the rest; docs/install.md installs it (the .deb, pip, cmake --install).
+From the build tree, import with PYTHONPATH=build/python under Debian's /usr/bin/python3.
 """
 
 import json
@@ -31,14 +31,19 @@ from heavesim._heavesim import (  # noqa: F401  (the public names)
     step,
     timeseries_columns,
 )
-from heavesim._heavesim import _HEAVESIM_BINARY, _campaign, _compare
+from heavesim._heavesim import _campaign, _compare, _set_module_dir
+from heavesim import _paths
+from heavesim._paths import cli_path, data_path
 from heavesim._scenario_text import override_strings, to_yaml
 
 __all__ = [
     "ControlInput", "Data", "Diagnostic", "Model", "NumericalFault", "PluginError", "RopeParted", "ScenarioError",
-    "StateError", "campaign", "ce_percent", "compare", "limit_command", "run", "step", "timeseries_columns",
-    "to_yaml",
+    "StateError", "campaign", "ce_percent", "cli_path", "compare", "data_path", "limit_command", "run", "step",
+    "timeseries_columns", "to_yaml",
 ]
+
+# the render and import modules are beside the package's program, not the interpreter
+_set_module_dir(_paths.MODULE_DIR)
 
 ALL_CONTROLLERS = ("pi", "adrc", "mptp", "pso-mptp", "mpc")
 
@@ -106,9 +111,9 @@ def campaign(path, out_dir, jobs=1, executor="local", chunk=1, sbatch_args=(), h
     ran), the parsed summary.json, and the CSV paths. Raises ScenarioError, with
     FILE:LINE:COLUMN, before running anything if the campaign or a case's scenario is bad,
     and NumericalFault (.result that dict, exit code 3) where `heavesim campaign` exits 3:
-    some case did not run to its end. Each case runs in the `heavesim` program of this
-    build unless heavesim_exe (or $HEAVESIM_EXE) names another."""
-    exe = heavesim_exe or os.environ.get("HEAVESIM_EXE") or _HEAVESIM_BINARY
+    some case did not run to its end. Each case runs in the `heavesim` program installed
+    with this package (cli_path()) unless heavesim_exe (or $HEAVESIM_EXE) names another."""
+    exe = heavesim_exe or cli_path()
     out_dir = os.fspath(out_dir)
     code = _campaign(os.fspath(path), out_dir, executor, int(jobs), int(chunk), [str(a) for a in sbatch_args],
                      os.fspath(exe), bool(reduce_only))
