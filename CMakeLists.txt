@@ -188,6 +188,9 @@ if(HEAVESIM_BUILD_PYTHON)
   add_subdirectory(src/python)
 endif()
 
+# cmake --install, the CMake package for plugin authors, cpack -G DEB (docs/install.md)
+include(cmake/install.cmake)
+
 if(HEAVESIM_BUILD_TESTS OR HEAVESIM_BUILD_BENCH)
   add_subdirectory(bench/support)
 endif()

@@ -129,3 +129,10 @@ endif()
 if(TARGET app_tests)
   target_sources(app_tests PRIVATE ${CMAKE_SOURCE_DIR}/src/app/output_paths.cc)
 endif()
+# cmake --install of this build into a temp prefix, moved and run from there, and a plugin
+# built against its CMake package (tests/install/install_test.sh)
+if(HEAVESIM_BUILD_PYTHON AND NOT HEAVESIM_SANITIZE)
+  add_test(NAME install.Tree COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh ${CMAKE_BINARY_DIR}
+                                     ${CMAKE_SOURCE_DIR})
+  set_tests_properties(install.Tree PROPERTIES TIMEOUT 600 ENVIRONMENT "TMPDIR=${HEAVESIM_TEST_TMPDIR}")
+endif()

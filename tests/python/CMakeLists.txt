@@ -13,7 +13,8 @@ set(suites
   python_in_use:test_in_use.py
   python_signals:test_signals.py
   python_faults:test_faults.py
-  python_restore_fuzz:test_restore_fuzz.py)
+  python_restore_fuzz:test_restore_fuzz.py
+  python_paths:test_paths.py)
 foreach(suite ${suites})
   string(REPLACE ":" ";" parts ${suite})
   list(GET parts 0 name)
