@@ -1,17 +1,39 @@
 #!/usr/bin/env bash
 # Installs HeaveSim's Debian 12 packages (once; no prompt) and builds into build/ (Release).
+#   bash scripts/setup.sh           what running needs: the libraries, the compiler, the
+#                                   Python module's; builds the command, its modules and
+#                                   the Python package (no tests, no benchmarks)
+#   bash scripts/setup.sh --tests   adds what the tests and benchmarks need (GoogleTest,
+#                                   Google Benchmark, pytest, the Slurm daemons, clang for
+#                                   the sanitizer builds, MuJoCo for the peer benchmark,
+#                                   debootstrap and Python's build tools for the install
+#                                   tests) and builds everything
 # Safe to run again: installed packages are skipped and the build is incremental.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-packages=(
+tests=OFF
+case "${1:-}" in
+  "") ;;
+  --tests) tests=ON ;;
+  *) echo "usage: bash scripts/setup.sh [--tests]" >&2; exit 2 ;;
+esac
+
+run_packages=(
   build-essential cmake pkg-config
   libbullet-dev libbullet-extras-dev libeigen3-dev libassimp-dev libyaml-cpp-dev libcli11-dev
-  nlohmann-json3-dev libhdf5-dev libsleef-dev libpng-dev libosmesa6-dev ffmpeg libavcodec-dev libavformat-dev libswscale-dev
-  gnuplot-nox libgtest-dev libgmock-dev libbenchmark-dev libmujoco-dev clang libclang-rt-14-dev
-  slurmctld slurmd slurm-client
-  python3-dev pybind11-dev python3-pybind11 python3-numpy python3-pandas python3-matplotlib python3-pytest
+  nlohmann-json3-dev libhdf5-dev libsleef-dev libpng-dev libosmesa6-dev libavcodec-dev libavformat-dev libswscale-dev
+  gnuplot-nox
+  python3-dev pybind11-dev python3-pybind11 python3-numpy
 )
+test_packages=(
+  libgtest-dev libgmock-dev libbenchmark-dev python3-pytest python3-pandas python3-matplotlib ffmpeg
+  clang libclang-rt-14-dev libmujoco-dev
+  slurmctld slurmd slurm-client
+  debootstrap python3-venv python3-setuptools python3-build python3-wheel
+)
+packages=("${run_packages[@]}")
+[ "$tests" = ON ] && packages+=("${test_packages[@]}")
 
 missing=()
 for p in "${packages[@]}"; do
@@ -27,5 +49,6 @@ fi
 
 jobs=$(nproc 2>/dev/null || echo 2)
 mkdir -p build
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release > build/configure.log 2>&1 || { cat build/configure.log; exit 1; }
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DHEAVESIM_BUILD_TESTS="$tests" -DHEAVESIM_BUILD_BENCH="$tests" \
+  > build/configure.log 2>&1 || { cat build/configure.log; exit 1; }
 cmake --build build -j"$jobs"
