@@ -18,9 +18,9 @@ if [ -z "$b" ] || [ ! -x "$b/heavesim" ]; then
   launcher=$(sed -n 's/^CMAKE_CXX_COMPILER_LAUNCHER:[A-Z]*=//p' "$a/CMakeCache.txt")
   pch=$(sed -n 's/^HEAVESIM_PCH:BOOL=//p' "$a/CMakeCache.txt")
   cmake -S . -B "$b" -DCMAKE_BUILD_TYPE=Release -DHEAVESIM_BUILD_TESTS=OFF -DHEAVESIM_BUILD_BENCH=OFF -DHEAVESIM_PCH="${pch:-ON}" \
-    ${launcher:+-DCMAKE_CXX_COMPILER_LAUNCHER=$launcher -DCMAKE_C_COMPILER_LAUNCHER=$launcher} > "$b.configure.log" 2>&1 ||
-    { cat "$b.configure.log"; exit 1; }
-  CCACHE_RECACHE=1 cmake --build "$b" -j2 --target "${targets[@]}" > "$b.build.log" 2>&1 || { tail -40 "$b.build.log"; exit 1; }
+    ${launcher:+-DCMAKE_CXX_COMPILER_LAUNCHER=$launcher -DCMAKE_C_COMPILER_LAUNCHER=$launcher} > "$b/configure.log" 2>&1 ||
+    { cat "$b/configure.log"; exit 1; }
+  CCACHE_RECACHE=1 cmake --build "$b" -j2 --target "${targets[@]}" > "$b/build.log" 2>&1 || { tail -40 "$b/build.log"; exit 1; }
 fi
 b=$(realpath "$b")
 status=0
