@@ -22,7 +22,7 @@ esac
 run_packages=(
   build-essential cmake pkg-config
   libbullet-dev libbullet-extras-dev libeigen3-dev libassimp-dev libyaml-cpp-dev libcli11-dev
-  nlohmann-json3-dev libhdf5-dev libsleef-dev libpng-dev libosmesa6-dev libavcodec-dev libavformat-dev libswscale-dev
+  nlohmann-json3-dev nettle-dev libhdf5-dev libsleef-dev libpng-dev libosmesa6-dev libavcodec-dev libavformat-dev libswscale-dev
   gnuplot-nox
   python3-dev pybind11-dev python3-pybind11 python3-numpy
 )
