@@ -147,3 +147,11 @@ if(TARGET heavesim_report_page AND NOT HEAVESIM_SANITIZE)
   set_tests_properties(report.browser PROPERTIES LABELS browser TIMEOUT 300 ENVIRONMENT
     "TMPDIR=${HEAVESIM_TEST_TMPDIR};HEAVESIM_BINARY=$<TARGET_FILE:heavesim>;HEAVESIM_CHROMIUM=${HEAVESIM_CHROMIUM}")
 endif()
+
+# cmake --install of this build into a temp prefix, moved and run from there, and a plugin
+# built against its CMake package (tests/install/install_test.sh)
+if(HEAVESIM_BUILD_PYTHON AND NOT HEAVESIM_SANITIZE)
+  add_test(NAME install.Tree COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh ${CMAKE_BINARY_DIR}
+                                     ${CMAKE_SOURCE_DIR})
+  set_tests_properties(install.Tree PROPERTIES TIMEOUT 600 ENVIRONMENT "TMPDIR=${HEAVESIM_TEST_TMPDIR}")
+endif()
