@@ -24,6 +24,10 @@ install(DIRECTORY ${CMAKE_SOURCE_DIR}/examples/python DESTINATION share/heavesim
 install(FILES ${CMAKE_SOURCE_DIR}/src/plugin/example/ideal_winch.c ${CMAKE_SOURCE_DIR}/cmake/plugin_example/CMakeLists.txt
         DESTINATION share/heavesim/examples/plugin COMPONENT runtime)
 install(FILES ${CMAKE_SOURCE_DIR}/docs/heavesim.1 DESTINATION share/man/man1 COMPONENT runtime)
+# the report page's template (cmake/report_page.cmake), where the installed program looks
+if(TARGET heavesim_report_page)
+  install(FILES ${CMAKE_BINARY_DIR}/heavesim-report.html DESTINATION share/heavesim COMPONENT runtime)
+endif()
 
 # the plugin ABI: one C header, as the interface target HeaveSim::plugin_abi
 set(HEAVESIM_INSTALL_INCLUDEDIR include)

@@ -43,7 +43,8 @@ const EngineState& E(const PyData& d) { return d.data->engine_state(); }
 
 SwingAngles Swing(const PyData& d) { return SwingAnglesFromRope(E(d).load.position_m - E(d).boom_tip_m); }
 
-// one of the built-in drive's telemetry values, None when the winch has no such channel
+}  // namespace
+
 py::object Telemetry(PyData& d, const char* name) {
   if (!d.data->winch) return py::none();
   const auto& names = d.data->winch->telemetry_names();
@@ -53,7 +54,14 @@ py::object Telemetry(PyData& d, const char* name) {
   return py::none();
 }
 
-}  // namespace
+py::dict TelemetryByName(PyData& d) {
+  py::dict out;
+  if (!d.data->winch) return out;
+  const auto& names = d.data->winch->telemetry_names();
+  const auto& values = d.data->winch->Telemetry();
+  for (std::size_t i = 0; i < names.size(); ++i) out[py::str(names[i])] = values[i];
+  return out;
+}
 
 void BindData(py::module_& m) {
   py::register_exception<PluginError>(m, "PluginError", PyExc_RuntimeError);
@@ -118,15 +126,7 @@ void BindData(py::module_& m) {
                              "the drive's d-axis current, A (None without HeaveSim's drive)")
       .def_property_readonly("i_q_A", [](PyData& d) { return Telemetry(d, "i_q_A"); },
                              "the drive's q-axis current, A (None without HeaveSim's drive)")
-      .def_property_readonly("telemetry",
-                             [](PyData& d) {
-                               py::dict out;
-                               if (!d.data->winch) return out;
-                               const auto& names = d.data->winch->telemetry_names();
-                               const auto& values = d.data->winch->Telemetry();
-                               for (std::size_t i = 0; i < names.size(); ++i) out[py::str(names[i])] = values[i];
-                               return out;
-                             },
+      .def_property_readonly("telemetry", &TelemetryByName,
                              "the winch plugin's telemetry now, by name (empty for a passive run)")
       .def("sample",
            [](PyData& d) {

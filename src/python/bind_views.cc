@@ -100,15 +100,6 @@ void Set(const py::object& data, F&& apply) {
   apply(d);
 }
 
-py::object TelemetryValue(PyData& d, const char* name) {
-  if (!d.data->winch) return py::none();
-  const auto& names = d.data->winch->telemetry_names();
-  const auto& values = d.data->winch->Telemetry();
-  for (std::size_t i = 0; i < names.size(); ++i)
-    if (names[i] == name) return py::float_(values[i]);
-  return py::none();
-}
-
 std::string Names(const std::vector<std::string>& names) {
   std::string out;
   for (const std::string& n : names) out += (out.empty() ? "" : ", ") + n;
@@ -225,23 +216,15 @@ void BindOtherViews(py::module_& m) {
   py::class_<DriveView>(m, "DriveView",
                         "The winch drive of a Data (data.drive): HeaveSim's PMSM where it runs; None for each value "
                         "of a passive run or a plugin without that channel.")
-      .def_property_readonly("motor_speed_rad_s", [](const DriveView& v) { return TelemetryValue(D(v.data), "motor_speed_rad_s"); },
+      .def_property_readonly("motor_speed_rad_s", [](const DriveView& v) { return Telemetry(D(v.data), "motor_speed_rad_s"); },
                              "the motor shaft's speed, rad/s, or None")
-      .def_property_readonly("i_d_A", [](const DriveView& v) { return TelemetryValue(D(v.data), "i_d_A"); },
+      .def_property_readonly("i_d_A", [](const DriveView& v) { return Telemetry(D(v.data), "i_d_A"); },
                              "d-axis current, A, or None")
-      .def_property_readonly("i_q_A", [](const DriveView& v) { return TelemetryValue(D(v.data), "i_q_A"); },
+      .def_property_readonly("i_q_A", [](const DriveView& v) { return Telemetry(D(v.data), "i_q_A"); },
                              "q-axis current, A, or None")
       .def_property_readonly(
           "telemetry",
-          [](const DriveView& v) {
-            PyData& d = D(v.data);
-            py::dict out;
-            if (!d.data->winch) return out;
-            const auto& names = d.data->winch->telemetry_names();
-            const auto& values = d.data->winch->Telemetry();
-            for (std::size_t i = 0; i < names.size(); ++i) out[py::str(names[i])] = values[i];
-            return out;
-          },
+          [](const DriveView& v) { return TelemetryByName(D(v.data)); },
           "every telemetry channel of the winch plugin now, by name (empty for a passive run)")
       .def("__repr__", [](const DriveView&) { return std::string("<heavesim.DriveView>"); });
 }

@@ -80,6 +80,10 @@ void NoteMainThread();
 
 /// Raises ValueError when `data` was not made from `model`.
 void RequireSameModel(const PyModel& model, const PyData& data);
+/// One of the winch plugin's telemetry values by name (the built-in drive's i_d_A, ...),
+/// None when the winch has no such channel; and every channel by name (empty when passive).
+pybind11::object Telemetry(PyData& data, const char* name);
+pybind11::dict TelemetryByName(PyData& data);
 
 /// Raises TypeError when `self` is an instance of the bound class of `type` whose
 /// __init__ never ran (`Data.__new__(Data)`): pybind11 would hand out uninitialised memory.

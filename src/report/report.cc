@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <vector>
 
 #include "common/shared_module.h"
 #include "report/report_data.h"
@@ -34,10 +35,17 @@ std::string ScriptSafeJson(const nlohmann::json& j) {
   return out;
 }
 
+// beside the program (the build tree's heavesim), one folder up (the build tree's tests/
+// and bench/ programs), then the data directory (an installed heavesim: share/heavesim)
+std::vector<fs::path> ReportTemplateDirs() {
+  const fs::path program_dir = fs::path(ThisProgramPath()).parent_path();
+  return {program_dir, program_dir.parent_path(), fs::path(HeaveSimDataDir())};
+}
+
 }  // namespace
 
 std::string FindReportTemplate() {
-  for (const fs::path& dir : {fs::path(ThisProgramPath()).parent_path(), fs::path(HEAVESIM_MODULE_DIR)}) {
+  for (const fs::path& dir : ReportTemplateDirs()) {
     if (dir.empty()) continue;
     if (fs::exists(dir / kTemplateName)) return (dir / kTemplateName).string();
   }
@@ -46,9 +54,12 @@ std::string FindReportTemplate() {
 
 ReportOutcome WriteRunReport(const std::string& run_dir, const ReportOptions& options) {
   const std::string template_path = options.template_path.empty() ? FindReportTemplate() : options.template_path;
-  if (template_path.empty())
-    return {2, std::string(kTemplateName) + ": not beside the program nor in " + HEAVESIM_MODULE_DIR +
+  if (template_path.empty()) {
+    std::string looked;
+    for (const fs::path& dir : ReportTemplateDirs()) looked += (looked.empty() ? "" : ", ") + dir.string();
+    return {2, std::string(kTemplateName) + ": not in " + looked +
                    " (the build makes it from report/ with node and npm: scripts/setup.sh)"};
+  }
   std::ifstream in(template_path);
   std::stringstream page;
   page << in.rdbuf();
