@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <vector>
 
 namespace heavesim {
 namespace {
@@ -42,7 +43,7 @@ TEST(SeedCell, AFailedSeedIsCountedAndNotAveraged) {
   EXPECT_EQ(cell["n_seeds"], 3);
   EXPECT_EQ(cell["n_ok"], 2);
   EXPECT_EQ(cell["n_failed"], 1);
-  EXPECT_EQ(cell["failed_seeds"], nlohmann::json::array({2}));
+  EXPECT_EQ(cell["failed_seeds"].get<std::vector<int>>(), std::vector<int>{2});
   EXPECT_EQ(cell["status"], "failed_seeds");
   EXPECT_DOUBLE_EQ(cell["ce_mean_percent"].get<double>(), 91.0);
   // s = sqrt(2), n = 2: t_{0.975,1} = 12.7062 x sqrt(2) / sqrt(2)
