@@ -79,7 +79,9 @@ add_executable(plugin_table_fuzzer plugin_table_fuzzer.cc ${HEAVESIM_ROOT}/src/p
 target_include_directories(plugin_table_fuzzer PRIVATE ${HEAVESIM_ROOT}/src ${HEAVESIM_ROOT}/src/plugin/include)
 target_compile_options(plugin_table_fuzzer PRIVATE -fsanitize=fuzzer ${HEAVESIM_FUZZ_FLAGS})
 target_link_options(plugin_table_fuzzer PRIVATE -fsanitize=fuzzer ${HEAVESIM_FUZZ_FLAGS})
-target_link_libraries(plugin_table_fuzzer PRIVATE ${CMAKE_DL_LIBS})
+# plugin_host.cc names a library by its SHA-256 (Nettle)
+pkg_check_modules(NETTLE REQUIRED IMPORTED_TARGET nettle)
+target_link_libraries(plugin_table_fuzzer PRIVATE ${CMAKE_DL_LIBS} PkgConfig::NETTLE)
 
 # the checkpoint file's parser (src/sim/checkpoint_file.cc alone)
 add_executable(checkpoint_fuzzer checkpoint_fuzzer.cc ${HEAVESIM_ROOT}/src/sim/checkpoint_file.cc)
