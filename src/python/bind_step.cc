@@ -75,7 +75,8 @@ py::list StepMany(const py::object& models_arg, const std::vector<PyData*>& data
   std::vector<std::unique_ptr<InUse>> held;
   for (std::size_t i = 0; i < datas.size(); ++i) {
     RequireSameModel(*models[i], *datas[i]);
-    held.push_back(std::make_unique<InUse>(models[i]->controller_user.get(), datas[i], "step_many"));
+    // one level of nesting for the call, however many Data it steps
+    held.push_back(std::make_unique<InUse>(models[i]->controller_user.get(), datas[i], "step_many", i == 0));
     lanes[i] = {models[i], datas[i], {}, nullptr};
   }
   {

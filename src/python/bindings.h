@@ -51,7 +51,9 @@ void RequireNotInUseElsewhere(const PyData& data);
 /// broken Data raises RuntimeError for everything but "restore".
 class InUse {
  public:
-  InUse(UserSlot* controller_user, PyData* data, const char* what);
+  /// `nests`: this hold is one more level of steps nested in this thread (a step inside a
+  /// controller's call); step_many's holds of its Data after the first are not
+  InUse(UserSlot* controller_user, PyData* data, const char* what, bool nests = true);
   ~InUse();
   InUse(const InUse&) = delete;
   InUse& operator=(const InUse&) = delete;
@@ -59,6 +61,7 @@ class InUse {
  private:
   UserSlot* data_slot_ = nullptr;
   UserSlot* controller_slot_ = nullptr;
+  bool nests_ = true;
 };
 
 /// heavesim.ScenarioError (a ValueError) with .diagnostics, .file, .line, .column, .key,

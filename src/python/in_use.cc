@@ -39,9 +39,9 @@ void RequireNotInUseElsewhere(const PyData& data) {
                "one thread at a time; give each thread its own Data (Data(model) or data.copy())");
 }
 
-InUse::InUse(UserSlot* controller_user, PyData* data, const char* what) {
+InUse::InUse(UserSlot* controller_user, PyData* data, const char* what, bool nests) : nests_(nests) {
   const std::thread::id self = std::this_thread::get_id();
-  if (t_nested_steps >= kMaxNestedSteps)
+  if (nests && t_nested_steps >= kMaxNestedSteps)
     RaiseInUse(std::string(what) + ": steps nested " + std::to_string(t_nested_steps) +
                " deep (a controller stepping a Data from inside its own call); at most " +
                std::to_string(kMaxNestedSteps));
@@ -73,11 +73,11 @@ InUse::InUse(UserSlot* controller_user, PyData* data, const char* what) {
     }
     controller_slot_ = controller_user;
   }
-  ++t_nested_steps;
+  if (nests_) ++t_nested_steps;
 }
 
 InUse::~InUse() {
-  --t_nested_steps;
+  if (nests_) --t_nested_steps;
   if (controller_slot_) controller_slot_->store(std::thread::id(), std::memory_order_release);
   if (data_slot_) data_slot_->store(std::thread::id(), std::memory_order_release);
 }

@@ -245,6 +245,18 @@ def test_step_many_steps_each_as_step_would(passive):
         assert [a.save() for a in alone] == [b.save() for b in together]
 
 
+def test_step_many_of_more_data_than_the_nesting_bound_is_one_level():
+    # one call is one level of nested steps (at most 8), however many Data it steps: a
+    # vector env of 32 steps as 32 envs stepped one by one would
+    passive_model = heavesim.Model.from_yaml(CASE1, overrides=PASSIVE)
+    alone = [heavesim.Data(passive_model) for _ in range(32)]
+    together = [heavesim.Data(passive_model) for _ in range(32)]
+    for a in alone:
+        heavesim.step(passive_model, a, 20)
+    assert heavesim.step_many(passive_model, together, 20, threads=2) == [None] * 32
+    assert [a.save() for a in alone] == [b.save() for b in together]
+
+
 def test_step_many_with_a_model_per_data_and_a_fault():
     ok = heavesim.Model.from_yaml(CASE1, overrides=PASSIVE)
     bad = heavesim.Model.from_yaml(CASE1, overrides=dict(BLOW_UP, **{"control.controller": "none"}))
