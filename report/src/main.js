@@ -1,11 +1,13 @@
 // The page: reads the embedded run (or a compare directory's runs), builds the scene, the
-// plots and the player, and keeps them on one row. URL hash: #t=SECONDS opens at that time,
+// plots and the player, and keeps them on one row; a campaign's page is its maps
+// (campaign_page.js). URL hash: #t=SECONDS opens at that time,
 // #run=I a compare page's I-th run; #selftest also writes what the browser test
 // (test/browser/report.test.mjs) reads into <pre id="heavesim-selftest">.
 import { readRun, rowAtTime, parseHash } from './data.js';
 import { WaveSets } from './sea.js';
 import { Plot, formatValue } from './plots.js';
 import { Scene } from './scene.js';
+import { campaignPage } from './campaign_page.js';
 
 const errors = [];
 const originalError = console.error.bind(console);
@@ -194,6 +196,11 @@ function compareTable(data, select) {
 
 function main() {
   const data = JSON.parse(document.getElementById('heavesim-data').textContent);
+  if (data.kind === 'campaign') {
+    if (data.format !== 'heavesim-campaign-1') throw new Error(`unknown campaign format ${data.format}`);
+    campaignPage(data);
+    return;
+  }
   const hash = parseHash(location.hash);
   const current = { view: null };
   const controls = player(current);

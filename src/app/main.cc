@@ -209,9 +209,14 @@ int main(int argc, char** argv) {
   plot_cmd->add_option("dir", plot_in, "RUN_DIR, COMPARE_DIR or CAMPAIGN_DIR")->required();
   plot_cmd->add_option("--out", out_dir, "directory for the PNGs (default DIR/plots)");
   CLI::App* report_cmd =
-      app.add_subcommand("report", "one self-contained HTML page of a run or compare directory: 3-D scene, time slider, plots");
+      app.add_subcommand("report", "one self-contained HTML page of a run or compare directory (3-D scene, time slider, plots) "
+                          "or of a campaign (operability maps)");
   std::string report_in, report_out;
-  report_cmd->add_option("dir", report_in, "RUN_DIR (heavesim run) or COMPARE_DIR (heavesim compare)")->required();
+  report_cmd->add_option("dir", report_in, "RUN_DIR (heavesim run), COMPARE_DIR (heavesim compare) or CAMPAIGN_DIR")
+      ->required();
+  bool report_cases = false;
+  report_cmd->add_flag("--cases", report_cases,
+                       "a campaign: also each case's report where it kept its time series, DIR/cases/<id>/report.html");
   report_cmd->add_option("--out", report_out, "FILE.html (default DIR/report.html)");
   double report_rate_hz = kReportRateHz;
   report_cmd->add_option("--rate", report_rate_hz, "least rate of the time series in the page, Hz (default 20)")
@@ -308,11 +313,13 @@ int main(int argc, char** argv) {
       ReportOptions options;
       options.out_path = report_out;
       options.rate_hz = report_rate_hz;
+      options.cases = report_cases;
       const ReportOutcome r = WriteRunReport(report_in, options);
       if (r.exit_code != 0) {
         std::cerr << r.message << "\n";
         return r.exit_code;
       }
+      if (report_cases) std::cerr << "wrote " << r.case_reports << " case reports (DIR/cases/<id>/report.html)\n";
       std::cerr << "wrote " << r.message << " (" << (r.bytes + 512) / 1024 << " KiB)\n";
       return 0;
     }

@@ -49,4 +49,32 @@ bool IsCompareDirectory(const std::string& dir);
 /// data: RunReportData}]}, the runs whose directories are there. Throws ReportError.
 nlohmann::json CompareReportData(const std::string& compare_dir, double rate_hz);
 
+/// A CSV file's cells with where each starts (line and column from 1), for messages at
+/// FILE:LINE:COL. RFC 4180 quoting; every row as long as the header.
+struct CsvCell {
+  std::string text;
+  int line = 0, column = 0;
+};
+struct PositionedCsv {
+  std::string path;
+  std::vector<CsvCell> header;
+  std::vector<std::vector<CsvCell>> rows;
+};
+/// Throws ReportError at the offending cell (a row of the wrong length, a quote that does
+/// not end) or naming the file (missing, empty).
+PositionedCsv ReadPositionedCsv(const std::string& path);
+
+/// Whether DIR is a campaign directory (cells.csv or limits.csv there, or a summary.json
+/// that names a campaign).
+bool IsCampaignDirectory(const std::string& dir);
+/// A campaign directory's: {kind: campaign, cells: cells.csv's header, rows (strings) and
+/// lines, limits: limits.csv's or null, the axes, the Hs and Tp keys, the criteria and
+/// counts of summary.json, reports: {case id: its report.html relative to page_dir} for
+/// the cases that have one, timeseries: the ids of the cases that kept theirs}. Every
+/// cell is checked: throws ReportError at FILE:LINE:COL.
+nlohmann::json CampaignReportData(const std::string& campaign_dir, const std::string& page_dir);
+/// The case directories (DIR/cases/<id>) that kept their timeseries.csv, in cells.csv's
+/// order. Throws ReportError as CampaignReportData does.
+std::vector<std::string> CampaignCasesWithTimeseries(const std::string& campaign_dir);
+
 }  // namespace heavesim
