@@ -144,7 +144,10 @@ if(TARGET heavesim_report_page AND NOT HEAVESIM_SANITIZE)
     set(HEAVESIM_CHROMIUM /usr/bin/chromium)
   endif()
   add_test(NAME report.browser COMMAND ${HEAVESIM_NODE} --test ${CMAKE_SOURCE_DIR}/report/test/browser/report.test.mjs)
-  set_tests_properties(report.browser PROPERTIES LABELS browser TIMEOUT 300 ENVIRONMENT
+  # a campaign's page: its maps, a hovered case's numbers against cells.csv, a click
+  # opening the case's report (about 20 s)
+  add_test(NAME report.campaign_browser COMMAND ${HEAVESIM_NODE} --test ${CMAKE_SOURCE_DIR}/report/test/browser/campaign.test.mjs)
+  set_tests_properties(report.browser report.campaign_browser PROPERTIES LABELS browser TIMEOUT 300 ENVIRONMENT
     "TMPDIR=${HEAVESIM_TEST_TMPDIR};HEAVESIM_BINARY=$<TARGET_FILE:heavesim>;HEAVESIM_CHROMIUM=${HEAVESIM_CHROMIUM}")
 endif()
 

@@ -61,7 +61,7 @@ function drawMap(m, view, abbrev, onCell) {
     const YL = (l) => Y(Math.max(m.hs_range[0], Math.min(m.hs_range[1], l.limit)));
     root.append(svg('polyline', { class: 'limit-line', points: m.limit.map((l) => `${X(l.tp_s)},${YL(l)}`).join(' '),
       fill: 'none', stroke: '#2040a0', 'stroke-width': 3 }));
-    for (const l of m.limit) root.append(svg('rect', { x: X(l.tp_s) - 4, y: YL(l) - 4, width: 8, height: 8,
+    for (const l of m.limit) root.append(svg('rect', { class: 'limit-point', x: X(l.tp_s) - 4, y: YL(l) - 4, width: 8, height: 8,
       fill: l.found === 'below_grid' ? '#ffffff' : '#2040a0', stroke: '#2040a0', 'stroke-width': 2,
       transform: `rotate(45 ${X(l.tp_s)} ${YL(l)})` }));
   }
