@@ -85,8 +85,9 @@ function legend(abbrev) {
   box.innerHTML = `utilisation ${swatch(0)} 0 ${swatch(0.7)} 0.7 ${swatch(1)} 1 ${swatch(1.5)} 1.5 ${swatch(2)} &ge; 2 · ` +
     '&#9679; pass · &#10005; fail · &#9711; rope parted (a lift that fails) · ' +
     '<span class="swatch hatch-steep"></span> too steep: not run · <span class="swatch hatch-no-result"></span> no result (a fault stopped it) · ' +
-    '&#9670; limiting Hs (&#9671; below the grid) · &#9675; a bisection case · criteria: ' +
-    Object.entries(abbrev).map(([name, a]) => `${a} ${name}`).join(', ');
+    '&#9670; limiting Hs (&#9671; below the grid) · &#9675; a bisection case · ';
+  // the criteria's names come from cells.csv's header: text, not markup
+  box.append(`criteria: ${Object.entries(abbrev).map(([name, a]) => `${a} ${name}`).join(', ')}`);
 }
 
 function limitsTable(data) {
