@@ -1,0 +1,6 @@
+# Sea state A (hs1_tp6_h45_long_d0.yaml) measured 50 ms late: a transport delay of every channel
+# (sensors.delay_s, e.g. a fieldbus and the MRU's serial line) on top of the MRU's own 5 ms;
+# every controller's preview is shifted by the sum (predict.latency_s, docs/sensors.md).
+extends: hs1_tp6_h45_long_d0.yaml
+sensors:
+  delay_s: 0.05
