@@ -155,3 +155,8 @@ if(HEAVESIM_BUILD_PYTHON AND NOT HEAVESIM_SANITIZE)
                                      ${CMAKE_SOURCE_DIR})
   set_tests_properties(install.Tree PROPERTIES TIMEOUT 600 ENVIRONMENT "TMPDIR=${HEAVESIM_TEST_TMPDIR}")
 endif()
+
+# scripts/benchmark_table.py, the README benchmark table's formatter, on synthetic tables
+# (tests/scripts), by Debian's /usr/bin/python3 as the script itself runs
+add_test(NAME scripts.benchmark_table COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/benchmark_table_test.py)
+set_tests_properties(scripts.benchmark_table PROPERTIES TIMEOUT 120 ENVIRONMENT "TMPDIR=${HEAVESIM_TEST_TMPDIR}")
