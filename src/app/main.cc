@@ -1,4 +1,4 @@
-// The heavesim command line: run, validate, size, forces, pendulum, compare, tune, render, plot, report.
+// The heavesim command line: run, validate, size, forces, pendulum, compare, tune, hydro, render, plot, report.
 // Exit codes: 0 ok, 1 internal error, 2 bad input (scenario or usage), 3 numerical fault,
 // 4 the rope parted (a physical outcome: rope.mbl_N; sim/output.h).
 #include <CLI/CLI.hpp>
@@ -17,6 +17,7 @@
 
 #include "app/progress.h"
 #include "app/campaign_command.h"
+#include "app/hydro_command.h"
 #include "app/output_paths.h"
 #include "app/render_command.h"
 #include "app/tune_command.h"
@@ -253,6 +254,14 @@ int main(int argc, char** argv) {
 
   CampaignRequest campaign_request;
   campaign_request.jobs = jobs;
+  HydroRequest hydro_request;
+  CLI::App* hydro_cmd = app.add_subcommand(
+      "hydro", "the scenario's hydrodynamic database: CSV, BEMIO HDF5, radiation kernel and fit, RAOs, PNG plots");
+  hydro_cmd->add_option("scenario", hydro_request.scenario_path, "scenario YAML file")->required();
+  hydro_cmd->add_option("--out", hydro_request.out_dir, "output directory")->required();
+  hydro_cmd->add_option("--set", sets, "override a key: a.b=value (repeatable)");
+  hydro_cmd->add_flag("--force", hydro_request.force, "replace a directory that is not empty");
+
   CLI::App* campaign_cmd = app.add_subcommand(
       "campaign", "sea states x criteria: DIR/cells.csv, DIR/limits.csv (limiting Hs), DIR/summary.json");
   campaign_cmd->add_option("campaign", campaign_request.campaign_path, "campaign YAML file")->required();
@@ -321,6 +330,10 @@ int main(int argc, char** argv) {
       return RunCampaignCommand(campaign_request);
     }
     if (case_cmd->parsed()) return RunCampaignCase(case_dir);
+    if (hydro_cmd->parsed()) {
+      hydro_request.sets = sets;
+      return RunHydroCommand(hydro_request);
+    }
     if (tune_cmd->parsed()) {
       tune_request.sets = sets;
       tune_request.jobs = jobs;

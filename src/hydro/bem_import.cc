@@ -90,6 +90,8 @@ HydroDatabase FinishDatabase(const std::string& path, FileTables t, const BemImp
   db.gravity_mps2 = g_mps2;
   db.reference_point_m = options.bem_origin_in_hull_frame_m + t.reference_in_file_m;
   db.added_mass_infinite = t.added_mass_infinite;
+  db.displaced_volume_m3 = t.displaced_volume_m3;
+  db.heave_stiffness_Npm = t.heave_stiffness_Npm;
   for (std::size_t i : by_w) {
     db.omega_rad_s.push_back(t.omega_rad_s[i]);
     db.added_mass.push_back(t.added_mass[i]);

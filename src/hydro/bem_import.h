@@ -12,7 +12,11 @@
 //               3 moments); L = length_scale_m (ULEN). PER = 0 rows give A(inf), PER = -1
 //               rows (zero frequency) are skipped. The first column is a period unless a
 //               .cfg beside the .1 says IPEROUT = 2 (rad/s) or 3 (infinite-depth K L).
-//               A .3fk beside them, when present, gives the Froude-Krylov part.
+//               A .3fk beside them, when present, gives the Froude-Krylov part; a .hst,
+//               the heave stiffness C33 = Cbar rho g L^2.
+//   Both: with options.dimensional (WAMIT only) the rows are taken as SI values.
+//   BEMIO's /bodyN/properties/disp_vol and hydro_coeffs/linear_restoring_stiffness
+//   (times rho g), when present, give the displaced volume and C33 for the hull check.
 // Frequencies come out ascending; headings (direction of travel from +x) in radians,
 // wrapped to (-pi, pi] and ascending.
 //
@@ -32,6 +36,8 @@
 // phase is moved from the global origin to the reference point's horizontal position.
 #pragma once
 
+#include <limits>
+#include <optional>
 #include <string>
 
 #include "hydro/hydro_database.h"
@@ -44,6 +50,8 @@ struct BemImportOptions {
   double rho_kgpm3 = 1025.0;     // dimensionalises WAMIT's values (BEMIO files carry their own)
   double g_mps2 = 9.81;
   double length_scale_m = 1.0;   // WAMIT's ULEN
+  // WAMIT rows already in SI units (made at rho_kgpm3), not WAMIT's normalisation
+  bool dimensional = false;
   int body = 1;                  // BEMIO body number (body1, body2, ...)
   BemPhaseConvention phase = BemPhaseConvention::kAuto;
   // where the BEM run's global origin (on the still-water plane) is in the hull frame
@@ -52,6 +60,21 @@ struct BemImportOptions {
 
 /// Reads a database by its extension: .h5/.hdf5 (BEMIO), .1 (WAMIT; the .3 beside it gives the excitation). Throws std::runtime_error naming the file and what is wrong with it.
 HydroDatabase ReadHydroDatabaseFile(const std::string& path, const BemImportOptions& options = {});
+
+/// What a BEMIO file written from a database says beyond the database itself.
+struct BemioExport {
+  // the file's global origin in the hull frame: the database's reference point is
+  // written as the body's cg relative to it, and the phases moved to the wave there
+  Vec3 bem_origin_in_hull_frame_m = Vec3::Zero();
+  std::optional<Mat6> restoring;  // linear_restoring_stiffness, about the reference point
+  double displaced_volume_m3 = std::numeric_limits<double>::quiet_NaN();
+  std::string body_name = "hull";
+};
+
+/// Writes `db` as a one-body BEMIO HDF5 file (WEC-Sim's layout and normalisation, its
+/// own rho and g, deep water) that ReadBemioH5 with bem_origin_in_hull_frame_m reads back
+/// to the same numbers. Throws std::runtime_error naming the file.
+void WriteBemioH5(const std::string& path, const HydroDatabase& db, const BemioExport& e = {});
 
 /// The two readers behind ReadHydroDatabaseFile, whatever the file's extension.
 HydroDatabase ReadBemioH5(const std::string& path, const BemImportOptions& options = {});

@@ -17,6 +17,32 @@ enum class HullForceModel { kPressure, kLinear, kPaper };
 /// Where the hull's frequency-domain coefficients come from (hydro/hydro_database.h).
 enum class HullDatabaseSource { kNone, kStripTheory, kFile };
 
+/// How a BEM file writes a harmonic quantity: Re{X e^{+iwt}} (WAMIT, BEMIO, WEC-Sim,
+/// HeaveSim) or Re{X e^{-iwt}} (Capytaine's and NEMOH's own output); auto: the format's own,
+/// e^{+iwt} for both formats read (hydro/bem_import.h).
+enum class DatabaseTimeConvention { kAuto, kExpPlusIwt, kExpMinusIwt };
+
+/// How a BEM file's numbers are scaled: the format's normalisation (BEMIO's A/rho,
+/// B/(rho w), X/(rho g); WAMIT's with rho, g and ULEN), or SI values (WAMIT rows only).
+enum class DatabaseUnits { kNormalised, kDimensional };
+
+/// `hull.database` given as a file (scenarios/README.md): where the file's origin is in
+/// the hull frame and how its numbers are to be read.
+struct HullDatabaseFile {
+  std::string path;                        // resolved relative to the scenario file
+  // the BEM run's global origin (on the still-water plane) in the hull frame; unset: the
+  // still waterline above the hull frame's origin (hydro/hull_database_file.h)
+  std::optional<Vec3> reference_point_m;
+  DatabaseTimeConvention time_convention = DatabaseTimeConvention::kAuto;
+  DatabaseUnits units = DatabaseUnits::kNormalised;
+  double length_scale_m = 1.0;             // WAMIT's ULEN
+  // the density the file's coefficients were made with: BEMIO files carry theirs (a given
+  // value is checked against it); SI WAMIT rows need it; normalised WAMIT rows do not
+  std::optional<double> water_density_kgpm3;
+
+  bool operator==(const HullDatabaseFile&) const = default;
+};
+
 /// Viscous roll damping on top of the linear ratios: the eddies shed at the bilges by
 /// Ikeda's sharp-cornered barge formula (hydro/roll_damping.h), or none.
 enum class RollEddyDamping { kNone, kIkedaBarge };
@@ -50,7 +76,7 @@ struct HullParams {
   // in Cummins' equation (hydro/cummins.h). The strip theory by default; none: the
   // constant ratios below
   HullDatabaseSource database = HullDatabaseSource::kStripTheory;
-  std::string database_path;           // kFile: resolved relative to the scenario file
+  HullDatabaseFile database_file;      // kFile
   double radiation_memory_s = 20.0;    // length of the radiation kernel's window
   // added mass: translations as a ratio of the hull mass, rotations of the hull inertia
   // (database none only: with a database A(inf) is the added mass, the loader refuses

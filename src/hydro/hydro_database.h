@@ -10,6 +10,7 @@
 #pragma once
 
 #include <complex>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -39,6 +40,10 @@ struct HydroDatabase {
   // Froude-Krylov part alone (empty when the source does not separate it)
   std::vector<std::vector<Vec6c>> excitation;
   std::vector<std::vector<Vec6c>> froude_krylov;
+  // what a BEM file says of the body it was made for, to check it against the hull
+  // (hydro/hull_database_file.h); NaN when the source does not say
+  double displaced_volume_m3 = std::numeric_limits<double>::quiet_NaN();
+  double heave_stiffness_Npm = std::numeric_limits<double>::quiet_NaN();  // C33
 };
 
 /// Throws std::invalid_argument naming what is inconsistent (sizes, order, non-finite).

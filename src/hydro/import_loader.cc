@@ -12,4 +12,8 @@ HydroDatabase ReadBemioH5(const std::string& path, const BemImportOptions& optio
   return LoadImportCommands().read_bemio_h5(path, options);
 }
 
+void WriteBemioH5(const std::string& path, const HydroDatabase& db, const BemioExport& e) {
+  LoadImportCommands().write_bemio_h5(path, db, e);
+}
+
 }  // namespace heavesim

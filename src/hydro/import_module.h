@@ -13,10 +13,12 @@ namespace heavesim {
 
 /// What the module offers; built from the same sources as its host, so C++ types cross.
 struct ImportCommands {
-  static constexpr int kVersion = 1;
+  static constexpr int kVersion = 2;
   int version = kVersion;
   /// The BEMIO reader behind ReadBemioH5 (hydro/bem_import.h).
   HydroDatabase (*read_bemio_h5)(const std::string& path, const BemImportOptions& options) = nullptr;
+  /// The BEMIO writer behind WriteBemioH5 (hydro/bem_import.h).
+  void (*write_bemio_h5)(const std::string& path, const HydroDatabase& db, const BemioExport& e) = nullptr;
   /// A mesh file's triangles as the file has them (every mesh, placed by its node's
   /// transform; not yet welded or split): the reading part of LoadHullMesh. Throws
   /// std::runtime_error naming the file.
@@ -30,6 +32,7 @@ namespace import_module {
 // the module's own implementations (src/hydro/import/)
 HydroDatabase ReadBemioH5File(const std::string& path, const BemImportOptions& options);
 HullMesh ReadMeshTriangles(const std::string& path);
+void WriteBemioH5File(const std::string& path, const HydroDatabase& db, const BemioExport& e);
 }  // namespace import_module
 
 }  // namespace heavesim

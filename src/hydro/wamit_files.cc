@@ -91,6 +91,7 @@ struct Reading {
   int first_column_kind = 1;
   double g = 9.81, length_m = 1.0;
   int offset = 0;  // the body's first mode - 1
+  bool dimensional = false;  // rows in SI units
 
   double Omega(double first, int line) const {
     switch (first_column_kind) {
@@ -141,7 +142,7 @@ std::vector<std::vector<Vec6c>> ReadExcitation(const Reading& r, const std::stri
     while (std::abs(betas[h] - row.v[1]) > 1e-6) ++h;
     const int d = at.Local(row.v[2]);
     if (d < 0) continue;
-    const double scale = rho * at.g * std::pow(at.length_m, d < 3 ? 2 : 3);
+    const double scale = r.dimensional ? 1.0 : rho * at.g * std::pow(at.length_m, d < 3 ? 2 : 3);
     x[h][i](d) = scale * std::complex<double>(row.v[5], row.v[6]);
     seen[h][i] = true;
     any = true;
@@ -169,7 +170,10 @@ HydroDatabase ReadWamit(const std::string& path_1, const BemImportOptions& optio
   r.g = options.g_mps2;
   r.length_m = options.length_scale_m;
   r.offset = 6 * (options.body - 1);
+  r.dimensional = options.dimensional;
   const double rho = options.rho_kgpm3, len = options.length_scale_m;
+  // scale of a coefficient of WAMIT's normalisation: rho L^k (A), rho w L^k (B / w)
+  const auto norm = [&](double k) { return options.dimensional ? 1.0 : rho * std::pow(len, k); };
 
   // .1: A and B per frequency in the file's order, A(inf) from PER = 0
   bem::FileTables t;
@@ -179,7 +183,7 @@ HydroDatabase ReadWamit(const std::string& path_1, const BemImportOptions& optio
     const int i = r.Local(row.v[1]), j = r.Local(row.v[2]);
     if (row.v[0] < 0.0) continue;  // PER = -1: the zero-frequency limit, not stored
     const double k = 3 + (i >= 3 ? 1 : 0) + (j >= 3 ? 1 : 0);
-    const double a = row.v[3] * rho * std::pow(len, k);
+    const double a = row.v[3] * norm(k);
     if (row.v[0] == 0.0) {  // PER = 0: the infinite-frequency limit
       if (i >= 0 && j >= 0) t.added_mass_infinite(i, j) = a;
       have_inf = true;
@@ -196,7 +200,7 @@ HydroDatabase ReadWamit(const std::string& path_1, const BemImportOptions& optio
     if (i < 0 || j < 0) continue;
     const double w = t.omega_rad_s[it->second];
     t.added_mass[it->second](i, j) = a;
-    t.radiation_damping[it->second](i, j) = row.v[4] * rho * w * std::pow(len, k);
+    t.radiation_damping[it->second](i, j) = row.v[4] * (options.dimensional ? 1.0 : w * norm(k));
     any = true;
   }
   if (t.omega_rad_s.empty()) Fail(path_1, "no finite, non-zero periods");
@@ -213,6 +217,12 @@ HydroDatabase ReadWamit(const std::string& path_1, const BemImportOptions& optio
   t.excitation = ReadExcitation(r, stem + ".3", t.omega_rad_s, t.heading_deg, rho);
   if (std::filesystem::is_regular_file(stem + ".3fk"))
     t.froude_krylov = ReadExcitation(r, stem + ".3fk", t.omega_rad_s, t.heading_deg, rho);
+
+  // .hst (I J Cbar, C33 = Cbar rho g L^2), when beside them: for the check against the hull
+  if (std::filesystem::is_regular_file(stem + ".hst"))
+    for (const Row& row : NumericRows(stem + ".hst", 3))
+      if (r.Local(row.v[0]) == 2 && r.Local(row.v[1]) == 2)
+        t.heave_stiffness_Npm = row.v[2] * (options.dimensional ? 1.0 : rho * options.g_mps2 * len * len);
 
   std::string source = path_1 + " (WAMIT, body " + std::to_string(options.body) + ")";
   return bem::FinishDatabase(path_1, std::move(t), options, rho, options.g_mps2, std::move(source));

@@ -17,6 +17,12 @@ bool MakeCompareFigures(const std::string& in_dir, const std::string& out_dir, c
 bool MakeCampaignFigures(const std::string& in_dir, const std::string& out_dir, const std::string& gnuplot,
                          const PlotOptions& options, PlotResult* result);
 
+/// The figures of a `heavesim hydro` directory (plot/hydro_figures.cc).
+bool MakeHydroFigures(const std::string& in_dir, const std::string& out_dir, const std::string& gnuplot,
+                      const PlotOptions& options, PlotResult* result);
+/// A hydro directory holds added_mass.csv and rao.csv.
+bool IsHydroDir(const std::string& dir);
+
 /// A campaign directory holds cells.csv and summary.json.
 bool IsCampaignDir(const std::string& dir);
 

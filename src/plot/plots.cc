@@ -18,10 +18,12 @@ PlotResult MakePlots(const std::string& in_dir, const std::string& out_dir, cons
   }
   const bool compare = IsCompareDir(in_dir);
   const bool campaign = !compare && IsCampaignDir(in_dir);
-  if (!compare && !campaign && !fs::exists(fs::path(in_dir) / "timeseries.csv") && !fs::exists(fs::path(in_dir) / "pendulum.csv")) {
+  const bool hydro = !compare && !campaign && IsHydroDir(in_dir);
+  if (!compare && !campaign && !hydro && !fs::exists(fs::path(in_dir) / "timeseries.csv") && !fs::exists(fs::path(in_dir) / "pendulum.csv")) {
     result.error = "plot: " + in_dir +
                    " is not a run directory (timeseries.csv, pendulum.csv), a compare directory (table.json, "
-                   "<scenario>/<controller>/timeseries.csv) or a campaign directory (cells.csv, summary.json)";
+                   "<scenario>/<controller>/timeseries.csv), a campaign directory (cells.csv, summary.json) or a "
+                   "hydro directory (added_mass.csv, rao.csv)";
     return result;
   }
   if (options.width_px < 200 || options.height_px < 150 || options.font_pt < 6) {
@@ -42,6 +44,7 @@ PlotResult MakePlots(const std::string& in_dir, const std::string& out_dir, cons
   }
   const bool ok = compare    ? MakeCompareFigures(in_dir, out_dir, gnuplot, options, &result)
                   : campaign ? MakeCampaignFigures(in_dir, out_dir, gnuplot, options, &result)
+                  : hydro    ? MakeHydroFigures(in_dir, out_dir, gnuplot, options, &result)
                              : MakeRunFigures(in_dir, out_dir, gnuplot, options, &result);
   if (!ok) {
     result.error = "plot: " + result.error;

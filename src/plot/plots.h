@@ -11,6 +11,9 @@
 //     <scenario>_displacement.png   every controller's compensation displacement (Fig. 9b)
 //     <scenario>_error.png          every controller's compensation error (Fig. 9c)
 //     ce.png                        CE of each pair beside the paper's (table.json)
+//   hydro dir    DIR/added_mass.csv, rao.csv, ... of `heavesim hydro` (app/hydro_command.h)
+//     added_mass.png, radiation_damping.png, excitation.png, rao.png,
+//     radiation_kernel.png, radiation_fit_damping.png, radiation_fit_added_mass.png
 //
 // A figure whose columns are missing is skipped (and said so), not an error.
 #pragma once

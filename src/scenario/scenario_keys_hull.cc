@@ -6,6 +6,7 @@
 #include <string>
 
 #include "hydro/bem_import.h"
+#include "hydro/hull_database_file.h"
 #include "hydro/hull_forces.h"
 #include "hydro/hull_mesh.h"
 #include "scenario/scenario_keys_sections.h"
@@ -92,41 +93,84 @@ void CheckMeshHull(ReadContext& ctx, const YNode& node, const SeaParams& sea, Hu
   }
 }
 
-// hull.database: none, strip_theory (the default), or a BEM file read here, so that a
-// file the import cannot read is an error at the key (the model reads it again when it
-// compiles)
-void ReadDatabase(ReadContext& ctx, MapView& hull, const SeaParams& sea, HullParams* p) {
+// hull.database: none, strip_theory (the default), or a BEM file: a path, or a mapping
+// with the path under `file` and how to place and read it (hydro/hull_params.h). The file
+// is read in CheckDatabaseFile once the hull is known, so that a file the import cannot
+// read, or one made for another body, is an error at the key (the model reads it again
+// when it compiles).
+void ReadDatabase(ReadContext& ctx, MapView& hull, HullParams* p) {
   const YNode* node = hull.Find("database");
   if (!node || node->IsNull()) return;
-  std::string text;
-  if (!ReadString(ctx, *node, "hull.database", &text)) return;
-  if (text == "none") {
-    p->database = HullDatabaseSource::kNone;
-    return;
-  }
-  if (text == "strip_theory") {
-    p->database = HullDatabaseSource::kStripTheory;
-    return;
+  HullDatabaseFile& file = p->database_file;
+  const YNode* path_node = node;
+  std::string key = "hull.database";
+  if (node->kind == YNode::Kind::kMap) {
+    MapView map(&ctx, node, "hull.database");
+    path_node = map.Find("file");
+    key = "hull.database.file";
+    map.Vector3("reference_point_m", &file.reference_point_m, Range::Any());
+    map.Enum("time_convention", &file.time_convention,
+             {{"auto", DatabaseTimeConvention::kAuto},
+              {"exp_plus_iwt", DatabaseTimeConvention::kExpPlusIwt},
+              {"exp_minus_iwt", DatabaseTimeConvention::kExpMinusIwt}});
+    const YNode* units =
+        map.Enum("units", &file.units, {{"normalised", DatabaseUnits::kNormalised}, {"si", DatabaseUnits::kDimensional}});
+    map.Number("length_scale_m", &file.length_scale_m, Range::Positive());
+    const YNode* rho = map.Number("water_density_kg_m3", &file.water_density_kgpm3, Range::Positive());
+    if (file.units == DatabaseUnits::kDimensional && !rho && units)
+      ctx.Error(units->pos, "hull.database.units",
+                "si needs hull.database.water_density_kg_m3 (the density the file's values were made with)");
+    if (!path_node) {
+      ctx.Error(node->pos, "hull.database", "a mapping needs file: the BEM results file");
+      return;
+    }
+  } else {
+    std::string text;
+    if (!ReadString(ctx, *node, key, &text)) return;
+    if (text == "none") {
+      p->database = HullDatabaseSource::kNone;
+      return;
+    }
+    if (text == "strip_theory") {
+      p->database = HullDatabaseSource::kStripTheory;
+      return;
+    }
   }
   std::string resolved;
-  if (!ReadExistingFile(ctx, *node, "hull.database", &resolved)) return;
-  BemImportOptions options;
-  options.rho_kgpm3 = sea.water_density_kgpm3;
-  options.g_mps2 = sea.gravity_mps2;
+  if (!ReadExistingFile(ctx, *path_node, key, &resolved)) return;
+  p->database = HullDatabaseSource::kFile;
+  file.path = resolved;
+}
+
+// The file read as the model will read it, placed on the hull (hydro/hull_database_file.h),
+// and compared with the hull's mass and heave stiffness; errors at the key that brings
+// the number that disagrees (the mass's key when given, else the file's).
+void CheckDatabaseFile(ReadContext& ctx, const SeaParams& sea, HullParams* p) {
+  if (p->database != HullDatabaseSource::kFile || ctx.HadErrorIn("hull") || ctx.HadErrorIn("sea")) return;
+  const YNode* map = ctx.Given("hull.database.file");
+  const std::string key = map ? "hull.database.file" : "hull.database";
+  const YNode* node = ctx.Given(key);
+  if (!node) return;
   try {
-    const HydroDatabase db = ReadHydroDatabaseFile(resolved, options);
-    ValidateHydroDatabase(db);
+    const HullModel hull = BuildHullModel(*p, sea.water_density_kgpm3, sea.gravity_mps2);
+    const HydroDatabase db = ReadHullDatabaseFile(p->database_file, hull, sea.water_density_kgpm3, sea.gravity_mps2);
     if (db.froude_krylov.empty() && p->forces == HullForceModel::kPressure)
-      ctx.Error(node->pos, "hull.database",
+      ctx.Error(node->pos, key,
                 "has no Froude-Krylov part: hull.forces pressure integrates it itself and takes only the "
                 "diffraction part X - X_FK from the database (give hull.forces: linear, or a file with it)");
+    const DatabaseHullMismatch m = CompareWithHull(db, hull, sea.water_density_kgpm3);
+    if (!m.mass.empty()) {
+      const YNode* mass = ctx.Given("hull.mass_kg");
+      ctx.Error(mass ? mass->pos : node->pos, mass ? "hull.mass_kg" : key,
+                "disagrees with " + p->database_file.path + ": " + m.mass);
+    }
+    if (!m.heave_stiffness.empty())
+      ctx.Error(node->pos, key, "disagrees with the hull: " + m.heave_stiffness);
   } catch (const std::exception& e) {
-    ctx.Error(node->pos, "hull.database",
-              std::string("none, strip_theory, or a readable BEM file; cannot read ") + resolved + ": " + e.what());
-    return;
+    ctx.Error(node->pos, key,
+              std::string("none, strip_theory, or a readable BEM file; cannot read ") + p->database_file.path + ": " +
+                  e.what());
   }
-  p->database = HullDatabaseSource::kFile;
-  p->database_path = resolved;
 }
 
 // with a database, A(inf) is the added mass and the radiation memory the damping (an
@@ -150,7 +194,9 @@ void CheckDatabaseKeys(ReadContext& ctx, const YNode* forces, HullParams* p) {
 
 }  // namespace
 
-void ReadHull(ReadContext& ctx, MapView& hull, const SeaParams& sea, HullParams* p) {
+namespace {
+
+void ReadHullKeys(ReadContext& ctx, MapView& hull, const SeaParams& sea, HullParams* p) {
   const YNode* box_node = hull.Find("box");
   {
     MapView box(&ctx, box_node, "hull.box");
@@ -170,7 +216,7 @@ void ReadHull(ReadContext& ctx, MapView& hull, const SeaParams& sea, HullParams*
                                   {{"pressure", HullForceModel::kPressure},
                                    {"linear", HullForceModel::kLinear},
                                    {"paper", HullForceModel::kPaper}});
-  ReadDatabase(ctx, hull, sea, p);
+  ReadDatabase(ctx, hull, p);
   // at most ten minutes of memory: a ship's kernel has died out long before
   hull.Number("radiation_memory_s", &p->radiation_memory_s, Range{0.0, 600.0, true, false});
   hull.Enum("paper_reading", &p->paper_reading,
@@ -260,6 +306,13 @@ void ReadHull(ReadContext& ctx, MapView& hull, const SeaParams& sea, HullParams*
                 "must be > 2 (the default draft; give hull.box.draft_m or hull.mass_kg), got " +
                     n->text);
   }
+}
+
+}  // namespace
+
+void ReadHull(ReadContext& ctx, MapView& hull, const SeaParams& sea, HullParams* p) {
+  ReadHullKeys(ctx, hull, sea, p);
+  CheckDatabaseFile(ctx, sea, p);
 }
 
 }  // namespace heavesim::scenario_detail

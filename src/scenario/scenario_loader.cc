@@ -236,6 +236,9 @@ void SetResolvedPath(YNode* root, std::string_view section, std::string_view key
   if (absolute.empty()) return;
   if (YEntry* sec = root->Find(section))
     if (YEntry* value = sec->value.Find(key)) {
+      // a file given as a mapping names its path under `file`
+      if (value->value.kind == YNode::Kind::kMap) value = value->value.Find("file");
+      if (!value) return;
       value->value.text = absolute;
       value->value.is_string = true;
     }
@@ -286,7 +289,7 @@ ScenarioLoad Load(const std::string* text_in_memory, const std::string& path,
       // the resolved document stands on its own: its mesh and plugin paths no longer
       // depend on which file of the extends chain wrote them
       SetResolvedPath(&*merged, "hull", "mesh", s.hull.mesh_path);
-      SetResolvedPath(&*merged, "hull", "database", s.hull.database_path);
+      SetResolvedPath(&*merged, "hull", "database", s.hull.database_file.path);
       SetResolvedPath(&*merged, "payload", "mesh", s.payload.mesh_path);
       SetResolvedPath(&*merged, "control", "plugin", s.control.plugin_path);
       out.resolved_yaml = EmitSorted(*merged);

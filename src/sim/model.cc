@@ -7,7 +7,7 @@
 #include <limits>
 #include <stdexcept>
 
-#include "hydro/bem_import.h"
+#include "hydro/hull_database_file.h"
 #include "hydro/static_balance.h"
 #include "hydro/database_cache.h"
 #include "sim/oracle_record.h"
@@ -35,12 +35,8 @@ std::shared_ptr<const HydroDatabase> HydroDatabaseOf(const Scenario& s, const Hu
   switch (s.hull.database) {
     case HullDatabaseSource::kNone: return nullptr;
     case HullDatabaseSource::kStripTheory: return std::make_shared<HydroDatabase>(CachedStripTheoryDatabase(hull, rho, g));
-    case HullDatabaseSource::kFile: {
-      BemImportOptions bem;
-      bem.rho_kgpm3 = rho;
-      bem.g_mps2 = g;
-      return std::make_shared<HydroDatabase>(ReadHydroDatabaseFile(s.hull.database_path, bem));
-    }
+    case HullDatabaseSource::kFile:
+      return std::make_shared<HydroDatabase>(ReadHullDatabaseFile(s.hull.database_file, hull, rho, g));
   }
   return nullptr;
 }

@@ -282,6 +282,15 @@ HydroDatabase import_module::ReadBemioH5File(const std::string& path, const BemI
   const std::vector<double> cg = f.ReadVector(body + "/properties/cg", 3);
   t.reference_in_file_m = Vec3(cg[0], cg[1], cg[2]);
 
+  if (f.Has(body + "/properties/disp_vol")) t.displaced_volume_m3 = f.ReadVector(body + "/properties/disp_vol", 1)[0];
+  if (f.Has(coeffs + "/linear_restoring_stiffness")) {
+    const Array c = f.Read(coeffs + "/linear_restoring_stiffness");
+    if (c.dims.size() != 2 || c.dims[0] < 3 || c.dims[1] < 3)
+      Fail(path, "inconsistent sizes: " + coeffs + "/linear_restoring_stiffness is " + c.Shape() +
+                     ", expected [6][6]");
+    t.heave_stiffness_Npm = rho * g * c.values[2 * c.dims[1] + 2];
+  }
+
   std::string name = f.ReadString(body + "/properties/name");
   std::string source = path + " (BEMIO, body " + std::to_string(options.body) + (name.empty() ? "" : " " + name) + ")";
   return bem::FinishDatabase(path, std::move(t), options, rho, g, std::move(source));
