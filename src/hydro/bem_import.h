@@ -29,9 +29,9 @@
 // assumed to be the run's global origin, which .1/.3 files do not record) or about the
 // body's cg (BEMIO: /bodyN/properties/cg, where WEC-Sim's readers put XBODY or the
 // rotation centre), and excitation phases refer to the wave at the run's global origin.
-// That origin sits on the still-water plane; where it is in the hull frame (keel, midship,
-// centreline) only the caller knows: `bem_origin_in_hull_frame_m`, typically
-// (0, 0, draft) for a mesh made with its origin at midship on the waterline.
+// That origin sits on the still-water plane; where it is in the hull frame the caller
+// says in `bem_origin_in_hull_frame_m` (a scenario's default, the waterline above the
+// hull frame's origin, is hydro/hull_database_file.h's).
 // reference_point_m = bem_origin_in_hull_frame_m (+ cg for BEMIO), and the excitation
 // phase is moved from the global origin to the reference point's horizontal position.
 #pragma once
