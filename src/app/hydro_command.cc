@@ -37,14 +37,20 @@ std::string Num(double v) {
 std::string MatrixHeader(const std::string& letter) {
   std::string h;
   for (int i = 1; i <= 6; ++i)
-    for (int j = 1; j <= 6; ++j) h += "," + letter + std::to_string(i) + std::to_string(j);
+    for (int j = 1; j <= 6; ++j) {
+      h += ',';
+      h += letter + std::to_string(i) + std::to_string(j);
+    }
   return h;
 }
 
 std::string MatrixCells(const Mat6& m) {
   std::string s;
   for (int i = 0; i < 6; ++i)
-    for (int j = 0; j < 6; ++j) s += "," + Num(m(i, j));
+    for (int j = 0; j < 6; ++j) {
+      s += ',';
+      s += Num(m(i, j));
+    }
   return s;
 }
 

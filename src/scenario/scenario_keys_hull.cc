@@ -5,7 +5,6 @@
 #include <cstdio>
 #include <string>
 
-#include "hydro/bem_import.h"
 #include "hydro/hull_database_file.h"
 #include "hydro/hull_forces.h"
 #include "hydro/hull_mesh.h"

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -20,6 +21,7 @@ namespace {
 using testing::Heavesim;
 using testing::Scenario;
 using testing::TempDir;
+namespace fs = std::filesystem;
 
 // a CSV's header and rows of numbers
 struct Csv {
@@ -57,7 +59,7 @@ TEST(HydroCli, WritesTheDatabaseKernelRaosAndPlots) {
                         "radiation_kernel.csv", "radiation_fit.csv", "rao.csv", "hydro.json", "database.h5",
                         "added_mass.png", "radiation_damping.png", "excitation.png", "rao.png", "radiation_kernel.png",
                         "radiation_fit_damping.png", "radiation_fit_added_mass.png"})
-    EXPECT_GT(fs::exists(dir / f) ? fs::file_size(dir / f) : 0u, 100u) << f;
+    EXPECT_GT(fs::exists(dir / f) ? fs::file_size(dir / f) : std::uintmax_t{0}, std::uintmax_t{100}) << f;
   // nothing left beside it
   for (const auto& e : fs::directory_iterator(dir.parent_path()))
     EXPECT_EQ(e.path().filename().string().find(".partial"), std::string::npos) << e.path();
@@ -80,15 +82,16 @@ TEST(HydroCli, WritesTheDatabaseKernelRaosAndPlots) {
   const auto ref = j["reference_point_m"];
   EXPECT_NEAR(db.reference_point_m.z(), ref[2].get<double>(), 1e-12);
   ASSERT_EQ(db.omega_rad_s.size(), a.rows.size());
-  for (std::size_t f = 0; f < a.rows.size(); ++f)
+  for (std::size_t f = 0; f < a.rows.size(); ++f) {
+    // the CSV has 10 significant digits: 5e-10 of the largest entry
+    const double a_size = db.added_mass[f].cwiseAbs().maxCoeff(), b_size = db.radiation_damping[f].cwiseAbs().maxCoeff();
     for (int i = 0; i < 6; ++i)
       for (int k = 0; k < 6; ++k) {
         const std::string ij = std::to_string(i + 1) + std::to_string(k + 1);
-        // the CSV has 10 significant digits
-        EXPECT_NEAR(db.added_mass[f](i, k), a.rows[f][a.Col("A" + ij)], 1e-9 * std::abs(a.rows[f][a.Col("A33")]));
-        EXPECT_NEAR(db.radiation_damping[f](i, k), b.rows[f][b.Col("B" + ij)],
-                    1e-9 * std::abs(b.rows[f][b.Col("B44")]) + 1e-9 * std::abs(b.rows[f][b.Col("B33")]));
+        EXPECT_NEAR(db.added_mass[f](i, k), a.rows[f][a.Col("A" + ij)], 1e-9 * a_size) << f << " A" << ij;
+        EXPECT_NEAR(db.radiation_damping[f](i, k), b.rows[f][b.Col("B" + ij)], 1e-9 * b_size) << f << " B" << ij;
       }
+  }
   // heave excitation in beam seas (heading 90 deg) at 0.5 rad/s
   for (const auto& row : x.rows)
     if (std::abs(row[0] - 90.0) < 1e-9 && std::abs(row[1] - 0.5) < 1e-12) {

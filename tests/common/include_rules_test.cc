@@ -39,8 +39,8 @@ const std::map<std::string, std::vector<std::string>> kAllowed = {
      {"common", "drive", "control", "predict", "sea/sea_params.h", "hydro/hull_params.h",
       "hydro/hull_mesh.h", "hydro/bem_import.h", "engine/rig_params.h", "sensors/sensors_params.h",
       // a mesh hull is built at load (BuildHullModel), so that validate refuses one that
-      // capsizes as run does
-      "hydro/hull_forces.h"}},
+      // capsizes as run does; a BEM file is placed on it and compared with it there too
+      "hydro/hull_forces.h", "hydro/hull_database_file.h"}},
     // heavesim/ is the plugin's public C ABI (src/plugin/include/heavesim/)
     {"plugin", {"common", "drive", "control"}},  // the built-in winch: typed config, no loader
     {"plot", {"common"}},

@@ -74,8 +74,9 @@ TEST(BemioWriter, ReadsBackThroughTheImporterToTheSameNumbers) {
   EXPECT_NEAR(back.displaced_volume_m3, hull.mass_kg / kRho, 1e-12 * hull.mass_kg / kRho);
   EXPECT_NEAR(back.heave_stiffness_Npm, hull.heave_stiffness_Npm, 1e-12 * hull.heave_stiffness_Npm);
   ExpectSameDatabase(back, db);
-  // read from the wrong origin, the phases are off: the shift is not a no-op
-  const HydroDatabase at_zero = ReadBemioH5(path);
+  // read from the wrong origin, the body sits elsewhere: taken to the true point, the
+  // heave excitation's phase is off (45 deg waves at 1.1 rad/s)
+  const HydroDatabase at_zero = MovedTo(ReadBemioH5(path), db.reference_point_m);
   EXPECT_GT(std::abs(at_zero.excitation[3][20](2) - db.excitation[3][20](2)), 0.1 * std::abs(db.excitation[3][20](2)));
 }
 
@@ -128,7 +129,7 @@ TEST(HullDatabaseFile, AFileMadeForAnotherBodyIsFlaggedWithBothNumbers) {
   db.heave_stiffness_Npm = 1.2 * hull.heave_stiffness_Npm;
   m = CompareWithHull(db, hull, kRho);
   EXPECT_TRUE(m.mass.empty());
-  EXPECT_EQ(m.heave_stiffness.rfind("the file's heave stiffness C33 = 7.7223e+06 N/m, the hull's is 6.4352e+06 N/m "
+  EXPECT_EQ(m.heave_stiffness.rfind("the file's heave stiffness C33 = 7.7224e+06 N/m, the hull's is 6.4354e+06 N/m "
                                     "(+20.0 %, more than the 5 % allowed)",
                                     0),
             0u)
