@@ -4,9 +4,9 @@
 // paper's Case 1 sea (regular waves at 45 deg: surge, sway, heave, roll, pitch and yaw
 // all excited), against the strip-theory run itself. The file's numbers differ from the
 // database's by the round-off of its normalisation and phase shift (1e-15 relative); the
-// hull's motion over 20 s stays within 1e-6 of its range (position and angles), where
-// a file read as the default keel-origin placement did before is off by tens of percent
-// (the last test: the phase of a horizontally misplaced origin).
+// hull's motion over 20 s stays within 1e-9 of its range in every DOF (3e-15 measured),
+// and a file in the other convention undeclared, or with its origin left out, is off by
+// more than 5 % (by 4 and 3.6 times the range measured).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -69,7 +69,7 @@ std::vector<Vec6> Motion(const Scenario& s) {
 }
 
 // the largest difference of each DOF over the run, relative to that DOF's range in `want`
-double WorstRelativeDifference(const std::vector<Vec6>& got, const std::vector<Vec6>& want) {
+double WorstRelativeDifference(const std::vector<Vec6>& got, const std::vector<Vec6>& want, const char* name) {
   EXPECT_EQ(got.size(), want.size());
   double worst = 0.0;
   for (int d = 0; d < 6; ++d) {
@@ -81,6 +81,10 @@ double WorstRelativeDifference(const std::vector<Vec6>& got, const std::vector<V
     }
     worst = std::max(worst, diff / std::max(hi - lo, 1e-12));
   }
+  // in the XML report (--gtest_output=xml), for docs/hydrodynamics.md's numbers
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3g", worst);
+  ::testing::Test::RecordProperty(name, text);
   return worst;
 }
 
@@ -115,9 +119,9 @@ TEST(BemFileRun, BemioFileInWaterlineCoordinatesReproducesTheStripTheoryRun) {
   WriteBemioH5((dir / "barge.h5").string(), *strip.db, e);
   // the plain path and the mapping with its defaults are the same placement
   const auto plain = Motion(CaseOne(dir, "  database: barge.h5\n"));
-  EXPECT_LT(WorstRelativeDifference(plain, strip.motion), 1e-6);
+  EXPECT_LT(WorstRelativeDifference(plain, strip.motion, "plain"), 1e-9);
   const auto mapped = Motion(CaseOne(dir, "  database:\n    file: barge.h5\n    time_convention: auto\n"));
-  EXPECT_LT(WorstRelativeDifference(mapped, strip.motion), 1e-6);
+  EXPECT_LT(WorstRelativeDifference(mapped, strip.motion, "mapped"), 1e-9);
 }
 
 TEST(BemFileRun, OtherTimeConventionAndAStemOriginGiveTheSameRunOnceDeclared) {
@@ -143,13 +147,13 @@ TEST(BemFileRun, OtherTimeConventionAndAStemOriginGiveTheSameRunOnceDeclared) {
   WriteBemioH5((dir / "barge.h5").string(), conj, e);
   const std::string placed = "  database:\n    file: barge.h5\n    reference_point_m: [-20, 0, 2]\n";
   const auto declared = Motion(CaseOne(dir, placed + "    time_convention: exp_minus_iwt\n"));
-  EXPECT_LT(WorstRelativeDifference(declared, strip.motion), 1e-6);
+  EXPECT_LT(WorstRelativeDifference(declared, strip.motion, "declared"), 1e-9);
   // undeclared, the same file moves the hull otherwise: the key is what makes it right
   const auto undeclared = Motion(CaseOne(dir, placed));
-  EXPECT_GT(WorstRelativeDifference(undeclared, strip.motion), 0.05);
+  EXPECT_GT(WorstRelativeDifference(undeclared, strip.motion, "undeclared"), 0.05);
   // the stern origin left out: the phases refer to the wrong point
   const auto misplaced = Motion(CaseOne(dir, "  database:\n    file: barge.h5\n    time_convention: exp_minus_iwt\n"));
-  EXPECT_GT(WorstRelativeDifference(misplaced, strip.motion), 0.05);
+  EXPECT_GT(WorstRelativeDifference(misplaced, strip.motion, "misplaced"), 0.05);
 }
 
 // WAMIT's numeric output of the database about `origin` (its XBODY at the global origin),
@@ -199,7 +203,7 @@ TEST(BemFileRun, WamitFilesWithTheirLengthScaleReproduceTheStripTheoryRun) {
   const Vec3 origin = BemOriginInHullFrame(HullDatabaseFile{}, strip.hull);
   WriteWamit(dir / "barge", *strip.db, origin, 2.5, strip.hull.heave_stiffness_Npm);
   const auto run = Motion(CaseOne(dir, "  database:\n    file: barge.1\n    length_scale_m: 2.5\n"));
-  EXPECT_LT(WorstRelativeDifference(run, strip.motion), 1e-6);
+  EXPECT_LT(WorstRelativeDifference(run, strip.motion, "wamit"), 1e-9);
 }
 
 TEST(BemFileRun, AFileForAnotherHullIsRefusedWithBothNumbersAtTheScenariosKey) {
