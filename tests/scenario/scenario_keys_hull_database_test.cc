@@ -79,5 +79,31 @@ TEST(ScenarioKeysHullDatabaseTest, AFileTheImportCannotReadIsAnErrorAtTheKey) {
       << error;
 }
 
+TEST(ScenarioKeysHullDatabaseTest, TheMappingsKeysAreCheckedAtTheirPositions) {
+  EXPECT_EQ(OnlyError("hull:\n  database:\n    time_convention: exp_minus_iwt\n"),
+            "case.yaml:3:5: hull.database: a mapping needs file: the BEM results file");
+  const std::string missing = OnlyError("hull:\n  database:\n    file: /no/such/file.h5\n");
+  EXPECT_EQ(missing, "case.yaml:3:11: hull.database.file: file not found: /no/such/file.h5");
+  const std::string path = std::string(HEAVESIM_SOURCE_DIR) + "/tests/scenario/scenario_keys_hull_database_test.cc";
+  const std::string convention =
+      OnlyError("hull:\n  database:\n    file: " + path + "\n    time_convention: minus\n");
+  EXPECT_EQ(convention.rfind("case.yaml:4:22: hull.database.time_convention: ", 0), 0u) << convention;
+  EXPECT_NE(convention.find("exp_minus_iwt"), std::string::npos) << convention;
+  EXPECT_EQ(OnlyError("hull:\n  database:\n    file: " + path + "\n    units: si\n"),
+            "case.yaml:4:12: hull.database.units: si needs hull.database.water_density_kg_m3 (the density the "
+            "file's values were made with)");
+  EXPECT_EQ(OnlyError("hull:\n  database:\n    file: " + path + "\n    length_scale_m: 0\n"),
+            "case.yaml:4:21: hull.database.length_scale_m: must be > 0, got 0");
+  // a key of no meaning there (and this file, which is no BEM result)
+  const std::vector<std::string> unknown =
+      testing_util::ErrorsOf("hull:\n  database:\n    file: " + path + "\n    origin: [0, 0, 2]\n");
+  ASSERT_EQ(unknown.size(), 2u);
+  EXPECT_EQ(unknown[1].rfind("case.yaml:4:5: hull.database.origin: unknown key; valid keys here: file, "
+                             "reference_point_m, time_convention, units, length_scale_m, water_density_kg_m3",
+                             0),
+            0u)
+      << unknown[1];
+}
+
 }  // namespace
 }  // namespace heavesim
