@@ -18,6 +18,16 @@ namespace {
 
 const char* const kDof[6] = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
 const char* const kDashed = "dt 2 lw 1.5";
+// one colour per DOF of a panel, its A(inf) dashed in the same colour
+const char* const kColour[3] = {"'#1f77b4'", "'#d62728'", "'#2ca02c'"};
+
+// gnuplot line options: solid or dashed in colour i of kColour
+std::string LineStyle(int i, bool dashed) {
+  std::string style = dashed ? kDashed : "lw 2";
+  style += " lc rgb ";
+  style += kColour[i % 3];
+  return style;
+}
 
 std::string Entry(const std::string& m, int i, int j) { return m + std::to_string(i + 1) + std::to_string(j + 1); }
 
@@ -88,10 +98,11 @@ bool MakeHydroFigures(const std::string& in_dir, const std::string& out_dir, con
         Panel p{group == 0 ? (letter == std::string("A") ? "kg" : "N s/m") : (letter == std::string("A") ? "kg m^2" : "N m s"),
                 {}};
         for (int i = 3 * group; i < 3 * group + 3; ++i) {
-          p.series.push_back({kDof[i], w, table->Column(Entry(letter, i, i))});
+          p.series.push_back({kDof[i], w, table->Column(Entry(letter, i, i)), LineStyle(i, false)});
           if (table == &a)
             p.series.push_back({"", {w.front(), w.back()},
-                                {a_inf.Column(Entry("A", i, i))[0], a_inf.Column(Entry("A", i, i))[0]}, kDashed});
+                                {a_inf.Column(Entry("A", i, i))[0], a_inf.Column(Entry("A", i, i))[0]},
+                                LineStyle(i, true)});
         }
         f.panels.push_back(std::move(p));
       }
@@ -104,7 +115,9 @@ bool MakeHydroFigures(const std::string& in_dir, const std::string& out_dir, con
       Figure f{title, "frequency (rad/s)", {}};
       for (int d = 0; d < 6; ++d) {
         const bool excitation = table == &x;
-        const std::string column = excitation ? "X" + std::to_string(d + 1) + suffix : std::string(kDof[d]) + suffix;
+        std::string column = excitation ? std::string("X") : std::string(kDof[d]);
+        if (excitation) column += static_cast<char>('1' + d);
+        column += suffix;
         const char* unit = excitation ? (d < 3 ? " (N/m)" : " (N m/m)") : (d < 3 ? " (m/m)" : " (rad/m)");
         Panel p{kDof[d], {}};
         p.ylabel += unit;
@@ -123,7 +136,7 @@ bool MakeHydroFigures(const std::string& in_dir, const std::string& out_dir, con
       for (int group = 0; group < 2; ++group) {
         Panel p{group == 0 ? "N s/m^2 ... (translations)" : "N m s (rotations)", {}};
         for (int i = 3 * group; i < 3 * group + 3; ++i)
-          p.series.push_back({kDof[i], kernel.Column("t_s"), kernel.Column(Entry("K", i, i))});
+          p.series.push_back({kDof[i], kernel.Column("t_s"), kernel.Column(Entry("K", i, i)), LineStyle(i, false)});
         f.panels.push_back(std::move(p));
       }
       if (!draw("radiation_kernel.png", f, options)) return false;
@@ -135,9 +148,13 @@ bool MakeHydroFigures(const std::string& in_dir, const std::string& out_dir, con
       Figure f{title, "frequency (rad/s)", {}};
       for (int d = 0; d < 6; ++d) {
         const std::string c = Entry(letter, d, d);
-        f.panels.push_back({kDof[d],
-                            {{d == 0 ? "database" : "", fit.Column("omega_rad_s"), fit.Column(c)},
-                             {d == 0 ? "kernel" : "", fit.Column("omega_rad_s"), fit.Column(c + "_fit"), kDashed}}});
+        const bool damping = letter == std::string("B");
+        std::string label = kDof[d];
+        label += damping ? (d < 3 ? " (N s/m)" : " (N m s)") : (d < 3 ? " (kg)" : " (kg m^2)");
+        f.panels.push_back({label,
+                            {{d == 0 ? "database" : "", fit.Column("omega_rad_s"), fit.Column(c), LineStyle(0, false)},
+                             {d == 0 ? "kernel" : "", fit.Column("omega_rad_s"), fit.Column(c + "_fit"),
+                              LineStyle(1, true)}}});
       }
       if (!draw(file, f, tall)) return false;
     }
