@@ -6,6 +6,7 @@
 #include <complex>
 #include <cstdio>
 #include <filesystem>
+#include <initializer_list>
 #include <iostream>
 #include <string>
 
@@ -54,6 +55,14 @@ std::string MatrixCells(const Mat6& m) {
   return s;
 }
 
+// appends ",v" for each value
+void Cells(std::string& s, std::initializer_list<double> values) {
+  for (double v : values) {
+    s += ',';
+    s += Num(v);
+  }
+}
+
 double Degrees(double rad) { return rad * 180.0 / kPi; }
 
 // A(w), A(inf), B(w): one row per frequency, the 36 entries row by row
@@ -84,12 +93,13 @@ void WriteExcitation(const fs::path& dir, const HydroDatabase& db) {
   s += "\n";
   for (std::size_t h = 0; h < db.heading_rad.size(); ++h)
     for (std::size_t i = 0; i < db.omega_rad_s.size(); ++i) {
-      s += Num(Degrees(db.heading_rad[h])) + "," + Num(db.omega_rad_s[i]);
+      s += Num(Degrees(db.heading_rad[h]));
+      Cells(s, {db.omega_rad_s[i]});
       for (const auto* table : {&db.excitation, &db.froude_krylov}) {
         if (table->empty()) continue;
         for (int d = 0; d < 6; ++d) {
           const std::complex<double> x = (*table)[h][i](d);
-          s += "," + Num(x.real()) + "," + Num(x.imag()) + "," + Num(std::abs(x)) + "," + Num(Degrees(std::arg(x)));
+          Cells(s, {x.real(), x.imag(), std::abs(x), Degrees(std::arg(x))});
         }
       }
       s += "\n";
@@ -115,8 +125,7 @@ void WriteKernel(const fs::path& dir, const HullDatabaseModel& m) {
     const Mat6 a = RealisedAddedMassAt(m.kernel, db.added_mass_infinite, w);
     f += Num(w);
     for (int d = 0; d < 6; ++d)
-      f += "," + Num(db.radiation_damping[i](d, d)) + "," + Num(b(d, d)) + "," + Num(db.added_mass[i](d, d)) + "," +
-           Num(a(d, d));
+      Cells(f, {db.radiation_damping[i](d, d), b(d, d), db.added_mass[i](d, d), a(d, d)});
     f += "\n";
   }
   WriteFileAtomically((dir / "radiation_fit.csv").string(), f);
@@ -132,8 +141,9 @@ void WriteRao(const fs::path& dir, const HydroDatabase& db, const HullModel& hul
   for (double beta : db.heading_rad)
     for (double w : db.omega_rad_s) {
       const Vec6c xi = ResponseAmplitude(db, mass, damping, restoring, w, beta);
-      s += Num(Degrees(beta)) + "," + Num(w);
-      for (int d = 0; d < 6; ++d) s += "," + Num(std::abs(xi(d))) + "," + Num(Degrees(std::arg(xi(d))));
+      s += Num(Degrees(beta));
+      Cells(s, {w});
+      for (int d = 0; d < 6; ++d) Cells(s, {std::abs(xi(d)), Degrees(std::arg(xi(d)))});
       s += "\n";
     }
   WriteFileAtomically((dir / "rao.csv").string(), s);
@@ -222,7 +232,11 @@ int RunHydroCommand(const HydroRequest& request) {
   fs::path out = fs::absolute(request.out_dir).lexically_normal();
   if (!out.has_filename()) out = out.parent_path();
   const fs::path parent = out.parent_path();
-  const fs::path staging = parent / ("." + out.filename().string() + ".partial-" + std::to_string(getpid()));
+  std::string staging_name = ".";
+  staging_name += out.filename().string();
+  staging_name += ".partial-";
+  staging_name += std::to_string(getpid());
+  const fs::path staging = parent / staging_name;
   std::error_code ec;
   fs::remove_all(staging, ec);
   try {

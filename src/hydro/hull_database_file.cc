@@ -44,7 +44,7 @@ HydroDatabase ReadHullDatabaseFile(const HullDatabaseFile& file, const HullModel
   HydroDatabase db = ReadHydroDatabaseFile(file.path, options);
   if (file.water_density_kgpm3 && !dimensional &&
       std::abs(db.water_density_kgpm3 - *file.water_density_kgpm3) > 1e-9 * db.water_density_kgpm3)
-    throw std::runtime_error(file.path + ": made with a water density of " + Number(db.water_density_kgpm3) +
+    throw DatabaseDensityError(file.path + ": made with a water density of " + Number(db.water_density_kgpm3) +
                              " kg/m^3 (the file's own), not the " + Number(*file.water_density_kgpm3) +
                              " given");
   // normalised values times the scenario's rho (and g); SI values rescaled to it

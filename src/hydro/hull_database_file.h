@@ -13,6 +13,7 @@
 //               against the hull's heave stiffness (kMassTolerance, kHeaveStiffnessTolerance).
 #pragma once
 
+#include <stdexcept>
 #include <string>
 
 #include "hydro/hull_forces.h"
@@ -29,8 +30,13 @@ inline constexpr double kDatabaseHeaveStiffnessTolerance = 0.05;
 /// Where the file's global origin is in the hull frame (see above).
 Vec3 BemOriginInHullFrame(const HullDatabaseFile& file, const HullModel& hull);
 
+/// A given water_density_kgpm3 that the file's own contradicts.
+struct DatabaseDensityError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
 /// The file's database in the hull frame, about the file's own reference point, at rho
-/// and g. Throws std::runtime_error naming the file.
+/// and g. Throws std::runtime_error naming the file (DatabaseDensityError for the density).
 HydroDatabase ReadHullDatabaseFile(const HullDatabaseFile& file, const HullModel& hull, double rho_kgpm3,
                                    double g_mps2);
 

@@ -165,6 +165,9 @@ void CheckDatabaseFile(ReadContext& ctx, const SeaParams& sea, HullParams* p) {
     }
     if (!m.heave_stiffness.empty())
       ctx.Error(node->pos, key, "disagrees with the hull: " + m.heave_stiffness);
+  } catch (const DatabaseDensityError& e) {
+    const YNode* rho = ctx.Given("hull.database.water_density_kg_m3");
+    ctx.Error(rho ? rho->pos : node->pos, rho ? "hull.database.water_density_kg_m3" : key, e.what());
   } catch (const std::exception& e) {
     ctx.Error(node->pos, key,
               std::string("none, strip_theory, or a readable BEM file; cannot read ") + p->database_file.path + ": " +

@@ -47,8 +47,9 @@ void ExpectSameDatabase(const HydroDatabase& got, const HydroDatabase& want, dou
         const double size = std::max(1.0, want.excitation[h][i].cwiseAbs().maxCoeff());
         EXPECT_LE(std::abs(got.excitation[h][i](d) - scale * want.excitation[h][i](d)), 1e-12 * size)
             << "X h" << h << " w" << i << " dof " << d;
-        if (!want.froude_krylov.empty())
+        if (!want.froude_krylov.empty()) {
           EXPECT_LE(std::abs(got.froude_krylov[h][i](d) - scale * want.froude_krylov[h][i](d)), 1e-12 * size);
+        }
       }
   }
 }

@@ -222,6 +222,14 @@ TEST(BemFileRun, AFileForAnotherHullIsRefusedWithBothNumbersAtTheScenariosKey) {
             path.string() + ":3:12: hull.mass_kg: disagrees with " + (dir / "other.h5").string() +
                 ": the file's body displaces rho V = 1.4432e+06 kg (V = 1408 m^3), the hull's mass is 1.312e+06 kg "
                 "(+10.0 %, more than the 3 % allowed)");
+  // a density the file's own contradicts, at its key
+  std::ofstream(path) << "extends: " << HEAVESIM_SOURCE_DIR << "/scenarios/paper/case1.yaml\n"
+                      << "hull:\n  database:\n    file: other.h5\n    water_density_kg_m3: 1000\n";
+  const ScenarioLoad rho = LoadScenario(path.string());
+  ASSERT_EQ(rho.errors.size(), 1u);
+  EXPECT_EQ(rho.errors[0].Format(), path.string() + ":5:26: hull.database.water_density_kg_m3: " +
+                                        (dir / "other.h5").string() +
+                                        ": made with a water density of 1025 kg/m^3 (the file's own), not the 1000 given");
 }
 
 }  // namespace
