@@ -1,5 +1,6 @@
 // The heavesim command line: run, validate, size, forces, pendulum, compare, tune, render, plot, report.
-// Exit codes: 0 ok, 1 internal error, 2 bad input (scenario or usage), 3 numerical fault,
+// Exit codes: 0 ok, 1 internal error, 2 bad input (scenario or usage; an output place that
+// takes no files), 3 numerical fault (or a write that failed on the way: disk full),
 // 4 the rope parted (a physical outcome: rope.mbl_N; sim/output.h).
 #include <CLI/CLI.hpp>
 
@@ -28,6 +29,7 @@
 #include "sim/compare.h"
 #include "sim/pendulum_check.h"
 #include "sim/checkpoint.h"
+#include "sim/output.h"
 #include "sim/run.h"
 #include "sim/sizing.h"
 
@@ -435,6 +437,9 @@ int main(int argc, char** argv) {
   } catch (const CheckpointError& e) {
     std::cerr << "heavesim: " << e.what() << "\n";
     return kExitBadInput;
+  } catch (const WriteError& e) {  // an output that could not be written whole: nothing reported as written
+    std::cerr << "heavesim: " << e.what() << "\n";
+    return e.exit_code();
   } catch (const std::exception& e) {
     std::cerr << "heavesim: " << e.what() << "\n";
     return 1;

@@ -2,6 +2,8 @@
 
 #include <unistd.h>
 
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
 #include <system_error>
 
@@ -37,8 +39,11 @@ std::string OutputDirectoryFault(const std::string& dir) {
         if (p == target) return dir + " is a file, not a directory";
         return dir + ": " + p.string() + " is a file, not a directory";
       }
-      if (p != target && ::access(p.c_str(), W_OK | X_OK) != 0)
-        return dir + ": cannot make it in " + p.string() + " (not writable)";
+      if (::access(p.c_str(), W_OK | X_OK) != 0) {
+        const std::string why = std::strerror(errno);
+        if (p == target) return dir + " is not writable (" + why + ")";
+        return dir + ": cannot make it in " + p.string() + " (not writable: " + why + ")";
+      }
       return {};
     }
     if (p == p.parent_path() || p.empty()) return {};

@@ -1,8 +1,11 @@
 // Writing results safely: every file is written under a temporary name and renamed
 // into place when complete, so a reader never sees half a file under the final name.
+// Every step is checked (open, each write, fsync, close, rename): a file that could not
+// be written whole is never left under its final name, and the caller learns why.
 #pragma once
 
 #include <functional>
+#include <stdexcept>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -20,9 +23,33 @@ std::string SafeName(const std::string& name);
 /// True when `dir` exists and holds anything: the commands refuse it without --force.
 bool NonEmptyDirectory(const std::string& dir);
 
-/// Writes text to path via path.partial + rename.
-void WriteFileAtomically(const std::string& path, const std::string& text);
-void WriteJson(const std::string& path, const nlohmann::ordered_json& json);
+/// A file that could not be written whole: the message names the file and the
+/// system's reason, exit_code() is the command's exit code for it.
+class WriteError : public std::runtime_error {
+ public:
+  WriteError(const std::string& path, const std::string& what, int error_number);
+  int error_number() const { return error_number_; }
+  /// 2 (bad input) when the place cannot take files at all (read-only, no permission,
+  /// not a directory): the user's output path is wrong; 3 when a write fails on the way
+  /// (disk full, quota, I/O error): the run did not get to its end.
+  int exit_code() const;
+
+ private:
+  int error_number_;
+};
+
+/// Kept through a crash of the machine, not only of the program: the data and the
+/// rename reach the disk (fsync of the file and of its directory) before the call
+/// returns. For results a rerun must be able to trust (tables, summaries, a case's
+/// metrics); scratch and derived files do without.
+enum class Durability { kRenamed, kSynced };
+
+/// Writes text to path via path.partial + rename; throws WriteError, and removes the
+/// partial file, when any step fails.
+void WriteFileAtomically(const std::string& path, const std::string& text,
+                         Durability durability = Durability::kSynced);
+void WriteJson(const std::string& path, const nlohmann::ordered_json& json,
+               Durability durability = Durability::kSynced);
 
 /// The progress callback of long commands: simulated time and total duration.
 using ProgressFn = std::function<void(double t_s, double duration_s)>;

@@ -1,11 +1,15 @@
 #include "sim/recorder.h"
 
 #include <algorithm>
+#include <cerrno>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <stdexcept>
 #include <utility>
+
+#include "sim/output.h"
 
 namespace heavesim {
 
@@ -31,26 +35,38 @@ CsvWriter::CsvWriter(const std::string& path, const std::vector<std::string>& co
   std::string header;
   for (const auto& c : columns) header += (header.empty() ? "" : ",") + c;
   header += '\n';
-  std::fputs(header.c_str(), file_);
+  if (std::fputs(header.c_str(), file_) == EOF && !write_errno_) write_errno_ = errno;
 }
 
-CsvWriter::~CsvWriter() { Close(); }
+CsvWriter::~CsvWriter() {
+  try {
+    Close();
+  } catch (const WriteError&) {
+    // unwinding already: the partial file is gone, and the run's own error is the one to report
+  }
+}
 
 void CsvWriter::Close() {
   if (!file_) return;
-  std::fclose(file_);
+  if (std::fclose(file_) != 0 && !write_errno_) write_errno_ = errno;
   file_ = nullptr;
-  std::rename((path_ + ".partial").c_str(), path_.c_str());
+  const std::string partial = path_ + ".partial";
+  if (!write_errno_ && std::rename(partial.c_str(), path_.c_str()) != 0) write_errno_ = errno;
+  if (write_errno_) {
+    std::error_code ignored;
+    std::filesystem::remove(partial, ignored);
+    throw WriteError(path_, "cannot write the table", write_errno_);
+  }
 }
 
 void CsvWriter::Write(const CsvLine& line) {
-  std::fputs(line.str().c_str(), file_);
-  std::fputc('\n', file_);
+  if ((std::fputs(line.str().c_str(), file_) == EOF || std::fputc('\n', file_) == EOF) && !write_errno_)
+    write_errno_ = errno;
   if (++pending_ >= flush_every_) Flush();
 }
 
 void CsvWriter::Flush() {
-  std::fflush(file_);
+  if (std::fflush(file_) != 0 && !write_errno_) write_errno_ = errno;
   pending_ = 0;
 }
 
@@ -60,7 +76,13 @@ BackgroundCsvWriter::BackgroundCsvWriter(const std::string& path, const std::vec
   thread_ = std::thread([this] { Work(); });
 }
 
-BackgroundCsvWriter::~BackgroundCsvWriter() { Close(); }
+BackgroundCsvWriter::~BackgroundCsvWriter() {
+  try {
+    Close();
+  } catch (const WriteError&) {
+    // unwinding already (see ~CsvWriter)
+  }
+}
 
 void BackgroundCsvWriter::Write(const std::vector<double>& row) {
   filling_.values.insert(filling_.values.end(), row.begin(), row.end());

@@ -30,7 +30,9 @@ class CsvLine {
 
 /// A CSV file with a header row; rows are written and flushed every `flush_every`
 /// rows into path.partial, which Close() renames to path (also after a failed run:
-/// every row written is complete).
+/// every row written is complete). A row the system did not take (disk full) makes
+/// Close() throw WriteError (sim/output.h) and remove the partial file: a cut table is
+/// never renamed into place.
 class CsvWriter {
  public:
   CsvWriter(const std::string& path, const std::vector<std::string>& columns, int flush_every = 50);
@@ -46,6 +48,7 @@ class CsvWriter {
   std::FILE* file_ = nullptr;
   int flush_every_;
   int pending_ = 0;
+  int write_errno_ = 0;  // of the first write that failed
 };
 
 /// A CsvWriter of rows of numbers that formats and writes them on a thread of its own:

@@ -257,7 +257,7 @@ RunResult RunScenario(const Scenario& scenario, const RunOptions& options) {
   EnsureDirectory(options.out_dir);
   const std::filesystem::path dir(options.out_dir);
   // the resolved scenario beside the results: the run can be re-made, and rendered
-  WriteFileAtomically((dir / "scenario.yaml").string(), scenario.resolved_yaml);
+  WriteFileAtomically((dir / "scenario.yaml").string(), scenario.resolved_yaml, Durability::kRenamed);
   RunWriter writer(options, (dir / "timeseries.csv").string(), data);
   RunOutcome outcome;
   if (checkpoint_step >= 0) {
