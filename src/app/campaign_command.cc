@@ -23,9 +23,12 @@ int RunCampaignCommand(const CampaignRequest& request) {
   options.sbatch_args = request.sbatch_args;
   options.progress = [&](int done, int total) { bar.Update(done, total); };
   std::vector<Diagnostic> errors;
-  const int code = campaign::RunCampaignFile(request.campaign_path, options, request.reduce_only, &errors);
+  bool tables_written = false;
+  const int code =
+      campaign::RunCampaignFile(request.campaign_path, options, request.reduce_only, &errors, &tables_written);
   for (const Diagnostic& d : errors) std::cerr << d.Format() << "\n";
-  if (code == 2) return code;
+  // the message has been said where it happened; no table is claimed that is not this run's
+  if (!tables_written) return code == 0 ? 1 : code;
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::fprintf(stderr, "%s in %.1f s: wrote %s/cells.csv, limits.csv and summary.json%s\n",
                request.campaign_path.c_str(), wall_s, request.out_dir.c_str(),

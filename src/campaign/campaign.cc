@@ -2,11 +2,16 @@
 
 #include <algorithm>
 #include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <map>
+#include <set>
 
 #include "campaign/case_run.h"
+#include "campaign/dir_lock.h"
 #include "campaign/limits.h"
 #include "campaign/local_executor.h"
 #include "campaign/slurm_executor.h"
@@ -21,6 +26,14 @@ std::string Shortest(double v) {
   char buf[32];
   const auto r = std::to_chars(buf, buf + sizeof buf, v);
   return std::string(buf, r.ptr);
+}
+
+// two significant digits, rounded up: a bound to quote in a message
+std::string RoundedUp(double v) {
+  const double unit = std::pow(10.0, std::floor(std::log10(v)) - 1.0);
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.2g", std::ceil(v / unit * (1.0 - 1e-12)) * unit);
+  return buf;
 }
 
 // the other axes' values: the group a case's limit search belongs to
@@ -49,8 +62,11 @@ HsPoint HsPointOf(const CampaignSpec& spec, const Expansion& e, std::size_t i) {
     const Judgement j = Judge(spec.criteria, *e.metrics[i]);
     p.pass = j.pass;
     p.governing = j.governing;
+    // a parted rope is the lift's outcome; a fault or an error leaves the case without one
+    p.result = e.metrics[i]->status == "ok" || e.metrics[i]->status == "rope_parted";
   } else {
     p.governing = "not_run";
+    p.result = false;
   }
   return p;
 }
@@ -98,6 +114,8 @@ Expansion Expand(const CampaignSpec& spec, const Plan& plan, const std::string& 
           values.push_back({static_cast<int>(a) == e.hs_axis ? Shortest(*probe) : like.axis_values[a], hs_axis->at});
         CampaignCase c;
         if (!MakeCase(spec, plan, values, &c, errors)) return e;
+        // a probe that resolves to a case already known would be asked for again and again
+        if (std::any_of(e.cases.begin(), e.cases.end(), [&](const CampaignCase& k) { return k.id == c.id; })) continue;
         c.bisection = true;
         e.metrics.push_back(ReadFinished(CaseDir(out_dir, c.id), c.id));
         e.cases.push_back(std::move(c));
@@ -122,11 +140,34 @@ std::vector<Diagnostic> CheckCampaign(const CampaignSpec& spec, const Plan& plan
   if (!hs_is_axis && !spec.limit.at.file.empty())
     errors.push_back({spec.limit.at.file, spec.limit.at.line, spec.limit.at.column, "limit.hs",
                       "the limit axis " + spec.limit.hs_key + " is not one of the campaign's axes"});
+  // the bisection's rounds run one after another: its depth between the widest pair of
+  // neighbouring grid values is bounded, so a tolerance cannot make a campaign of months
+  if (const CampaignAxis* axis = hs_is_axis ? FindAxis(spec, spec.limit.hs_key) : nullptr) {
+    std::vector<double> v;
+    for (const CampaignValue& x : axis->values)
+      if (double d = 0.0; ParseDouble(x.text, &d) && std::isfinite(d)) v.push_back(d);
+    std::sort(v.begin(), v.end());
+    double lo = 0.0, hi = 0.0;
+    for (std::size_t i = 1; i < v.size(); ++i)
+      if (v[i] - v[i - 1] > hi - lo) lo = v[i - 1], hi = v[i];
+    const double steps = hi > lo ? std::ceil(std::log2((hi - lo) / spec.limit.tolerance_m)) : 0.0;
+    if (steps > kMaxBisectionSteps) {
+      const SourcePosition& at = spec.limit.tolerance_at.file.empty() ? axis->at : spec.limit.tolerance_at;
+      errors.push_back({at.file, at.line, at.column, "limit.tolerance_m",
+                        Shortest(spec.limit.tolerance_m) + " asks for " + Shortest(steps) +
+                            " bisection steps between the grid's " + spec.limit.hs_key + " " + Shortest(lo) +
+                            " and " + Shortest(hi) + ", at most " + std::to_string(kMaxBisectionSteps) +
+                            " (each step is a round of cases run after the last): give a tolerance of at least " +
+                            RoundedUp((hi - lo) / std::ldexp(1.0, kMaxBisectionSteps)) +
+                            " or grid values closer together"});
+    }
+  }
   return errors;
 }
 
 int RunCampaignFile(const std::string& path, CampaignRunOptions options, bool reduce_only,
-                    std::vector<Diagnostic>* errors) {
+                    std::vector<Diagnostic>* errors, bool* tables_written) {
+  if (tables_written) *tables_written = false;
   const CampaignLoad load = LoadCampaign(path);
   if (!load.ok()) {
     *errors = load.errors;
@@ -135,12 +176,41 @@ int RunCampaignFile(const std::string& path, CampaignRunOptions options, bool re
   const Plan plan = MakeGridPlan(*load.spec, errors);
   if (errors->empty()) *errors = CheckCampaign(*load.spec, plan);
   if (!errors->empty()) return 2;
-  if (reduce_only) return WriteCampaignTables(*load.spec, plan, options.out_dir);
-  options.campaign_path = std::filesystem::absolute(path).lexically_normal().string();
-  return RunCampaign(*load.spec, plan, options);
+  try {
+    EnsureDirectory(options.out_dir);
+    std::string holder, note;
+    std::optional<DirLock> lock = DirLock::Take(options.out_dir, &holder, &note);
+    // the reduce job a campaign submits runs under that campaign's lock
+    const char* handed = std::getenv(kLockHolderVariable);
+    const bool holders_reduce = reduce_only && handed && !holder.empty() && holder == handed;
+    if (!lock && !holders_reduce) {
+      std::cerr << options.out_dir << " is in use by another campaign ("
+                << (holder.empty() ? std::string("it is starting") : holder) << ", its lock "
+                << (std::filesystem::path(options.out_dir) / "campaign.lock").string()
+                << "): wait for it to end, or give another --out\n";
+      return 2;
+    }
+    if (!note.empty()) std::cerr << note << "\n";
+    int code = 0;
+    if (reduce_only) {
+      code = WriteCampaignTables(*load.spec, plan, options.out_dir);
+      if (tables_written) *tables_written = code != 2;
+    } else {
+      options.campaign_path = std::filesystem::absolute(path).lexically_normal().string();
+      code = RunCampaign(*load.spec, plan, options, tables_written);
+    }
+    return code;
+  } catch (const WriteError& e) {
+    // nothing is reported as written: the tables that are there are not this run's
+    std::cerr << e.what() << "\n";
+    if (tables_written) *tables_written = false;
+    return e.exit_code();
+  }
 }
 
-int RunCampaign(const CampaignSpec& spec, const Plan& plan, const CampaignRunOptions& options) {
+int RunCampaign(const CampaignSpec& spec, const Plan& plan, const CampaignRunOptions& options,
+                bool* tables_written) {
+  if (tables_written) *tables_written = false;
   EnsureDirectory(options.out_dir);
   const bool slurm = options.executor == "slurm";
   const std::string out_dir = std::filesystem::absolute(options.out_dir).lexically_normal().string();
@@ -156,6 +226,9 @@ int RunCampaign(const CampaignSpec& spec, const Plan& plan, const CampaignRunOpt
     EnsureDirectory(batch.work_dir);
   }
   std::string last_job;
+  // a case that could not finish in this campaign is not started again in its later
+  // rounds (on a full disk it would fail every round): a rerun tries it again
+  std::set<std::string> given_up;
   for (int round = 0;; ++round) {
     std::vector<Diagnostic> errors;
     const Expansion e = Expand(spec, plan, options.out_dir, &errors);
@@ -163,12 +236,15 @@ int RunCampaign(const CampaignSpec& spec, const Plan& plan, const CampaignRunOpt
       for (const Diagnostic& d : errors) std::cerr << d.Format() << "\n";
       return 2;
     }
-    if (e.pending.empty()) break;
     std::vector<std::string> dirs;
+    std::vector<std::size_t> pending;
     for (std::size_t i : e.pending) {
+      if (given_up.count(e.cases[i].id)) continue;
+      pending.push_back(i);
       dirs.push_back(CaseDir(options.out_dir, e.cases[i].id));
       WriteCaseFile(dirs.back(), spec, e.cases[i]);
     }
+    if (pending.empty()) break;
     std::size_t failed = 0;
     if (slurm) {
       std::vector<std::vector<std::string>> commands;
@@ -180,16 +256,18 @@ int RunCampaign(const CampaignSpec& spec, const Plan& plan, const CampaignRunOpt
       }
       last_job = r.job_id;
       if (r.exit_code != 0) std::cerr << "slurm: round " << round << ": " << r.error << "\n";
-      for (std::size_t i : e.pending)
-        if (!ReadFinished(CaseDir(out_dir, e.cases[i].id), e.cases[i].id)) ++failed;
-      if (options.progress) options.progress(static_cast<int>(dirs.size() - failed), static_cast<int>(dirs.size()));
     } else {
       LocalRun run{options.heavesim_exe, options.jobs, options.progress};
       const auto failures = RunLocally(dirs, run);
       for (const auto& [dir, why] : failures) std::cerr << dir << ": " << why << " (see its log.txt)\n";
-      failed = failures.size();
     }
-    // cases that could not finish stay pending: stop rather than start them again
+    for (std::size_t i : pending)
+      if (!ReadFinished(CaseDir(out_dir, e.cases[i].id), e.cases[i].id)) {
+        given_up.insert(e.cases[i].id);
+        ++failed;
+      }
+    if (slurm && options.progress)
+      options.progress(static_cast<int>(dirs.size() - failed), static_cast<int>(dirs.size()));
     if (failed == dirs.size()) break;
   }
   // the passive pre-runs the cases shared (campaign/case_run.cc) are scratch: a rerun
@@ -198,13 +276,23 @@ int RunCampaign(const CampaignSpec& spec, const Plan& plan, const CampaignRunOpt
   std::filesystem::remove_all(std::filesystem::path(out_dir) / "pre-runs", ec);
   if (slurm) {
     // the reduce job runs on the cluster after the last round (afterok: every case's
-    // process exited 0; a numerical fault is a finished case and exits 0 too)
+    // process exited 0; a numerical fault is a finished case and exits 0 too), under
+    // this campaign's lock (sbatch hands the environment on)
+    setenv(kLockHolderVariable, DirLock::ThisHolder().c_str(), 1);
     const SlurmResult r = RunAfter(
         {options.heavesim_exe, "campaign", options.campaign_path, "--out", out_dir, "--reduce"}, last_job, batch);
-    if (r.submitted && r.error.empty()) return r.exit_code;
-    std::cerr << "slurm: the reduce job did not run (" << r.error << "); writing the tables here\n";
+    unsetenv(kLockHolderVariable);
+    // the reduce's own exit code says whether it wrote the tables (0 or 3) or not
+    if (r.submitted && r.error.empty() && (r.exit_code == 0 || r.exit_code == 3)) {
+      if (tables_written) *tables_written = true;
+      return r.exit_code;
+    }
+    std::cerr << "slurm: the reduce job did not write the tables (" << (r.error.empty() ? "exit code " + std::to_string(r.exit_code) : r.error)
+              << "); writing them here\n";
   }
-  return WriteCampaignTables(spec, plan, options.out_dir);
+  const int code = WriteCampaignTables(spec, plan, options.out_dir);
+  if (tables_written) *tables_written = code != 2;
+  return code;
 }
 
 }  // namespace heavesim::campaign

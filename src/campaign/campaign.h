@@ -57,16 +57,25 @@ struct CampaignRunOptions {
   std::function<void(int done, int total)> progress;
 };
 
-/// Runs what is not finished, then writes the tables; returns the exit code.
-int RunCampaign(const CampaignSpec& spec, const Plan& plan, const CampaignRunOptions& options);
+/// Runs what is not finished, then writes the tables; returns the exit code, and
+/// whether the tables were written in *tables_written. Throws WriteError (sim/output.h)
+/// when a file cannot be written.
+int RunCampaign(const CampaignSpec& spec, const Plan& plan, const CampaignRunOptions& options,
+                bool* tables_written = nullptr);
 
-/// The whole command: loads, plans and checks the campaign file, then runs it (or, with
-/// reduce_only, writes its tables from the finished cases). Bad input returns 2 with
-/// the messages in *errors, before anything is written.
+/// The whole command: loads, plans and checks the campaign file, takes the output
+/// directory's lock (campaign/dir_lock.h), then runs it (or, with reduce_only, writes
+/// its tables from the finished cases). Bad input returns 2 with the messages in
+/// *errors, before anything is written; a directory another campaign holds returns 2, a
+/// write that fails 2 or 3 (WriteError::exit_code), each with its message on stderr.
+/// *tables_written: cells.csv, limits.csv and summary.json are this run's.
 int RunCampaignFile(const std::string& path, CampaignRunOptions options, bool reduce_only,
-                    std::vector<Diagnostic>* errors);
+                    std::vector<Diagnostic>* errors, bool* tables_written = nullptr);
 
-/// The tables from the finished cases (the reduce step); returns the exit code.
+/// The tables from the finished cases (the reduce step): cells.csv, limits.csv, then
+/// summary.json, the three of one generation (docs/campaigns.md); returns the exit code
+/// (2: an alpha or scatter table that does not read, nothing written). Throws
+/// WriteError when a table cannot be written, with summary.json then absent.
 int WriteCampaignTables(const CampaignSpec& spec, const Plan& plan, const std::string& out_dir);
 
 }  // namespace heavesim::campaign

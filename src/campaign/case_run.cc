@@ -30,7 +30,8 @@ void WriteCaseFile(const std::string& case_dir, const CampaignSpec& spec, const 
   j["base"] = fs::absolute(spec.base_path).lexically_normal().string();
   j["overrides"] = c.overrides;
   j["keep_timeseries"] = spec.keep_timeseries;
-  WriteJson((fs::path(case_dir) / "case.json").string(), j);
+  // what a case runs is made again by every round that runs it: no sync needed
+  WriteJson((fs::path(case_dir) / "case.json").string(), j, Durability::kRenamed);
 }
 
 std::optional<CaseMetrics> ReadFinished(const std::string& case_dir, const std::string& id) {
@@ -167,6 +168,10 @@ int RunCaseDirectory(const std::string& case_dir) {
         // a pre-run that threw is not shared: each case reports it on its own
       }
     }
+  } catch (const WriteError& e) {
+    // the case's results did not reach the disk: it has not run, whatever it computed
+    std::cerr << e.what() << "\n";
+    return e.exit_code();
   } catch (const std::exception& e) {
     metrics.status = "error";
     metrics.reason = e.what();
@@ -175,7 +180,12 @@ int RunCaseDirectory(const std::string& case_dir) {
   nlohmann::ordered_json out;
   out["id"] = id;
   out["metrics"] = MetricsJson(metrics);
-  WriteJson((fs::path(case_dir) / "metrics.json").string(), out);
+  try {
+    WriteJson((fs::path(case_dir) / "metrics.json").string(), out);
+  } catch (const WriteError& e) {
+    std::cerr << e.what() << "\n";
+    return e.exit_code();
+  }
   return 0;
 }
 

@@ -24,9 +24,10 @@ std::vector<HsPoint> Sorted(std::vector<HsPoint> p) {
   return p;
 }
 
+// the first case that is not a known pass: a failure, or a case without a result
 std::size_t FirstFail(const std::vector<HsPoint>& p) {
   std::size_t i = 0;
-  while (i < p.size() && p[i].pass) ++i;
+  while (i < p.size() && p[i].result && p[i].pass) ++i;
   return i;
 }
 
@@ -93,10 +94,13 @@ bool Rising(const std::vector<double>& v) {
 std::optional<double> NextProbe(const std::vector<HsPoint>& points, double tolerance) {
   const std::vector<HsPoint> p = Sorted(points);
   const std::size_t f = FirstFail(p);
-  if (f == 0 || f == p.size()) return std::nullopt;
+  if (f == 0 || f == p.size() || !p[f].result) return std::nullopt;
   const double lo = p[f - 1].hs, hi = p[f].hs;
   if (hi - lo <= tolerance) return std::nullopt;
-  return 0.5 * (lo + hi);
+  const double mid = 0.5 * (lo + hi);
+  // no double between the two: the bracket is as narrow as it can be
+  if (!(lo < mid && mid < hi)) return std::nullopt;
+  return mid;
 }
 
 LimitFound FindLimit(const std::vector<HsPoint>& points) {
@@ -104,11 +108,27 @@ LimitFound FindLimit(const std::vector<HsPoint>& points) {
   LimitFound r;
   r.runs = static_cast<int>(p.size());
   const std::size_t f = FirstFail(p);
-  for (std::size_t i = f; i < p.size(); ++i)
-    if (p[i].pass) r.monotone = false;
+  bool failed_below = false;
+  for (std::size_t i = f; i < p.size(); ++i) {
+    if (p[i].result && p[i].pass && failed_below) r.monotone = false;
+    if (p[i].result && !p[i].pass) failed_below = true;
+  }
   if (f == p.size()) {
     r.kind = LimitFound::Kind::kAboveGrid;
     r.limit = p.empty() ? 0.0 : p.back().hs;
+    return r;
+  }
+  if (!p[f].result) {
+    r.kind = LimitFound::Kind::kUnfinished;
+    r.limit = f > 0 ? p[f - 1].hs : 0.0;
+    r.unresolved_hs = p[f].hs;
+    r.unresolved_status = p[f].governing;
+    for (std::size_t i = f; i < p.size(); ++i)
+      if (p[i].result && !p[i].pass) {
+        r.first_fail = p[i].hs;
+        r.governing = p[i].governing;
+        break;
+      }
     return r;
   }
   r.first_fail = p[f].hs;

@@ -17,21 +17,29 @@ namespace heavesim::campaign {
 struct HsPoint {
   double hs = 0.0;
   bool pass = false;
-  std::string governing;  // of a failing case
+  std::string governing;  // of a failing case; of one without a result, its status
+  bool result = true;     // false: no result to judge (not run, stopped by a fault, an error)
 };
 
 /// The next Hs to run for one group, or nothing when the bracket [last pass, first
-/// fail] is narrower than `tolerance` (or there is none: all pass, or the first fails).
+/// fail] is narrower than `tolerance` or than two neighbouring doubles, when there is
+/// none (all pass, or the first fails), or when a case without a result stands where
+/// the bracket would be (the search cannot go on past it: the limit is unfinished).
 std::optional<double> NextProbe(const std::vector<HsPoint>& points, double tolerance);
 
 struct LimitFound {
-  enum class Kind { kFound, kBelowGrid, kAboveGrid };
+  enum class Kind { kFound, kBelowGrid, kAboveGrid, kUnfinished };
   Kind kind = Kind::kFound;
-  double limit = 0.0;       // the largest passing Hs (kAboveGrid: the largest run; kBelowGrid: 0)
-  double first_fail = 0.0;  // the smallest failing Hs above it (kFound, kBelowGrid)
+  double limit = 0.0;       // the largest passing Hs (kAboveGrid: the largest run; kBelowGrid: 0;
+                            // kUnfinished: the largest known to pass, a lower bound)
+  std::optional<double> first_fail;  // the smallest failing Hs above it (none: kAboveGrid, or
+                                     // kUnfinished with no failure known)
   std::string governing;    // what failed at first_fail
   bool monotone = true;     // false: a case passes above a failing one (the limit is then the first)
   int runs = 0;
+  // kUnfinished: the first case along Hs without a result, where the search stopped
+  double unresolved_hs = 0.0;
+  std::string unresolved_status;  // not_run, failed, error
 };
 
 LimitFound FindLimit(const std::vector<HsPoint>& points);

@@ -13,6 +13,7 @@
 #include "campaign/case_run.h"
 #include "campaign/limits.h"
 #include "common/parse_number.h"
+#include "scenario/file_text.h"
 #include "sim/output.h"
 
 namespace heavesim::campaign {
@@ -85,6 +86,7 @@ const char* KindName(LimitFound::Kind k) {
     case LimitFound::Kind::kFound: return "found";
     case LimitFound::Kind::kBelowGrid: return "below_grid";
     case LimitFound::Kind::kAboveGrid: return "above_grid";
+    case LimitFound::Kind::kUnfinished: return "unfinished";
   }
   return "?";
 }
@@ -105,6 +107,12 @@ int WriteCampaignTables(const CampaignSpec& spec, const Plan& plan, const std::s
     return 2;
   }
   EnsureDirectory(out_dir);
+  // summary.json is written last and names the generation of the tables: while they are
+  // rewritten there is none, and a reader finds no campaign to read rather than a mix
+  {
+    std::error_code ec;
+    fs::remove(fs::path(out_dir) / "summary.json", ec);
+  }
 
   // cells.csv
   std::vector<std::string> header = {"id", "origin"};
@@ -116,7 +124,7 @@ int WriteCampaignTables(const CampaignSpec& spec, const Plan& plan, const std::s
     header.push_back(std::string(CriterionName(c.kind)) + "_utilisation");
   }
   header.push_back("reason");
-  std::string cells = Row(header);
+  std::vector<std::vector<std::string>> cell_rows = {header};
   nlohmann::ordered_json failed = nlohmann::ordered_json::array();
   nlohmann::ordered_json parted = nlohmann::ordered_json::array();
   long ran = 0, passed = 0, steep = 0;
@@ -140,7 +148,7 @@ int WriteCampaignTables(const CampaignSpec& spec, const Plan& plan, const std::s
       row.push_back(judged ? Num(j.utilisations[k]) : "");
     }
     row.push_back(e.metrics[i] ? e.metrics[i]->reason : "");
-    cells += Row(row);
+    cell_rows.push_back(std::move(row));
     if (c.too_steep) {
       ++steep;
     } else if (status == "ok") {
@@ -156,8 +164,6 @@ int WriteCampaignTables(const CampaignSpec& spec, const Plan& plan, const std::s
       failed.push_back(f);
     }
   }
-  WriteFileAtomically((fs::path(out_dir) / "cells.csv").string(), cells);
-
   nlohmann::ordered_json summary;
   summary["heavesim_version"] = "0.1.0";
   // absolute: the Slurm reduce job and a local run write the same summary
@@ -190,13 +196,16 @@ int WriteCampaignTables(const CampaignSpec& spec, const Plan& plan, const std::s
   summary["rope_parted_cases"] = parted;
 
   // limits.csv and workability
+  std::vector<std::vector<std::string>> limit_rows;
+  std::map<std::string, long> limit_kinds;
   if (e.hs_axis >= 0) {
     std::vector<std::string> lh;
     for (std::size_t a = 0; a < plan.axis_keys.size(); ++a)
       if (static_cast<int>(a) != e.hs_axis) lh.push_back(plan.axis_keys[a]);
     for (const char* h : {"tp_s", "limit", "found", "first_fail", "governing", "monotone", "runs"}) lh.push_back(h);
     if (alpha) lh.push_back("forecast_limit");
-    std::string limits = Row(lh);
+    for (const char* h : {"unresolved_hs", "unresolved_status"}) lh.push_back(h);
+    limit_rows.push_back(lh);
     const std::vector<GroupLimit> groups = Limits(spec, e);
     // workability: per combination of the axes other than Hs and Tp, the limit over Tp
     std::map<std::string, Curve> by_tp;
@@ -214,13 +223,17 @@ int WriteCampaignTables(const CampaignSpec& spec, const Plan& plan, const std::s
       row.push_back(Num(g.tp_s));
       row.push_back(Num(limit));
       row.push_back(KindName(g.found.kind));
-      row.push_back(g.found.kind == LimitFound::Kind::kAboveGrid ? "" : Num(g.found.first_fail));
+      row.push_back(Num(g.found.first_fail));
       row.push_back(g.found.governing);
       row.push_back(g.found.monotone ? "yes" : "no");
       row.push_back(std::to_string(g.found.runs));
       const double forecast = alpha ? alpha->At(limit) * limit : limit;
       if (alpha) row.push_back(Num(forecast));
-      limits += Row(row);
+      const bool unfinished = g.found.kind == LimitFound::Kind::kUnfinished;
+      row.push_back(unfinished ? Num(g.found.unresolved_hs) : "");
+      row.push_back(unfinished ? g.found.unresolved_status : "");
+      ++limit_kinds[KindName(g.found.kind)];
+      limit_rows.push_back(std::move(row));
       if (tp_axis >= 0) {
         std::vector<std::string> others;
         std::string key;
@@ -238,7 +251,6 @@ int WriteCampaignTables(const CampaignSpec& spec, const Plan& plan, const std::s
         curve.y.push_back(forecast);
       }
     }
-    WriteFileAtomically((fs::path(out_dir) / "limits.csv").string(), limits);
     if (scatter && tp_axis >= 0) {
       nlohmann::ordered_json w = nlohmann::ordered_json::array();
       for (const std::string& key : by_tp_order) {
@@ -265,7 +277,32 @@ int WriteCampaignTables(const CampaignSpec& spec, const Plan& plan, const std::s
       summary["workability"] = w;
     }
   }
+  if (e.hs_axis >= 0) {
+    nlohmann::ordered_json kinds;
+    for (const char* k : {"found", "below_grid", "above_grid", "unfinished"}) kinds[k] = limit_kinds[k];
+    summary["limits"] = kinds;
+  }
   summary["exit_code"] = failed.empty() ? 0 : 3;
+
+  // one generation: a hash of what the three files say, in each of them (the last
+  // column of every row of the tables, summary.json's "generation"), so that tables of
+  // two reduces are told apart; the same cases give the same generation
+  std::string content;
+  for (const auto& r : cell_rows) content += Row(r);
+  for (const auto& r : limit_rows) content += Row(r);
+  content += summary.dump();
+  const std::string generation = scenario_detail::Fnv1a64Hex(content);
+  auto table = [&](std::vector<std::vector<std::string>>& rows) {
+    std::string text;
+    for (std::size_t k = 0; k < rows.size(); ++k) {
+      rows[k].push_back(k == 0 ? "generation" : generation);
+      text += Row(rows[k]);
+    }
+    return text;
+  };
+  WriteFileAtomically((fs::path(out_dir) / "cells.csv").string(), table(cell_rows));
+  if (e.hs_axis >= 0) WriteFileAtomically((fs::path(out_dir) / "limits.csv").string(), table(limit_rows));
+  summary["generation"] = generation;
   WriteJson((fs::path(out_dir) / "summary.json").string(), summary);
   return failed.empty() ? 0 : 3;
 }

@@ -195,7 +195,16 @@ void ReadLimit(ReadContext& ctx, MapView& top, const fs::path& base_dir, Campaig
   for (auto [key, out] : {std::pair{"hs", &limit.hs_key}, std::pair{"tp", &limit.tp_key}})
     if (const YNode* n = l.String(key, out); n && !ValidKeyPath(*out))
       ctx.Error(n->pos, l.KeyPath(key), "expected a scenario key like sea.hs_m, got " + Describe(*n));
-  l.Number("tolerance_m", &limit.tolerance_m, Range::Positive());
+  if (const YNode* t = l.Number("tolerance_m", &limit.tolerance_m, Range::Positive())) {
+    limit.tolerance_at = At(t->pos);
+    // finer than a millimetre of wave height is below what a sea state is known to and
+    // below one seed's scatter; it only adds rounds (1e-17 never ends: the midpoint of two
+    // neighbouring doubles is one of them)
+    if (!ctx.HadError(l.KeyPath("tolerance_m")) && limit.tolerance_m < kMinToleranceM)
+      ctx.Error(t->pos, l.KeyPath("tolerance_m"),
+                "must be >= " + FormatNumber(kMinToleranceM) + " (a millimetre: finer is below what a sea state's Hs "
+                "is known to, and only adds bisection rounds), got " + FormatNumber(limit.tolerance_m));
+  }
   for (auto [key, out] : {std::pair{"alpha_csv", &limit.alpha_csv}, std::pair{"scatter_csv", &limit.scatter_csv}}) {
     const YNode* n = l.String(key, out);
     if (!n || out->empty()) continue;
@@ -204,6 +213,26 @@ void ReadLimit(ReadContext& ctx, MapView& top, const fs::path& base_dir, Campaig
     std::error_code ec;
     if (!fs::is_regular_file(path, ec)) ctx.Error(n->pos, l.KeyPath(key), "file not found: " + path.string());
     *out = path.string();
+  }
+}
+
+// The grid is planned whole before anything runs (each case loaded and checked as a
+// scenario, about a millisecond each) and each case is a folder: a product of axes far
+// beyond what a cluster can run would only make the planning hang (and a size_t wrap).
+void CheckGridSize(ReadContext& ctx, const CampaignSpec& spec, const std::shared_ptr<const Source>& source) {
+  double cases = 1.0;
+  std::string product;
+  for (const CampaignFactor& f : spec.factors) {
+    cases *= static_cast<double>(f.size());
+    product += (product.empty() ? "" : " x ") + std::to_string(f.size());
+    if (cases > kMaxGridCases) {
+      const CampaignAxis& a = f.axes.front();
+      ctx.Error(Pos{source, a.at.line, a.at.column}, "axes." + a.key,
+                "the grid has more than " + FormatWhole(kMaxGridCases) + " cases here (" + product +
+                    "): every case is planned (loaded and checked) before any runs, and each is a folder of "
+                    "results; split the campaign");
+      return;
+    }
   }
 }
 
@@ -253,6 +282,7 @@ CampaignLoad Load(const std::string& text, const std::string& path) {
     ReadFactors(ctx, top, &spec);
     if (spec.factors.empty() && !ctx.HadErrorIn("axes") && !ctx.HadErrorIn("zip"))
       ctx.Error(root.pos, "axes", "a campaign needs at least one axis: axes: {sea.hs_m: [1, 2, 3]}");
+    CheckGridSize(ctx, spec, source);
     ReadCriteria(ctx, top, &spec);
     ReadSteepness(ctx, top, &spec.steepness);
     ReadLimit(ctx, top, source->base_dir, &spec);

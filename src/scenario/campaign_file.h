@@ -80,10 +80,19 @@ struct LimitSpec {
   std::string hs_key = "sea.hs_m";
   std::string tp_key = "sea.tp_s";
   double tolerance_m = 0.05;   // bisection stops when the bracket is narrower
+  SourcePosition tolerance_at; // where it was given (empty: the default)
   std::string alpha_csv;       // absolute path or empty: columns hs_m, alpha
   std::string scatter_csv;     // absolute path or empty: Hs x Tp occurrences
   SourcePosition at;
 };
+
+/// Bounds on a campaign's numbers that would otherwise keep it running without end or
+/// planning without end (docs/campaigns.md gives each and why): the bisection's
+/// tolerance, the grid's number of cases, and the bisection steps the tolerance asks
+/// for between two neighbouring grid values (each step is a round run after the last).
+inline constexpr double kMinToleranceM = 1e-3;
+inline constexpr double kMaxGridCases = 1e6;
+inline constexpr int kMaxBisectionSteps = 20;
 
 struct CampaignSpec {
   std::string source_path;   // the campaign file as given

@@ -8,8 +8,11 @@
 
 #include <fcntl.h>
 
+#include <array>
 #include <chrono>
+#include <cstdlib>
 #include <map>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
@@ -23,6 +26,12 @@ namespace heavesim::testing {
 namespace {
 
 nlohmann::json Json(const fs::path& p) { return nlohmann::json::parse(ReadFile(p)); }
+
+std::string ShellQuoted(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
 
 fs::path WriteCampaign(const fs::path& dir, const std::string& body) {
   const fs::path path = dir / "campaign.yaml";
@@ -201,6 +210,159 @@ TEST(CampaignCommand, ABadCampaignExitsTwoAndWritesNothing) {
   EXPECT_EQ(c.exit_code, 2);
   EXPECT_NE(c.output.find("campaign.yaml:3:21: sea.period_s: must be > 0, got -9"), std::string::npos) << c.output;
   EXPECT_FALSE(fs::exists(dir / "out"));
+}
+
+// A shell command run in a mount namespace of its own (as root, or as root of a user
+// namespace), where it may mount a small tmpfs; false when this machine allows neither.
+bool CanMount() { return std::system("unshare --mount --map-root-user true > /dev/null 2>&1") == 0; }
+
+CommandResult Shell(const std::string& script) {
+  CommandResult r;
+  const std::string cmd = "sh -c " + ShellQuoted(script) + " 2>&1";
+  std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(cmd.c_str(), "r"), pclose);
+  std::array<char, 4096> buffer;
+  while (fgets(buffer.data(), buffer.size(), pipe.get())) r.output += buffer.data();
+  const int status = pclose(pipe.release());
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+TEST(CampaignCommand, AFullDiskLeavesNoResultReportedAsWritten) {
+  const fs::path dir = TempDir("campaign_full");
+  const fs::path file = WriteCampaign(dir,
+                                      "set: {duration_s: 6, control.controller: none}\n"
+                                      "axes:\n  sea.period_s: [7]\n  sea.amplitude_m: [0.5, 1, 3]\n"
+                                      "limit: {hs: sea.amplitude_m, tp: sea.period_s, tolerance_m: 0.2}\n"
+                                      "criteria: {daf_max: 1.2}\n");
+  const fs::path disk = dir / "disk";
+  fs::create_directories(disk);
+  const std::string campaign = std::string(HEAVESIM_BINARY) + " campaign " + ShellQuoted(file.string()) + " --out " +
+                               ShellQuoted((disk / "out").string()) + " --jobs 1";
+  // what the campaign leaves: every empty file but the logs, every partial one
+  const std::string look = "; echo \"rc=$?\"; find " + ShellQuoted(disk.string()) +
+                           " -type f \\( -size 0 ! -name log.txt -o -name '*.partial' \\) -printf 'LEFT %p\\n'";
+  // disks that fill at the case files, at a case's results, at the tables (7 cases of
+  // about 5 KB each, a page per file); without a mount, a file size limit does the same
+  std::vector<std::string> scripts;
+  if (CanMount()) {
+    for (const char* size : {"8k", "24k", "40k", "64k"})
+      scripts.push_back("exec unshare --mount --map-root-user sh -c " +
+                        ShellQuoted("mount -t tmpfs -o size=" + std::string(size) + " tmpfs " +
+                                    ShellQuoted(disk.string()) + " && " + campaign + look));
+  } else {
+    for (const char* blocks : {"1", "2"})
+      scripts.push_back("trap '' XFSZ; rm -rf " + ShellQuoted((disk / "out").string()) + "; (ulimit -f " + blocks +
+                        "; exec " + campaign + ")" + look);
+  }
+  for (const std::string& script : scripts) {
+    const CommandResult r = Shell(script);
+    SCOPED_TRACE(script);
+    EXPECT_EQ(r.output.find("rc=0"), std::string::npos) << r.output;
+    EXPECT_TRUE(r.output.find("No space left on device") != std::string::npos ||
+                r.output.find("File too large") != std::string::npos)
+        << r.output;
+    EXPECT_EQ(r.output.find("wrote "), std::string::npos) << r.output;
+    EXPECT_EQ(r.output.find("LEFT "), std::string::npos) << r.output;
+  }
+}
+
+TEST(CampaignCommand, AReadOnlyOutIsBadInput) {
+  const fs::path dir = TempDir("campaign_ro");
+  const fs::path file = WriteCampaign(dir, "set: {duration_s: 6}\naxes:\n  sea.period_s: [7]\n");
+  const fs::path ro = dir / "ro";
+  fs::create_directories(ro / "out");
+  CommandResult r;
+  if (CanMount()) {
+    r = Shell("exec unshare --mount --map-root-user sh -c " +
+              ShellQuoted("mount --bind " + ShellQuoted(ro.string()) + " " + ShellQuoted(ro.string()) +
+                          " && mount -o remount,bind,ro " + ShellQuoted(ro.string()) + " && " + HEAVESIM_BINARY +
+                          " campaign " + ShellQuoted(file.string()) + " --out " + ShellQuoted((ro / "out").string())));
+  } else {
+    ASSERT_NE(geteuid(), 0u) << "as root, a read-only --out needs a mount namespace (unshare)";
+    fs::permissions(ro / "out", fs::perms::owner_read | fs::perms::owner_exec);
+    r = Heavesim("campaign " + file.string() + " --out " + (ro / "out").string());
+    fs::permissions(ro / "out", fs::perms::owner_all);
+  }
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("--out: " + (ro / "out").string() + " is not writable"), std::string::npos) << r.output;
+  EXPECT_TRUE(fs::is_empty(ro / "out"));
+}
+
+TEST(CampaignCommand, ASecondCampaignOnALockedDirectoryIsRefused) {
+  const fs::path dir = TempDir("campaign_lock");
+  // cases of about half a second each, one at a time: the first campaign is still running
+  const fs::path file = WriteCampaign(dir,
+                                      "set: {duration_s: 25, control.controller: mptp}\n"
+                                      "axes:\n  sea.period_s: [6, 7, 8, 9, 10]\n"
+                                      "criteria: {daf_max: 1.2}\n");
+  const fs::path out = dir / "out";
+  const pid_t pid = StartInOwnGroup({HEAVESIM_BINARY, "campaign", file.string(), "--out", out.string(), "--jobs", "1"});
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (!fs::exists(out / "campaign.lock") && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  std::this_thread::sleep_for(std::chrono::milliseconds(100));  // the holder names itself
+  const CommandResult second = Heavesim("campaign " + file.string() + " --out " + out.string());
+  EXPECT_EQ(second.exit_code, 2) << second.output;
+  EXPECT_NE(second.output.find("is in use by another campaign (pid " + std::to_string(pid) + " on host "),
+            std::string::npos)
+      << second.output;
+  EXPECT_EQ(second.output.find("wrote "), std::string::npos) << second.output;
+  // killed, the first leaves its lock behind: the next campaign takes it over and says so
+  kill(-pid, SIGKILL);
+  waitpid(pid, nullptr, 0);
+  ASSERT_TRUE(fs::exists(out / "campaign.lock"));
+  const CommandResult third = Heavesim("campaign " + file.string() + " --out " + out.string() + " --jobs 2");
+  EXPECT_EQ(third.exit_code, 0) << third.output;
+  EXPECT_NE(third.output.find("taking over the lock of pid " + std::to_string(pid) + " on host "), std::string::npos)
+      << third.output;
+  EXPECT_NE(third.output.find("that process is gone"), std::string::npos) << third.output;
+  EXPECT_FALSE(fs::exists(out / "campaign.lock"));
+}
+
+// the last column of every row but the header
+std::set<std::string> Generations(const fs::path& csv) {
+  std::set<std::string> g;
+  const auto rows = Rows(csv);
+  EXPECT_EQ(rows.at(0).back(), "generation") << csv;
+  for (std::size_t i = 1; i < rows.size(); ++i) g.insert(rows[i].back());
+  return g;
+}
+
+TEST(CampaignCommand, TheTablesCarryOneGenerationAndAnUnfinishedLimitIsNotFound) {
+  const fs::path dir = TempDir("campaign_generation");
+  const fs::path file = WriteCampaign(dir,
+                                      "set: {duration_s: 6, control.controller: none}\n"
+                                      "axes:\n  sea.period_s: [7, 9]\n  sea.amplitude_m: [0.5, 1, 3]\n"
+                                      "limit: {hs: sea.amplitude_m, tp: sea.period_s, tolerance_m: 0.2}\n"
+                                      "criteria: {daf_max: 1.2}\n");
+  const fs::path out = dir / "out";
+  // the tables before any case ran: every limit unfinished, never found, and exit 3
+  const CommandResult before = Heavesim("campaign " + file.string() + " --out " + out.string() + " --reduce");
+  EXPECT_EQ(before.exit_code, 3) << before.output;
+  auto rows = Rows(out / "limits.csv");
+  ASSERT_EQ(rows.size(), 3u);
+  for (std::size_t i = 1; i < rows.size(); ++i) {
+    EXPECT_EQ(rows[i][Column(rows[0], "found")], "unfinished");
+    EXPECT_EQ(rows[i][Column(rows[0], "unresolved_hs")], "0.5");
+    EXPECT_EQ(rows[i][Column(rows[0], "unresolved_status")], "not_run");
+    EXPECT_NE(rows[i][Column(rows[0], "governing")], "not_run");
+  }
+  const std::set<std::string> first = Generations(out / "cells.csv");
+  // then run: one generation in the three files, another than before
+  const CommandResult run = Heavesim("campaign " + file.string() + " --out " + out.string());
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  const std::set<std::string> cells = Generations(out / "cells.csv"), limits = Generations(out / "limits.csv");
+  ASSERT_EQ(cells.size(), 1u);
+  EXPECT_EQ(limits, cells);
+  EXPECT_EQ(Json(out / "summary.json")["generation"], *cells.begin());
+  EXPECT_NE(first, cells);
+  rows = Rows(out / "limits.csv");
+  for (std::size_t i = 1; i < rows.size(); ++i) EXPECT_NE(rows[i][Column(rows[0], "found")], "unfinished");
+  EXPECT_EQ(Json(out / "summary.json")["limits"]["unfinished"], 0);
+  // the same cases give the same generation: a rerun's tables are the same bytes
+  const std::string cells_text = ReadFile(out / "cells.csv");
+  ASSERT_EQ(Heavesim("campaign " + file.string() + " --out " + out.string() + " --reduce").exit_code, 0);
+  EXPECT_EQ(ReadFile(out / "cells.csv"), cells_text);
 }
 
 }  // namespace

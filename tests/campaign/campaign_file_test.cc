@@ -124,6 +124,54 @@ TEST(CampaignFile, ALimitSectionNeedsItsHsKeyAmongTheAxes) {
       << errors[0].Format();
 }
 
+// Numbers that would keep a campaign planning or bisecting without end are refused at
+// their position, with the bound and why.
+TEST(CampaignFile, NumbersThatWouldNeverEndAreRefusedWithTheBound) {
+  // 1e-17: the midpoint of two neighbouring doubles is one of them, and the search spun
+  CampaignLoad load = Load("base: ../../scenarios/paper/case1.yaml\naxes: {sea.hs_m: [1, 2]}\n"
+                           "limit: {tolerance_m: 1e-17}\n");
+  ASSERT_EQ(load.errors.size(), 1u) << Messages(load.errors);
+  EXPECT_NE(load.errors[0].Format().find("virtual.yaml:3:22: limit.tolerance_m: must be >= 0.001 (a millimetre"),
+            std::string::npos)
+      << load.errors[0].Format();
+  // 7 axes of 10 values: 1e7 cases, refused at the axis that takes it past 1e6
+  std::string axes;
+  for (const char* key : {"sea.tp_s", "sea.hs_m", "sea.heading_deg", "payload.mass_kg", "rope.length_m", "seed",
+                          "duration_s"})
+    axes += std::string("  ") + key + ": [1, 2, 3, 4, 5, 6, 7, 8, 9, 10]\n";
+  load = Load("base: ../../scenarios/paper/case1.yaml\naxes:\n" + axes);
+  ASSERT_EQ(load.errors.size(), 1u) << Messages(load.errors);
+  EXPECT_NE(load.errors[0].Format().find("virtual.yaml:9:3: axes.duration_s: the grid has more than 1000000 cases "
+                                         "here (10 x 10 x 10 x 10 x 10 x 10 x 10)"),
+            std::string::npos)
+      << load.errors[0].Format();
+  // a product that would wrap a 64-bit count is refused the same way, not wrapped
+  std::string many;
+  for (int i = 0; i < 24; ++i) many += "  set" + std::to_string(i) + ".x: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10]\n";
+  load = Load("base: ../../scenarios/paper/case1.yaml\naxes:\n" + many);
+  ASSERT_FALSE(load.errors.empty());
+  EXPECT_NE(Messages(load.errors).find("the grid has more than 1000000 cases"), std::string::npos) << Messages(load.errors);
+}
+
+TEST(CampaignFile, ABisectionDeeperThanTwentyStepsIsRefusedAtTheTolerance) {
+  // 0.5 to 1100 m of amplitude halved down to 1 mm: 21 rounds one after another
+  const CampaignLoad load = Load(
+      "base: ../../scenarios/paper/case1.yaml\n"
+      "axes: {sea.amplitude_m: [0.5, 1100]}\n"
+      "limit: {hs: sea.amplitude_m, tp: sea.period_s, tolerance_m: 0.001}\n");
+  ASSERT_TRUE(load.ok()) << Messages(load.errors);
+  std::vector<Diagnostic> errors;
+  const campaign::Plan plan = campaign::MakeGridPlan(*load.spec, &errors);
+  ASSERT_TRUE(errors.empty()) << Messages(errors);
+  errors = campaign::CheckCampaign(*load.spec, plan);
+  ASSERT_EQ(errors.size(), 1u) << Messages(errors);
+  EXPECT_NE(errors[0].Format().find("virtual.yaml:3:61: limit.tolerance_m: 0.001 asks for 21 bisection steps between "
+                                    "the grid's sea.amplitude_m 0.5 and 1100, at most 20"),
+            std::string::npos)
+      << errors[0].Format();
+  EXPECT_NE(errors[0].message.find("a tolerance of at least 0.0011"), std::string::npos) << errors[0].message;
+}
+
 TEST(CampaignFile, EveryShippedCampaignPlansWithoutAnError) {
   int campaigns = 0;
   for (const auto& e : std::filesystem::recursive_directory_iterator(std::string(HEAVESIM_SOURCE_DIR) + "/scenarios")) {

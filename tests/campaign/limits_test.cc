@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
@@ -32,7 +33,7 @@ TEST(LimitSearch, BisectionFindsAMonotoneLimitWithinTheTolerance) {
     EXPECT_LE(f.limit, limit);
     EXPECT_GT(f.limit, limit - 0.05);
     EXPECT_GT(f.first_fail, limit);
-    EXPECT_LE(f.first_fail - f.limit, 0.05);
+    EXPECT_LE(*f.first_fail - f.limit, 0.05);
     EXPECT_EQ(f.governing, "daf");
     EXPECT_TRUE(f.monotone);
     // a 1 m bracket halves to <= 0.05 m in 5 probes
@@ -50,6 +51,42 @@ TEST(LimitSearch, OutsideTheGridNothingIsProbed) {
   EXPECT_EQ(above.kind, LimitFound::Kind::kAboveGrid);
   EXPECT_EQ(above.limit, 3.0);
   EXPECT_EQ(probes, 0);
+}
+
+TEST(LimitSearch, ACaseWithoutAResultLeavesTheLimitUnfinishedNeverFound) {
+  // the bisection's case at 1.5 did not run (or a fault stopped it): the limit is known
+  // to be at least 1, and nothing more; the search does not ask for 1.5 again
+  for (const char* status : {"not_run", "failed", "error"}) {
+    const std::vector<HsPoint> p = {{1, true, ""}, {2, false, "daf"}, {1.5, false, status, false}};
+    EXPECT_FALSE(NextProbe(p, 0.05)) << status;
+    const LimitFound f = FindLimit(p);
+    EXPECT_EQ(f.kind, LimitFound::Kind::kUnfinished) << status;
+    EXPECT_EQ(f.limit, 1.0);
+    EXPECT_EQ(f.unresolved_hs, 1.5);
+    EXPECT_EQ(f.unresolved_status, status);
+    ASSERT_TRUE(f.first_fail);
+    EXPECT_EQ(*f.first_fail, 2.0);
+    EXPECT_EQ(f.governing, "daf");
+  }
+  // nothing run at all: unfinished at the first Hs, with no failure known
+  const LimitFound none = FindLimit({{1, false, "not_run", false}, {2, false, "not_run", false}});
+  EXPECT_EQ(none.kind, LimitFound::Kind::kUnfinished);
+  EXPECT_EQ(none.limit, 0.0);
+  EXPECT_FALSE(none.first_fail);
+  // a failure below the case without a result decides the limit: found
+  const LimitFound found = FindLimit({{1, true, ""}, {2, false, "daf"}, {3, false, "not_run", false}});
+  EXPECT_EQ(found.kind, LimitFound::Kind::kFound);
+  EXPECT_EQ(found.governing, "daf");
+}
+
+TEST(LimitSearch, ATinyToleranceEndsWhereTheDoublesDo) {
+  // a tolerance below the spacing of doubles (the campaign file refuses it; NextProbe
+  // must end anyway): the bracket stops at two neighbouring doubles
+  int probes = 0;
+  const LimitFound f = FindLimit(Search({1, 2}, 1.3, 1e-300, &probes));
+  EXPECT_LE(probes, 60);
+  EXPECT_EQ(f.kind, LimitFound::Kind::kFound);
+  EXPECT_EQ(std::nextafter(f.limit, 2.0), *f.first_fail);
 }
 
 TEST(LimitSearch, APassAboveAFailIsFlaggedAndTheFirstFailCounts) {
