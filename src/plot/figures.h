@@ -2,6 +2,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "plot/plots.h"
 
@@ -16,6 +17,18 @@ bool MakeCompareFigures(const std::string& in_dir, const std::string& out_dir, c
 
 bool MakeCampaignFigures(const std::string& in_dir, const std::string& out_dir, const std::string& gnuplot,
                          const PlotOptions& options, PlotResult* result);
+
+/// A gnuplot script and the PNG it writes.
+struct FigureJob {
+  std::string png;
+  std::string script;
+};
+
+/// The campaign's figures as scripts, gnuplot not run (MakeCampaignFigures runs them).
+/// False with result->error when the directory is not one campaign's: unreadable
+/// tables, or tables whose generation differs from summary.json's.
+bool CampaignFigureScripts(const std::string& in_dir, const std::string& out_dir, const PlotOptions& options,
+                           std::vector<FigureJob>* jobs, PlotResult* result);
 
 /// A campaign directory holds cells.csv and summary.json.
 bool IsCampaignDir(const std::string& dir);

@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "plot/csv_table.h"
+#include "plot/figures.h"
 #include "plot/gnuplot.h"
 
 namespace heavesim::plot {
@@ -219,6 +220,131 @@ TEST(Plots, ACampaignMapDrawsFailedAndPartedCasesApart) {
   ASSERT_GE(r.written.size(), 1u);
   EXPECT_EQ(fs::path(r.written[0]).filename(), "operability_all.png");
   ExpectValidPng(r.written[0], 1200, 700);
+}
+
+// The numbers of one datablock of a gnuplot script ($name << EOD ... EOD), row by row;
+// a blank line is an empty row
+std::vector<std::vector<double>> Datablock(const std::string& script, const std::string& name) {
+  const std::string open = "$" + name + " << EOD\n";
+  const auto at = script.find(open);
+  EXPECT_NE(at, std::string::npos) << "no datablock " << name;
+  std::vector<std::vector<double>> rows;
+  if (at == std::string::npos) return rows;
+  std::istringstream in(script.substr(at + open.size()));
+  for (std::string line; std::getline(in, line) && line != "EOD";) {
+    std::vector<double> row;
+    std::istringstream cells(line);
+    for (std::string c; cells >> c;) row.push_back(c == "NaN" ? NAN : std::stod(c));
+    if (!(row.size() > 0 && std::isnan(row[0]))) rows.push_back(row);  // gnuplot's placeholder row
+  }
+  return rows;
+}
+
+const FigureJob& Job(const std::vector<FigureJob>& jobs, const std::string& name) {
+  for (const FigureJob& j : jobs)
+    if (fs::path(j.png).filename() == name) return j;
+  ADD_FAILURE() << "no " << name;
+  return jobs.front();
+}
+
+// a campaign of four headings, one limit of each kind, as `heavesim campaign` writes them
+fs::path BoundsCampaign(const std::string& generation_in_limits) {
+  const fs::path dir = FreshDir("campaign_bounds");
+  std::string cells = "id,origin,sea.heading_deg,sea.tp_s,sea.hs_m,hs_m,tp_s,steepness,status,pass,governing,"
+                      "max_utilisation,reason,generation\n";
+  // heading 0: found between the grid's 2 and 3, where the bisection failed at 2.5
+  // heading 30: never fails; 60: fails at the first Hs; 90: the bisection's case did not run
+  struct Case { int heading; double hs; const char* origin; const char* status; double u; };
+  const Case cases[] = {{0, 1, "grid", "ok", 0.5},  {0, 2, "grid", "ok", 0.9},       {0, 3, "grid", "ok", 1.5},
+                        {0, 2.5, "bisection", "ok", 1.1}, {0, 2.25, "bisection", "ok", 0.95},
+                        {30, 1, "grid", "ok", 0.2}, {30, 2, "grid", "ok", 0.3},     {30, 3, "grid", "ok", 0.4},
+                        {60, 1, "grid", "ok", 1.2}, {60, 2, "grid", "ok", 1.4},     {60, 3, "grid", "ok", 1.6},
+                        {90, 1, "grid", "ok", 0.5}, {90, 2, "grid", "ok", 1.4},     {90, 3, "grid", "ok", 1.6},
+                        {90, 1.5, "bisection", "not_run", NAN}};
+  int n = 0;
+  for (const Case& c : cases) {
+    std::ostringstream row;
+    row << "c" << n++ << "," << c.origin << "," << c.heading << ",8," << c.hs << "," << c.hs << ",8,0.01," << c.status
+        << "," << (std::isnan(c.u) ? "" : c.u <= 1 ? "yes" : "no") << "," << (std::isnan(c.u) ? "" : "daf") << ","
+        << (std::isnan(c.u) ? std::string() : std::to_string(c.u)) << ",,g1\n";
+    cells += row.str();
+  }
+  Write(dir / "cells.csv", cells);
+  Write(dir / "limits.csv",
+        "sea.heading_deg,sea.tp_s,tp_s,limit,found,first_fail,governing,monotone,runs,unresolved_hs,unresolved_status,"
+        "generation\n"
+        "0,8,8,2.25,found,2.5,daf,yes,5,,," + generation_in_limits + "\n"
+        "30,8,8,3,above_grid,,,yes,3,,," + generation_in_limits + "\n"
+        "60,8,8,0,below_grid,1,daf,yes,3,,," + generation_in_limits + "\n"
+        "90,8,8,1,unfinished,2,daf,yes,4,1.5,not_run," + generation_in_limits + "\n");
+  Write(dir / "summary.json", R"({"axes": ["sea.heading_deg", "sea.tp_s", "sea.hs_m"],
+                                  "limit": {"hs": "sea.hs_m", "tp": "sea.tp_s"}, "generation": "g1"})");
+  return dir;
+}
+
+TEST(Plots, LimitsThatAreBoundsAreMarkedApartFromFoundOnes) {
+  const fs::path dir = BoundsCampaign("g1");
+  std::vector<FigureJob> jobs;
+  PlotResult r;
+  ASSERT_TRUE(CampaignFigureScripts(dir.string(), (dir / "plots").string(), PlotOptions{}, &jobs, &r)) << r.error;
+  ASSERT_EQ(jobs.size(), 5u);
+  const std::string& limits = Job(jobs, "limits.png").script;
+  using Rows = std::vector<std::vector<double>>;
+  // heading 0 (g0): found, on the line; 30 (g1): above the grid, its largest Hs, no line;
+  // 60 (g2): below the grid, at the Hs that failed; 90 (g3): unfinished, its lower bound
+  EXPECT_EQ(Datablock(limits, "g0_found"), (Rows{{8, 2.25}}));
+  EXPECT_TRUE(Datablock(limits, "g0_above").empty());
+  EXPECT_TRUE(Datablock(limits, "g1_found").empty());
+  EXPECT_EQ(Datablock(limits, "g1_above"), (Rows{{8, 3}}));
+  EXPECT_TRUE(Datablock(limits, "g2_found").empty());
+  EXPECT_EQ(Datablock(limits, "g2_below"), (Rows{{8, 1}}));
+  EXPECT_TRUE(Datablock(limits, "g3_found").empty());
+  EXPECT_EQ(Datablock(limits, "g3_unfinished"), (Rows{{8, 1}}));
+  // each kind its own marker: a line with filled points, open triangles up and down, a diamond
+  EXPECT_NE(limits.find("$g1_found using 1:2 with linespoints lw 3 pt 7"), std::string::npos) << limits;
+  EXPECT_NE(limits.find("$g1_above using 1:2 with points pt 8"), std::string::npos);
+  EXPECT_NE(limits.find("$g1_below using 1:2 with points pt 10"), std::string::npos);
+  EXPECT_NE(limits.find("$g1_unfinished using 1:2 with points pt 12"), std::string::npos);
+  // the maps too: heading 30's limit is no found one
+  const std::string& map30 = Job(jobs, "operability_sea.heading_deg_30.png").script;
+  EXPECT_TRUE(Datablock(map30, "limit_found").empty());
+  EXPECT_EQ(Datablock(map30, "limit_above"), (Rows{{8, 3}}));
+  // and gnuplot draws them
+  const PlotResult drawn = MakePlots(dir.string(), (dir / "plots").string());
+  ASSERT_TRUE(drawn.ok) << drawn.error;
+  for (const auto& png : drawn.written) ExpectValidPng(png, 1200, 700);
+}
+
+TEST(Plots, NoCellIsGreenAboveAFailureTheBisectionFound) {
+  const fs::path dir = BoundsCampaign("g1");
+  std::vector<FigureJob> jobs;
+  PlotResult r;
+  ASSERT_TRUE(CampaignFigureScripts(dir.string(), (dir / "plots").string(), PlotOptions{}, &jobs, &r)) << r.error;
+  // heading 0: the grid's Hs 2 passes, the bisection failed at 2.5 below the grid's 3
+  const auto rated = Datablock(Job(jobs, "operability_sea.heading_deg_0.png").script, "rated");
+  ASSERT_EQ(rated.size(), 5u);  // the grid's three cases and the bisection's two
+  bool failing_cell_at_2_5 = false;
+  for (const auto& row : rated) {
+    // x y xlo xhi ylo yhi utilisation: a passing (green) cell ends below the failure at 2.5
+    if (row[6] <= 1.0) EXPECT_LT(row[5], 2.5) << "a green cell from Hs " << row[4] << " to " << row[5];
+    if (row[1] == 2.5) failing_cell_at_2_5 = row[6] > 1.0 && row[4] < 2.5;
+  }
+  EXPECT_TRUE(failing_cell_at_2_5);
+  // the case that did not run is hatched as no result, not coloured
+  const std::string& map90 = Job(jobs, "operability_sea.heading_deg_90.png").script;
+  ASSERT_EQ(Datablock(map90, "stopped").size(), 1u);
+  EXPECT_EQ(Datablock(map90, "stopped")[0][1], 1.5);
+}
+
+TEST(Plots, TablesOfTwoGenerationsAreNotPlotted) {
+  // limits.csv of another reduce than summary.json and cells.csv (a reduce killed between them)
+  const fs::path dir = BoundsCampaign("g0");
+  const PlotResult r = MakePlots(dir.string(), (dir / "plots").string());
+  EXPECT_FALSE(r.ok);
+  EXPECT_NE(r.error.find("limits.csv is of generation g0, summary.json of g1: the tables are not of one reduce"),
+            std::string::npos)
+      << r.error;
+  EXPECT_TRUE(r.written.empty());
 }
 
 TEST(Plots, ClearErrors) {
