@@ -70,5 +70,8 @@ EOF
     cmp "$work/slurm out/$f" "$work/local out/$f" || { echo "slurm and local $f differ" >&2; exit 1; }
   done
   [ -s "$work/slurm out/slurm/reduce.status" ] || { echo "the reduce job did not run on the cluster" >&2; exit 1; }
+  # it wrote the tables there, under the lock of the campaign that submitted it (campaign/dir_lock.h)
+  [ "$(cat "$work/slurm out/slurm/reduce.status")" = 0 ] ||
+    { echo "the reduce job exited $(cat "$work/slurm out/slurm/reduce.status")" >&2; exit 1; }
   echo "slurm_cluster_test: the 3 x 3 campaign's tables are the same under slurm and local"
 fi
