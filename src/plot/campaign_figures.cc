@@ -298,6 +298,8 @@ bool CampaignFigureScripts(const std::string& in_dir, const std::string& out_dir
     std::string s = Preamble(png, options);
     s += "set title " + Quote("Limiting " + hs_key + " against " + tp_key) + "\n";
     s += "set xlabel " + Quote(tp_key + " (s)") + "\nset ylabel " + Quote(hs_key + " limit (m)") + "\n";
+    // room for the open markers at the grid's ends, which sit on the autoscaled range's edges
+    s += "set offsets graph 0.03, graph 0.03, graph 0.06, graph 0.06\n";
     std::string plot = "plot ";
     for (std::size_t k = 0; k < order.size(); ++k) {
       const std::string stem = "g" + std::to_string(k);
