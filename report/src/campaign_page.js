@@ -55,14 +55,16 @@ function drawMap(m, view, abbrev, onCell) {
     onCell(g, x.cell);
     root.append(g);
   }
-  // the limiting Hs over Tp, found by bisection between the grid's cases; a limit below
-  // the grid (0) is drawn on the map's lower edge, hollow
+  // the limiting Hs over Tp, found by bisection between the grid's cases: the line joins
+  // the limits found; a bound is a hollow mark off the line (below the grid on the lower
+  // edge, above it on the upper edge, unfinished where its search stopped: a lower bound)
   if (m.limit.length > 0) {
     const YL = (l) => Y(Math.max(m.hs_range[0], Math.min(m.hs_range[1], l.limit)));
-    root.append(svg('polyline', { class: 'limit-line', points: m.limit.map((l) => `${X(l.tp_s)},${YL(l)}`).join(' '),
+    const found = m.limit.filter((l) => l.found === 'found');
+    if (found.length > 1) root.append(svg('polyline', { class: 'limit-line', points: found.map((l) => `${X(l.tp_s)},${YL(l)}`).join(' '),
       fill: 'none', stroke: '#2040a0', 'stroke-width': 3 }));
-    for (const l of m.limit) root.append(svg('rect', { class: 'limit-point', x: X(l.tp_s) - 4, y: YL(l) - 4, width: 8, height: 8,
-      fill: l.found === 'below_grid' ? '#ffffff' : '#2040a0', stroke: '#2040a0', 'stroke-width': 2,
+    for (const l of m.limit) root.append(svg('rect', { class: `limit-point ${l.found}`, x: X(l.tp_s) - 4, y: YL(l) - 4, width: 8, height: 8,
+      fill: l.found === 'found' ? '#2040a0' : '#ffffff', stroke: l.found === 'unfinished' ? '#a02020' : '#2040a0', 'stroke-width': 2,
       transform: `rotate(45 ${X(l.tp_s)} ${YL(l)})` }));
   }
   for (const x of m.bisection) {
@@ -85,7 +87,7 @@ function legend(abbrev) {
   box.innerHTML = `utilisation ${swatch(0)} 0 ${swatch(0.7)} 0.7 ${swatch(1)} 1 ${swatch(1.5)} 1.5 ${swatch(2)} &ge; 2 · ` +
     '&#9679; pass · &#10005; fail · &#9711; rope parted (a lift that fails) · ' +
     '<span class="swatch hatch-steep"></span> too steep: not run · <span class="swatch hatch-no-result"></span> no result (a fault stopped it) · ' +
-    '&#9670; limiting Hs (&#9671; below the grid) · &#9675; a bisection case · ';
+    '&#9670; limiting Hs found (&#9671; a bound: below or above the grid, or unfinished, in red) · &#9675; a bisection case · ';
   // the criteria's names come from cells.csv's header: text, not markup
   box.append(`criteria: ${Object.entries(abbrev).map(([name, a]) => `${a} ${name}`).join(', ')}`);
 }

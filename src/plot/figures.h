@@ -2,6 +2,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "plot/plots.h"
 
@@ -22,6 +23,17 @@ bool MakeHydroFigures(const std::string& in_dir, const std::string& out_dir, con
                       const PlotOptions& options, PlotResult* result);
 /// A hydro directory holds added_mass.csv and rao.csv.
 bool IsHydroDir(const std::string& dir);
+/// A gnuplot script and the PNG it writes.
+struct FigureJob {
+  std::string png;
+  std::string script;
+};
+
+/// The campaign's figures as scripts, gnuplot not run (MakeCampaignFigures runs them).
+/// False with result->error when the directory is not one campaign's: unreadable
+/// tables, or tables whose generation differs from summary.json's.
+bool CampaignFigureScripts(const std::string& in_dir, const std::string& out_dir, const PlotOptions& options,
+                           std::vector<FigureJob>* jobs, PlotResult* result);
 
 /// A campaign directory holds cells.csv and summary.json.
 bool IsCampaignDir(const std::string& dir);

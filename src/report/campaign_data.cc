@@ -71,11 +71,15 @@ CellsLayout CheckCells(const PositionedCsv& csv) {
   const int steepness = RequireColumn(csv, "steepness", hint), status = RequireColumn(csv, "status", hint);
   const int pass = RequireColumn(csv, "pass", hint), governing = RequireColumn(csv, "governing", hint);
   const int util = RequireColumn(csv, "max_utilisation", hint), reason = RequireColumn(csv, "reason", hint);
+  // the tables' generation (src/campaign/tables.cc) is the last column where there is one
+  const int last = static_cast<int>(csv.header.size()) - 1;
+  const bool has_generation = csv.header.back().text == "generation";
   if (id != 0 || origin != 1 || hs < origin || tp != hs + 1 || steepness != tp + 1 || status != steepness + 1 ||
       pass != status + 1 || governing != pass + 1 || util != governing + 1 ||
-      reason != static_cast<int>(csv.header.size()) - 1 || (reason - util - 1) % 2 != 0)
+      reason != last - (has_generation ? 1 : 0) || (reason - util - 1) % 2 != 0)
     throw ReportError(csv.path + ":1:1: the columns are not in cells.csv's order (id, origin, the axes, hs_m, tp_s, "
-                      "steepness, status, pass, governing, max_utilisation, each criterion and its utilisation, reason)");
+                      "steepness, status, pass, governing, max_utilisation, each criterion and its utilisation, reason, "
+                      "generation)");
   CellsLayout layout;
   for (int c = origin + 1; c < hs; ++c) layout.axes.push_back(csv.header[c].text);
   for (int c = util + 1; c < reason; c += 2) {
@@ -130,9 +134,24 @@ void CheckLimits(const PositionedCsv& csv) {
     if (!IsNumberCell(row[first_fail].text, true))
       Fail(row[first_fail], csv.path, "first_fail: must be a number or empty, got '" + row[first_fail].text + "'");
     const std::string& f = row[found].text;
-    if (f != "found" && f != "below_grid" && f != "above_grid")
-      Fail(row[found], csv.path, "found: must be found, below_grid or above_grid, got '" + f + "'");
+    if (f != "found" && f != "below_grid" && f != "above_grid" && f != "unfinished")
+      Fail(row[found], csv.path, "found: must be found, below_grid, above_grid or unfinished, got '" + f + "'");
   }
+}
+
+// every row of a table of one reduce carries summary.json's generation (src/campaign/tables.cc):
+// tables of two reduces, as a campaign killed while it wrote them leaves, are not shown as one
+void CheckGeneration(const PositionedCsv& csv, const std::string& generation, const std::string& summary_path) {
+  const bool has_column = !csv.header.empty() && csv.header.back().text == "generation";
+  if (generation.empty() && !has_column) return;
+  if (!has_column)
+    throw ReportError(csv.path + ":1:1: no generation column, where " + summary_path + " names generation " + generation +
+                      " (tables of two reduces; run heavesim campaign again to rewrite them)");
+  for (const std::vector<CsvCell>& row : csv.rows)
+    if (row.back().text != generation)
+      Fail(row.back(), csv.path, "generation: " + row.back().text + ", where " + summary_path + " names " +
+                                     (generation.empty() ? std::string("none") : generation) +
+                                     " (tables of two reduces; run heavesim campaign again to rewrite them)");
 }
 
 nlohmann::json Table(const PositionedCsv& csv) {
@@ -267,9 +286,14 @@ nlohmann::json CampaignReportData(const std::string& campaign_dir, const std::st
   };
 
   nlohmann::json limits = nullptr;
+  const std::string generation = summary.contains("generation") && summary["generation"].is_string()
+                                     ? summary["generation"].get<std::string>()
+                                     : std::string();
+  CheckGeneration(cells, generation, (dir / "summary.json").string());
   if (fs::exists(limits_path)) {
     const PositionedCsv l = ReadPositionedCsv(limits_path.string());
     CheckLimits(l);
+    CheckGeneration(l, generation, (dir / "summary.json").string());
     limits = Table(l);
   }
 
