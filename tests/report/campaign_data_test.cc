@@ -148,7 +148,33 @@ TEST_F(ReportOfCampaign, AMalformedTableIsRefusedAtItsLineAndColumn) {
   EXPECT_NE(message.find(limits + ":2:8: limit: must be a number, got 'high'"), std::string::npos) << message;
   const std::string found = Refused(kCells, "control.controller,tp_s,limit,found,first_fail,governing,monotone,runs\n"
                                             "none,8,1,maybe,3,daf,yes,2\n");
-  EXPECT_NE(found.find(limits + ":2:10: found: must be found, below_grid or above_grid"), std::string::npos) << found;
+  EXPECT_NE(found.find(limits + ":2:10: found: must be found, below_grid, above_grid or unfinished"), std::string::npos) << found;
+}
+
+// tables of one reduce carry summary.json's generation in their last column
+// (src/campaign/tables.cc); tables of two reduces are refused, not shown as one campaign
+TEST_F(ReportOfCampaign, TablesOfTwoGenerationsAreRefusedAndOneGenerationIsRead) {
+  auto with_generation = [](const std::string& table, const std::string& g) {
+    std::istringstream in(table);
+    std::string out, line;
+    for (bool first = true; std::getline(in, line); first = false) out += line + "," + (first ? "generation" : g) + "\n";
+    return out;
+  };
+  std::string summary = kSummary;
+  summary.insert(1, "\"generation\": \"00ab\", ");
+  Write("camp/summary.json", summary);
+  Write("camp/cells.csv", with_generation(kCells, "00ab"));
+  Write("camp/limits.csv", with_generation(kLimits, "00ab"));
+  const ReportOutcome r = WriteRunReport((dir_ / "camp").string(), Options("one.html"));
+  ASSERT_EQ(r.exit_code, 0) << r.message;
+  EXPECT_EQ(ReadBack("one.html")["criteria_columns"], nlohmann::json::array({"daf"}));
+
+  const std::string limits = (dir_ / "camp" / "limits.csv").string();
+  const std::string old = Refused(with_generation(kCells, "00ab"), with_generation(kLimits, "00cd"));
+  EXPECT_NE(old.find(limits + ":2:"), std::string::npos) << old;
+  EXPECT_NE(old.find("generation: 00cd, where"), std::string::npos) << old;
+  const std::string none = Refused(with_generation(kCells, "00ab"), kLimits);
+  EXPECT_NE(none.find(limits + ":1:1: no generation column"), std::string::npos) << none;
 }
 
 TEST_F(ReportOfCampaign, CasesWritesTheKeptCasesReportsAndThePageLinksThem) {
