@@ -16,24 +16,30 @@
 // mean-removed series keeps the measurement's signal-to-noise ratio. Measured, 7.57 s
 // wave, 0.2 s ahead, RMS error / amplitude for noise 0 / 1 / 2 / 5 % of it (p = 8,
 // D = 5): mean-removed 0.05 / 1.4 / 2.8 / 6.8 %, differences 0.02 / 3.0 / 4.1 / 7.0 %.
-// Why p = 16: the mean filter is linear with pole lambda, so z of a level plus
-// sinusoids is exactly an AR process of order 2 per sinusoid + 1. The reference of a
-// compensated crane in a regular sea is not one sinusoid: the spectrum of the faithful
-// Case 1's reference (mpc, 240 s) has seven lines above 1e-5 of its variance, the wave
-// w = 0.84 rad/s, its harmonics 2w and 3w from the hull's response and the projection,
-// and the swing's w - w_p, w + w_p, 2 w_p (w_p = 0.63 rad/s) and a slow drift. 2 x 7 + 1
-// = 15 needs p = 16. (p = 8 covered three lines: Case 1 then gave 99.69 % with the mpc,
-// p = 16 gives 99.83 %.)
+// Why the order is chosen online (ar_order: 0, the default): the mean filter is linear
+// with pole lambda, so z of a level plus L sinusoids is exactly an AR process of order
+// 2 L + 1, and how many lines a reference has depends on the sea, the hull and the
+// swing (the faithful Case 1's has seven above 1e-5 of its variance: the wave, 2w, 3w,
+// w - w_p, w + w_p, 2 w_p and a drift). Fits of orders 4, 8, 16 and 32 run side by side
+// on the same regressors, and the preview iterates the one whose one-step a-priori
+// errors, z_n - theta_p' phi_n (before theta_p sees z_n), have the smallest sum weighted
+// by the same forgetting lambda: Rissanen's predictive least squares (J. Rissanen, "Order
+// estimation by accumulated prediction errors", J. Appl. Prob. 23A, 1986; with
+// forgetting, M. Wax, "Order selection for AR models by predictive least squares", IEEE
+// Trans. ASSP 36(4), 1988). A priori errors need no penalty term as AIC and BIC do: an
+// order too high pays for the noise its extra coefficients fit before it sees the sample.
+// Ties go to the lower order. A given ar_order > 0 fits that order alone.
 // Why D = 2: at 100 Hz one wave period is 760 samples and the p samples would see only
 // p / 760 of it (poles crowd at z = 1, badly conditioned). D is the smallest decimation
 // whose p samples span the preview: p D T >= Np T, 16 x 2 x 10 ms = 0.32 s against the
-// mpc's 0.3 s. No anti-alias filter: the wave band is below 1 Hz, far from 25 Hz.
+// mpc's 0.3 s (order 16; 32 spans 0.64 s). No anti-alias filter: the wave band is below 1 Hz, far from 25 Hz.
 // Departure from textbook RLS: forgetting is applied only while trace(P) stays below
 // its initial value. A sinusoid excites 3 of the p directions (2, and 1 for the mean
 // filter's transient); in the other p - 3 the plain update divides P by lambda every
 // sample: over an hour (72000 samples at 0.999) P grows by e^72 and it overflows near
 // 10 h (covariance wind-up; the 12-hour test fails without the guard).
 #include <Eigen/Dense>
+#include <array>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -45,21 +51,55 @@ namespace heavesim {
 namespace {
 
 constexpr double kInitialCovariance = 1e3;
+constexpr std::array<int, 4> kOnlineOrders = {4, 8, 16, 32};
+
+// one RLS fit of order p on the p newest of the shared regressors
+struct ArFit {
+  explicit ArFit(int order)
+      : p(order),
+        theta(Eigen::VectorXd::Zero(order)),
+        P(kInitialCovariance * Eigen::MatrixXd::Identity(order, order)),
+        Pphi(order),
+        K(order),
+        trace_max(kInitialCovariance * order) {}
+
+  // one RLS step with regressor phi (the p latest z) and target z; returns the a-priori error
+  double Update(const Eigen::Ref<const Eigen::VectorXd>& phi, double z, double lambda) {
+    Pphi.noalias() = P * phi;
+    const double denom = lambda + phi.dot(Pphi);
+    K = Pphi / denom;
+    const double error = z - theta.dot(phi);
+    theta += K * error;
+    P.noalias() -= K * Pphi.transpose();
+    // keep P symmetric against round-off (the update is symmetric only in exact math)
+    for (int r = 0; r < p; ++r)
+      for (int c = r + 1; c < p; ++c) P(r, c) = P(c, r) = 0.5 * (P(r, c) + P(c, r));
+    // forgetting, but not past the initial trace (wind-up guard, see the top)
+    if (P.trace() < lambda * trace_max) P /= lambda;
+    return error;
+  }
+
+  int p;
+  Eigen::VectorXd theta;  // p AR coefficients
+  Eigen::MatrixXd P;      // p x p RLS covariance
+  Eigen::VectorXd Pphi;   // p, scratch
+  Eigen::VectorXd K;      // p, scratch
+  double trace_max;
+  double cost = 0.0;  // the forgetting-weighted sum of squared a-priori errors
+};
 
 class ArPredictor final : public ReferencePredictor {
  public:
   ArPredictor(const PredictorParams& params, double period_s)
-      : p_(params.ar_order),
-        decimation_(params.ar_decimation),
-        lambda_(params.ar_forgetting),
-        period_s_(period_s),
-        theta_(Eigen::VectorXd::Zero(p_)),
-        P_(kInitialCovariance * Eigen::MatrixXd::Identity(p_, p_)),
-        recent_(Eigen::VectorXd::Zero(p_)),
-        Pphi_(p_),
-        K_(p_),
-        work_(p_),
-        trace_max_(kInitialCovariance * p_) {
+      : decimation_(params.ar_decimation), lambda_(params.ar_forgetting), period_s_(period_s) {
+    if (params.ar_order > 0) {
+      fits_.emplace_back(params.ar_order);
+    } else {
+      for (const int p : kOnlineOrders) fits_.emplace_back(p);
+    }
+    p_max_ = fits_.back().p;
+    recent_ = Eigen::VectorXd::Zero(p_max_);
+    work_ = Eigen::VectorXd::Zero(p_max_);
     // the model runs on step indices; the period only maps t to k
     grid_.resize(160);  // room for a 300-step horizon at D = 2; grows once if needed
   }
@@ -74,8 +114,11 @@ class ArPredictor final : public ReferencePredictor {
   }
 
   void SaveState(StateWriter& out) const override {
-    out.PutMatrix(theta_);
-    out.PutMatrix(P_);
+    for (const ArFit& f : fits_) {
+      out.PutMatrix(f.theta);
+      out.PutMatrix(f.P);
+      out.Put(f.cost);
+    }
     out.PutMatrix(recent_);
     out.Put(mean_);
     out.Put(y_now_);
@@ -84,12 +127,20 @@ class ArPredictor final : public ReferencePredictor {
     out.Put(count_);
   }
   void LoadState(StateReader& in) override {
-    in.GetMatrix(theta_);
-    in.GetMatrix(P_);
+    for (ArFit& f : fits_) {
+      in.GetMatrix(f.theta);
+      in.GetMatrix(f.P);
+      in.Get(f.cost);
+      if (f.theta.size() != f.p || f.P.rows() != f.p || f.P.cols() != f.p)
+        throw StateError("checkpoint state: the AR predictor's fit of order " + std::to_string(f.p) + " has another size");
+      if (!f.theta.allFinite() || !f.P.allFinite() || !(f.cost >= 0.0) || !std::isfinite(f.cost))
+        throw StateError("checkpoint state: the AR predictor's model is not finite");
+    }
     in.GetMatrix(recent_);
     in.Get(mean_);
     in.Get(y_now_);
-    if (!theta_.allFinite() || !P_.allFinite() || !recent_.allFinite() || !std::isfinite(mean_) || !std::isfinite(y_now_))
+    if (recent_.size() != p_max_) throw StateError("checkpoint state: the AR predictor's regressors have another size");
+    if (!recent_.allFinite() || !std::isfinite(mean_) || !std::isfinite(y_now_))
       throw StateError("checkpoint state: the AR predictor's model is not finite");
     const long big = long{1} << 48;  // k + horizon never overflows
     const long k_now = in.GetIndex<long>(0, big, "the AR predictor's tick");
@@ -101,14 +152,17 @@ class ArPredictor final : public ReferencePredictor {
                        " are more than a decimation step apart");
     k_now_ = k_now;
     last_decimated_k_ = last;
+    Choose();
   }
 
   void Predict(int horizon, double* out) const override {
-    // hold the latest measurement until the model has seen p + 1 samples
-    if (count_ < p_ + 1) {
+    // hold the latest measurement until the longest model has seen p + 1 samples
+    if (count_ < p_max_ + 1) {
       for (int i = 0; i <= horizon; ++i) out[i] = y_now_;
       return;
     }
+    const ArFit& fit = fits_[chosen_];
+    const int p = fit.p;
     // iterate the model over the decimated steps that cover k .. k + horizon
     const long span = k_now_ + horizon - last_decimated_k_;
     const long steps = (span + decimation_ - 1) / decimation_;
@@ -116,8 +170,8 @@ class ArPredictor final : public ReferencePredictor {
     work_ = recent_;
     double mean = mean_;
     for (long j = 1; j <= steps; ++j) {
-      const double z = theta_.dot(work_);
-      for (int i = p_ - 1; i > 0; --i) work_[i] = work_[i - 1];
+      const double z = fit.theta.dot(work_.head(p));
+      for (int i = p - 1; i > 0; --i) work_[i] = work_[i - 1];
       work_[0] = z;
       mean += (1.0 - lambda_) / lambda_ * z;
       grid_[j] = z + mean;
@@ -143,38 +197,36 @@ class ArPredictor final : public ReferencePredictor {
     // the running mean over the model's memory, and the mean-removed sample
     mean_ = count_ == 0 ? y : lambda_ * mean_ + (1.0 - lambda_) * y;
     const double z = y - mean_;
-    if (count_ >= p_) Update(z);
-    for (int i = p_ - 1; i > 0; --i) recent_[i] = recent_[i - 1];
+    // every fit starts once it has its p regressors; its cost counts from then
+    for (ArFit& f : fits_) {
+      if (count_ < f.p) continue;
+      const double e = f.Update(recent_.head(f.p), z, lambda_);
+      f.cost = lambda_ * f.cost + e * e;
+    }
+    for (int i = p_max_ - 1; i > 0; --i) recent_[i] = recent_[i - 1];
     recent_[0] = z;
     ++count_;
+    Choose();
   }
 
-  // one RLS step with regressor recent_ (the p latest z) and target z
-  void Update(double z) {
-    Pphi_.noalias() = P_ * recent_;
-    const double denom = lambda_ + recent_.dot(Pphi_);
-    K_ = Pphi_ / denom;
-    theta_ += K_ * (z - theta_.dot(recent_));
-    P_.noalias() -= K_ * Pphi_.transpose();
-    // keep P symmetric against round-off (the update is symmetric only in exact math)
-    for (int r = 0; r < p_; ++r)
-      for (int c = r + 1; c < p_; ++c) P_(r, c) = P_(c, r) = 0.5 * (P_(r, c) + P_(c, r));
-    // forgetting, but not past the initial trace (wind-up guard, see the top)
-    if (P_.trace() < lambda_ * trace_max_) P_ /= lambda_;
+  // the order of least predictive cost once every fit has run over the same samples
+  // (before: the lowest, whose cost then has the longest record); ties to the lower
+  void Choose() {
+    chosen_ = 0;
+    if (count_ <= p_max_) return;
+    for (std::size_t i = 1; i < fits_.size(); ++i)
+      if (fits_[i].cost < fits_[chosen_].cost) chosen_ = i;
   }
 
-  int p_;
   int decimation_;
   double lambda_;
   double period_s_;
-  Eigen::VectorXd theta_;   // p AR coefficients
-  Eigen::MatrixXd P_;       // p x p RLS covariance
-  Eigen::VectorXd recent_;  // p latest z, newest first
-  Eigen::VectorXd Pphi_;    // p, scratch
-  Eigen::VectorXd K_;       // p, scratch
-  mutable Eigen::VectorXd work_;      // p, Predict's running regressor
+  std::vector<ArFit> fits_;  // ascending orders
+  int p_max_ = 0;
+  std::size_t chosen_ = 0;
+  Eigen::VectorXd recent_;            // p_max latest z, newest first
+  mutable Eigen::VectorXd work_;      // p_max, Predict's running regressor
   mutable std::vector<double> grid_;  // predicted decimated values, [0] unused
-  double trace_max_;
   double mean_ = 0.0;
   double y_now_ = 0.0;
   long k_now_ = 0;
@@ -194,8 +246,8 @@ std::unique_ptr<ReferencePredictor> MakeArPredictor(const PredictorParams& param
                                                     double period_s) {
   if (!(period_s > 0.0) || !std::isfinite(period_s))
     Fail("period_s must be finite and > 0", period_s);
-  if (params.ar_order < 1 || params.ar_order > 64)
-    Fail("ar_order must be in 1..64", params.ar_order);
+  if (params.ar_order < 0 || params.ar_order > 64)
+    Fail("ar_order must be in 0..64 (0: chosen online)", params.ar_order);
   if (!(params.ar_forgetting > 0.0 && params.ar_forgetting <= 1.0))
     Fail("ar_forgetting must be in (0, 1]", params.ar_forgetting);
   if (params.ar_decimation < 1) Fail("ar_decimation must be >= 1", params.ar_decimation);

@@ -1,20 +1,36 @@
 // Causal predictor `combined`: the AR and the harmonic predictor side by side; the
-// preview is the one that has lately predicted better, with a cross-fade between them.
+// preview is the one that has lately predicted better by more than chance, with a
+// cross-fade between them.
 //   score   e_i(k) = sum_{j=1..H} (y(k) - p_i(k - j)[j])^2, each of the last H previews
 //           of predictor i scored at its own lead against what is measured now
-//   memory  c_i(k) = a c_i(k-1) + (1 - a) e_i(k),   a = exp(-T / tau),   tau = combined_memory_s
-//   choice  s = ar while c_ar < c_harmonic, harmonic while c_harmonic < c_ar, each
-//           kept until the other's cost is below (1 - kHysteresis) of its own
+//   loss differential  d(k) = e_ar(k) - e_harmonic(k)
+//   memory  <u>(k) = sum_j a^(k-j) u(j) / sum_j a^(k-j),  a = exp(-T / tau),  tau = combined_memory_s
+//           mean m = <d>, variance v = <d^2> - m^2
+//   test    the mean's standard error  se = sqrt(v (sum w^2) / (sum w)^2 (2 H - 1)), w the
+//           weights a^(k-j)
+//   choice  harmonic until m < -z se (the AR better by more than its noise), then ar
+//           until m > z se; z = 2
 //   fade    w(k) = w(k-1) + (T / kFade_s) (1[s = ar] - w(k-1)), clipped to [0, 1]
 //   preview p(k)[j] = w p_ar(k)[j] + (1 - w) p_harmonic(k)[j]
-// Why: neither alone is best on both kinds of signal. On a clean reference the AR model
-// fits the lines exactly (faithful Case 1 with the mpc: 99.82 % against the harmonic
-// bank's 99.27 %); on 5 cm of sensor noise it predicts the noise and the loop amplifies it
-// (Case 4: -727 % against 96.9 %). Their own prediction errors tell which signal this
-// is, but both carry the same measurement noise: on the noisy Case 4 the costs are
-// 0.15 and 0.12 m^2, so weights by the inverse costs (Bates and Granger's combination
-// of forecasts) stay near 0.45 / 0.55, and the AR's half of the preview still carries
-// its noise into the loop (measured: -2.8 %). A choice does not average the noise back in.
+// The test is Diebold and Mariano's comparison of predictive accuracy (F. X. Diebold and
+// R. S. Mariano, "Comparing predictive accuracy", J. Bus. Econ. Stat. 13(3), 1995) on an
+// exponentially weighted sample: (sum w^2) / (sum w)^2 is the variance of a weighted mean
+// of independent samples over theirs (Kish's effective sample size; (1 - a) / (1 + a)
+// once the memory is full, larger at the start, so that the first few scores, made
+// while the harmonic filter is still converging, cannot decide), and 2 H - 1 bounds the long-run
+// variance of a sequence whose correlation ends after H - 1 ticks (the H leads of one
+// score overlap the next H - 1), the bound Diebold and Mariano's h-step rule reaches
+// when every lag's correlation is 1.
+// Why a choice and not a mix, and why the test: neither alone is best on both kinds of
+// signal. On a clean reference the AR model fits the lines exactly (faithful Case 1 with
+// the mpc: 99.8 % against the harmonic bank's 99.3 %); on sensor noise it predicts the
+// noise and the loop amplifies it (Case 4: CE below zero). Both costs carry the same
+// measurement noise, so weights by the inverse costs (Bates and Granger's combination of
+// forecasts) stay near 1/2 and the AR's half carries its noise into the loop; a choice
+// does not average the noise back in. A choice by the lower cost alone (with a 10 %
+// hysteresis) flipped to the AR whenever its cost dipped below by chance: at 2 cm of
+// noise the mpc got 88 % where the bank alone gets 98.7 %. The harmonic bank starts,
+// as the one that does not collapse on noise.
 // Why the fade: a switch would jump the preview by the two predictors' difference, which
 // the controller answers at once; faded over kFade_s the preview moves by a
 // hundredth of that difference per period. Before the first score both weigh 1/2.
@@ -29,7 +45,7 @@
 namespace heavesim {
 namespace {
 
-constexpr double kHysteresis = 0.1;  // a choice is kept until the other is 10 % better
+constexpr double kSignificance = 2.0;  // z: the mean difference in standard errors
 constexpr double kFade_s = 1.0;      // the cross-fade's time: a wave period's eighth
 
 class CombinedPredictor final : public ReferencePredictor {
@@ -46,21 +62,22 @@ class CombinedPredictor final : public ReferencePredictor {
   void Observe(double t_s, double measured_reference_m) override {
     // score the last H previews against what is measured now, each at its own lead
     const long scored = std::min<long>(ticks_, horizon_);
-    for (int i = 0; i < 2; ++i) {
-      double e = 0.0;
-      for (long j = 1; j <= scored; ++j) {
-        const double d = measured_reference_m - Preview(i, ticks_ - j)[j];
-        e += d * d;
-      }
-      if (scored > 0) cost_[i] = scored_once_ ? memory_ * cost_[i] + (1.0 - memory_) * e : e;
-    }
     if (scored > 0) {
-      if (!scored_once_) {
-        ar_chosen_ = cost_[0] <= cost_[1];
-      } else if (ar_chosen_ ? cost_[1] < (1.0 - kHysteresis) * cost_[0] : cost_[0] < (1.0 - kHysteresis) * cost_[1]) {
-        ar_chosen_ = !ar_chosen_;
-      }
-      scored_once_ = true;
+      double e[2] = {0.0, 0.0};
+      for (int i = 0; i < 2; ++i)
+        for (long j = 1; j <= scored; ++j) {
+          const double d = measured_reference_m - Preview(i, ticks_ - j)[j];
+          e[i] += d * d;
+        }
+      const double d = e[0] - e[1];
+      mean_d_ = memory_ * mean_d_ + (1.0 - memory_) * d;
+      mean_d2_ = memory_ * mean_d2_ + (1.0 - memory_) * d * d;
+      weight_ = memory_ * weight_ + (1.0 - memory_);
+      weight2_ = memory_ * memory_ * weight2_ + (1.0 - memory_) * (1.0 - memory_);
+      const double m = mean_d_ / weight_;
+      const double v = std::max(0.0, mean_d2_ / weight_ - m * m);
+      const double se = std::sqrt(v * weight2_ / (weight_ * weight_) * (2.0 * horizon_ - 1.0));
+      if (ar_chosen_ ? m > kSignificance * se : m < -kSignificance * se) ar_chosen_ = !ar_chosen_;
       w_ar_ = std::clamp(w_ar_ + fade_ * ((ar_chosen_ ? 1.0 : 0.0) - w_ar_), 0.0, 1.0);
     }
     for (int i = 0; i < 2; ++i) {
@@ -99,6 +116,10 @@ class CombinedPredictor final : public ReferencePredictor {
     for (auto& p : parts_) p->LoadState(in);
     for (auto& ring : previews_) in.GetVectorOfSize(ring, "the combined predictor's previews");
     Scalars(*this, [&](auto& v) { in.Get(v); });
+    if (!std::isfinite(mean_d_) || !(mean_d2_ >= 0.0) || !std::isfinite(mean_d2_) || !(weight_ >= 0.0) || !(weight_ <= 1.0) ||
+        !(weight2_ >= 0.0 && weight2_ <= 1.0) ||
+        !(w_ar_ >= 0.0 && w_ar_ <= 1.0))
+      throw StateError("checkpoint state: the combined predictor's scores are not finite or out of range");
     // the ring is indexed by tick: the last observation's is the one before ticks_
     if (ticks_ < 0 || ticks_ > (long{1} << 48) || current_ != std::max(ticks_ - 1, 0L))
       throw StateError("checkpoint state: the combined predictor's ticks " + std::to_string(ticks_) + " and " +
@@ -109,11 +130,12 @@ class CombinedPredictor final : public ReferencePredictor {
   // the scalar state, in the checkpoint's order, for SaveState (const) and LoadState
   template <class Self, class F>
   static void Scalars(Self& self, F&& f) {
-    f(self.cost_[0]);
-    f(self.cost_[1]);
+    f(self.mean_d_);
+    f(self.mean_d2_);
+    f(self.weight_);
+    f(self.weight2_);
     f(self.ticks_);
     f(self.current_);
-    f(self.scored_once_);
     f(self.ar_chosen_);
     f(self.w_ar_);
   }
@@ -130,11 +152,11 @@ class CombinedPredictor final : public ReferencePredictor {
   double fade_;
   std::unique_ptr<ReferencePredictor> parts_[2];  // AR, harmonic
   std::vector<double> previews_[2];
-  double cost_[2] = {0.0, 0.0};
+  double mean_d_ = 0.0, mean_d2_ = 0.0;  // the sums of <d>, <d^2>
+  double weight_ = 0.0, weight2_ = 0.0;  // the sums of the weights and of their squares
   long ticks_ = 0;    // observations so far
   long current_ = 0;  // the tick of the last observation
-  bool scored_once_ = false;
-  bool ar_chosen_ = true;
+  bool ar_chosen_ = false;
   double w_ar_ = 0.5;
 };
 

@@ -3,7 +3,8 @@
 //   state   x = [L, L', c_1, s_1, .., c_M, s_M]   (n = 2 M + 2; metres, m/s)
 //   model   L(k+1) = L + T L',  L'(k+1) = L' + w_r,
 //           [c_i; s_i](k+1) = R(w_i T) [c_i; s_i] + [0; w_i],  R(a) = [cos a, -sin a; sin a, cos a]
-//   measure y(k) = L + sum_i c_i + v,   v ~ N(0, sigma_v^2),   sigma_v = harmonic_noise_m
+//   measure y(k) = L + sum_i c_i + v,   v ~ N(0, sigma_v^2),   sigma_v = harmonic_noise_m,
+//           or unset (the default) estimated online, below
 //   filter  x- = F x,  P- = F P F' + Q,  K = P- H' / (H P- H' + sigma_v^2),
 //           x = x- + K (y - H x-),  P = P- - K H P-
 //   predict y(k+j) = L + j T L' + sum_i [cos(j w_i T) c_i - sin(j w_i T) s_i],  j = 0..Np
@@ -36,6 +37,18 @@
 // flops at n = 50, microseconds per control period, without allocation.
 // Why no decimation (the AR model decimates to condition its regressors): the filter
 // has no regressors to condition, and every sample it skips is noise it cannot average.
+// The measurement noise online (harmonic_noise_m unset): residual-based covariance
+// matching (A. H. Mohamed and K. P. Schwarz, "Adaptive Kalman filtering for INS/GPS",
+// J. Geodesy 73, 1999, the residual form of R. K. Mehra, "Approaches to adaptive
+// filtering", IEEE Trans. AC 17(5), 1972): the posterior residual e = y - H x has
+// E[e^2] = R - H P H', so
+//   R(k) = <e^2> + <H P H'>,   <u>(k) = sum_j b^(k-j) u(j) / sum_j b^(k-j),  b = exp(-T / coherence)
+// used from the next sample on. With e = v r / s and H P H' = (H P- H') r / s (v the
+// innovation, s its variance) both terms vanish with the innovation's weight while the
+// prior is wide, so the first samples do not pull R down as the innovation form
+// (<v^2> - <H P- H'>) does, and R stays > 0 without a floor. It starts at
+// (harmonic_heave_m / 10)^2, a tenth of the heave, and averages over one coherence time:
+// the noise is taken to change no faster than the sea.
 // Why log-spaced frequencies: wave spectra scale with frequency (JONSWAP's peak width is
 // a fraction of w_p), so a constant ratio between neighbours gives each oscillator the
 // same relative share of the band.
@@ -90,7 +103,10 @@ class HarmonicPredictor final : public ReferencePredictor {
     q_wave_ = heave2 / m_ * period_s / params.harmonic_coherence_s;
     q_rate_ = params.harmonic_level_rate_mps * params.harmonic_level_rate_mps /
               params.harmonic_coherence_s;
-    r_ = params.harmonic_noise_m * params.harmonic_noise_m;
+    adaptive_ = !params.harmonic_noise_m.has_value();
+    const double noise_m = params.harmonic_noise_m.value_or(0.1 * params.harmonic_heave_m);
+    r_ = noise_m * noise_m;
+    noise_memory_ = std::exp(-period_s / params.harmonic_coherence_s);
     // the start is as uncertain as the model: a rate within the payout speed, each
     // oscillator its share of the heave
     p0_rate_ = params.harmonic_level_rate_mps * params.harmonic_level_rate_mps;
@@ -140,6 +156,10 @@ class HarmonicPredictor final : public ReferencePredictor {
     out.PutMatrix(P_);
     out.Put(k_now_);
     out.Put(observed_);
+    out.Put(r_);
+    out.Put(residual2_);
+    out.Put(hph_);
+    out.Put(weight_);
   }
   void LoadState(StateReader& in) override {
     in.GetMatrix(x_);
@@ -147,6 +167,13 @@ class HarmonicPredictor final : public ReferencePredictor {
     if (!x_.allFinite() || !P_.allFinite()) throw StateError("checkpoint state: the harmonic predictor's filter is not finite");
     k_now_ = in.GetIndex<long>(0, long{1} << 48, "the harmonic predictor's tick");
     in.Get(observed_);
+    in.Get(r_);
+    in.Get(residual2_);
+    in.Get(hph_);
+    in.Get(weight_);
+    if (!(r_ > 0.0) || !std::isfinite(r_) || !(residual2_ >= 0.0) || !(hph_ >= 0.0) || !(weight_ >= 0.0) ||
+        !std::isfinite(residual2_ + hph_ + weight_))
+      throw StateError("checkpoint state: the harmonic predictor's noise estimate is not finite and >= 0");
   }
 
  private:
@@ -190,12 +217,26 @@ class HarmonicPredictor final : public ReferencePredictor {
     x_ += ph_ * (innovation / s);
     for (int c = 0; c < n_; ++c)
       for (int r = c; r < n_; ++r) P_(c, r) = P_(r, c) = P_(r, c) - ph_[r] * ph_[c] / s;
+    if (adaptive_) EstimateNoise(innovation, s);
+  }
+
+  // covariance matching on the posterior residual (see the top)
+  void EstimateNoise(double innovation, double s) {
+    const double residual = innovation * r_ / s;
+    const double hph_posterior = (s - r_) * r_ / s;
+    residual2_ = noise_memory_ * residual2_ + (1.0 - noise_memory_) * residual * residual;
+    hph_ = noise_memory_ * hph_ + (1.0 - noise_memory_) * hph_posterior;
+    weight_ = noise_memory_ * weight_ + (1.0 - noise_memory_);
+    r_ = (residual2_ + hph_) / weight_;
   }
 
   int m_;  // M, oscillators
   int n_;  // 2 M + 2
   double period_s_;
   double q_wave_ = 0.0, q_rate_ = 0.0, r_ = 0.0, p0_rate_ = 0.0, p0_wave_ = 0.0;
+  bool adaptive_ = false;     // r_ estimated online
+  double noise_memory_ = 0.0;  // b of the estimate's averages
+  double residual2_ = 0.0, hph_ = 0.0, weight_ = 0.0;  // the averages' sums
   Eigen::VectorXd cos_, sin_;  // M, cos and sin of w_i T
   Eigen::VectorXd x_;          // n, the filtered state at k_now_
   Eigen::MatrixXd P_;          // n x n, its covariance
@@ -231,8 +272,8 @@ std::unique_ptr<ReferencePredictor> MakeHarmonicPredictor(const PredictorParams&
     Fail("harmonic_heave_m must be finite and > 0", params.harmonic_heave_m);
   if (!Positive(params.harmonic_coherence_s))
     Fail("harmonic_coherence_s must be finite and > 0", params.harmonic_coherence_s);
-  if (!Positive(params.harmonic_noise_m))
-    Fail("harmonic_noise_m must be finite and > 0", params.harmonic_noise_m);
+  if (params.harmonic_noise_m && !Positive(*params.harmonic_noise_m))
+    Fail("harmonic_noise_m must be finite and > 0", *params.harmonic_noise_m);
   if (!Positive(params.harmonic_level_rate_mps))
     Fail("harmonic_level_rate_mps must be finite and > 0", params.harmonic_level_rate_mps);
   return std::make_unique<HarmonicPredictor>(params, period_s);

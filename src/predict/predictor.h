@@ -6,11 +6,14 @@
 //           today's measurement (the preview starts at what the sensors measure) and
 //           shifted by a smoothed offset further ahead
 //   ar:     causal; an autoregressive model of the measured reference fitted online by
-//           recursive least squares with forgetting, iterated Np steps ahead
+//           recursive least squares with forgetting (its order chosen online by
+//           predictive least squares), iterated Np steps ahead
 //   harmonic: causal; a Kalman filter on a level with a rate plus a bank of oscillators
-//           over the wave band, propagated Np steps ahead
-//   combined: causal; ar and harmonic side by side, their previews weighted by the
-//           inverse of each one's recent prediction error (src/predict/combined_predictor.cc)
+//           over the wave band (its measurement noise estimated online), propagated Np
+//           steps ahead
+//   combined: causal; ar and harmonic side by side, the preview the one whose recent
+//           prediction errors are lower by more than their spread
+//           (src/predict/combined_predictor.cc)
 // Any of them behind MakeLatencyCompensated previews from now rather than from the time
 // the measurement refers to (src/predict/latency_shift.cc).
 #pragma once
@@ -39,7 +42,7 @@ enum class OracleRecord { kPassive, kClosedLoop };
 
 struct PredictorParams {
   PredictorKind kind = PredictorKind::kOracle;
-  int ar_order = 16;             // AR model order (past samples used)
+  int ar_order = 0;              // AR model order (past samples used); 0: chosen online
   double ar_forgetting = 0.999;  // RLS forgetting factor per sample
   int ar_decimation = 2;         // fit the AR model on every n-th control sample
   double oracle_offset_s = 1.0;  // the oracle's offset filter and anchor decay, s
@@ -51,7 +54,8 @@ struct PredictorParams {
   double harmonic_max_radps = 2.5;       // highest oscillator frequency, rad/s
   double harmonic_heave_m = 1.0;         // the heave's expected standard deviation, m
   double harmonic_coherence_s = 30.0;    // an amplitude changes by its own size in this time, s
-  double harmonic_noise_m = 0.05;        // measurement noise standard deviation, m
+  // measurement noise standard deviation, m; none: estimated online from the innovations
+  std::optional<double> harmonic_noise_m;
   double harmonic_level_rate_mps = 0.2;  // the level's rate changes by this per coherence time
   // combined: the memory of the prediction errors that weigh ar against harmonic
   double combined_memory_s = 10.0;

@@ -210,7 +210,7 @@ void ReadPredict(ReadContext& ctx, MapView& predict, double control_period_s, Pr
                 {"ar", PredictorKind::kAutoregressive},
                 {"harmonic", PredictorKind::kHarmonic},
                 {"combined", PredictorKind::kCombined}});
-  predict.Integer("ar_order", &p->ar_order, 1, 64);
+  predict.Integer("ar_order", &p->ar_order, 0, 64);
   predict.Number("ar_forgetting", &p->ar_forgetting, Range{0.0, 1.0, true, false});
   predict.Integer("ar_decimation", &p->ar_decimation, 1, 1000);
   predict.Number("oracle_offset_s", &p->oracle_offset_s, Range::Positive());

@@ -82,11 +82,11 @@ TEST(ArPredictorTest, StaysAccurateOverTwelveHours) {
 }
 
 TEST(ArPredictorTest, HoldsTheLastValueUntilTheModelHasSeenOrderPlusOneSamples) {
-  // oracle: the definition. Order p, decimation D (16 and 2 by default): samples at
-  // k = 0, D, .., so the (p + 1)-th arrives at k = p D; before it every value of the
-  // horizon is the last measurement.
+  // oracle: the definition. Order p, decimation D (by default the longest of the online
+  // orders, 32, and 2): samples at k = 0, D, .., so the (p + 1)-th arrives at k = p D;
+  // before it every value of the horizon is the last measurement.
   const PredictorParams params;
-  const int first = params.ar_order * params.ar_decimation;
+  const int first = 32 * params.ar_decimation;
   auto pred = MakeArPredictor(params, kT);
   EXPECT_STREQ(pred->name(), "ar");
   std::vector<double> out(31);
@@ -135,12 +135,12 @@ TEST(ArPredictorTest, ObserveAndPredictDoNotAllocateInSteadyState) {
 
 TEST(ArPredictorTest, RejectsBadParametersWithTheValue) {
   PredictorParams p;
-  p.ar_order = 0;
+  p.ar_order = -1;
   try {
     MakeArPredictor(p, kT);
     FAIL() << "no throw";
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("got 0"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("got -1"), std::string::npos) << e.what();
   }
   p = PredictorParams{};
   p.ar_forgetting = 1.5;

@@ -49,30 +49,28 @@ TEST(HarmonicPredictorTest, FollowsAPayoutRampWithoutLag) {
   EXPECT_LT(rms, 0.03 * 1.2);
 }
 
-TEST(HarmonicPredictorTest, BeatsArOnTwoSinusoidsWithNoise) {
-  // oracle: the AR predictor's error on the same noisy samples (a differential test).
-  // Noise 2 % of the larger amplitude (1 m). The AR model passes the noise into its
-  // coefficients; the filter averages it over the coherence time. Measured 0.017 m
-  // against 0.035 m; the bound 0.8 x AR leaves room for the seed.
-  const double noise = 0.02;
-  const double harmonic = RmsAheadError(Harmonic, TwoWaves, 300.0, noise);
-  const double ar = RmsAheadError(Ar, TwoWaves, 300.0, noise);
-  EXPECT_LT(harmonic, 0.8 * ar);
-  std::printf("[ info ] two waves, 2 %% noise: harmonic %.4f m, AR %.4f m RMS\n", harmonic, ar);
+std::unique_ptr<ReferencePredictor> HarmonicKnowingNoise(double noise_m) {
+  PredictorParams p;
+  p.harmonic_noise_m = noise_m;
+  return MakeHarmonicPredictor(p, kT);
 }
 
-TEST(HarmonicPredictorTest, BeatsArOnAnIrregularSeaWithNoise) {
-  // oracle: the AR predictor on the same samples. The irregular sea (std 0.5 m) with
-  // noise of 1 cm (2 % of its std) and of 5 cm (a motion reference unit's accuracy,
-  // cases 4-6). Measured 0.015 / 0.043 m against AR 0.024 / 0.068 m; bound 0.8 x AR.
+TEST(HarmonicPredictorTest, EstimatesItsNoiseAsWellAsKnowingIt) {
+  // oracle: the same filter told the true noise sigma (a differential test), on two
+  // waves and on the irregular sea, noise 1, 2 and 5 cm; and holding the last sample.
+  // The estimate starts at a tenth of the heave (10 cm) and must come within 5 % of
+  // the told filter's error (measured: within 1.2 %) and beat the hold.
   const Irregular sea;
-  const Signal y = [&](double t) { return sea(t); };
-  for (double noise : {0.01, 0.05}) {
-    const double harmonic = RmsAheadError(Harmonic, y, 300.0, noise);
-    const double ar = RmsAheadError(Ar, y, 300.0, noise);
-    EXPECT_LT(harmonic, 0.8 * ar) << "noise " << noise;
-    std::printf("[ info ] JONSWAP Tp 8 s, noise %.2f m: harmonic %.4f m, AR %.4f m RMS\n", noise,
-                harmonic, ar);
+  const Signal irregular = [&](double t) { return sea(t); };
+  for (const Signal& y : {Signal(TwoWaves), irregular}) {
+    for (double noise : {0.01, 0.02, 0.05}) {
+      const double online = RmsAheadError(Harmonic, y, 300.0, noise);
+      const double told = RmsAheadError([&] { return HarmonicKnowingNoise(noise); }, y, 300.0, noise);
+      const double hold = RmsAheadError(Harmonic, y, 300.0, noise, true);
+      EXPECT_LT(online, 1.05 * told) << "noise " << noise;
+      EXPECT_LT(online, hold) << "noise " << noise;
+      std::printf("[ info ] noise %.2f m: estimated %.4f m, told %.4f m, hold %.4f m RMS\n", noise, online, told, hold);
+    }
   }
 }
 

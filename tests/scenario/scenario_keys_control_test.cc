@@ -314,7 +314,7 @@ TEST(ScenarioKeysControlTest, GainRangesAndHorizons) {
   EXPECT_EQ(OnlyError("predict:\n  ar_forgetting: 0\n"),
             "case.yaml:2:18: predict.ar_forgetting: must be in (0, 1], got 0");
   EXPECT_EQ(OnlyError("predict:\n  ar_order: 65\n"),
-            "case.yaml:2:13: predict.ar_order: must be in [1, 64], got 65");
+            "case.yaml:2:13: predict.ar_order: must be in [0, 64], got 65");
   EXPECT_EQ(OnlyError("sensors:\n  noise_fraction: 5\n"),
             "case.yaml:2:19: sensors.noise_fraction: must be in [0, 1], got 5");
   EXPECT_EQ(OnlyError("sensors:\n  delay_s: -0.1\n"),
