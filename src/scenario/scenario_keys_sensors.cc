@@ -117,6 +117,10 @@ void ReadSensors(ReadContext& ctx, MapView& sensors, SensorsParams* p) {
   mru.Number("accelerometer_bias_mps2", &m.accelerometer_bias_mps2, Range{});
   mru.Number("gyro_noise_sigma_rad_s", &m.gyro_noise_sigma_rad_s, Range::NonNegative());
   mru.Number("gyro_bias_rad_s", &m.gyro_bias_rad_s, Range{});
+  mru.Enum("heave_output", &m.heave_output,
+           {{"high_pass", MruHeaveOutput::kHighPass}, {"gnss_aided", MruHeaveOutput::kGnssAided}});
+  mru.Number("gnss_rate_Hz", &m.gnss_rate_hz, Range::Positive());
+  mru.Number("gnss_noise_sigma_m", &m.gnss_noise_sigma_m, Range::NonNegative());
 
   // sensors.swing: the swing-angle sensor's own noise (SI) and delay
   MapView swing = sensors.Section("swing");

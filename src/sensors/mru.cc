@@ -42,7 +42,7 @@ std::complex<double> MruTransfer(int order, double corner_period_s, double w_rad
 
 IntegratingHighPass::IntegratingHighPass(int order, double corner_period_s, int integrations, double dt_s) {
   if (order < 1 || order > 8) Fail("filter order must be 1 to 8", order);
-  if (integrations < 1 || integrations > order) Fail("integrations must be 1 to the order", integrations);
+  if (integrations < 0 || integrations > order) Fail("integrations must be 0 to the order", integrations);
   if (!(corner_period_s > 0.0) || !std::isfinite(corner_period_s)) Fail("corner period must be > 0", corner_period_s);
   if (!(dt_s > 0.0) || !std::isfinite(dt_s)) Fail("sample period must be > 0", dt_s);
   const double wc = Corner(corner_period_s);
@@ -100,13 +100,18 @@ void IntegratingHighPass::LoadState(StateReader& in) {
   }
 }
 
-Mru::Mru(const MruParams& p, std::uint64_t accelerometer_key, std::uint64_t gyro_key)
+Mru::Mru(const MruParams& p, std::uint64_t accelerometer_key, std::uint64_t gyro_key, std::uint64_t gnss_key)
     : params_(p),
       accelerometer_rng_(SplitMixStream::FromKey(accelerometer_key)),
       gyro_rng_(SplitMixStream::FromKey(gyro_key)),
+      gnss_rng_(SplitMixStream::FromKey(gnss_key)),
       heave_(p.filter_order, p.filter_corner_period_s, 2, 1.0 / p.rate_hz),
       roll_(p.filter_order, p.filter_corner_period_s, 1, 1.0 / p.rate_hz),
-      pitch_(p.filter_order, p.filter_corner_period_s, 1, 1.0 / p.rate_hz) {
+      pitch_(p.filter_order, p.filter_corner_period_s, 1, 1.0 / p.rate_hz),
+      gnss_high_pass_(p.filter_order, p.filter_corner_period_s, 0, 1.0 / p.rate_hz) {
+  if (!(p.gnss_rate_hz > 0.0) || !std::isfinite(p.gnss_rate_hz)) Fail("gnss_rate_Hz must be finite and > 0", p.gnss_rate_hz);
+  if (!(p.gnss_noise_sigma_m >= 0.0) || !std::isfinite(p.gnss_noise_sigma_m))
+    Fail("gnss_noise_sigma_m must be finite and >= 0", p.gnss_noise_sigma_m);
   if (p.filter_order < 2) Fail("filter_order must be >= 2 (heave is integrated twice)", p.filter_order);
   for (const auto& [name, v] : {std::pair{"accelerometer_noise_sigma_mps2", p.accelerometer_noise_sigma_mps2},
                                 std::pair{"gyro_noise_sigma_rad_s", p.gyro_noise_sigma_rad_s},
@@ -121,6 +126,11 @@ MruReading Mru::Measure(double t_s, const MruMotion& motion) {
   // each sample is the mean of what was fed since the last one (an integrating
   // converter's anti-aliasing): a point sample of the engine's step-to-step
   // acceleration would alias its fast content into the double integral
+  // the GNSS height at its own rate, held between its samples (one draw per sample)
+  if (params_.heave_output == MruHeaveOutput::kGnssAided && t_s >= next_gnss_s_ - kInstantTolerance / params_.gnss_rate_hz) {
+    next_gnss_s_ = (std::floor(t_s * params_.gnss_rate_hz + kInstantTolerance) + 1.0) / params_.gnss_rate_hz;
+    gnss_height_m_ = motion.vertical_position_m + params_.gnss_noise_sigma_m * gnss_rng_.Gaussian();
+  }
   sum_[0] += motion.vertical_acceleration_mps2;
   sum_[1] += motion.roll_rate_rad_s;
   sum_[2] += motion.pitch_rate_rad_s;
@@ -137,15 +147,22 @@ MruReading Mru::Measure(double t_s, const MruMotion& motion) {
   sum_[0] = sum_[1] = sum_[2] = 0.0;
   summed_ = 0;
   reading_ = {heave_.Step(a), roll_.Step(p), pitch_.Step(q)};
+  // the complementary part: (1 - HP_n) z_g = z_g - HP_n z_g
+  if (params_.heave_output == MruHeaveOutput::kGnssAided)
+    reading_.heave_m += gnss_height_m_ - gnss_high_pass_.Step(gnss_height_m_);
   return reading_;
 }
 
 void Mru::SaveState(StateWriter& out) const {
   out.Put(accelerometer_rng_);
   out.Put(gyro_rng_);
+  out.Put(gnss_rng_);
   heave_.SaveState(out);
   roll_.SaveState(out);
   pitch_.SaveState(out);
+  gnss_high_pass_.SaveState(out);
+  out.Put(next_gnss_s_);
+  out.Put(gnss_height_m_);
   out.Put(next_sample_s_);
   for (const double v : sum_) out.Put(v);
   out.Put(summed_);
@@ -157,9 +174,15 @@ void Mru::SaveState(StateWriter& out) const {
 void Mru::LoadState(StateReader& in) {
   in.Get(accelerometer_rng_);
   in.Get(gyro_rng_);
+  in.Get(gnss_rng_);
   heave_.LoadState(in);
   roll_.LoadState(in);
   pitch_.LoadState(in);
+  gnss_high_pass_.LoadState(in);
+  in.Get(next_gnss_s_);
+  in.Get(gnss_height_m_);
+  if (!std::isfinite(next_gnss_s_) || !std::isfinite(gnss_height_m_))
+    throw StateError("checkpoint state: the MRU's GNSS sample is not finite");
   in.Get(next_sample_s_);
   for (double& v : sum_) {
     in.Get(v);

@@ -31,6 +31,14 @@ struct Dropout {
 ///          high-pass filter
 enum class HeaveModel { kIdeal, kMru };
 
+/// What the MRU's heave output is.
+///   high_pass:  the double integral through the high-pass, HP_n(s) / s^2 of the
+///               accelerometer: the band's heave with HP_n's phase lead
+///   gnss_aided: the complementary filter of the accelerometer and a GNSS height,
+///               HP_n(s) / s^2 of the one plus (1 - HP_n(s)) of the other: the true heave
+///               with neither gain nor phase error, plus the GNSS noise through 1 - HP_n
+enum class MruHeaveOutput { kHighPass, kGnssAided };
+
 /// A motion reference unit at the hull's centre of gravity. The defaults are a chosen
 /// typical unit (scenarios/README.md, `sensors.heave.mru`).
 struct MruParams {
@@ -42,6 +50,10 @@ struct MruParams {
   double accelerometer_bias_mps2 = 0.001;
   double gyro_noise_sigma_rad_s = 0.001;     // white, per sample
   double gyro_bias_rad_s = 1e-4;
+  MruHeaveOutput heave_output = MruHeaveOutput::kHighPass;
+  // gnss_aided: the GNSS height at the MRU's point, sampled and held, white noise per sample
+  double gnss_rate_hz = 10.0;
+  double gnss_noise_sigma_m = 0.02;
 
   bool operator==(const MruParams&) const = default;
 };

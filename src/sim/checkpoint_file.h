@@ -28,8 +28,9 @@ class CheckpointError : public std::runtime_error {
 // 2: the drum joint; 3: the host's deviation limits; 4: peak power; 5: the radiation
 // memory; 6: the plugin library's hash, the Data's model identity; 7: the plugin
 // library's SHA-256; 8: the rms current, dW/dt and energy sums; 9: the motion
-// reference unit's filters and mounting
-inline constexpr std::uint32_t kCheckpointFormatVersion = 9;
+// reference unit's filters and mounting; 10: the AR predictor's fits of every order, the
+// harmonic filter's noise estimate, the combined predictor's score test, the MRU's GNSS
+inline constexpr std::uint32_t kCheckpointFormatVersion = 10;
 /// The largest checkpoint file read (a real one is kilobytes to a few megabytes).
 inline constexpr std::size_t kCheckpointMaxBytes = std::size_t{256} << 20;
 

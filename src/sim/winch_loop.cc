@@ -10,6 +10,9 @@
 
 namespace heavesim {
 
+// the GNSS height of a gnss_aided MRU, a stream named like those of common/random.h
+constexpr std::string_view kMruGnssStream = "sensors.mru.gnss";
+
 namespace {
 
 SensorChannelParams Channel(const SensorsParams& s, double sigma) {
@@ -96,7 +99,7 @@ WinchLoop::WinchLoop(const Scenario& s, const RecordedReference* recorded, doubl
       drum_(DrumOf(*plugin_)) {
   if (s.sensors.heave_model == HeaveModel::kMru)
     mru_ = std::make_unique<Mru>(s.sensors.mru, StreamKey(s.seed, streams::kSensorsMruAccelerometer),
-                                 StreamKey(s.seed, streams::kSensorsMruGyro));
+                                 StreamKey(s.seed, streams::kSensorsMruGyro), StreamKey(s.seed, kMruGnssStream));
   heave_noise_sigma_m_ = HeaveNoiseSigma(s, passive_heave_std_m);
   delay_at_end_s_ = s.sensors.delay_s;
   for (const auto& c : s.sensors.delay_changes)
@@ -178,7 +181,8 @@ double WinchLoop::MruTipZ(const EngineState& e) {
   }
   // the gyro turns with the hull: its axes are the body's
   const Vec3 rate_body = e.hull_cog.orientation.conjugate() * e.hull_twist.angular_rad_s;
-  const MruReading r = mru_->Measure(e.time_s, {e.hull_acceleration_mps2.z(), rate_body.x(), rate_body.y()});
+  const MruReading r = mru_->Measure(
+      e.time_s, {e.hull_acceleration_mps2.z(), rate_body.x(), rate_body.y(), e.hull_cog.position_m.z() - mru_cog_z0_m_});
   // the tip from the CoG's heave and the attitude: the mean attitude turned by the
   // measured small rotation (roll, pitch about the body axes)
   const Vec3 turn(r.roll_rad, r.pitch_rad, 0.0);

@@ -43,7 +43,8 @@ Fit FitSine(const MruParams& p, double w, double from_s, double to_s, F reading)
   for (long k = 0; k < n1; ++k) {
     const double t = double(k) / p.rate_hz;
     // a heave of 1 m: a = -w^2 sin(w t); a roll (and pitch) of 1 rad: rate = w cos(w t)
-    const MruReading r = mru.Measure(t, {-w * w * std::sin(w * t), w * std::cos(w * t), w * std::cos(w * t)});
+    const MruReading r =
+        mru.Measure(t, {-w * w * std::sin(w * t), w * std::cos(w * t), w * std::cos(w * t), std::sin(w * t)});
     if (k < n0) continue;
     A.row(k - n0) << std::sin(w * t), std::cos(w * t), 1.0;
     y[k - n0] = reading(r);
@@ -71,6 +72,34 @@ TEST(MruTest, HeaveAndAnglesFollowTheHighPassTransferFunction) {
     for (const Fit& f : {heave, roll, pitch}) {
       EXPECT_NEAR(f.amplitude, std::abs(h), 1e-3) << period_s;
       EXPECT_NEAR(std::remainder(f.phase_rad - std::arg(h), 2 * kPi) * 180 / kPi, 0.0, 0.05) << period_s;
+    }
+  }
+}
+
+TEST(MruTest, GnssAidedHeaveFollowsTheComplementaryTransferFunction) {
+  // oracle: h = HP_n z + (1 - HP_n) Z z, Z the GNSS's sample-and-hold seen at the MRU's
+  // instants: the held sample is i MRU periods old at the i-th instant after it, i = 0 ..
+  // N - 1 (N = MRU rate / GNSS rate), so at w its fundamental is Z = (1/N) sum_i
+  // e^(-j w i dt). N = 1 gives h = z exactly (gain 1, phase 0); at the default 10 Hz
+  // the hold's mean delay of 45 ms passes through 1 - HP_n only. Tolerances as above.
+  for (const double gnss_hz : {100.0, 10.0}) {
+    MruParams p = Noiseless();
+    p.heave_output = MruHeaveOutput::kGnssAided;
+    p.gnss_noise_sigma_m = 0.0;
+    p.gnss_rate_hz = gnss_hz;
+    const int hold = int(std::lround(p.rate_hz / gnss_hz));
+    for (double period_s : {4.0, 7.57, 12.0, 20.0}) {
+      const double w = 2 * kPi / period_s;
+      const std::complex<double> hp = MruTransfer(3, 20.0, w);
+      std::complex<double> z = 0.0;
+      for (int i = 0; i < hold; ++i) z += std::polar(1.0 / hold, -w * i / p.rate_hz);
+      const std::complex<double> h = hp + (1.0 - hp) * z;
+      const Fit heave = FitSine(p, w, 400.0, 400.0 + 10 * period_s, [](const MruReading& r) { return r.heave_m; });
+      std::printf("[ info ] GNSS %3.0f Hz, T = %5.2f s: |H| %.5f, heave %.5f; arg H %+7.3f deg, heave %+7.3f\n", gnss_hz,
+                  period_s, std::abs(h), heave.amplitude, std::arg(h) * 180 / kPi, heave.phase_rad * 180 / kPi);
+      EXPECT_NEAR(heave.amplitude, std::abs(h), 1e-3) << gnss_hz << " Hz, " << period_s << " s";
+      EXPECT_NEAR(std::remainder(heave.phase_rad - std::arg(h), 2 * kPi) * 180 / kPi, 0.0, 0.05) << period_s;
+      if (hold == 1) EXPECT_NEAR(std::abs(h - 1.0), 0.0, 1e-12);
     }
   }
 }
