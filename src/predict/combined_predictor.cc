@@ -9,7 +9,7 @@
 //   test    the mean's standard error  se = sqrt(v (sum w^2) / (sum w)^2 (2 H - 1)), w the
 //           weights a^(k-j)
 //   choice  harmonic until m < -z se (the AR better by more than its noise), then ar
-//           until m > z se; z = 2
+//           until m > z se; z = 3
 //   fade    w(k) = w(k-1) + (T / kFade_s) (1[s = ar] - w(k-1)), clipped to [0, 1]
 //   preview p(k)[j] = w p_ar(k)[j] + (1 - w) p_harmonic(k)[j]
 // The test is Diebold and Mariano's comparison of predictive accuracy (F. X. Diebold and
@@ -20,7 +20,11 @@
 // while the harmonic filter is still converging, cannot decide), and 2 H - 1 bounds the long-run
 // variance of a sequence whose correlation ends after H - 1 ticks (the H leads of one
 // score overlap the next H - 1), the bound Diebold and Mariano's h-step rule reaches
-// when every lag's correlation is 1.
+// when every lag's correlation is 1. The wave correlates the scores over its period too,
+// beyond H, which that bound leaves out, so z is 3 rather than the 2 of a 95 % test:
+// measured on the faithful Case 4's heave with 1 cm of noise, z = 2 let the AR in on a
+// chance lead and the mpc got 96.7 % (z = 3: 99.3 %; the bank alone 99.3 %), and
+// noise-free z = 3 keeps the bank (99.8 % against the AR's 99.9 %).
 // Why a choice and not a mix, and why the test: neither alone is best on both kinds of
 // signal. On a clean reference the AR model fits the lines exactly (faithful Case 1 with
 // the mpc: 99.8 % against the harmonic bank's 99.3 %); on sensor noise it predicts the
@@ -45,7 +49,7 @@
 namespace heavesim {
 namespace {
 
-constexpr double kSignificance = 2.0;  // z: the mean difference in standard errors
+constexpr double kSignificance = 3.0;  // z: the mean difference in standard errors (see the top)
 constexpr double kFade_s = 1.0;      // the cross-fade's time: a wave period's eighth
 
 class CombinedPredictor final : public ReferencePredictor {

@@ -29,7 +29,7 @@ TEST(CombinedPredictorTest, PredictsLikeItsBetterPartOnCleanAndOnNoisySignals) {
   // not (its oscillators sit between the waves' frequencies); noise 5 cm (a motion
   // reference unit's, Cases 4-6): the bank averages it, the AR model passes it on. The
   // combined predictor has chosen by 30 s (its costs remember 10 s, the fade takes 1 s),
-  // so over 30..300 s it must come within 10 % of the better part (measured: 0.93 x the
+  // so over 30..300 s it must come within 10 % of the better part (measured: 0.94 x the
   // better clean, 1.01 x noisy, where the parts differ by 1.4 %, less than the test's
   // noise, and the bank is kept).
   const Signal y = TwoWaves;
