@@ -13,7 +13,9 @@
 #include "render/overlay.h"
 #include "render/scene_layout.h"
 #include "render/sea_grid.h"
+#include "render/sea_patch.h"
 #include "render/shaders.h"
+#include "render/shadow_map.h"
 
 namespace heavesim::render {
 
@@ -21,6 +23,11 @@ namespace {
 
 const Eigen::Vector3f kSunDirection = UnitOr(Eigen::Vector3f{0.55f, 0.45f, 0.60f});  // 40 degrees up, from the bow quarter
 const Eigen::Vector3f kRopeColour{0.12f, 0.12f, 0.13f};
+constexpr int kShadowMapPx = 512;           // ~13 cm a texel over the Case 1 scene
+constexpr double kSeaPatchSpacing_m = 2.0;  // the hull's sea patch: a texel every 2 m
+constexpr double kSeaPatchMargin_m = 3.0;   // beyond the hull's half-diagonal (roll, pitch)
+// texture units of the mesh and sea programs
+constexpr int kShadowUnit = 0, kSeaPatchUnit = 1;
 
 // the OSMesa context; declared first in Impl so that it outlives every GL object
 struct Context {
@@ -52,6 +59,10 @@ struct FrameRenderer::Impl {
   GpuMesh hull, pedestal, boom, hook, payload, cylinder;
   PartDims dims;
   std::unique_ptr<SeaGrid> sea;
+  std::unique_ptr<ShadowMap> shadow;
+  std::unique_ptr<SeaPatch> sea_patch;
+  Eigen::Vector3f hull_centre_in_mesh_m = Eigen::Vector3f::Zero();  // of its bounding box
+  float hull_half_diagonal_m = 0;                                    // horizontal, of its bounding box
   Eigen::Matrix4f view_proj = Eigen::Matrix4f::Identity();
   int mesh_triangles = 0;
 
@@ -65,6 +76,8 @@ struct FrameRenderer::Impl {
     if (!context.ctx) return;
     OSMesaMakeCurrent(context.ctx, osmesa_rgba.data(), GL_UNSIGNED_BYTE, w, h);
     sea.reset();
+    shadow.reset();
+    sea_patch.reset();
     hull = GpuMesh(), pedestal = GpuMesh(), boom = GpuMesh(), hook = GpuMesh(), payload = GpuMesh();
     cylinder = GpuMesh();
     if (fbo) glDeleteFramebuffers(1, &fbo);
@@ -105,6 +118,23 @@ struct FrameRenderer::Impl {
     glUniform3f(glGetUniformLocation(program, "u_eye"), camera.eye_m.x(), camera.eye_m.y(), camera.eye_m.z());
     const double haze = settings.haze_distance_m;
     glUniform1f(glGetUniformLocation(program, "u_fog_density"), haze > 0 ? float(1.0 / haze) : 0.0f);
+    const GLint to_shadow_at = glGetUniformLocation(program, "u_world_to_shadow");
+    if (to_shadow_at >= 0) glUniformMatrix4fv(to_shadow_at, 1, GL_FALSE, shadow->world_to_map().data());
+  }
+
+  // the sun's view of every part: their shadows on each other (the deck takes the crane's
+  // and the load's). The sea takes none: what the eye sees of water is mostly the sky's
+  // reflection, which a shadow does not dim, and a per-pixel lookup over the sea would
+  // cost about as much as the rest of the look together
+  void DrawShadowMap(const std::vector<PartInstance>& parts, const Eigen::Vector3f& hull_centre_m,
+                     const SceneSnapshot& scene) {
+    // a sphere around the hull, the boom tip and the load
+    const float radius_m = std::max({hull_half_diagonal_m + 1.0f,
+                                     (ToVector3f(scene.boom_tip_m) - hull_centre_m).norm() + 2.0f,
+                                     (ToVector3f(scene.load_position_m) - hull_centre_m).norm() + 3.0f});
+    shadow->Begin(kSunDirection, hull_centre_m, radius_m);
+    for (const PartInstance& p : parts) shadow->Draw(p.model, MeshOf(p.part));
+    shadow->End(samples ? fbo : 0, w, h);
   }
 };
 
@@ -134,7 +164,7 @@ FrameRenderer::FrameRenderer(const RenderSettings& settings) : impl_(std::make_u
 
   // an OpenGL 4.5 core context rendering into our own buffer (no display, no GPU)
   // clang-format off
-  const int attribs[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 24, OSMESA_STENCIL_BITS, 0,
+  const int attribs[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 24, OSMESA_STENCIL_BITS, 8,
                          OSMESA_ACCUM_BITS, 0, OSMESA_PROFILE, OSMESA_CORE_PROFILE,
                          OSMESA_CONTEXT_MAJOR_VERSION, 4, OSMESA_CONTEXT_MINOR_VERSION, 5, 0};
   // clang-format on
@@ -146,6 +176,10 @@ FrameRenderer::FrameRenderer(const RenderSettings& settings) : impl_(std::make_u
 
   r.mesh_program = BuildProgram(kMeshVertex, kMeshFragment, "mesh");
   r.sea_program = BuildProgram(kSeaVertex, kColourFragment, "sea");
+  glUseProgram(r.mesh_program);
+  glUniform1i(glGetUniformLocation(r.mesh_program, "u_shadow_map"), kShadowUnit);
+  glUniform1i(glGetUniformLocation(r.mesh_program, "u_sea_patch"), kSeaPatchUnit);
+  glUseProgram(0);
   r.sky_program = BuildProgram(kSkyVertex, kSkyFragment, "sky");
   glGenVertexArrays(1, &r.sky_vao);
 
@@ -162,8 +196,8 @@ FrameRenderer::FrameRenderer(const RenderSettings& settings) : impl_(std::make_u
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, r.colour_rb);
     glGenRenderbuffers(1, &r.depth_rb);
     glBindRenderbuffer(GL_RENDERBUFFER, r.depth_rb);
-    glRenderbufferStorageMultisample(GL_RENDERBUFFER, r.samples, GL_DEPTH_COMPONENT24, r.w, r.h);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, r.depth_rb);
+    glRenderbufferStorageMultisample(GL_RENDERBUFFER, r.samples, GL_DEPTH24_STENCIL8, r.w, r.h);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, r.depth_rb);
     if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
       throw std::runtime_error("render: multisampled framebuffer incomplete (" + std::to_string(r.samples) +
                                " samples)");
@@ -201,6 +235,12 @@ FrameRenderer::FrameRenderer(const RenderSettings& settings) : impl_(std::make_u
   r.mesh_triangles = static_cast<int>(vertices / 3);
   r.sea = std::make_unique<SeaGrid>(settings.sea_cells, settings.sea_radius_m, settings.sea_threads,
                                     settings.sea_height_bound_m);
+  r.shadow = std::make_unique<ShadowMap>(kShadowMapPx);
+  // the hull's sea patch covers its horizontal bounding box in any heading
+  r.hull_centre_in_mesh_m = 0.5f * (hull.min_m + hull.max_m);
+  r.hull_half_diagonal_m = 0.5f * (hull.max_m - hull.min_m).head<2>().norm();
+  const double half_width_m = r.hull_half_diagonal_m + kSeaPatchMargin_m;
+  r.sea_patch = std::make_unique<SeaPatch>(std::clamp(int(std::ceil(2 * half_width_m / kSeaPatchSpacing_m)), 8, 128));
 }
 
 FrameRenderer::~FrameRenderer() = default;
@@ -212,10 +252,20 @@ void FrameRenderer::Draw(const SceneSnapshot& scene, const SeaSurface& sea) {
   const float aspect = float(r.w) / float(r.h);
   r.view_proj = ProjectionMatrix(camera, aspect) * ViewMatrix(camera);
 
+  glDisable(GL_CULL_FACE);
+  const std::vector<PartInstance> parts = LayoutScene(scene, r.settings, r.dims, camera);
+  const Eigen::Vector3f hull_centre_m = TransformPoint(parts.front().model, r.hull_centre_in_mesh_m);
+  r.DrawShadowMap(parts, hull_centre_m, scene);
+  r.sea_patch->Update(sea, hull_centre_m.x(), hull_centre_m.y(), r.hull_half_diagonal_m + kSeaPatchMargin_m);
+  glActiveTexture(GL_TEXTURE0 + kShadowUnit);
+  glBindTexture(GL_TEXTURE_2D, r.shadow->texture());
+  glActiveTexture(GL_TEXTURE0 + kSeaPatchUnit);
+  glBindTexture(GL_TEXTURE_2D, r.sea_patch->texture());
+  glActiveTexture(GL_TEXTURE0);
+
   glBindFramebuffer(GL_FRAMEBUFFER, r.samples ? r.fbo : 0);
   glViewport(0, 0, r.w, r.h);
-  glDisable(GL_CULL_FACE);
-  glClear(GL_DEPTH_BUFFER_BIT);
+  glClear(GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
 
   // the lit meshes, then the sea (the hull hides part of it), then the sky where neither is
   glEnable(GL_DEPTH_TEST);
@@ -225,17 +275,25 @@ void FrameRenderer::Draw(const SceneSnapshot& scene, const SeaSurface& sea) {
   const float waterline = float(sea(scene.load_position_m.x, scene.load_position_m.y));
   const GLint waterline_at = glGetUniformLocation(r.mesh_program, "u_waterline_z");
   const GLint pass_at = glGetUniformLocation(r.mesh_program, "u_underwater_pass");
+  const GLint local_at = glGetUniformLocation(r.mesh_program, "u_sea_local");
+  const Eigen::Vector4f rect = r.sea_patch->rect();
+  glUniform4f(glGetUniformLocation(r.mesh_program, "u_sea_rect"), rect.x(), rect.y(), rect.z(), rect.w());
   auto wettable = [](Part part) { return part == Part::kPayload || part == Part::kHook; };
   glUniform1i(pass_at, 0);
-  const std::vector<PartInstance> parts = LayoutScene(scene, r.settings, r.dims, camera);
   for (const PartInstance& p : parts) {
+    glUniform1i(local_at, p.part == Part::kHull);
     glUniform1f(waterline_at, wettable(p.part) ? waterline : -1e30f);
     r.SetModel(p.model);
     r.MeshOf(p.part).Draw();
   }
   r.sea->Update(sea, scene.hull_position_m.x, scene.hull_position_m.y, r.view_proj);
+  // the sea marks the pixels it shows (stencil 1): the underwater pass draws there only
+  glEnable(GL_STENCIL_TEST);
+  glStencilFunc(GL_ALWAYS, 1, 0xFF);
+  glStencilOp(GL_KEEP, GL_KEEP, GL_REPLACE);
   r.SetLighting(r.sea_program, camera);
   r.sea->Draw();
+  glDisable(GL_STENCIL_TEST);
 
   // the sky last, on the far plane behind everything: llvmpipe tests depth before it
   // shades, so only the pixels the sky shows run its shader (drawn first, it shaded the
@@ -257,22 +315,31 @@ void FrameRenderer::Draw(const SceneSnapshot& scene, const SeaSurface& sea) {
   glDepthMask(GL_TRUE);
   glDepthFunc(GL_LESS);
 
-  // the submerged part once more, where the sea hides it (depth greater than the sea's),
-  // blended over the surface: the load is seen entering the water
-  if (scene.load_position_m.z - 0.5 * r.settings.payload_size_m.z < waterline) {
+  // the submerged parts once more, where the sea hides them (depth greater than the
+  // sea's), blended over the surface: the hull's wetted part fading with depth, and the
+  // load seen entering the water
+  const bool load_wet = scene.load_position_m.z - 0.5 * r.settings.payload_size_m.z < waterline;
+  {
     r.SetLighting(r.mesh_program, camera);
     glUniform1i(pass_at, 1);
-    glUniform1f(waterline_at, waterline);
     glDepthFunc(GL_GREATER);
     glDepthMask(GL_FALSE);
+    // stencil read, not written: llvmpipe then tests depth before it shades
+    glEnable(GL_STENCIL_TEST);
+    glStencilFunc(GL_EQUAL, 1, 0xFF);
+    glStencilMask(0x00);
     glEnable(GL_BLEND);
     glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
     for (const PartInstance& p : parts) {
-      if (p.part != Part::kPayload) continue;
+      if (p.part != Part::kHull && !(p.part == Part::kPayload && load_wet)) continue;
+      glUniform1i(local_at, p.part == Part::kHull);
+      glUniform1f(waterline_at, waterline);
       r.SetModel(p.model);
       r.MeshOf(p.part).Draw();
     }
     glDisable(GL_BLEND);
+    glDisable(GL_STENCIL_TEST);
+    glStencilMask(0xFF);
     glDepthMask(GL_TRUE);
     glDepthFunc(GL_LESS);
   }

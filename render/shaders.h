@@ -29,14 +29,17 @@ layout(location = 2) in vec3 a_colour;
 uniform mat4 u_model;
 uniform mat4 u_view_proj;
 uniform mat3 u_normal_matrix;
+uniform mat4 u_world_to_shadow;
 out vec3 v_world;
 out vec3 v_normal;
 out vec3 v_colour;
+out vec3 v_shadow;
 void main() {
   vec4 w = u_model * vec4(a_position, 1.0);
   v_world = w.xyz;
   v_normal = u_normal_matrix * a_normal;
   v_colour = a_colour;
+  v_shadow = (u_world_to_shadow * w).xyz;  // orthographic: linear across the triangle
   gl_Position = u_view_proj * w;
 }
 )";
@@ -45,31 +48,59 @@ inline constexpr const char* kMeshFragment = "#version 330 core\n" HEAVESIM_SKY_
 in vec3 v_world;
 in vec3 v_normal;
 in vec3 v_colour;
+in vec3 v_shadow;
 uniform vec3 u_sun;          // unit vector towards the sun
 uniform vec3 u_eye;
 uniform float u_fog_density; // 1 / haze distance, 1/m
 uniform float u_waterline_z; // the sea over the load; fragments below it are under water
+uniform int u_sea_local;     // 1: the sea under each fragment from u_sea_patch (the hull)
+uniform sampler2D u_sea_patch;
+uniform vec4 u_sea_rect;     // x0, y0, 1 / side, 1 / side of u_sea_patch
+uniform sampler2DShadow u_shadow_map;
 uniform int u_underwater_pass; // 1: only the submerged fragments, seen through the sea
 out vec4 frag;
 const vec3 kUnderwater = vec3(0.05, 0.32, 0.36);
+const vec3 kFoam = vec3(0.86, 0.91, 0.93);
 void main() {
-  bool under = v_world.z < u_waterline_z;
+  float sea_z = u_sea_local == 1 ? texture(u_sea_patch, (v_world.xy - u_sea_rect.xy) * u_sea_rect.zw).r
+                                 : u_waterline_z;
+  float depth_m = sea_z - v_world.z;  // below the local surface: > 0
+  bool under = depth_m > 0.0;
   if (u_underwater_pass == 1 && !under) discard;
   vec3 n = normalize(v_normal);
   vec3 to_eye = u_eye - v_world;
   float distance_m = length(to_eye);
   to_eye /= distance_m;
+  // seen through the sea, the faces towards the eye only: one layer of a closed hull
+  if (u_underwater_pass == 1 && dot(n, to_eye) < 0.0) discard;
   if (dot(n, to_eye) < 0.0) n = -n;  // two-sided: the inside of open meshes
-  float diffuse = max(dot(n, u_sun), 0.0);
+  // the sun's light where the shadow map sees this fragment (1: lit, 0: in shadow)
+  float sunlit = texture(u_shadow_map, v_shadow);
+  float diffuse = max(dot(n, u_sun), 0.0) * sunlit;
   vec3 c = v_colour * (0.40 + 0.18 * n.z + 0.72 * diffuse);
   // a soft highlight: (r.s)^16 by squaring
   float s = max(dot(reflect(-to_eye, n), u_sun), 0.0);
   s *= s; s *= s; s *= s; s *= s;
-  c += vec3(0.12) * s;
-  // the submerged part of the load: tinted the sea's colour, and seen through the surface
-  // (the underwater pass blends it over the opaque sea)
-  if (under) c = mix(c, kUnderwater, 0.55);
-  frag = vec4(Haze(c, distance_m, u_fog_density), u_underwater_pass == 1 ? 0.6 : 1.0);
+  c += vec3(0.12) * s * sunlit;
+  float alpha = 0.6;
+  if (u_sea_local == 1) {
+    // the hull's sides: darker towards the water (less sky seen past the waves, wet
+    // plating), a wet band just above the surface and a line of foam where it cuts them
+    float above_m = -depth_m;
+    c *= 0.80 + 0.20 * smoothstep(0.0, 4.0, above_m);
+    c *= mix(0.72, 1.0, smoothstep(0.0, 0.5, above_m));
+    float line_m = max(0.05, 1.5 * fwidth(depth_m));
+    c = mix(c, kFoam, 0.85 * (1.0 - smoothstep(0.0, line_m, abs(depth_m))));
+    // under water the hull fades into the sea's colour with depth (e-folding 1.2 m)
+    float murk = under ? 1.0 - exp(-depth_m / 2.0) : 0.0;
+    if (under) c = mix(mix(c, kUnderwater, 0.35), kUnderwater, murk);
+    alpha = 0.9 * (1.0 - murk);
+  } else if (under) {
+    // the submerged part of the load: tinted the sea's colour, and seen through the
+    // surface (the underwater pass blends it over the opaque sea)
+    c = mix(c, kUnderwater, 0.55);
+  }
+  frag = vec4(Haze(c, distance_m, u_fog_density), u_underwater_pass == 1 ? alpha : 1.0);
 }
 )";
 
@@ -94,7 +125,7 @@ void main() {
   vec3 body = a_colour * (0.25 + 0.75 * diffuse) * (1.0 + 0.15 * clamp(a_position.z, -1.5, 1.5));
   vec3 r = reflect(-to_eye, n);
   float fresnel = 0.04 + 0.96 * pow(1.0 - max(dot(n, to_eye), 0.0), 5.0);
-  vec3 c = mix(body, Sky(vec3(r.xy, abs(r.z))), clamp(fresnel, 0.0, 0.6));
+  vec3 c = mix(body, Sky(vec3(r.xy, abs(r.z))), clamp(fresnel, 0.0, 0.9));
   c += vec3(1.0, 0.95, 0.85) * 0.7 * pow(max(dot(r, u_sun), 0.0), 120.0);
   v_colour = Haze(c, distance_m, u_fog_density);
   gl_Position = u_view_proj * vec4(a_position, 1.0);
