@@ -359,6 +359,8 @@ void FrameRenderer::Draw(const SceneSnapshot& scene, const SeaSurface& sea) {
   r.rgb_current = false;
 }
 
+Vec3d SunDirection() { return {kSunDirection.x(), kSunDirection.y(), kSunDirection.z()}; }
+
 const std::vector<uint8_t>& FrameRenderer::rgba() const { return impl_->osmesa_rgba; }
 
 const std::vector<uint8_t>& FrameRenderer::rgb() const {

@@ -55,6 +55,10 @@ class FrameRenderer {
   std::unique_ptr<Impl> impl_;
 };
 
+/// The unit vector towards the sun, world frame (40 degrees up, from the bow quarter of a
+/// hull heading east): what the lighting and the shadow map use.
+Vec3d SunDirection();
+
 /// Writes top-down RGB pixels as a PNG (libpng). False (and *error) on failure.
 bool WriteRgbPng(const std::string& path, const uint8_t* rgb, int width, int height, std::string* error = nullptr);
 
