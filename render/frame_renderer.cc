@@ -15,7 +15,6 @@
 #include "render/sea_grid.h"
 #include "render/sea_patch.h"
 #include "render/shaders.h"
-#include "render/shadow_map.h"
 
 namespace heavesim::render {
 
@@ -23,11 +22,10 @@ namespace {
 
 const Eigen::Vector3f kSunDirection = UnitOr(Eigen::Vector3f{0.55f, 0.45f, 0.60f});  // 40 degrees up, from the bow quarter
 const Eigen::Vector3f kRopeColour{0.12f, 0.12f, 0.13f};
-constexpr int kShadowMapPx = 512;           // ~13 cm a texel over the Case 1 scene
-constexpr double kSeaPatchSpacing_m = 2.0;  // the hull's sea patch: a texel every 2 m
+constexpr double kSeaPatchSpacing_m = 4.0;  // the hull's sea patch: a texel every 4 m (the sea mesh: 2.5 m)
 constexpr double kSeaPatchMargin_m = 3.0;   // beyond the hull's half-diagonal (roll, pitch)
-// texture units of the mesh and sea programs
-constexpr int kShadowUnit = 0, kSeaPatchUnit = 1;
+constexpr int kSeaPatchUnit = 1;            // the texture unit of the mesh program's sea patch
+constexpr int kMaxShadowCasters = 3;        // as kMaxCasters of shaders.h
 
 // the OSMesa context; declared first in Impl so that it outlives every GL object
 struct Context {
@@ -59,7 +57,6 @@ struct FrameRenderer::Impl {
   GpuMesh hull, pedestal, boom, hook, payload, cylinder;
   PartDims dims;
   std::unique_ptr<SeaGrid> sea;
-  std::unique_ptr<ShadowMap> shadow;
   std::unique_ptr<SeaPatch> sea_patch;
   Eigen::Vector3f hull_centre_in_mesh_m = Eigen::Vector3f::Zero();  // of its bounding box
   float hull_half_diagonal_m = 0;                                    // horizontal, of its bounding box
@@ -76,7 +73,6 @@ struct FrameRenderer::Impl {
     if (!context.ctx) return;
     OSMesaMakeCurrent(context.ctx, osmesa_rgba.data(), GL_UNSIGNED_BYTE, w, h);
     sea.reset();
-    shadow.reset();
     sea_patch.reset();
     hull = GpuMesh(), pedestal = GpuMesh(), boom = GpuMesh(), hook = GpuMesh(), payload = GpuMesh();
     cylinder = GpuMesh();
@@ -118,23 +114,28 @@ struct FrameRenderer::Impl {
     glUniform3f(glGetUniformLocation(program, "u_eye"), camera.eye_m.x(), camera.eye_m.y(), camera.eye_m.z());
     const double haze = settings.haze_distance_m;
     glUniform1f(glGetUniformLocation(program, "u_fog_density"), haze > 0 ? float(1.0 / haze) : 0.0f);
-    const GLint to_shadow_at = glGetUniformLocation(program, "u_world_to_shadow");
-    if (to_shadow_at >= 0) glUniformMatrix4fv(to_shadow_at, 1, GL_FALSE, shadow->world_to_map().data());
   }
 
-  // the sun's view of every part: their shadows on each other (the deck takes the crane's
-  // and the load's). The sea takes none: what the eye sees of water is mostly the sky's
-  // reflection, which a shadow does not dim, and a per-pixel lookup over the sea would
-  // cost about as much as the rest of the look together
-  void DrawShadowMap(const std::vector<PartInstance>& parts, const Eigen::Vector3f& hull_centre_m,
-                     const SceneSnapshot& scene) {
-    // a sphere around the hull, the boom tip and the load
-    const float radius_m = std::max({hull_half_diagonal_m + 1.0f,
-                                     (ToVector3f(scene.boom_tip_m) - hull_centre_m).norm() + 2.0f,
-                                     (ToVector3f(scene.load_position_m) - hull_centre_m).norm() + 3.0f});
-    shadow->Begin(kSunDirection, hull_centre_m, radius_m);
-    for (const PartInstance& p : parts) shadow->Draw(p.model, MeshOf(p.part));
-    shadow->End(samples ? fbo : 0, w, h);
+  // the capsules that cast the sun's shadows (on the meshes: the sea takes none, what the
+  // eye sees of water being mostly the sky's reflection, which a shadow does not dim);
+  // returns the index of each part's own capsule, -1 for none
+  std::vector<int> SetShadowCasters(const std::vector<PartInstance>& parts) {
+    const std::vector<ShadowCaster> casters = ShadowCasters(parts, settings, dims);
+    const int count = std::min(int(casters.size()), kMaxShadowCasters);
+    float a[4 * kMaxShadowCasters] = {0}, b[3 * kMaxShadowCasters] = {0};
+    for (int k = count; k < kMaxShadowCasters; ++k) a[4 * k + 3] = -1e6f;  // empty: casts nothing
+    for (int k = 0; k < count; ++k) {
+      const ShadowCaster& c = casters[k];
+      a[4 * k] = c.a_m.x(), a[4 * k + 1] = c.a_m.y(), a[4 * k + 2] = c.a_m.z(), a[4 * k + 3] = c.radius_m;
+      b[3 * k] = c.b_m.x(), b[3 * k + 1] = c.b_m.y(), b[3 * k + 2] = c.b_m.z();
+    }
+    glUniform4fv(glGetUniformLocation(mesh_program, "u_caster_a"), kMaxShadowCasters, a);
+    glUniform3fv(glGetUniformLocation(mesh_program, "u_caster_b"), kMaxShadowCasters, b);
+    std::vector<int> self(parts.size(), -1);
+    for (std::size_t i = 0; i < parts.size(); ++i)
+      for (int k = 0; k < count; ++k)
+        if (casters[k].part == parts[i].part) self[i] = k;
+    return self;
   }
 };
 
@@ -177,7 +178,6 @@ FrameRenderer::FrameRenderer(const RenderSettings& settings) : impl_(std::make_u
   r.mesh_program = BuildProgram(kMeshVertex, kMeshFragment, "mesh");
   r.sea_program = BuildProgram(kSeaVertex, kColourFragment, "sea");
   glUseProgram(r.mesh_program);
-  glUniform1i(glGetUniformLocation(r.mesh_program, "u_shadow_map"), kShadowUnit);
   glUniform1i(glGetUniformLocation(r.mesh_program, "u_sea_patch"), kSeaPatchUnit);
   glUseProgram(0);
   r.sky_program = BuildProgram(kSkyVertex, kSkyFragment, "sky");
@@ -228,6 +228,9 @@ FrameRenderer::FrameRenderer(const RenderSettings& settings) : impl_(std::make_u
   const CpuMesh cylinder = MakeUnitCylinderX(10, kRopeColour);
   r.dims.boom_foot_z_m = pedestal.max_m.z();
   r.dims.hook_depth_m = -hook.min_m.z();
+  r.dims.pedestal_lo_m = pedestal.min_m;
+  r.dims.pedestal_hi_m = pedestal.max_m;
+  r.dims.boom_radius_m = 0.5f * std::min(boom.max_m.y() - boom.min_m.y(), boom.max_m.z() - boom.min_m.z());
   r.hull = GpuMesh(hull), r.pedestal = GpuMesh(pedestal), r.boom = GpuMesh(boom);
   r.hook = GpuMesh(hook), r.payload = GpuMesh(payload), r.cylinder = GpuMesh(cylinder);
   const std::size_t vertices = hull.vertices.size() + pedestal.vertices.size() + boom.vertices.size() +
@@ -235,7 +238,6 @@ FrameRenderer::FrameRenderer(const RenderSettings& settings) : impl_(std::make_u
   r.mesh_triangles = static_cast<int>(vertices / 3);
   r.sea = std::make_unique<SeaGrid>(settings.sea_cells, settings.sea_radius_m, settings.sea_threads,
                                     settings.sea_height_bound_m);
-  r.shadow = std::make_unique<ShadowMap>(kShadowMapPx);
   // the hull's sea patch covers its horizontal bounding box in any heading
   r.hull_centre_in_mesh_m = 0.5f * (hull.min_m + hull.max_m);
   r.hull_half_diagonal_m = 0.5f * (hull.max_m - hull.min_m).head<2>().norm();
@@ -255,10 +257,7 @@ void FrameRenderer::Draw(const SceneSnapshot& scene, const SeaSurface& sea) {
   glDisable(GL_CULL_FACE);
   const std::vector<PartInstance> parts = LayoutScene(scene, r.settings, r.dims, camera);
   const Eigen::Vector3f hull_centre_m = TransformPoint(parts.front().model, r.hull_centre_in_mesh_m);
-  r.DrawShadowMap(parts, hull_centre_m, scene);
   r.sea_patch->Update(sea, hull_centre_m.x(), hull_centre_m.y(), r.hull_half_diagonal_m + kSeaPatchMargin_m);
-  glActiveTexture(GL_TEXTURE0 + kShadowUnit);
-  glBindTexture(GL_TEXTURE_2D, r.shadow->texture());
   glActiveTexture(GL_TEXTURE0 + kSeaPatchUnit);
   glBindTexture(GL_TEXTURE_2D, r.sea_patch->texture());
   glActiveTexture(GL_TEXTURE0);
@@ -279,12 +278,21 @@ void FrameRenderer::Draw(const SceneSnapshot& scene, const SeaSurface& sea) {
   const Eigen::Vector4f rect = r.sea_patch->rect();
   glUniform4f(glGetUniformLocation(r.mesh_program, "u_sea_rect"), rect.x(), rect.y(), rect.z(), rect.w());
   auto wettable = [](Part part) { return part == Part::kPayload || part == Part::kHook; };
+  const std::vector<int> own_caster = r.SetShadowCasters(parts);
+  const GLint self_at = glGetUniformLocation(r.mesh_program, "u_self_caster");
   glUniform1i(pass_at, 0);
-  for (const PartInstance& p : parts) {
+  for (std::size_t i = 0; i < parts.size(); ++i) {
+    const PartInstance& p = parts[i];
+    glUniform1i(self_at, own_caster[i]);
     glUniform1i(local_at, p.part == Part::kHull);
     glUniform1f(waterline_at, wettable(p.part) ? waterline : -1e30f);
     r.SetModel(p.model);
+    // the hull is closed and wound outwards (its palette tells deck from bottom by the
+    // winding): its back faces are hidden, and culling them saves shading its keel
+    // under the deck
+    if (p.part == Part::kHull) glEnable(GL_CULL_FACE);
     r.MeshOf(p.part).Draw();
+    glDisable(GL_CULL_FACE);
   }
   r.sea->Update(sea, scene.hull_position_m.x, scene.hull_position_m.y, r.view_proj);
   // the sea marks the pixels it shows (stencil 1): the underwater pass draws there only
@@ -330,12 +338,17 @@ void FrameRenderer::Draw(const SceneSnapshot& scene, const SeaSurface& sea) {
     glStencilMask(0x00);
     glEnable(GL_BLEND);
     glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
-    for (const PartInstance& p : parts) {
+    for (std::size_t i = 0; i < parts.size(); ++i) {
+      const PartInstance& p = parts[i];
       if (p.part != Part::kHull && !(p.part == Part::kPayload && load_wet)) continue;
+      glUniform1i(self_at, own_caster[i]);
       glUniform1i(local_at, p.part == Part::kHull);
       glUniform1f(waterline_at, waterline);
       r.SetModel(p.model);
+      // the hull's faces towards the eye only: one layer of it seen through the sea
+      if (p.part == Part::kHull) glEnable(GL_CULL_FACE);
       r.MeshOf(p.part).Draw();
+      glDisable(GL_CULL_FACE);
     }
     glDisable(GL_BLEND);
     glDisable(GL_STENCIL_TEST);

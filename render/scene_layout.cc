@@ -74,4 +74,27 @@ std::vector<PartInstance> LayoutScene(const SceneSnapshot& s, const RenderSettin
   return parts;
 }
 
+std::vector<ShadowCaster> ShadowCasters(const std::vector<PartInstance>& parts, const RenderSettings& settings,
+                                        const PartDims& dims) {
+  std::vector<ShadowCaster> casters;
+  for (const PartInstance& p : parts) {
+    if (p.part == Part::kPedestal) {
+      const Eigen::Vector3f lo = dims.pedestal_lo_m, hi = dims.pedestal_hi_m;
+      const float r = 0.5f * std::min(hi.x() - lo.x(), hi.y() - lo.y());
+      const float cx = 0.5f * (lo.x() + hi.x()), cy = 0.5f * (lo.y() + hi.y());
+      casters.push_back({p.part, TransformPoint(p.model, {cx, cy, lo.z()}),
+                         TransformPoint(p.model, {cx, cy, std::max(lo.z(), hi.z() - r)}), r});
+    } else if (p.part == Part::kBoom) {
+      casters.push_back({p.part, TransformPoint(p.model, {0, 0, 0}), TransformPoint(p.model, {1, 0, 0}), dims.boom_radius_m});
+    } else if (p.part == Part::kPayload) {
+      // the unit cube scaled to the payload's size: upright through its centre
+      const Vec3d& size = settings.payload_size_m;
+      const float r = 0.5f * float(std::max(size.x, size.y));
+      const float half = std::max(0.0f, 0.5f * float(size.z) - r) / float(size.z);  // in the unit cube
+      casters.push_back({p.part, TransformPoint(p.model, {0, 0, -half}), TransformPoint(p.model, {0, 0, half}), r});
+    }
+  }
+  return casters;
+}
+
 }  // namespace heavesim::render

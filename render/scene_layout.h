@@ -29,9 +29,25 @@ struct PartInstance {
 struct PartDims {
   float boom_foot_z_m = 8.0f;  // top of the pedestal mesh, above its foot
   float hook_depth_m = 2.0f;   // rope end (hook origin) to the hook's lowest point
+  Eigen::Vector3f pedestal_lo_m{-1.5f, -1.5f, 0.0f}, pedestal_hi_m{1.5f, 1.5f, 8.0f};  // its bounding box
+  float boom_radius_m = 0.6f;  // half the smaller side of the boom mesh's section
 };
 
 std::vector<PartInstance> LayoutScene(const SceneSnapshot& scene, const RenderSettings& settings, const PartDims& dims,
                                       const Camera& camera);
+
+/// A capsule standing in for a part in the sun's shadow test: the points within radius_m
+/// of the segment a-b.
+struct ShadowCaster {
+  Part part;
+  Eigen::Vector3f a_m, b_m;
+  float radius_m;
+};
+
+/// The pedestal (its bounding box's smaller half-width, foot to top), the boom (its
+/// section, foot to tip) and the load (upright, half its larger horizontal side), from
+/// the laid-out parts. The hull casts none: convex, it shades itself by its normals alone.
+std::vector<ShadowCaster> ShadowCasters(const std::vector<PartInstance>& parts, const RenderSettings& settings,
+                                        const PartDims& dims);
 
 }  // namespace heavesim::render

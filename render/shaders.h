@@ -29,17 +29,14 @@ layout(location = 2) in vec3 a_colour;
 uniform mat4 u_model;
 uniform mat4 u_view_proj;
 uniform mat3 u_normal_matrix;
-uniform mat4 u_world_to_shadow;
 out vec3 v_world;
 out vec3 v_normal;
 out vec3 v_colour;
-out vec3 v_shadow;
 void main() {
   vec4 w = u_model * vec4(a_position, 1.0);
   v_world = w.xyz;
   v_normal = u_normal_matrix * a_normal;
   v_colour = a_colour;
-  v_shadow = (u_world_to_shadow * w).xyz;  // orthographic: linear across the triangle
   gl_Position = u_view_proj * w;
 }
 )";
@@ -48,7 +45,6 @@ inline constexpr const char* kMeshFragment = "#version 330 core\n" HEAVESIM_SKY_
 in vec3 v_world;
 in vec3 v_normal;
 in vec3 v_colour;
-in vec3 v_shadow;
 uniform vec3 u_sun;          // unit vector towards the sun
 uniform vec3 u_eye;
 uniform float u_fog_density; // 1 / haze distance, 1/m
@@ -56,11 +52,35 @@ uniform float u_waterline_z; // the sea over the load; fragments below it are un
 uniform int u_sea_local;     // 1: the sea under each fragment from u_sea_patch (the hull)
 uniform sampler2D u_sea_patch;
 uniform vec4 u_sea_rect;     // x0, y0, 1 / side, 1 / side of u_sea_patch
-uniform sampler2DShadow u_shadow_map;
 uniform int u_underwater_pass; // 1: only the submerged fragments, seen through the sea
+// the shadow casters: capsules (segment a-b, radius in a.w), and the one this part is
+const int kMaxCasters = 3;
+uniform vec4 u_caster_a[kMaxCasters];
+uniform vec3 u_caster_b[kMaxCasters];
+uniform int u_self_caster;
 out vec4 frag;
 const vec3 kUnderwater = vec3(0.05, 0.32, 0.36);
 const vec3 kFoam = vec3(0.86, 0.91, 0.93);
+// the sun's light at p past the casters (1: lit, 0: in shadow): the distance from the ray
+// towards the sun to each capsule's segment (closest points by two alternating
+// projections), a soft edge of the sun's half-degree penumbra plus 5 cm
+float Sunlit(vec3 p) {
+  float lit = 1.0;
+  for (int k = 0; k < kMaxCasters; ++k) {  // a constant count: unrolled
+    vec3 a = u_caster_a[k].xyz, d = u_caster_b[k] - a;
+    float dd = max(dot(d, d), 1e-6);
+    float t = max(dot(a - p, u_sun), 0.0);
+    float u = clamp(dot(p + t * u_sun - a, d) / dd, 0.0, 1.0);
+    t = max(dot(a + u * d - p, u_sun), 0.0);
+    u = clamp(dot(p + t * u_sun - a, d) / dd, 0.0, 1.0);
+    t = max(dot(a + u * d - p, u_sun), 0.0);
+    float miss_m = length(p + t * u_sun - a - u * d) - u_caster_a[k].w;
+    float edge_m = 0.05 + 0.0047 * t;
+    // an unused slot has radius -1e6: never in its shadow; nor in the part's own
+    lit *= k == u_self_caster ? 1.0 : smoothstep(-edge_m, edge_m, miss_m);
+  }
+  return lit;
+}
 void main() {
   float sea_z = u_sea_local == 1 ? texture(u_sea_patch, (v_world.xy - u_sea_rect.xy) * u_sea_rect.zw).r
                                  : u_waterline_z;
@@ -71,11 +91,8 @@ void main() {
   vec3 to_eye = u_eye - v_world;
   float distance_m = length(to_eye);
   to_eye /= distance_m;
-  // seen through the sea, the faces towards the eye only: one layer of a closed hull
-  if (u_underwater_pass == 1 && dot(n, to_eye) < 0.0) discard;
   if (dot(n, to_eye) < 0.0) n = -n;  // two-sided: the inside of open meshes
-  // the sun's light where the shadow map sees this fragment (1: lit, 0: in shadow)
-  float sunlit = texture(u_shadow_map, v_shadow);
+  float sunlit = Sunlit(v_world);
   float diffuse = max(dot(n, u_sun), 0.0) * sunlit;
   vec3 c = v_colour * (0.40 + 0.18 * n.z + 0.72 * diffuse);
   // a soft highlight: (r.s)^16 by squaring

@@ -3,13 +3,11 @@
 // depend on their own snapshot only. Oracles: the camera's projection of points whose
 // place follows from the geometry (the pose, the sun's direction), and the same frame
 // drawn again.
-#include "render/shadow_map.h"
+#include "render/frame_renderer.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
-
-#include "render/frame_renderer.h"
 
 namespace heavesim::render {
 namespace {
@@ -52,7 +50,7 @@ RenderSettings Settings() {
   return r;
 }
 
-TEST(ShadowMap, ThePedestalShadowsTheDeckWhereTheSunProjectsIt) {
+TEST(FrameLook, ThePedestalShadowsTheDeckWhereTheSunProjectsIt) {
   FrameRenderer renderer(Settings());
   renderer.Draw(CalmPose(), FlatSea);
   // a point on the pedestal's axis 3 m above the deck (z = 3) falls on the deck along the
@@ -77,7 +75,7 @@ TEST(ShadowMap, ThePedestalShadowsTheDeckWhereTheSunProjectsIt) {
   EXPECT_GT(unshaded.sum(), in_shade.sum() + 60) << unshaded.r << "," << unshaded.g << "," << unshaded.b;
 }
 
-TEST(ShadowMap, TheHullBelowTheWaterlineDiffersFromAboveIt) {
+TEST(FrameLook, TheHullBelowTheWaterlineDiffersFromAboveIt) {
   // the side camera looks at the bow (x = +20 m) from ahead: above the 2 m draft the
   // bow's red, below it the hull seen through the sea, darker and bluer, fading with depth
   FrameRenderer renderer(Settings());
@@ -113,8 +111,8 @@ TEST(ShadowMap, TheHullBelowTheWaterlineDiffersFromAboveIt) {
   EXPECT_GT(lifted_point.r, lifted_point.b + 50) << lifted_point.r << "," << lifted_point.g << "," << lifted_point.b;
 }
 
-TEST(ShadowMap, AFrameDependsOnItsOwnSnapshotOnly) {
-  // the shadow map and the sea patch are redrawn every frame: a frame drawn after another
+TEST(FrameLook, AFrameDependsOnItsOwnSnapshotOnly) {
+  // the shadow casters and the sea patch are set anew every frame: a frame drawn after another
   // pose is byte for byte the frame of a fresh renderer, from every camera
   auto swell = [](double x, double y) { return 0.9 * std::cos(0.07 * x + 0.02 * y) + 0.3 * std::sin(0.21 * y); };
   for (const char* camera : {"side", "overview", "follow-load"}) {
