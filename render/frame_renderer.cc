@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 #include "common/shared_module.h"
 #include "render/camera.h"
@@ -52,7 +53,9 @@ struct FrameRenderer::Impl {
   std::vector<uint8_t> rgb;  // the frame without alpha, made by rgb() once per frame
   bool rgb_current = false;
   GLuint fbo = 0, colour_rb = 0, depth_rb = 0, sky_vao = 0;
-  GLuint mesh_program = 0, sea_program = 0, sky_program = 0;
+  // the mesh programs (shaders.h, kMeshFragmentBody): the other parts, the hull, the hull
+  // under water
+  GLuint mesh_program = 0, hull_program = 0, hull_underwater_program = 0, sea_program = 0, sky_program = 0;
   int samples = 0;
   GpuMesh hull, pedestal, boom, hook, payload, cylinder;
   PartDims dims;
@@ -81,6 +84,8 @@ struct FrameRenderer::Impl {
     if (depth_rb) glDeleteRenderbuffers(1, &depth_rb);
     if (sky_vao) glDeleteVertexArrays(1, &sky_vao);
     if (mesh_program) glDeleteProgram(mesh_program);
+    if (hull_program) glDeleteProgram(hull_program);
+    if (hull_underwater_program) glDeleteProgram(hull_underwater_program);
     if (sky_program) glDeleteProgram(sky_program);
     if (sea_program) glDeleteProgram(sea_program);
   }
@@ -98,12 +103,12 @@ struct FrameRenderer::Impl {
     return cylinder;  // ropes and slings: the unit cylinder, stretched
   }
 
-  // the per-part uniforms of the mesh program
-  void SetModel(const Eigen::Matrix4f& model) {
+  // the per-part uniforms of a mesh program
+  static void SetModel(GLuint program, const Eigen::Matrix4f& model) {
     float normal_matrix[9];
     NormalMatrix(model, normal_matrix);
-    glUniformMatrix4fv(glGetUniformLocation(mesh_program, "u_model"), 1, GL_FALSE, model.data());
-    glUniformMatrix3fv(glGetUniformLocation(mesh_program, "u_normal_matrix"), 1, GL_FALSE, normal_matrix);
+    glUniformMatrix4fv(glGetUniformLocation(program, "u_model"), 1, GL_FALSE, model.data());
+    glUniformMatrix3fv(glGetUniformLocation(program, "u_normal_matrix"), 1, GL_FALSE, normal_matrix);
   }
 
   // the uniforms the mesh and sea programs share
@@ -116,26 +121,33 @@ struct FrameRenderer::Impl {
     glUniform1f(glGetUniformLocation(program, "u_fog_density"), haze > 0 ? float(1.0 / haze) : 0.0f);
   }
 
-  // the capsules that cast the sun's shadows (on the meshes: the sea takes none, what the
-  // eye sees of water being mostly the sky's reflection, which a shadow does not dim);
-  // returns the index of each part's own capsule, -1 for none
-  std::vector<int> SetShadowCasters(const std::vector<PartInstance>& parts) {
+  // the capsules that cast the sun's shadows, into the hull program (the deck takes the
+  // crane's and the load's shadows; the sea takes none: what the eye sees of water is
+  // mostly the sky's reflection, which a shadow does not dim)
+  void SetShadowCasters(const std::vector<PartInstance>& parts) {
     const std::vector<ShadowCaster> casters = ShadowCasters(parts, settings, dims);
     const int count = std::min(int(casters.size()), kMaxShadowCasters);
-    float a[4 * kMaxShadowCasters] = {0}, b[3 * kMaxShadowCasters] = {0};
+    float a[4 * kMaxShadowCasters] = {0}, d[4 * kMaxShadowCasters] = {0}, inv[kMaxShadowCasters] = {0};
     for (int k = count; k < kMaxShadowCasters; ++k) a[4 * k + 3] = -1e6f;  // empty: casts nothing
     for (int k = 0; k < count; ++k) {
+      // what the shader's closest points need of the segment and the sun, once a frame
       const ShadowCaster& c = casters[k];
+      const Eigen::Vector3f along = c.b_m - c.a_m;
+      const float sun_along = kSunDirection.dot(along), den = along.squaredNorm() - sun_along * sun_along;
       a[4 * k] = c.a_m.x(), a[4 * k + 1] = c.a_m.y(), a[4 * k + 2] = c.a_m.z(), a[4 * k + 3] = c.radius_m;
-      b[3 * k] = c.b_m.x(), b[3 * k + 1] = c.b_m.y(), b[3 * k + 2] = c.b_m.z();
+      d[4 * k] = along.x(), d[4 * k + 1] = along.y(), d[4 * k + 2] = along.z(), d[4 * k + 3] = sun_along;
+      inv[k] = den > 1e-6f ? 1.0f / den : 0.0f;
     }
-    glUniform4fv(glGetUniformLocation(mesh_program, "u_caster_a"), kMaxShadowCasters, a);
-    glUniform3fv(glGetUniformLocation(mesh_program, "u_caster_b"), kMaxShadowCasters, b);
-    std::vector<int> self(parts.size(), -1);
-    for (std::size_t i = 0; i < parts.size(); ++i)
-      for (int k = 0; k < count; ++k)
-        if (casters[k].part == parts[i].part) self[i] = k;
-    return self;
+    glUniform4fv(glGetUniformLocation(hull_program, "u_caster_a"), kMaxShadowCasters, a);
+    glUniform4fv(glGetUniformLocation(hull_program, "u_caster_d"), kMaxShadowCasters, d);
+    glUniform1fv(glGetUniformLocation(hull_program, "u_caster_inv"), kMaxShadowCasters, inv);
+  }
+
+  // the hull's uniforms of the waterline, in the program in use
+  void SetSeaPatch(GLuint program) {
+    const Eigen::Vector4f rect = sea_patch->rect();
+    glUniform1i(glGetUniformLocation(program, "u_sea_patch"), kSeaPatchUnit);
+    glUniform4f(glGetUniformLocation(program, "u_sea_rect"), rect.x(), rect.y(), rect.z(), rect.w());
   }
 };
 
@@ -175,11 +187,12 @@ FrameRenderer::FrameRenderer(const RenderSettings& settings) : impl_(std::make_u
   r.rgb.assign(static_cast<std::size_t>(r.w) * r.h * 3, 0);
   r.MakeCurrent();
 
-  r.mesh_program = BuildProgram(kMeshVertex, kMeshFragment, "mesh");
+  auto fragment = [](const char* defines) { return std::string("#version 330 core\n") + defines + kMeshFragmentBody; };
+  r.mesh_program = BuildProgram(kMeshVertex, fragment("#define HULL 0\n#define SHADOWS 0\n").c_str(), "mesh");
+  r.hull_program = BuildProgram(kMeshVertex, fragment("#define HULL 1\n#define SHADOWS 1\n").c_str(), "hull");
+  r.hull_underwater_program =
+      BuildProgram(kMeshVertex, fragment("#define HULL 1\n#define SHADOWS 0\n").c_str(), "hull under water");
   r.sea_program = BuildProgram(kSeaVertex, kColourFragment, "sea");
-  glUseProgram(r.mesh_program);
-  glUniform1i(glGetUniformLocation(r.mesh_program, "u_sea_patch"), kSeaPatchUnit);
-  glUseProgram(0);
   r.sky_program = BuildProgram(kSkyVertex, kSkyFragment, "sky");
   glGenVertexArrays(1, &r.sky_vao);
 
@@ -269,30 +282,29 @@ void FrameRenderer::Draw(const SceneSnapshot& scene, const SeaSurface& sea) {
   // the lit meshes, then the sea (the hull hides part of it), then the sky where neither is
   glEnable(GL_DEPTH_TEST);
   glDepthMask(GL_TRUE);
+  // the hull: closed and wound outwards (its palette tells deck from bottom by the
+  // winding), so its back faces are hidden, and culling them saves shading its keel
+  // under its deck
+  r.SetLighting(r.hull_program, camera);
+  r.SetSeaPatch(r.hull_program);
+  r.SetShadowCasters(parts);
+  glUniform1i(glGetUniformLocation(r.hull_program, "u_underwater_pass"), 0);
+  Impl::SetModel(r.hull_program, parts.front().model);
+  glEnable(GL_CULL_FACE);
+  r.hull.Draw();
+  glDisable(GL_CULL_FACE);
+  // the rest; the water over the load's centre: the load and its hook are tinted below it
   r.SetLighting(r.mesh_program, camera);
-  // the water over the load's centre: the load and its hook are tinted below it
   const float waterline = float(sea(scene.load_position_m.x, scene.load_position_m.y));
   const GLint waterline_at = glGetUniformLocation(r.mesh_program, "u_waterline_z");
   const GLint pass_at = glGetUniformLocation(r.mesh_program, "u_underwater_pass");
-  const GLint local_at = glGetUniformLocation(r.mesh_program, "u_sea_local");
-  const Eigen::Vector4f rect = r.sea_patch->rect();
-  glUniform4f(glGetUniformLocation(r.mesh_program, "u_sea_rect"), rect.x(), rect.y(), rect.z(), rect.w());
   auto wettable = [](Part part) { return part == Part::kPayload || part == Part::kHook; };
-  const std::vector<int> own_caster = r.SetShadowCasters(parts);
-  const GLint self_at = glGetUniformLocation(r.mesh_program, "u_self_caster");
   glUniform1i(pass_at, 0);
-  for (std::size_t i = 0; i < parts.size(); ++i) {
-    const PartInstance& p = parts[i];
-    glUniform1i(self_at, own_caster[i]);
-    glUniform1i(local_at, p.part == Part::kHull);
+  for (const PartInstance& p : parts) {
+    if (p.part == Part::kHull) continue;
     glUniform1f(waterline_at, wettable(p.part) ? waterline : -1e30f);
-    r.SetModel(p.model);
-    // the hull is closed and wound outwards (its palette tells deck from bottom by the
-    // winding): its back faces are hidden, and culling them saves shading its keel
-    // under the deck
-    if (p.part == Part::kHull) glEnable(GL_CULL_FACE);
+    Impl::SetModel(r.mesh_program, p.model);
     r.MeshOf(p.part).Draw();
-    glDisable(GL_CULL_FACE);
   }
   r.sea->Update(sea, scene.hull_position_m.x, scene.hull_position_m.y, r.view_proj);
   // the sea marks the pixels it shows (stencil 1): the underwater pass draws there only
@@ -328,8 +340,6 @@ void FrameRenderer::Draw(const SceneSnapshot& scene, const SeaSurface& sea) {
   // load seen entering the water
   const bool load_wet = scene.load_position_m.z - 0.5 * r.settings.payload_size_m.z < waterline;
   {
-    r.SetLighting(r.mesh_program, camera);
-    glUniform1i(pass_at, 1);
     glDepthFunc(GL_GREATER);
     glDepthMask(GL_FALSE);
     // stencil read, not written: llvmpipe then tests depth before it shades
@@ -338,17 +348,23 @@ void FrameRenderer::Draw(const SceneSnapshot& scene, const SeaSurface& sea) {
     glStencilMask(0x00);
     glEnable(GL_BLEND);
     glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
-    for (std::size_t i = 0; i < parts.size(); ++i) {
-      const PartInstance& p = parts[i];
-      if (p.part != Part::kHull && !(p.part == Part::kPayload && load_wet)) continue;
-      glUniform1i(self_at, own_caster[i]);
-      glUniform1i(local_at, p.part == Part::kHull);
+    // the hull's faces towards the eye only: one layer of it seen through the sea
+    r.SetLighting(r.hull_underwater_program, camera);
+    r.SetSeaPatch(r.hull_underwater_program);
+    glUniform1i(glGetUniformLocation(r.hull_underwater_program, "u_underwater_pass"), 1);
+    Impl::SetModel(r.hull_underwater_program, parts.front().model);
+    glEnable(GL_CULL_FACE);
+    r.hull.Draw();
+    glDisable(GL_CULL_FACE);
+    if (load_wet) {
+      r.SetLighting(r.mesh_program, camera);
+      glUniform1i(pass_at, 1);
       glUniform1f(waterline_at, waterline);
-      r.SetModel(p.model);
-      // the hull's faces towards the eye only: one layer of it seen through the sea
-      if (p.part == Part::kHull) glEnable(GL_CULL_FACE);
-      r.MeshOf(p.part).Draw();
-      glDisable(GL_CULL_FACE);
+      for (const PartInstance& p : parts) {
+        if (p.part != Part::kPayload) continue;
+        Impl::SetModel(r.mesh_program, p.model);
+        r.MeshOf(p.part).Draw();
+      }
     }
     glDisable(GL_BLEND);
     glDisable(GL_STENCIL_TEST);

@@ -41,7 +41,12 @@ void main() {
 }
 )";
 
-inline constexpr const char* kMeshFragment = "#version 330 core\n" HEAVESIM_SKY_GLSL R"(
+// The mesh fragment shader after its "#version" and these defines: HULL 1 for the hull
+// (the waterline from the sea patch, the sides' shading), SHADOWS 1 for the casters'
+// shadows (the hull above water: the deck takes the crane's and the load's). Three
+// programs (other parts; the hull; the hull under water) rather than branches on
+// uniforms: llvmpipe runs both sides of a branch.
+inline constexpr const char* kMeshFragmentBody = HEAVESIM_SKY_GLSL R"(
 in vec3 v_world;
 in vec3 v_normal;
 in vec3 v_colour;
@@ -49,41 +54,40 @@ uniform vec3 u_sun;          // unit vector towards the sun
 uniform vec3 u_eye;
 uniform float u_fog_density; // 1 / haze distance, 1/m
 uniform float u_waterline_z; // the sea over the load; fragments below it are under water
-uniform int u_sea_local;     // 1: the sea under each fragment from u_sea_patch (the hull)
-uniform sampler2D u_sea_patch;
+uniform sampler2D u_sea_patch; // HULL: the sea under the hull
 uniform vec4 u_sea_rect;     // x0, y0, 1 / side, 1 / side of u_sea_patch
 uniform int u_underwater_pass; // 1: only the submerged fragments, seen through the sea
-// the shadow casters: capsules (segment a-b, radius in a.w), and the one this part is
+// the shadow casters: capsules from a along d, radius in a.w; per caster the sun's part
+// of d (d.w = s.d) and 1 / (d.d - (s.d)^2) (0 when d runs along the sun), set per frame
 const int kMaxCasters = 3;
 uniform vec4 u_caster_a[kMaxCasters];
-uniform vec3 u_caster_b[kMaxCasters];
-uniform int u_self_caster;
+uniform vec4 u_caster_d[kMaxCasters];
+uniform float u_caster_inv[kMaxCasters];
 out vec4 frag;
 const vec3 kUnderwater = vec3(0.05, 0.32, 0.36);
 const vec3 kFoam = vec3(0.86, 0.91, 0.93);
 // the sun's light at p past the casters (1: lit, 0: in shadow): the distance from the ray
-// towards the sun to each capsule's segment (closest points by two alternating
-// projections), a soft edge of the sun's half-degree penumbra plus 5 cm
+// p + t s (t >= 0, s towards the sun) to each capsule's segment a + u d (u in [0, 1]) at
+// the lines' closest points, clamped; a soft edge of the sun's half-degree penumbra plus 5 cm
 float Sunlit(vec3 p) {
   float lit = 1.0;
   for (int k = 0; k < kMaxCasters; ++k) {  // a constant count: unrolled
-    vec3 a = u_caster_a[k].xyz, d = u_caster_b[k] - a;
-    float dd = max(dot(d, d), 1e-6);
-    float t = max(dot(a - p, u_sun), 0.0);
-    float u = clamp(dot(p + t * u_sun - a, d) / dd, 0.0, 1.0);
-    t = max(dot(a + u * d - p, u_sun), 0.0);
-    u = clamp(dot(p + t * u_sun - a, d) / dd, 0.0, 1.0);
-    t = max(dot(a + u * d - p, u_sun), 0.0);
-    float miss_m = length(p + t * u_sun - a - u * d) - u_caster_a[k].w;
+    vec3 w = p - u_caster_a[k].xyz, d = u_caster_d[k].xyz;
+    float sw = dot(u_sun, w), b = u_caster_d[k].w;
+    float u = clamp((dot(d, w) - b * sw) * u_caster_inv[k], 0.0, 1.0);
+    float t = max(u * b - sw, 0.0);
+    float miss_m = length(w + t * u_sun - u * d) - u_caster_a[k].w;
     float edge_m = 0.05 + 0.0047 * t;
-    // an unused slot has radius -1e6: never in its shadow; nor in the part's own
-    lit *= k == u_self_caster ? 1.0 : smoothstep(-edge_m, edge_m, miss_m);
+    lit *= smoothstep(-edge_m, edge_m, miss_m);  // an unused slot has radius -1e6
   }
   return lit;
 }
 void main() {
-  float sea_z = u_sea_local == 1 ? texture(u_sea_patch, (v_world.xy - u_sea_rect.xy) * u_sea_rect.zw).r
-                                 : u_waterline_z;
+#if HULL
+  float sea_z = texture(u_sea_patch, (v_world.xy - u_sea_rect.xy) * u_sea_rect.zw).r;
+#else
+  float sea_z = u_waterline_z;
+#endif
   float depth_m = sea_z - v_world.z;  // below the local surface: > 0
   bool under = depth_m > 0.0;
   if (u_underwater_pass == 1 && !under) discard;
@@ -92,7 +96,11 @@ void main() {
   float distance_m = length(to_eye);
   to_eye /= distance_m;
   if (dot(n, to_eye) < 0.0) n = -n;  // two-sided: the inside of open meshes
+#if SHADOWS
   float sunlit = Sunlit(v_world);
+#else
+  float sunlit = 1.0;
+#endif
   float diffuse = max(dot(n, u_sun), 0.0) * sunlit;
   vec3 c = v_colour * (0.40 + 0.18 * n.z + 0.72 * diffuse);
   // a soft highlight: (r.s)^16 by squaring
@@ -100,7 +108,8 @@ void main() {
   s *= s; s *= s; s *= s; s *= s;
   c += vec3(0.12) * s * sunlit;
   float alpha = 0.6;
-  if (u_sea_local == 1) {
+#if HULL
+  {
     // the hull's sides: darker towards the water (less sky seen past the waves, wet
     // plating), a wet band just above the surface and a line of foam where it cuts them
     float above_m = -depth_m;
@@ -108,15 +117,16 @@ void main() {
     c *= mix(0.72, 1.0, smoothstep(0.0, 0.5, above_m));
     float line_m = max(0.05, 1.5 * fwidth(depth_m));
     c = mix(c, kFoam, 0.85 * (1.0 - smoothstep(0.0, line_m, abs(depth_m))));
-    // under water the hull fades into the sea's colour with depth (e-folding 1.2 m)
+    // under water the hull fades into the sea's colour with depth (e-folding 2 m)
     float murk = under ? 1.0 - exp(-depth_m / 2.0) : 0.0;
     if (under) c = mix(mix(c, kUnderwater, 0.35), kUnderwater, murk);
     alpha = 0.9 * (1.0 - murk);
-  } else if (under) {
-    // the submerged part of the load: tinted the sea's colour, and seen through the
-    // surface (the underwater pass blends it over the opaque sea)
-    c = mix(c, kUnderwater, 0.55);
   }
+#else
+  // the submerged part of the load: tinted the sea's colour, and seen through the
+  // surface (the underwater pass blends it over the opaque sea)
+  if (under) c = mix(c, kUnderwater, 0.55);
+#endif
   frag = vec4(Haze(c, distance_m, u_fog_density), u_underwater_pass == 1 ? alpha : 1.0);
 }
 )";
