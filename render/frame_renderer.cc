@@ -149,6 +149,93 @@ struct FrameRenderer::Impl {
     glUniform1i(glGetUniformLocation(program, "u_sea_patch"), kSeaPatchUnit);
     glUniform4f(glGetUniformLocation(program, "u_sea_rect"), rect.x(), rect.y(), rect.z(), rect.w());
   }
+
+  // the hull (its waterline and the casters' shadows), then the other parts; the water
+  // over the load's centre: the load and its hook are tinted below it
+  void DrawMeshes(const std::vector<PartInstance>& parts, const Camera& camera, float waterline) {
+    glEnable(GL_DEPTH_TEST);
+    glDepthMask(GL_TRUE);
+    // the hull is closed and wound outwards (its palette tells deck from bottom by the
+    // winding), so its back faces are hidden, and culling them saves shading its keel
+    // under its deck
+    SetLighting(hull_program, camera);
+    SetSeaPatch(hull_program);
+    SetShadowCasters(parts);
+    glUniform1i(glGetUniformLocation(hull_program, "u_underwater_pass"), 0);
+    SetModel(hull_program, parts.front().model);
+    glEnable(GL_CULL_FACE);
+    hull.Draw();
+    glDisable(GL_CULL_FACE);
+    SetLighting(mesh_program, camera);
+    const GLint waterline_at = glGetUniformLocation(mesh_program, "u_waterline_z");
+    glUniform1i(glGetUniformLocation(mesh_program, "u_underwater_pass"), 0);
+    for (const PartInstance& p : parts) {
+      if (p.part == Part::kHull) continue;
+      const bool wettable = p.part == Part::kPayload || p.part == Part::kHook;
+      glUniform1f(waterline_at, wettable ? waterline : -1e30f);
+      SetModel(mesh_program, p.model);
+      MeshOf(p.part).Draw();
+    }
+  }
+
+  // the sky last, on the far plane behind everything: llvmpipe tests depth before it
+  // shades, so only the pixels the sky shows run its shader (drawn first, it would shade
+  // the whole frame and the sea paint over half of it)
+  void DrawSky(const Camera& camera, float aspect) {
+    const Eigen::Vector3f forward = UnitOr(camera.target_m - camera.eye_m);
+    const Eigen::Vector3f right = UnitOr(forward.cross(camera.up));
+    const Eigen::Vector3f up = right.cross(forward);
+    const float tan_half = std::tan(camera.fov_y_rad / 2);
+    glDepthFunc(GL_LEQUAL);
+    glDepthMask(GL_FALSE);
+    glUseProgram(sky_program);
+    glUniform3f(glGetUniformLocation(sky_program, "u_forward"), forward.x(), forward.y(), forward.z());
+    glUniform3f(glGetUniformLocation(sky_program, "u_right"), right.x(), right.y(), right.z());
+    glUniform3f(glGetUniformLocation(sky_program, "u_up"), up.x(), up.y(), up.z());
+    glUniform2f(glGetUniformLocation(sky_program, "u_tan_half"), tan_half * aspect, tan_half);
+    glBindVertexArray(sky_vao);
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    glBindVertexArray(0);
+    glDepthMask(GL_TRUE);
+    glDepthFunc(GL_LESS);
+  }
+
+  // the submerged parts once more, where the sea hides them (depth greater than the
+  // sea's, stencil 1), blended over the surface: the hull's wetted part fading with
+  // depth, and the load seen entering the water
+  void DrawUnderwater(const std::vector<PartInstance>& parts, const Camera& camera, float waterline, bool load_wet) {
+    glDepthFunc(GL_GREATER);
+    glDepthMask(GL_FALSE);
+    // stencil read, not written: llvmpipe then tests depth before it shades
+    glEnable(GL_STENCIL_TEST);
+    glStencilFunc(GL_EQUAL, 1, 0xFF);
+    glStencilMask(0x00);
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    // the hull's faces towards the eye only: one layer of it seen through the sea
+    SetLighting(hull_underwater_program, camera);
+    SetSeaPatch(hull_underwater_program);
+    glUniform1i(glGetUniformLocation(hull_underwater_program, "u_underwater_pass"), 1);
+    SetModel(hull_underwater_program, parts.front().model);
+    glEnable(GL_CULL_FACE);
+    hull.Draw();
+    glDisable(GL_CULL_FACE);
+    if (load_wet) {
+      SetLighting(mesh_program, camera);
+      glUniform1i(glGetUniformLocation(mesh_program, "u_underwater_pass"), 1);
+      glUniform1f(glGetUniformLocation(mesh_program, "u_waterline_z"), waterline);
+      for (const PartInstance& p : parts) {
+        if (p.part != Part::kPayload) continue;
+        SetModel(mesh_program, p.model);
+        MeshOf(p.part).Draw();
+      }
+    }
+    glDisable(GL_BLEND);
+    glDisable(GL_STENCIL_TEST);
+    glStencilMask(0xFF);
+    glDepthMask(GL_TRUE);
+    glDepthFunc(GL_LESS);
+  }
 };
 
 FrameRenderer::FrameRenderer(const RenderSettings& settings) : impl_(std::make_unique<Impl>()) {
@@ -279,33 +366,10 @@ void FrameRenderer::Draw(const SceneSnapshot& scene, const SeaSurface& sea) {
   glViewport(0, 0, r.w, r.h);
   glClear(GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
 
-  // the lit meshes, then the sea (the hull hides part of it), then the sky where neither is
-  glEnable(GL_DEPTH_TEST);
-  glDepthMask(GL_TRUE);
-  // the hull: closed and wound outwards (its palette tells deck from bottom by the
-  // winding), so its back faces are hidden, and culling them saves shading its keel
-  // under its deck
-  r.SetLighting(r.hull_program, camera);
-  r.SetSeaPatch(r.hull_program);
-  r.SetShadowCasters(parts);
-  glUniform1i(glGetUniformLocation(r.hull_program, "u_underwater_pass"), 0);
-  Impl::SetModel(r.hull_program, parts.front().model);
-  glEnable(GL_CULL_FACE);
-  r.hull.Draw();
-  glDisable(GL_CULL_FACE);
-  // the rest; the water over the load's centre: the load and its hook are tinted below it
-  r.SetLighting(r.mesh_program, camera);
+  // the lit meshes, then the sea (the hull hides part of it), then the sky where neither
+  // is, then what the sea hides of the hull and the load
   const float waterline = float(sea(scene.load_position_m.x, scene.load_position_m.y));
-  const GLint waterline_at = glGetUniformLocation(r.mesh_program, "u_waterline_z");
-  const GLint pass_at = glGetUniformLocation(r.mesh_program, "u_underwater_pass");
-  auto wettable = [](Part part) { return part == Part::kPayload || part == Part::kHook; };
-  glUniform1i(pass_at, 0);
-  for (const PartInstance& p : parts) {
-    if (p.part == Part::kHull) continue;
-    glUniform1f(waterline_at, wettable(p.part) ? waterline : -1e30f);
-    Impl::SetModel(r.mesh_program, p.model);
-    r.MeshOf(p.part).Draw();
-  }
+  r.DrawMeshes(parts, camera, waterline);
   r.sea->Update(sea, scene.hull_position_m.x, scene.hull_position_m.y, r.view_proj);
   // the sea marks the pixels it shows (stencil 1): the underwater pass draws there only
   glEnable(GL_STENCIL_TEST);
@@ -314,64 +378,9 @@ void FrameRenderer::Draw(const SceneSnapshot& scene, const SeaSurface& sea) {
   r.SetLighting(r.sea_program, camera);
   r.sea->Draw();
   glDisable(GL_STENCIL_TEST);
-
-  // the sky last, on the far plane behind everything: llvmpipe tests depth before it
-  // shades, so only the pixels the sky shows run its shader (drawn first, it shaded the
-  // whole frame and the sea painted over half of it)
-  const Eigen::Vector3f forward = UnitOr(camera.target_m - camera.eye_m);
-  const Eigen::Vector3f right = UnitOr(forward.cross(camera.up));
-  const Eigen::Vector3f up = right.cross(forward);
-  const float tan_half = std::tan(camera.fov_y_rad / 2);
-  glDepthFunc(GL_LEQUAL);
-  glDepthMask(GL_FALSE);
-  glUseProgram(r.sky_program);
-  glUniform3f(glGetUniformLocation(r.sky_program, "u_forward"), forward.x(), forward.y(), forward.z());
-  glUniform3f(glGetUniformLocation(r.sky_program, "u_right"), right.x(), right.y(), right.z());
-  glUniform3f(glGetUniformLocation(r.sky_program, "u_up"), up.x(), up.y(), up.z());
-  glUniform2f(glGetUniformLocation(r.sky_program, "u_tan_half"), tan_half * aspect, tan_half);
-  glBindVertexArray(r.sky_vao);
-  glDrawArrays(GL_TRIANGLES, 0, 3);
-  glBindVertexArray(0);
-  glDepthMask(GL_TRUE);
-  glDepthFunc(GL_LESS);
-
-  // the submerged parts once more, where the sea hides them (depth greater than the
-  // sea's), blended over the surface: the hull's wetted part fading with depth, and the
-  // load seen entering the water
-  const bool load_wet = scene.load_position_m.z - 0.5 * r.settings.payload_size_m.z < waterline;
-  {
-    glDepthFunc(GL_GREATER);
-    glDepthMask(GL_FALSE);
-    // stencil read, not written: llvmpipe then tests depth before it shades
-    glEnable(GL_STENCIL_TEST);
-    glStencilFunc(GL_EQUAL, 1, 0xFF);
-    glStencilMask(0x00);
-    glEnable(GL_BLEND);
-    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
-    // the hull's faces towards the eye only: one layer of it seen through the sea
-    r.SetLighting(r.hull_underwater_program, camera);
-    r.SetSeaPatch(r.hull_underwater_program);
-    glUniform1i(glGetUniformLocation(r.hull_underwater_program, "u_underwater_pass"), 1);
-    Impl::SetModel(r.hull_underwater_program, parts.front().model);
-    glEnable(GL_CULL_FACE);
-    r.hull.Draw();
-    glDisable(GL_CULL_FACE);
-    if (load_wet) {
-      r.SetLighting(r.mesh_program, camera);
-      glUniform1i(pass_at, 1);
-      glUniform1f(waterline_at, waterline);
-      for (const PartInstance& p : parts) {
-        if (p.part != Part::kPayload) continue;
-        Impl::SetModel(r.mesh_program, p.model);
-        r.MeshOf(p.part).Draw();
-      }
-    }
-    glDisable(GL_BLEND);
-    glDisable(GL_STENCIL_TEST);
-    glStencilMask(0xFF);
-    glDepthMask(GL_TRUE);
-    glDepthFunc(GL_LESS);
-  }
+  r.DrawSky(camera, aspect);
+  r.DrawUnderwater(parts, camera, waterline,
+                   scene.load_position_m.z - 0.5 * r.settings.payload_size_m.z < waterline);
 
   // resolve the samples into OSMesa's buffer; it is complete after glFinish
   if (r.samples) {
