@@ -36,7 +36,9 @@ struct SceneSnapshot {
 };
 
 /// The sea: elevation eta(x, y) at the snapshot's time, metres above still water.
-/// Called (sea_cells + 1)^2 times per frame, from RenderSettings::sea_threads threads.
+/// Called at most (sea_cells + 1)^2 times per frame for the sea grid, from
+/// RenderSettings::sea_threads threads, and once per texel of the hull's sea patch (a texel
+/// every 4 m over the hull, render/sea_patch.h) from the drawing thread.
 using SeaSurface = std::function<double(double x_m, double y_m)>;
 
 struct RenderSettings {
