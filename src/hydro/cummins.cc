@@ -34,6 +34,7 @@ HullDatabaseModel MakeHullDatabaseModel(const HydroDatabase& database, const Hul
       m.excitation = DatabaseExcitation::kDiffraction;
       break;
   }
+  m.passivity = DampingPassivityOf(m.database);
   m.kernel = MakeRadiationKernel(m.database, dt_s, window_s);
   m.fit = FitErrorOf(m.database, m.kernel);
   // the engine's mass is diagonal: what of A(inf) it leaves out, against M + A(inf)

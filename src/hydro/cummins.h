@@ -44,6 +44,7 @@ struct HullDatabaseModel {
   // the largest off-diagonal A(inf)_ij / sqrt((M + A(inf))_ii (M + A(inf))_jj): the
   // coupling the engine's diagonal mass leaves out
   double added_mass_coupling_left_out = 0.0;
+  DampingPassivity passivity;  // of the database's B(w) about the CoG
 };
 
 /// Moves the database to the CoG, samples the kernel every dt_s over window_s and

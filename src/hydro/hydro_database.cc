@@ -2,8 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <limits>
 #include <stdexcept>
 #include <string>
+
+#include <Eigen/Eigenvalues>
 
 namespace heavesim {
 namespace {
@@ -72,11 +76,62 @@ void ValidateHydroDatabase(const HydroDatabase& db) {
   if (!db.froude_krylov.empty()) check_table(db.froude_krylov, "Froude-Krylov excitation");
 }
 
+DampingPassivity DampingPassivityOf(const HydroDatabase& db) {
+  DampingPassivity p;
+  p.relative = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < db.omega_rad_s.size(); ++i) {
+    const Mat6 b = 0.5 * (db.radiation_damping[i] + db.radiation_damping[i].transpose());
+    // the DOFs' units differ (N s/m against N m s): eigenvalues of the matrix scaled by its
+    // diagonal, so that roll's size does not hide sway's
+    Vec6 scale;
+    for (int k = 0; k < 6; ++k) scale(k) = b(k, k) != 0.0 ? 1.0 / std::sqrt(std::abs(b(k, k))) : 1.0;
+    const Mat6 scaled = scale.asDiagonal() * b * scale.asDiagonal();
+    const Eigen::SelfAdjointEigenSolver<Mat6> eig(scaled, Eigen::EigenvaluesOnly);
+    const double lo = eig.eigenvalues()(0), hi = eig.eigenvalues()(5);
+    if (!(hi > 0.0)) continue;
+    const double relative = lo / hi;
+    if (relative < -kPassivityTolerance) ++p.indefinite_frequencies;
+    if (relative < p.relative) {
+      p.relative = relative;
+      p.omega_rad_s = db.omega_rad_s[i];
+      // the same direction's value in the database's units
+      const Eigen::SelfAdjointEigenSolver<Mat6> full(scaled);
+      const Vec6 v = scale.asDiagonal() * full.eigenvectors().col(0);
+      p.worst_eigenvalue = v.dot(b * v) / v.squaredNorm();
+    }
+  }
+  if (!std::isfinite(p.relative)) p.relative = 0.0;
+  return p;
+}
+
+std::string DampingPassivityWarning(const HydroDatabase& db, const DampingPassivity& p) {
+  if (p.passive()) return {};
+  char text[320];
+  std::snprintf(text, sizeof text,
+                "hydrodynamic database%s%s: B(w) is not positive semi-definite at %d of %zu frequencies "
+                "(the hull would gain energy from its own radiated waves); worst at %.4g rad/s: "
+                "eigenvalue %.4g (the Rayleigh quotient of its direction, SI units) and %.3g of the largest "
+                "of B scaled by its diagonal",
+                db.source.empty() ? "" : " ", db.source.c_str(), p.indefinite_frequencies, db.omega_rad_s.size(),
+                p.omega_rad_s, p.worst_eigenvalue, p.relative);
+  return text;
+}
+
 Mat6 AddedMassAt(const HydroDatabase& db, double omega_rad_s) {
+  const double last = db.omega_rad_s.back();
+  if (omega_rad_s > last) {
+    const double r = last / omega_rad_s;
+    return db.added_mass_infinite + (db.added_mass.back() - db.added_mass_infinite) * (r * r);
+  }
   return Lerp(db.added_mass, BracketOf(db.omega_rad_s, omega_rad_s));
 }
 
 Mat6 RadiationDampingAt(const HydroDatabase& db, double omega_rad_s) {
+  const double last = db.omega_rad_s.back();
+  if (omega_rad_s > last) {
+    const double r = last / omega_rad_s;
+    return db.radiation_damping.back() * (r * r);
+  }
   return Lerp(db.radiation_damping, BracketOf(db.omega_rad_s, omega_rad_s));
 }
 

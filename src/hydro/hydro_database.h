@@ -44,8 +44,30 @@ struct HydroDatabase {
 /// Throws std::invalid_argument naming what is inconsistent (sizes, order, non-finite).
 void ValidateHydroDatabase(const HydroDatabase& db);
 
-/// A(w) and B(w), linear in omega between the database's frequencies; below the first
-/// and above the last the end value is held (callers that need the tails use A(inf)).
+/// The most negative eigenvalue of B(w)'s symmetric part over the database's frequencies:
+/// a radiating hull only takes energy out of its motion, so B(w) is positive semi-definite
+/// at every frequency (theory), and a negative eigenvalue is a motion the waves would feed.
+/// relative: that eigenvalue over the largest eigenvalue at the same frequency.
+struct DampingPassivity {
+  double worst_eigenvalue = 0.0;  // <= 0 when some frequency is indefinite, else the least
+  double relative = 0.0;
+  double omega_rad_s = 0.0;       // where it is
+  int indefinite_frequencies = 0; // how many frequencies have relative < -kPassivityTolerance
+  bool passive() const { return indefinite_frequencies == 0; }
+};
+/// Numerical noise of a passive database's eigenvalues against its largest (a 2-D
+/// section's sway-roll block is singular in theory: its eigenvalue is a rounding's 1e-6).
+inline constexpr double kPassivityTolerance = 1e-3;
+DampingPassivity DampingPassivityOf(const HydroDatabase& db);
+/// "B(w) is not positive semi-definite at N of M frequencies: eigenvalue E (R of the
+/// largest) at W rad/s", naming the source; empty when passive.
+std::string DampingPassivityWarning(const HydroDatabase& db, const DampingPassivity& p);
+
+/// A(w) and B(w), linear in omega between the database's frequencies; below the first the
+/// first value is held. Above the last, w_N, both follow their high-frequency asymptotes
+/// (K(t) smooth at t = 0: B ~ -K'(0) / w^2 and A - A(inf) ~ -K(0) / w^2):
+/// B = B_N (w_N / w)^2 and A = A(inf) + (A_N - A(inf)) (w_N / w)^2, the same tail the
+/// radiation kernel integrates (hydro/radiation_memory.h).
 Mat6 AddedMassAt(const HydroDatabase& db, double omega_rad_s);
 Mat6 RadiationDampingAt(const HydroDatabase& db, double omega_rad_s);
 

@@ -7,6 +7,8 @@
 #include <filesystem>
 #include <optional>
 
+#include "engine/load_hydro.h"
+#include "hydro/natural_periods.h"
 #include "sim/data.h"
 #include "sim/fault_monitor.h"
 #include "sim/lift_summary.h"
@@ -121,12 +123,15 @@ nlohmann::ordered_json Summary(const Model& model, const Data& data, const RunOu
   summary["output_rows"] = st.load_heave_m.count();
   const HullModel& hull = model.hull;
   const double g = scenario.sea.gravity_mps2;
+  // with a database, the fixed points w^2 = C / (M + A(w)) (hydro/natural_periods.h)
+  const HydroDatabase* database = model.hull_database ? &model.hull_database->database : nullptr;
+  const HullNaturalPeriods periods = HullNaturalPeriodsOf(hull, database);
   summary["hull"] = {
       {"mass_kg", hull.mass_kg},
       {"equilibrium_draft_m", hull.equilibrium_draft_m},
-      {"heave_natural_period_s", 2 * kPi * std::sqrt((hull.mass_kg + hull.added_mass_kg.z()) / hull.heave_stiffness_Npm)},
-      {"roll_natural_period_s", 2 * kPi * std::sqrt((hull.inertia_kgm2.x() + hull.added_inertia_kgm2.x()) / hull.roll_stiffness_Nmprad)},
-      {"pitch_natural_period_s", 2 * kPi * std::sqrt((hull.inertia_kgm2.y() + hull.added_inertia_kgm2.y()) / hull.pitch_stiffness_Nmprad)},
+      {"heave_natural_period_s", periods.heave_s},
+      {"roll_natural_period_s", periods.roll_s},
+      {"pitch_natural_period_s", periods.pitch_s},
       {"roll_eddy_damping_Nms2", hull.roll_eddy_damping_Nms2}};
   if (const HullDatabaseModel* db = model.hull_database.get()) {
     // Cummins' equation: the database and what its radiation realisation reproduces of it
@@ -144,9 +149,21 @@ nlohmann::ordered_json Summary(const Model& model, const Data& data, const RunOu
                                  {"added_mass_max", db->fit.added_mass_max},
                                  {"damping", per_dof(db->fit.damping)},
                                  {"added_mass", per_dof(db->fit.added_mass)}}},
-        {"added_mass_coupling_left_out", db->added_mass_coupling_left_out}};
+        {"added_mass_coupling_left_out", db->added_mass_coupling_left_out},
+        {"radiation_damping_passive", db->passivity.passive()},
+        {"radiation_damping_worst_eigenvalue_relative", db->passivity.relative},
+        {"radiation_damping_worst_eigenvalue_omega_rad_s", db->passivity.omega_rad_s}};
   }
   summary["pendulum_period_s"] = 2 * kPi * std::sqrt(scenario.rope.length_m / g);
+  if (scenario.payload.hydrodynamics) {
+    // the load fully under water: its added mass in the swing's inertia, its buoyancy
+    // against its weight (hydro/natural_periods.h)
+    const PayloadParams& load = scenario.payload;
+    const double coefficient = load.added_mass_coefficient.value_or(DefaultAddedMassCoefficient(load));
+    const double displaced_kg = scenario.sea.water_density_kgpm3 * PayloadVolume(load);
+    summary["pendulum_period_submerged_s"] =
+        PendulumPeriod(scenario.rope.length_m, load.mass_kg, coefficient * displaced_kg, displaced_kg, g);
+  }
   summary["load_heave_m"] = StatsJson(st.load_heave_m);
   summary["boom_tip_heave_m"] = StatsJson(st.tip_heave_m);
   summary["hull_heave_m"] = StatsJson(st.hull_heave_m);
@@ -241,6 +258,9 @@ RunResult RunScenario(const Scenario& scenario, const RunOptions& options) {
   compile.passive = options.passive;
   compile.hydro_database = options.hydro_database;
   const std::shared_ptr<const Model> model = CompileModel(scenario, compile);
+  // a database (strip theory or a file) that would feed the hull energy is run, and said
+  if (options.warn && model->hull_database && !model->hull_database->passivity.passive())
+    options.warn(DampingPassivityWarning(model->hull_database->database, model->hull_database->passivity));
   Data data(*model);
   if (options.resume) ResumeFrom(*options.resume, *model, data);
   long checkpoint_step = -1;

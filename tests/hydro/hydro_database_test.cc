@@ -24,12 +24,17 @@ HydroDatabase TwoFrequencies() {
   return db;
 }
 
-TEST(HydroDatabase, InterpolatesLinearlyAndHoldsTheEnds) {
-  const HydroDatabase db = TwoFrequencies();
+TEST(HydroDatabase, InterpolatesLinearlyHoldsTheFirstAndFallsToTheAsymptotesPastTheLast) {
+  HydroDatabase db = TwoFrequencies();
+  db.added_mass_infinite = Mat6::Identity() * 1.5;
   ValidateHydroDatabase(db);
   EXPECT_DOUBLE_EQ(AddedMassAt(db, 0.75)(2, 2), 3.0);
   EXPECT_DOUBLE_EQ(AddedMassAt(db, 0.1)(2, 2), 2.0);
-  EXPECT_DOUBLE_EQ(RadiationDampingAt(db, 5.0)(4, 4), 3.0);
+  // past the last frequency (1 rad/s): B_N (w_N / w)^2 and A(inf) + (A_N - A(inf)) (w_N / w)^2
+  EXPECT_DOUBLE_EQ(RadiationDampingAt(db, 1.0)(4, 4), 3.0);
+  EXPECT_DOUBLE_EQ(RadiationDampingAt(db, 5.0)(4, 4), 3.0 / 25.0);
+  EXPECT_DOUBLE_EQ(AddedMassAt(db, 2.0)(2, 2), 1.5 + 2.5 / 4.0);
+  EXPECT_NEAR(AddedMassAt(db, 1e4)(2, 2), 1.5, 1e-7);
   // halfway in heading and frequency: mean of the four corners
   const Vec6c x = ExcitationAt(db, 0.75, kPi / 4.0);
   EXPECT_NEAR(x(2).real(), 0.5 + 5.0 + 2.0, 1e-12);
