@@ -250,9 +250,12 @@ void SectionSolver::Solve(double omega_rad_s, double g_mps2) {
   Influence sym, anti;
   Build(sym, anti);
   const Eigen::PartialPivLU<Eigen::MatrixXcd> lu_sym(sym.normal), lu_anti(anti.normal);
-  phi3_ = sym.potential * lu_sym.solve(v3);
-  phi2_ = anti.potential * lu_anti.solve(v2);
-  phi4_ = anti.potential * lu_anti.solve(v4);
+  sigma3_ = lu_sym.solve(v3);
+  sigma2_ = lu_anti.solve(v2);
+  sigma4_ = lu_anti.solve(v4);
+  phi3_ = sym.potential * sigma3_;
+  phi2_ = anti.potential * sigma2_;
+  phi4_ = anti.potential * sigma4_;
   sym_potential_ = sym.potential;
   anti_potential_ = anti.potential;
   sym_lu_ = lu_sym;
@@ -282,6 +285,43 @@ SectionCoefficients SectionSolver::Coefficients(double rho_kgpm3) const {
   c.b33 = w * rho_kgpm3 * i33.imag();
   c.b44 = w * rho_kgpm3 * i44.imag();
   c.b24 = w * rho_kgpm3 * i24.imag();
+  return c;
+}
+
+SectionSolver::WaveAmplitudes SectionSolver::FarField() const {
+  // the far field of G's wave part, 2 pi i e^{nu (z + xi)} e^{-i nu (y - eta)} for y -> +inf:
+  // H^+ = sum over both halves of sigma int e^{nu xi} e^{i nu eta} dl, the mirror half's
+  // strength +sigma (heave) or -sigma (sway, roll)
+  WaveAmplitudes h{0.0, 0.0, 0.0};
+  if (infinite_) return h;
+  static const Rule rule = GaussRule(6);
+  for (int j = 0; j < panel_count(); ++j) {
+    cd even = 0.0, odd = 0.0;
+    for (std::size_t q = 0; q < rule.x.size(); ++q) {
+      const Vec2 pt = start_[j] + rule.x[q] * (end_[j] - start_[j]);
+      const double dl = rule.w[q] * length_[j], decay = std::exp(nu_ * pt.y());
+      const cd here = decay * std::polar(1.0, nu_ * pt.x()), mirror = decay * std::polar(1.0, -nu_ * pt.x());
+      even += (here + mirror) * dl;
+      odd += (here - mirror) * dl;
+    }
+    h.heave += sigma3_(j) * even;
+    h.sway += sigma2_(j) * odd;
+    h.roll += sigma4_(j) * odd;
+  }
+  return h;
+}
+
+SectionCoefficients SectionSolver::FarFieldDamping(double rho_kgpm3) const {
+  SectionCoefficients c = Coefficients(rho_kgpm3);
+  const WaveAmplitudes h = FarField();
+  // the power of both sides' waves, rho g^2 a^2 / (2 w) each with a = 2 pi w |H| / g,
+  // is b |U|^2 / 2
+  const double k = infinite_ ? 0.0 : 4.0 * kPiLocal * kPiLocal * rho_kgpm3 * omega_;
+  const auto re = [](cd a, cd b) { return (a * std::conj(b)).real(); };
+  c.b22 = k * re(h.sway, h.sway);
+  c.b33 = k * re(h.heave, h.heave);
+  c.b44 = k * re(h.roll, h.roll);
+  c.b24 = k * re(h.sway, h.roll);
   return c;
 }
 

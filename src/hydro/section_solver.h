@@ -53,6 +53,16 @@ class SectionSolver {
   /// high-frequency limit, where the free surface is a node of the potential).
   void Solve(double omega_rad_s, double g_mps2);
   SectionCoefficients Coefficients(double rho_kgpm3) const;
+  /// The radiated waves' far-field amplitudes: phi_j -> 2 pi i H_j^+- e^{nu z} e^{-i nu |y|}
+  /// as y -> +-inf, H_j^+ for +y (the mode of unit velocity; H^- = H^+ for heave, -H^+
+  /// for sway and roll). Energy flux then gives b_ij = 4 pi^2 rho w Re(H_i H_j^*) over both
+  /// sides: a rank-one sway-roll block, passive by construction.
+  struct WaveAmplitudes {
+    std::complex<double> sway, heave, roll;
+  };
+  WaveAmplitudes FarField() const;
+  /// b_ij of the far-field amplitudes (the a_ij are those of Coefficients).
+  SectionCoefficients FarFieldDamping(double rho_kgpm3) const;
 
   /// Froude-Krylov and diffraction force of an incident wave whose direction of travel
   /// has the transverse component sin_heading (+1: travelling to +y). Diffraction by
@@ -86,6 +96,7 @@ class SectionSolver {
   Eigen::MatrixXcd sym_potential_, anti_potential_;  // potential influence, each parity
   Eigen::PartialPivLU<Eigen::MatrixXcd> sym_lu_, anti_lu_;  // of the normal-velocity systems
   Eigen::VectorXcd phi2_, phi3_, phi4_;              // potentials at the midpoints
+  Eigen::VectorXcd sigma2_, sigma3_, sigma4_;        // the source strengths
 };
 
 /// The lowest irregular frequency of a rectangular section of this beam and draft

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 namespace heavesim {
 namespace {
@@ -167,6 +168,79 @@ TEST(SectionSolver, IrregularFrequencyOfTheRectangleLid) {
   // nu = (pi / B) coth(pi T / B); B = 16, T = 2: 0.5255 1/m, w = 2.270 rad/s
   EXPECT_NEAR(FirstIrregularFrequency(16.0, 2.0, kG), std::sqrt(kG * kPi / 16.0 / std::tanh(kPi / 8.0)), 1e-12);
   EXPECT_NEAR(FirstIrregularFrequency(16.0, 2.0, kG), 2.270, 1e-3);
+}
+
+}  // namespace
+}  // namespace heavesim
+
+namespace heavesim {
+namespace {
+
+// The default barge's section (16 m by 2 m): the sway-roll damping block of a 2-D section
+// radiates one antisymmetric wave, so it is rank one (det = b22 b44 - b24^2 = 0). The
+// near-field pressure integral misses that by a discretisation error falling as 1 /
+// panels, always on the indefinite side (det / (b22 b44): -0.035 to -0.069 at 24 panels,
+// -0.009 to -0.015 at 96, -0.0016 to -0.0025 at 384); the far-field amplitudes' b_ij
+// (SectionSolver::FarFieldDamping) agree with it to the same error and are rank one by
+// construction.
+TEST(SectionSolver, TheFarFieldSwayRollDampingIsRankOneAndAgreesWithTheNearField) {
+  for (double w : {0.5, 1.0, 1.5, 2.0}) {
+    double previous_det = -1.0;
+    for (int panels : {24, 96, 384}) {
+      SectionSolver s(Rectangle(16.0, 2.0), panels);
+      s.Solve(w, kG);
+      const SectionCoefficients near = s.Coefficients(kRho), far = s.FarFieldDamping(kRho);
+      const double det = 1.0 - near.b24 * near.b24 / (near.b22 * near.b44);
+      EXPECT_LT(det, 0.0) << "w " << w << " panels " << panels;
+      EXPECT_GT(det, 2.3 * previous_det) << "w " << w << " panels " << panels;  // 1 / panels, or faster
+      previous_det = det;
+      EXPECT_NEAR(1.0 - far.b24 * far.b24 / (far.b22 * far.b44), 0.0, 1e-9) << "w " << w;
+      const double tolerance = 0.08 * 24.0 / panels;
+      EXPECT_NEAR(far.b22 / near.b22, 1.0, tolerance) << "w " << w << " panels " << panels;
+      EXPECT_NEAR(far.b33 / near.b33, 1.0, tolerance) << "w " << w << " panels " << panels;
+      EXPECT_NEAR(far.b44 / near.b44, 1.0, tolerance) << "w " << w << " panels " << panels;
+      EXPECT_NEAR(far.b24 / near.b24, 1.0, tolerance) << "w " << w << " panels " << panels;
+      EXPECT_EQ(far.a24, near.a24);
+    }
+  }
+}
+
+// Where the coupling terms converge: against the limit extrapolated from 192 and 384
+// panels (the error falls as 1 / panels), the sway-roll terms of the barge's section,
+// each on its own scale (the couplings on sqrt(22 44), since a24 crosses zero near 1.5
+// rad/s), far-field damping. The couplings b24 and a24 are within 5 % and 1.2 % at 24
+// panels per half-section, 1.2 % and 0.4 % at 96 (the strip theory's count,
+// strip_theory.h); roll's own b44 about the waterline, the slowest, 11 % at 24, 2.5 % at
+// 96 and 1.2 % at 192 (at 2 rad/s).
+TEST(SectionSolver, TheSwayRollCouplingConvergesAs1OverPanelsAndIsWithin1Point2PercentAt96) {
+  using K = double SectionCoefficients::*;
+  for (double w : {0.5, 1.0, 1.5, 2.0}) {
+    const auto at = [&](int panels) {
+      SectionSolver s(Rectangle(16.0, 2.0), panels);
+      s.Solve(w, kG);
+      return s.FarFieldDamping(kRho);
+    };
+    const SectionCoefficients c192 = at(192), c384 = at(384), c96 = at(96), c24 = at(24);
+    const auto limit = [&](K k) { return 2.0 * (c384.*k) - (c192.*k); };
+    struct Term {
+      const char* name;
+      K k, scale_a, scale_b;
+      double at_96, at_192;
+    };
+    for (const Term t :
+         {Term{"b24", &SectionCoefficients::b24, &SectionCoefficients::b22, &SectionCoefficients::b44, 0.012, 0.006},
+          Term{"a24", &SectionCoefficients::a24, &SectionCoefficients::a22, &SectionCoefficients::a44, 0.004, 0.002},
+          Term{"b44", &SectionCoefficients::b44, &SectionCoefficients::b44, &SectionCoefficients::b44, 0.026, 0.012},
+          Term{"b22", &SectionCoefficients::b22, &SectionCoefficients::b22, &SectionCoefficients::b22, 0.011, 0.005},
+          Term{"a44", &SectionCoefficients::a44, &SectionCoefficients::a44, &SectionCoefficients::a44, 0.003, 0.0015}}) {
+      const double l = limit(t.k), scale = std::sqrt(limit(t.scale_a) * limit(t.scale_b));
+      const auto error = [&](const SectionCoefficients& c) { return std::abs(c.*t.k - l) / scale; };
+      std::printf("w %.1f %s: error %.4f at 24, %.4f at 96, %.4f at 192 panels\n", w, t.name, error(c24), error(c96),
+                  error(c192));
+      EXPECT_LT(error(c96), t.at_96) << t.name << " w " << w;
+      EXPECT_LT(error(c192), t.at_192) << t.name << " w " << w;
+    }
+  }
 }
 
 }  // namespace
