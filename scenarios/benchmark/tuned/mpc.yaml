@@ -7,33 +7,33 @@
 #   minimiser (Boost.Math) on each gain's logarithm in turn, a factor 4 either side, 8 evaluations each, the bracket moved on
 #   (up to 3 times) while the best lies at its edge
 # scores, mean CE % over the training seeds, in the order evaluated:
-#   r_weight=0.005909375: 85.5672
-#   r_weight=0.0236375: 85.5735
-#   r_weight=0.09455: 85.5879
-#   r_weight=0.3782: 85.6270
-#   r_weight=1.5128: 85.6867
-#   r_weight=6.0512: 85.7666
-#   r_weight=2.0984983: 85.7034
-#   r_weight=4.0379672: 85.7430
-#   r_weight=5.184874: 85.7584
-#   r_weight=5.7044047: 85.7637
-#   r_weight=5.9163147: 85.7655
-#   r_weight=5.9993192: 85.7662
-#   r_weight=6.0313305: 85.7665
-#   r_weight=6.0436028: 85.7665
-#   r_weight=24.2048: 85.1438
-#   r_weight=8.3939932: 85.7736
-#   r_weight=4.3622891: 85.7479
-#   r_weight=6.3810851: 85.7689
-#   r_weight=8.4546381: 85.7735
-#   r_weight=7.8472819: 85.7739
-#   r_weight=7.2511897: 85.7729
-#   r_weight=7.9980058: 85.7739
-#   r_weight=7.9390209: 85.7739
-# chosen: r_weight=7.9390209, mean CE 85.7739 % (seeds 87.8989 85.0893 84.3335)
-# use: heavesim run THIS_FILE, or on another scenario --set control.mpc.r_weight=7.939020867524958
+#   r_weight=0.005909375: 85.6501
+#   r_weight=0.0236375: 85.6837
+#   r_weight=0.09455: 85.7494
+#   r_weight=0.3782: 85.9023
+#   r_weight=1.5128: 86.1331
+#   r_weight=6.0512: 86.3315
+#   r_weight=2.0984983: 86.1861
+#   r_weight=4.0379672: 86.2829
+#   r_weight=5.184874: 86.3148
+#   r_weight=5.7044047: 86.3255
+#   r_weight=5.9163147: 86.3293
+#   r_weight=5.9993192: 86.3307
+#   r_weight=6.0313305: 86.3312
+#   r_weight=6.0436028: 86.3314
+#   r_weight=24.2048: 85.7208
+#   r_weight=8.3939932: 86.3530
+#   r_weight=4.3622891: 86.2932
+#   r_weight=6.779644: 86.3418
+#   r_weight=10.154503: 86.3489
+#   r_weight=8.7033514: 86.3534
+#   r_weight=8.7986355: 86.3535
+#   r_weight=8.8356108: 86.3535
+#   r_weight=8.8317487: 86.3535
+# chosen: r_weight=8.8317487, mean CE 86.3535 % (seeds 88.5075 85.5692 84.9837)
+# use: heavesim run THIS_FILE, or on another scenario --set control.mpc.r_weight=8.831748651962256
 extends: ../hs2_tp8_h90_spread_d20.yaml
 control:
   controller: mpc
   mpc:
-    r_weight: 7.939020867524958
+    r_weight: 8.831748651962256

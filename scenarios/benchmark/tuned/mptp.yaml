@@ -7,50 +7,50 @@
 #   minimiser (Boost.Math) on each gain's logarithm in turn, a factor 4 either side, 8 evaluations each, the bracket moved on
 #   (up to 3 times) while the best lies at its edge
 # scores, mean CE % over the training seeds, in the order evaluated:
-#   r_weight=0.00179375: 85.5928
-#   r_weight=0.007175: 85.5928
-#   r_weight=0.0287: 85.5927
-#   r_weight=0.1148: 85.5925
-#   r_weight=0.4592: 85.5919
-#   r_weight=0.0024882214: 85.5928
-#   r_weight=0.0012931082: 85.5928
-#   r_weight=0.00098584347: 85.5928
-#   r_weight=0.00072968445: 85.5928
-#   r_weight=0.00060586353: 85.5928
-#   r_weight=0.00054008512: 85.5928
-#   r_weight=0.00050305391: 85.5928
-#   r_weight=0.00048144825: 85.5928
-#   r_weight=0.001925793: 85.5928
-#   r_weight=0.00066784659: 85.5928
-#   r_weight=0.00034707437: 85.5928
-#   r_weight=0.00026367982: 85.5928
-#   r_weight=0.00019542681: 85.5928
-#   r_weight=0.00016239864: 85.5928
-#   r_weight=0.00014484095: 85.5928
-#   r_weight=0.00013495241: 85.5928
-#   r_weight=0.00012918151: 85.5928
-#   r_weight=0.00051672604: 85.5928
-#   r_weight=0.00017919565: 85.5928
-#   r_weight=9.3126504e-05: 85.5928
-#   r_weight=7.0612078e-05: 85.5928
-#   r_weight=5.2373354e-05: 85.5928
-#   r_weight=4.3542061e-05: 85.5928
-#   r_weight=3.8845595e-05: 85.5928
-#   r_weight=3.6199917e-05: 85.5928
-#   r_weight=3.4655693e-05: 85.5928
-#   r_weight=0.00013862277: 85.5928
-#   r_weight=4.8073051e-05: 85.5928
-#   r_weight=2.4983169e-05: 85.5928
-#   r_weight=1.8559886e-05: 85.5928
-#   r_weight=1.3873875e-05: 85.5928
-#   r_weight=1.1590232e-05: 85.5928
-#   r_weight=1.037099e-05: 85.5928
-#   r_weight=9.6824781e-06: 85.5928
-#   r_weight=1.0156656e-05: 85.5928
-# chosen: r_weight=1.0156656e-05, mean CE 85.5928 % (seeds 87.6541 84.9226 84.2016)
-# use: heavesim run THIS_FILE, or on another scenario --set control.mptp.r_weight=1.0156656412880757e-05
+#   r_weight=0.00179375: 85.7538
+#   r_weight=0.007175: 85.7538
+#   r_weight=0.0287: 85.7538
+#   r_weight=0.1148: 85.7536
+#   r_weight=0.4592: 85.7529
+#   r_weight=0.0024882214: 85.7538
+#   r_weight=0.0012931082: 85.7538
+#   r_weight=0.0009993779: 85.7538
+#   r_weight=0.00073585958: 85.7538
+#   r_weight=0.00060902725: 85.7538
+#   r_weight=0.00054182639: 85.7538
+#   r_weight=0.00050405567: 85.7538
+#   r_weight=0.00048204055: 85.7538
+#   r_weight=0.0019281622: 85.7538
+#   r_weight=0.00066866822: 85.7538
+#   r_weight=0.00034750137: 85.7538
+#   r_weight=0.00026610214: 85.7538
+#   r_weight=0.00019662675: 85.7538
+#   r_weight=0.00016309076: 85.7538
+#   r_weight=0.00014529037: 85.7538
+#   r_weight=0.00013527456: 85.7538
+#   r_weight=0.00012943278: 85.7538
+#   r_weight=0.00051773113: 85.7538
+#   r_weight=0.0001795442: 85.7538
+#   r_weight=9.3307644e-05: 85.7538
+#   r_weight=7.1526081e-05: 85.7538
+#   r_weight=5.2830501e-05: 85.7538
+#   r_weight=4.3809067e-05: 85.7538
+#   r_weight=3.9021596e-05: 85.7538
+#   r_weight=3.6328149e-05: 85.7538
+#   r_weight=3.4757301e-05: 85.7538
+#   r_weight=0.00013902921: 85.7538
+#   r_weight=4.8213999e-05: 85.7538
+#   r_weight=2.5056418e-05: 85.7538
+#   r_weight=1.9051108e-05: 85.7538
+#   r_weight=1.4115458e-05: 85.7538
+#   r_weight=1.1727659e-05: 85.7538
+#   r_weight=1.0458507e-05: 85.7538
+#   r_weight=9.7437849e-06: 85.7538
+#   r_weight=9.9220948e-06: 85.7538
+# chosen: r_weight=9.7437849e-06, mean CE 85.7538 % (seeds 87.8251 85.0472 84.3892)
+# use: heavesim run THIS_FILE, or on another scenario --set control.mptp.r_weight=9.743784947106322e-06
 extends: ../hs2_tp8_h90_spread_d20.yaml
 control:
   controller: mptp
   mptp:
-    r_weight: 1.0156656412880757e-05
+    r_weight: 9.743784947106322e-06
