@@ -4,8 +4,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
+#include <mutex>
 #include <stdexcept>
 #include <string>
+#include <thread>
 
 #include "common/shared_module.h"
 #include "render/camera.h"
@@ -20,6 +23,19 @@
 namespace heavesim::render {
 
 namespace {
+
+// llvmpipe rasterises on LP_NUM_THREADS threads (Mesa's variable, read when its screen is
+// made), by default one per core; while they draw a frame the thread that issued it waits,
+// so one thread more than the cores keeps both cores of a 2-core machine busy: 4 % more
+// frames per second at 1280x720 (docs/rendering.md, "Speed"). A user's own setting wins.
+void SetRasterThreads() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+    const unsigned threads = std::min(cores + 1, 16u);  // llvmpipe's LP_MAX_THREADS
+    setenv("LP_NUM_THREADS", std::to_string(threads).c_str(), /*overwrite=*/0);
+  });
+}
 
 const Eigen::Vector3f kSunDirection = UnitOr(Eigen::Vector3f{0.55f, 0.45f, 0.60f});  // 40 degrees up, from the bow quarter
 const Eigen::Vector3f kRopeColour{0.12f, 0.12f, 0.13f};
@@ -268,6 +284,7 @@ FrameRenderer::FrameRenderer(const RenderSettings& settings) : impl_(std::make_u
                          OSMESA_ACCUM_BITS, 0, OSMESA_PROFILE, OSMESA_CORE_PROFILE,
                          OSMESA_CONTEXT_MAJOR_VERSION, 4, OSMESA_CONTEXT_MINOR_VERSION, 5, 0};
   // clang-format on
+  SetRasterThreads();
   r.context.ctx = OSMesaCreateContextAttribs(attribs, nullptr);
   if (!r.context.ctx) throw std::runtime_error("render: OSMesaCreateContextAttribs (GL 4.5 core) failed");
   r.osmesa_rgba.assign(static_cast<std::size_t>(r.w) * r.h * 4, 0);

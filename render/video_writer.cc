@@ -204,6 +204,11 @@ VideoWriter::VideoWriter(const std::string& path, int width, int height, double 
   // the default "veryfast" keeps a 2-core machine ahead of real time at x264's default quality
   av_opt_set(v.codec->priv_data, "preset", preset.c_str(), 0);
   av_opt_set_int(v.codec->priv_data, "crf", crf, 0);
+  // libx264 on the encoder thread alone: that thread already overlaps encoding with the next
+  // frame's drawing, and x264's own frame threads only contend with llvmpipe's for the cores
+  // (12 % more frames per second at 720p on 2 cores, docs/rendering.md "Speed"); one thread
+  // also makes the stream the same bytes on any machine, where frame threads follow its cores
+  v.codec->thread_count = 1;
   Ok(avcodec_open2(v.codec, encoder, nullptr), "opening libx264");
   Ok(avcodec_parameters_from_context(v.stream->codecpar, v.codec), "stream parameters");
   v.stream->time_base = v.codec->time_base;

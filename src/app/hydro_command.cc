@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/output_paths.h"
+#include "common/format_number.h"
 #include "hydro/bem_import.h"
 #include "hydro/frequency_response.h"
 #include "hydro/hull_database_file.h"
@@ -29,11 +30,7 @@ namespace fs = std::filesystem;
 constexpr int kExitBadInput = 2;
 const char* const kDof[6] = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
 
-std::string Num(double v) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.10g", v);
-  return buf;
-}
+std::string Num(double v) { return PrintfNumber("%.10g", v); }
 
 std::string MatrixHeader(const std::string& letter) {
   std::string h;

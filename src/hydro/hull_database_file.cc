@@ -4,16 +4,13 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "common/format_number.h"
 #include "hydro/bem_import.h"
 
 namespace heavesim {
 namespace {
 
-std::string Number(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.5g", v);
-  return buf;
-}
+std::string Number(double v) { return PrintfNumber("%.5g", v); }
 
 std::string Percent(double v) {
   char buf[32];

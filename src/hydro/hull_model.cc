@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "common/format_number.h"
 #include "hydro/hull_forces.h"
 #include "hydro/pressure_integration.h"
 #include "hydro/roll_damping.h"
@@ -22,11 +23,7 @@ double VolumeBelow(const HullMesh& mesh, const std::vector<hydro_internal::Integ
   return hydro_internal::StillWaterWrench(mesh, triangles, pose, 1.0, p).force_N.z();
 }
 
-std::string Num(double x) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.6g", x);
-  return buf;
-}
+std::string Num(double x) { return PrintfNumber("%.6g", x); }
 
 // linear damping (a fraction of critical, with the hull's added mass) and the soft
 // mooring; remade when a database replaces the added mass

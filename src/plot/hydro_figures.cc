@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "common/format_number.h"
 #include "plot/csv_table.h"
 #include "plot/figures.h"
 #include "plot/gnuplot.h"
@@ -59,11 +60,7 @@ std::vector<double> ShownHeadings(const CsvTable& t) {
   return shown;
 }
 
-std::string HeadingTitle(double deg) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "heading %g deg", deg);
-  return buf;
-}
+std::string HeadingTitle(double deg) { return PrintfNumber("heading %g deg", deg); }
 
 }  // namespace
 

@@ -1,4 +1,5 @@
 #include "plugin/plugin_host.h"
+#include "common/format_number.h"
 
 #include <dlfcn.h>
 #include <nettle/sha2.h>
@@ -20,16 +21,8 @@ namespace {
 }
 
 // a value as given (all its digits), a bound as written (1e+12)
-std::string Number(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.17g", v);
-  return b;
-}
-std::string Bound(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%g", v);
-  return b;
-}
+std::string Number(double v) { return PrintfNumber("%.17g", v); }
+std::string Bound(double v) { return PrintfNumber("%g", v); }
 
 // a NUL-terminated string of at most max_bytes characters, each accepted by `ok`
 std::string BoundedName(const char* text, std::size_t max_bytes, bool (*ok)(unsigned char), const std::string& where,

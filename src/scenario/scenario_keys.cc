@@ -7,6 +7,7 @@
 #include <limits>
 #include <system_error>
 
+#include "common/format_number.h"
 #include "scenario/scenario_keys_sections.h"
 
 namespace heavesim::scenario_detail {
@@ -33,11 +34,7 @@ bool IsWholeStepCount(double steps, double max_steps) {
   return whole >= 1.0 && whole <= max_steps && std::abs(steps - whole) <= 1e-9 * steps;
 }
 
-std::string FormatStepCount(double steps) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6g", steps);
-  return buf;
-}
+std::string FormatStepCount(double steps) { return PrintfNumber("%.6g", steps); }
 
 namespace {
 

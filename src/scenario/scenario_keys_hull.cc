@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <string>
 
+#include "common/format_number.h"
 #include "hydro/hull_database_file.h"
 #include "hydro/hull_forces.h"
 #include "hydro/hull_mesh.h"
@@ -30,11 +31,7 @@ double BoxTriangles(double length_m, double beam_m, double depth_m, double panel
   return 4.0 * (nx * ny + ny * nz + nz * nx);
 }
 
-std::string Approx(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.4g", v);
-  return buf;
-}
+std::string Approx(double v) { return PrintfNumber("%.4g", v); }
 
 void ReadMesh(ReadContext& ctx, const YNode& node, HullParams* p) {
   // relative to the file that wrote it, which under extends need not be the loaded one

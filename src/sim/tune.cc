@@ -10,6 +10,7 @@
 #include <sstream>
 #include <unistd.h>
 
+#include "common/format_number.h"
 #include "scenario/scenario_loader.h"
 #include "sim/parallel_for.h"
 #include "sim/run.h"
@@ -27,18 +28,10 @@ std::string Exact(double v) {
   return std::string(b, r.ptr);
 }
 
-std::string Short(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.4f", v);
-  return b;
-}
+std::string Short(double v) { return PrintfNumber("%.4f", v); }
 
 // a gain for a reader of the scores (the YAML below them has the exact values)
-std::string Readable(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.8g", v);
-  return b;
-}
+std::string Readable(double v) { return PrintfNumber("%.8g", v); }
 
 std::string LeafKey(const std::string& key) { return key.substr(key.rfind('.') + 1); }
 
