@@ -249,7 +249,9 @@ const FigureJob& Job(const std::vector<FigureJob>& jobs, const std::string& name
 
 // a campaign of four headings, one limit of each kind, as `heavesim campaign` writes them
 fs::path BoundsCampaign(const std::string& generation_in_limits) {
-  const fs::path dir = FreshDir("campaign_bounds");
+  // one folder per test: ctest runs the tests that share this campaign at once
+  const fs::path dir = FreshDir(std::string("campaign_bounds_") +
+                                ::testing::UnitTest::GetInstance()->current_test_info()->name());
   std::string cells = "id,origin,sea.heading_deg,sea.tp_s,sea.hs_m,hs_m,tp_s,steepness,status,pass,governing,"
                       "max_utilisation,reason,generation\n";
   // heading 0: found between the grid's 2 and 3, where the bisection failed at 2.5
