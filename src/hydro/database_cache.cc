@@ -14,7 +14,7 @@ namespace heavesim {
 namespace {
 
 // bump when the strip theory's results change for the same inputs
-constexpr std::uint32_t kSolverVersion = 1;
+constexpr std::uint32_t kSolverVersion = 2;
 constexpr char kMagic[8] = {'H', 'S', 'H', 'Y', 'D', 'R', 'O', '1'};
 
 std::vector<std::uint8_t> KeyOf(const HullModel& hull, double rho, double g, const StripTheoryOptions& o) {

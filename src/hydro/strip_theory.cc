@@ -61,7 +61,10 @@ void SolveFrequencies(DistinctSection& d, const StripTheoryOptions& o, const std
   for (std::size_t i = first; i < omegas.size(); i += stride) {
     solver.Solve(omegas[i], g);
     SectionResult& r = d.by_frequency[i];
-    r.coefficients = solver.Coefficients(rho);
+    // damping from the radiated waves' far field: each strip's sway-roll block is then
+    // rank one, as the theory's (section_solver.h), where the pressure integral's
+    // discretisation error makes it indefinite
+    r.coefficients = solver.FarFieldDamping(rho);
     for (double h : headings) {
       r.froude_krylov.push_back(solver.FroudeKrylov(std::sin(h), rho));
       r.diffraction.push_back(solver.Diffraction(std::sin(h), rho));
@@ -69,12 +72,39 @@ void SolveFrequencies(DistinctSection& d, const StripTheoryOptions& o, const std
   }
 }
 
+// Past the last trusted frequency w_N (the irregular frequencies crowd above the first,
+// section_solver.h): the high-frequency asymptotes A = a_inf + (a_N - a_inf) (w_N / w)^2
+// and B = b_N (w_N / w)^n, n fitted to the two trusted frequencies below w_N (no slower
+// than the asymptote's 2, hydro/hydro_database.h). The sway-roll coupling decays with the
+// mean of sway's and roll's exponents, which keeps the block rank one.
+void ExtendPastLastTrusted(DistinctSection& d, const std::vector<double>& omegas, std::size_t last) {
+  const double w_n = omegas[last];
+  const SectionCoefficients& cn = d.by_frequency[last].coefficients;
+  const SectionCoefficients& cf = d.by_frequency[last - 2].coefficients;
+  const double span = std::log(w_n / omegas[last - 2]);
+  const auto exponent = [&](double far, double near) {
+    return far > 0.0 && near > 0.0 ? std::clamp(std::log(far / near) / span, 2.0, 12.0) : 2.0;
+  };
+  const double n22 = exponent(cf.b22, cn.b22), n33 = exponent(cf.b33, cn.b33), n44 = exponent(cf.b44, cn.b44);
+  const SectionCoefficients& ci = d.infinite;
+  for (std::size_t i = last + 1; i < omegas.size(); ++i) {
+    const double r = w_n / omegas[i];
+    const auto a = [&](double an, double ainf) { return ainf + (an - ainf) * r * r; };
+    SectionCoefficients& c = d.by_frequency[i].coefficients;
+    c = {a(cn.a22, ci.a22),           a(cn.a33, ci.a33),           a(cn.a44, ci.a44),
+         a(cn.a24, ci.a24),           cn.b22 * std::pow(r, n22),   cn.b33 * std::pow(r, n33),
+         cn.b44 * std::pow(r, n44),   cn.b24 * std::pow(r, 0.5 * (n22 + n44))};
+  }
+}
+
 void RemoveIrregularFrequencies(DistinctSection& d, const std::vector<double>& omegas,
                                 const std::vector<double>& headings, double g) {
   // Near an irregular frequency the source method's system is singular and its answer
   // wrong (a narrow spike); there the strip's values are interpolated from the nearest
-  // trusted frequencies on either side. The rectangle's sloshing-lid modes
-  // nu_m = (m pi / B) coth(m pi T / B) locate them (section_solver.h).
+  // trusted frequencies on either side, and past the last trusted one they follow the
+  // high-frequency asymptotes (ExtendPastLastTrusted; the diffraction force is held).
+  // The rectangle's sloshing-lid modes nu_m = (m pi / B) coth(m pi T / B) locate them
+  // (section_solver.h).
   double beam = 0.0, draft = 0.0;
   for (const Vec2& p : d.shape.points_m) {
     beam = std::max(beam, 2.0 * p.x());
@@ -87,6 +117,13 @@ void RemoveIrregularFrequencies(DistinctSection& d, const std::vector<double>& o
     for (std::size_t i = 0; i < omegas.size(); ++i)
       if (std::abs(omegas[i] / w_m - 1.0) < 0.04) bad[i] = true;
   }
+  std::size_t last = omegas.size();
+  for (std::size_t i = omegas.size(); i-- > 0;)
+    if (!bad[i]) {
+      last = i;
+      break;
+    }
+  const bool tail = last < omegas.size() && last >= 2 && !bad[last - 1] && !bad[last - 2];
   for (std::size_t i = 0; i < omegas.size(); ++i) {
     if (!bad[i]) continue;
     std::size_t lo = i, hi = i;
@@ -110,6 +147,7 @@ void RemoveIrregularFrequencies(DistinctSection& d, const std::vector<double>& o
       r.diffraction[h] = {mixc(da.sway, db.sway), mixc(da.heave, db.heave), mixc(da.roll, db.roll)};
     }
   }
+  if (tail) ExtendPastLastTrusted(d, omegas, last);
 }
 
 void AddStrip(Mat6& m, const SectionCoefficients& c, bool damping, double x, double dx) {

@@ -12,7 +12,9 @@ namespace heavesim {
 
 struct StripTheoryOptions {
   int sections = 20;             // strips along the hull's length
-  int panels_per_section = 24;   // panels on each half-section (port-starboard symmetric)
+  // panels on each half-section (port-starboard symmetric): the sway-roll coupling within
+  // 1.5 % of its converged value (tests/hydro/section_solver_test.cc)
+  int panels_per_section = 96;
   std::vector<double> omega_rad_s;  // empty: 0.1 to 3.0 rad/s in 0.05 steps
   std::vector<double> heading_rad;  // empty: 0 to 180 deg in 15 deg steps
 };

@@ -37,7 +37,7 @@ TEST(StripTheory, PrismaticHullIsItsSectionTimesLengthWithTheRigidBodyArms) {
   const HydroDatabase& db = Database();
   SectionSolver s(HalfSection{{Vec2(0, -2), Vec2(8, -2), Vec2(8, 0)}}, StripTheoryOptions{}.panels_per_section);
   s.Solve(0.83, kG);
-  const SectionCoefficients c = s.Coefficients(kRho);
+  const SectionCoefficients c = s.FarFieldDamping(kRho);  // the strip theory's damping
   const double length = 40.0, dx = 2.0;
   const double x2 = length * length * length / 12.0 - length * dx * dx / 12.0;
   // the database is about the CoG, 3 m above the waterline: heave does not move with a
@@ -59,12 +59,14 @@ TEST(StripTheory, MatricesAreSymmetricAndDampingDissipates) {
     const Mat6& b = db.radiation_damping[i];
     EXPECT_LT((a - a.transpose()).norm(), 1e-9 * a.norm());
     EXPECT_LT((b - b.transpose()).norm(), 1e-9 * b.norm());
-    // radiated power 1/2 u^T B u >= 0 for every motion; the panels' discretisation
-    // error (~1e-3 of the coefficients) may leave a sway-roll determinant slightly
-    // negative: bound it at 1e-3 of the largest eigenvalue
-    const Eigen::SelfAdjointEigenSolver<Mat6> eig(b);
-    EXPECT_GT(eig.eigenvalues().minCoeff(), -1e-3 * eig.eigenvalues().maxCoeff()) << db.omega_rad_s[i];
+    // radiated power 1/2 u^T B u >= 0 for every motion, roll about the CoG among them:
+    // each strip's sway-roll block is rank one (far-field damping, section_solver.h), so
+    // the least eigenvalue of B scaled by its diagonal is zero to rounding
+    EXPECT_GE(b(3, 3), 0.0) << db.omega_rad_s[i];
   }
+  const DampingPassivity p = DampingPassivityOf(db);
+  EXPECT_TRUE(p.passive());
+  EXPECT_GT(p.relative, -1e-9) << "at " << p.omega_rad_s << " rad/s";
 }
 
 TEST(StripTheory, HeaveFroudeKrylovMatchesTheBoxClosedForm) {
