@@ -78,8 +78,8 @@ TEST(NaturalPeriods, TheFixedPointDampedByBGivesTheDefaultBargesRollDecay) {
     std::printf("dof %d: decay %.4f s, fixed point %.4f s (damped by zeta %.3f: %.4f s), A(inf) %.4f s\n", c.dof, got,
                 natural[c.dof], zeta, damped, from_a_inf);
     // roll (zeta 0.02) within 3 %. Heave and pitch (zeta 0.24-0.25) swing faster than
-    // the fixed point says: 5.25 s and 5.14 s against 5.66 s and 5.66 s damped (5.50 s and
-    // 5.48 s undamped), half-periods alternating 3.06 / 2.29 s about a drifting mean;
+    // the fixed point says: 5.19 s and 5.09 s against 5.65 s damped (5.49 s and 5.47 s
+    // undamped), half-periods alternating 3.06 / 2.29 s about a drifting mean;
     // docs/hydrodynamics.md says so, and no bound is set on them here
     if (c.dof == 3) EXPECT_NEAR(got / damped, 1.0, 0.03) << "dof " << c.dof;
     EXPECT_GT(got, 0.0) << "dof " << c.dof;
